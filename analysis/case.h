@@ -1,0 +1,33 @@
+#pragma once
+// A pushing case: a slider, the pusher-slider friction coefficient and the candidate
+// pushing contacts, all in the slider frame (origin at the COF). Readers in reports/
+// build it from case files; nothing here does I/O.
+
+#include <string>
+#include <vector>
+
+#include "geometry/contact.h"
+#include "geometry/exact.h"
+#include "geometry/slider.h"
+
+namespace pushcert {
+
+/// One candidate pushing contact of a case.
+struct ContactSpec {
+  enum class Type { kLine, kPoint };
+  std::string id;
+  Type type = Type::kLine;
+  LineContact line;    ///< valid when type == kLine (slider frame)
+  PointContact point;  ///< valid when type == kPoint (slider frame)
+};
+
+/// A validated case.
+struct Case {
+  std::string name;
+  std::string comment;  ///< what the case shows, free text (may be empty)
+  Slider slider;
+  Rational mu;          ///< pusher-slider friction coefficient, >= 0
+  std::vector<ContactSpec> contacts;
+};
+
+}  // namespace pushcert

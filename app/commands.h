@@ -1,0 +1,19 @@
+#pragma once
+// Subcommands of the pushcert command line. Each returns the process exit code:
+// 0 success, 1 an internal or output failure, 2 bad input or bad usage.
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace pushcert::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitBadInput = 2;
+
+/// `pushcert stable CASE.json [--json] [--svg OUT.svg]` and
+/// `pushcert stable CASE.json... -o DIR`.
+int run_stable(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+}  // namespace pushcert::cli

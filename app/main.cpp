@@ -1,0 +1,46 @@
+// pushcert: the command line front end.
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: pushcert <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  stable CASE.json [--json] [--svg OUT.svg]   Stable's pushing directions for each contact\n"
+    "  stable CASE.json... -o DIR                  the same for many cases: DIR/<file>.json, .svg\n"
+    "\n"
+    "See docs/cli.md. Exit codes: 0 success, 1 internal or output failure, 2 bad input.\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace pushcert::cli;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    if (args.empty()) {
+      std::cerr << kUsage;
+      return kExitBadInput;
+    }
+    const std::string command = args.front();
+    args.erase(args.begin());
+    if (command == "--help" || command == "-h" || command == "help") {
+      std::cout << kUsage;
+      return kExitOk;
+    }
+    if (command == "stable") return run_stable(args, std::cout, std::cerr);
+    std::cerr << "pushcert: unknown command '" << command << "'\n\n" << kUsage;
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "pushcert: internal error: " << e.what() << "\n";
+    return kExitFailure;
+  } catch (...) {
+    std::cerr << "pushcert: internal error\n";
+    return kExitFailure;
+  }
+}

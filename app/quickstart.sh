@@ -1,0 +1,24 @@
+#!/bin/sh
+# The README's first command: on a fresh Debian machine, installs the Debian packages
+# that are missing, configures and builds pushcert in build/, and runs the main job:
+# `pushcert stable` over every case in cases/, writing out/stable/<case>.json and .svg.
+set -eu
+cd "$(dirname "$0")/.."
+
+packages="cmake make g++ pkg-config libgmp-dev libmpfr-dev libcgal-dev libeigen3-dev \
+libnlopt-cxx-dev coinor-libipopt-dev libboost-test-dev nlohmann-json3-dev"
+missing=""
+for p in $packages; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+  echo "installing:$missing"
+  sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo=sudo
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends $missing
+fi
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j2
+build/pushcert stable cases/*.json -o out/stable

@@ -1,0 +1,13 @@
+# Exact geometry: everything here is decided in GMP rationals. The CGAL kernel
+# templates are instantiated only in polygon.cpp to keep compile times low.
+add_library(pushcert_geometry
+  exact.cpp
+  polygon.cpp
+  slider.cpp
+  contact.cpp
+  polyhedral_cone.cpp
+  composite_friction_cone.cpp
+  stable.cpp
+  velocity.cpp)
+target_include_directories(pushcert_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pushcert_geometry PUBLIC CGAL::CGAL gmp)

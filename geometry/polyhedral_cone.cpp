@@ -1,0 +1,233 @@
+#include "geometry/polyhedral_cone.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace pushcert {
+
+namespace {
+
+void sort_unique(std::vector<Vec3>* v) {
+  std::sort(v->begin(), v->end(), lex_less);
+  v->erase(std::unique(v->begin(), v->end()), v->end());
+}
+
+std::vector<Vec3> nonzero(const std::vector<Vec3>& in) {
+  std::vector<Vec3> out;
+  for (const Vec3& a : in)
+    if (!is_zero(a)) out.push_back(a);
+  return out;
+}
+
+// Extreme rays of { v : a . v >= 0 }, given that the normals have rank 3 (so the cone
+// is pointed). A ray is extreme iff it is feasible and tight at two independent
+// constraints, so every extreme ray is +-(a_i x a_j) for some pair.
+std::vector<Vec3> rays_of_pointed(const std::vector<Vec3>& a) {
+  std::vector<Vec3> rays;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    for (std::size_t j = i + 1; j < a.size(); ++j) {
+      const Vec3 u = cross(a[i], a[j]);
+      if (is_zero(u)) continue;
+      for (const Vec3& cand : {u, -u}) {
+        bool feasible = true;
+        for (const Vec3& ak : a)
+          if (sign(dot(ak, cand)) < 0) {
+            feasible = false;
+            break;
+          }
+        if (feasible) rays.push_back(primitive(cand));
+      }
+    }
+  }
+  sort_unique(&rays);
+  return rays;
+}
+
+// Any nonzero vector orthogonal to the nonzero vector r.
+Vec3 some_orthogonal(const Vec3& r) {
+  const Vec3 candidates[3] = {{Rational(1), Rational(0), Rational(0)},
+                              {Rational(0), Rational(1), Rational(0)},
+                              {Rational(0), Rational(0), Rational(1)}};
+  for (const Vec3& e : candidates) {
+    const Vec3 u = cross(r, e);
+    if (!is_zero(u)) return u;
+  }
+  throw std::logic_error("some_orthogonal: zero vector");
+}
+
+}  // namespace
+
+int rank(const std::vector<Vec3>& vectors) {
+  const Vec3* first = nullptr;
+  for (const Vec3& v : vectors)
+    if (!is_zero(v)) {
+      first = &v;
+      break;
+    }
+  if (!first) return 0;
+  const Vec3* second = nullptr;
+  for (const Vec3& v : vectors)
+    if (!is_zero(cross(*first, v))) {
+      second = &v;
+      break;
+    }
+  if (!second) return 1;
+  const Vec3 n = cross(*first, *second);
+  for (const Vec3& v : vectors)
+    if (sign(dot(n, v)) != 0) return 3;
+  return 2;
+}
+
+PolyhedralCone PolyhedralCone::FromHalfspaces(const std::vector<Vec3>& normals) {
+  const std::vector<Vec3> a = nonzero(normals);
+  if (rank(a) < 3)
+    throw std::invalid_argument("PolyhedralCone: the half-spaces contain a line (cone not pointed)");
+  PolyhedralCone cone;
+  cone.SetRays(rays_of_pointed(a));
+  return cone;
+}
+
+PolyhedralCone PolyhedralCone::FromGenerators(const std::vector<Vec3>& generators) {
+  std::vector<Vec3> g = nonzero(generators);
+  for (Vec3& v : g) v = primitive(v);
+  sort_unique(&g);
+  const int r = rank(g);
+  PolyhedralCone cone;
+  if (r == 0) return cone;
+  if (r == 1) {
+    if (g.size() > 1) throw std::invalid_argument("PolyhedralCone: generators contain a line");
+    cone.SetRays(g);
+    return cone;
+  }
+  if (r == 2) {
+    // The plane normal p; a generator bounds the planar wedge when all others lie on
+    // one side of it within the plane.
+    Vec3 p;
+    for (std::size_t i = 0; i < g.size() && is_zero(p); ++i)
+      for (std::size_t j = i + 1; j < g.size() && is_zero(p); ++j) p = cross(g[i], g[j]);
+    std::vector<Vec3> bounding;
+    for (const Vec3& gi : g) {
+      const Vec3 q = cross(p, gi);
+      bool pos = true, neg = true;
+      for (const Vec3& h : g) {
+        const int s = sign(dot(q, h));
+        if (s < 0) pos = false;
+        if (s > 0) neg = false;
+      }
+      if (pos || neg) bounding.push_back(gi);
+    }
+    if (bounding.size() != 2 || bounding[0] == -bounding[1])
+      throw std::invalid_argument("PolyhedralCone: generators contain a line");
+    const Vec3& r1 = bounding[0];
+    const Vec3& r2 = bounding[1];
+    const Rational d = dot(cross(r1, r2), p);
+    for (const Vec3& h : g) {
+      if (sign(dot(cross(h, r2), p)) * sign(d) < 0 || sign(dot(cross(r1, h), p)) * sign(d) < 0)
+        throw std::invalid_argument("PolyhedralCone: generators contain a line");
+    }
+    cone.SetRays(bounding);
+    return cone;
+  }
+  // Rank 3: facets are planes through two generators with all generators on one side.
+  std::vector<Vec3> facets;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    for (std::size_t j = i + 1; j < g.size(); ++j) {
+      const Vec3 n = cross(g[i], g[j]);
+      if (is_zero(n)) continue;
+      bool pos = true, neg = true;
+      for (const Vec3& h : g) {
+        const int s = sign(dot(n, h));
+        if (s < 0) pos = false;
+        if (s > 0) neg = false;
+      }
+      if (pos) facets.push_back(n);
+      if (neg) facets.push_back(-n);
+    }
+  }
+  if (rank(facets) < 3) throw std::invalid_argument("PolyhedralCone: generators contain a line");
+  cone.SetRays(rays_of_pointed(facets));
+  return cone;
+}
+
+void PolyhedralCone::SetRays(std::vector<Vec3> rays) {
+  for (Vec3& r : rays) r = primitive(r);
+  sort_unique(&rays);
+  dimension_ = rank(rays);
+  halfspaces_.clear();
+  if (dimension_ == 3) {
+    Vec3 s;  // interior point: the sum of the extreme rays
+    for (const Vec3& r : rays) s = s + r;
+    const Vec3 r0 = rays.front();  // lexicographically smallest
+    // Half of the turn around s that a ray lies in, measured from r0: 0 for r0 itself,
+    // 1 for angles in (0, pi), 2 for pi, 3 for (pi, 2pi).
+    auto half = [&](const Vec3& r) {
+      if (r == r0) return 0;
+      const int o = sign(det(s, r0, r));
+      return o > 0 ? 1 : (o == 0 ? 2 : 3);
+    };
+    std::sort(rays.begin(), rays.end(), [&](const Vec3& a, const Vec3& b) {
+      const int ha = half(a), hb = half(b);
+      if (ha != hb) return ha < hb;
+      return sign(det(s, a, b)) > 0;
+    });
+    for (std::size_t i = 0; i < rays.size(); ++i)
+      halfspaces_.push_back(primitive(cross(rays[i], rays[(i + 1) % rays.size()])));
+  } else if (dimension_ == 2) {
+    const Vec3 p = primitive(cross(rays[0], rays[1]));
+    halfspaces_.push_back(p);
+    halfspaces_.push_back(-p);
+    Vec3 n1 = cross(p, rays[0]);
+    if (sign(dot(n1, rays[1])) < 0) n1 = -n1;
+    Vec3 n2 = cross(p, rays[1]);
+    if (sign(dot(n2, rays[0])) < 0) n2 = -n2;
+    halfspaces_.push_back(primitive(n1));
+    halfspaces_.push_back(primitive(n2));
+  } else if (dimension_ == 1) {
+    const Vec3& r = rays[0];
+    const Vec3 u1 = primitive(some_orthogonal(r));
+    const Vec3 u2 = primitive(cross(r, u1));
+    halfspaces_ = {u1, -u1, u2, -u2, r};
+  } else {
+    const Rational one(1), zero(0);
+    halfspaces_ = {{one, zero, zero}, {zero, one, zero}, {zero, zero, one}, {-one, -one, -one}};
+  }
+  rays_ = std::move(rays);
+}
+
+bool PolyhedralCone::contains(const Vec3& v) const {
+  for (const Vec3& n : halfspaces_)
+    if (sign(dot(n, v)) < 0) return false;
+  return true;
+}
+
+bool PolyhedralCone::contains_in_interior(const Vec3& v) const {
+  if (dimension_ < 3) return false;
+  for (const Vec3& n : halfspaces_)
+    if (sign(dot(n, v)) <= 0) return false;
+  return true;
+}
+
+std::vector<std::size_t> irredundant_halfspaces(const std::vector<Vec3>& normals) {
+  std::vector<std::size_t> keep;
+  for (std::size_t i = 0; i < normals.size(); ++i)
+    if (!is_zero(normals[i])) keep.push_back(i);
+  auto rays_of = [&](const std::vector<std::size_t>& idx, bool* pointed) {
+    std::vector<Vec3> a;
+    for (std::size_t i : idx) a.push_back(normals[i]);
+    *pointed = rank(a) == 3;
+    return *pointed ? rays_of_pointed(a) : std::vector<Vec3>{};
+  };
+  bool pointed = false;
+  const std::vector<Vec3> target = rays_of(keep, &pointed);
+  if (!pointed) throw std::invalid_argument("irredundant_halfspaces: the cone is not pointed");
+  for (std::size_t k = keep.size(); k-- > 0;) {
+    std::vector<std::size_t> trial = keep;
+    trial.erase(trial.begin() + static_cast<std::ptrdiff_t>(k));
+    bool trial_pointed = false;
+    const std::vector<Vec3> rays = rays_of(trial, &trial_pointed);
+    if (trial_pointed && rays == target) keep = std::move(trial);
+  }
+  return keep;
+}
+
+}  // namespace pushcert

@@ -1,0 +1,81 @@
+#pragma once
+// The slider: its polygon, convex hull, center of friction (COF) and support region,
+// all in the slider frame (origin at the COF, axes of the case frame).
+
+#include <optional>
+#include <vector>
+
+#include "geometry/exact.h"
+
+namespace pushcert {
+
+/// Where support friction may act. A polygon (by default the slider polygon) or a
+/// finite set of points (legs). In the slider frame.
+struct SupportRegion {
+  enum class Kind { kPolygon, kPoints };
+  Kind kind = Kind::kPolygon;
+  std::vector<Vec2> vertices;  ///< polygon vertices, or the support points
+};
+
+/// An edge of the slider's convex hull, with its inward normal (not unit length).
+struct HullEdge {
+  Vec2 from;    ///< hull vertex, slider frame; the hull is counterclockwise
+  Vec2 to;      ///< next hull vertex, slider frame
+  Vec2 normal;  ///< perp(to - from): points into the slider
+};
+
+/// A validated slider, expressed in its own frame.
+///
+/// Construction checks its preconditions and throws std::invalid_argument naming the
+/// violated one; readers validate first so users see messages with their field names.
+class Slider final {
+ public:
+  /// `vertices_case`: a simple polygon of nonzero area, either orientation, in the
+  /// case frame. `cof_case`: the center of friction in the case frame (nullopt: the
+  /// area centroid). `support_case`: support region in the case frame (nullopt: the
+  /// slider polygon). The COF must lie in the interior of the convex hull of the support
+  /// region (on its boundary all support friction would act along one line).
+  Slider(const std::vector<Vec2>& vertices_case, const std::optional<Vec2>& cof_case,
+         const std::optional<SupportRegion>& support_case);
+
+  /// Polygon vertices in input order, slider frame. Edge i joins vertices i and i+1.
+  const std::vector<Vec2>& vertices() const { return vertices_; }
+  /// Whether the input order is counterclockwise.
+  bool counterclockwise() const { return ccw_; }
+  /// Convex hull, counterclockwise, slider frame.
+  const std::vector<Vec2>& hull() const { return hull_; }
+  /// The COF in the case frame (the slider frame's origin).
+  const Vec2& cof_case() const { return cof_case_; }
+  /// Support region, slider frame.
+  const SupportRegion& support() const { return support_; }
+  /// Squared distance from the COF to the farthest support point, r^2. Exact.
+  const Rational& r2() const { return r2_; }
+
+  /// Minimum of d . x over the support region (attained at a vertex or point).
+  Rational support_min(const Vec2& d) const;
+  /// Maximum of d . x over the support region.
+  Rational support_max(const Vec2& d) const;
+  /// Minimum and maximum of d . x over the slider polygon itself.
+  Rational slider_min(const Vec2& d) const;
+  Rational slider_max(const Vec2& d) const;
+
+  /// Inward normal (perp of the edge vector, oriented into the slider) of polygon
+  /// edge i. Precondition: 0 <= i < n (throws).
+  Vec2 edge_inward_normal(int i) const;
+
+  /// The hull edge whose closed segment contains both points (slider frame), if any.
+  std::optional<HullEdge> hull_edge_containing(const Vec2& p, const Vec2& q) const;
+
+  /// Converts a case-frame point to the slider frame (subtracts the COF).
+  Vec2 to_slider_frame(const Vec2& p_case) const { return p_case - cof_case_; }
+
+ private:
+  std::vector<Vec2> vertices_;
+  bool ccw_ = true;
+  std::vector<Vec2> hull_;
+  Vec2 cof_case_;
+  SupportRegion support_;
+  Rational r2_;
+};
+
+}  // namespace pushcert

@@ -1,0 +1,88 @@
+#include "geometry/stable.h"
+
+#include <stdexcept>
+
+namespace pushcert {
+
+const char* to_string(StableBand::Source s) {
+  switch (s) {
+    case StableBand::Source::kFrictionRight:
+      return "friction_right";
+    case StableBand::Source::kFrictionLeft:
+      return "friction_left";
+    case StableBand::Source::kEndpointA:
+      return "endpoint_a";
+    case StableBand::Source::kEndpointB:
+      return "endpoint_b";
+  }
+  return "unknown";
+}
+
+std::string StableConstraint::label() const {
+  const bool endpoint =
+      source == StableBand::Source::kEndpointA || source == StableBand::Source::kEndpointB;
+  const char* line = endpoint ? (from_high_line ? "bisector" : "tip_line")
+                              : (from_high_line ? "high" : "low");
+  return std::string(to_string(source)) + "." + line;
+}
+
+std::vector<StableConstraint> band_constraints(const StableBand& band) {
+  const Vec2& d = band.normal;
+  // psi(v) = d.y*vx - d.x*vy; the half-space normal of "psi(v) - k*w >= 0" is
+  // (d.y, -d.x, -k), and of "k*w - psi(v) >= 0" its negation.
+  auto psi_minus = [&](const Rational& k) { return Vec3{d.y, -d.x, -k}; };
+  std::vector<StableConstraint> out;
+  for (bool high_line : {false, true}) {
+    const Rational& k = high_line ? band.high : band.low;
+    const Vec3 n = band.ccw_on_high_side ? psi_minus(k) : -psi_minus(k);
+    out.push_back({n, band.source, high_line});
+  }
+  return out;
+}
+
+StableRegion stable(const Slider& slider, const LineContact& contact, const Rational& mu) {
+  if (sign(mu) < 0) throw std::invalid_argument("stable: mu must be >= 0");
+  StableRegion region;
+  region.contact = contact;
+  region.mu = mu;
+  region.r2 = slider.r2();
+  const FrictionEdges e = friction_edges(contact.normal, mu);
+
+  // Step 1: for a force along a friction-cone edge d, the rotation center lies in the
+  // band perpendicular to d enclosing the support; centers beyond the right edge's
+  // band on its low side (and beyond the left edge's band on its high side) turn
+  // counterclockwise with every force strictly inside the angular limits.
+  using S = StableBand::Source;
+  region.bands.push_back({S::kFrictionRight, e.right, slider.support_min(e.right),
+                          slider.support_max(e.right), false});
+  region.bands.push_back({S::kFrictionLeft, e.left, slider.support_min(e.left),
+                          slider.support_max(e.left), true});
+  // Step 2: for a force through end point p, the rotation center lies between the
+  // perpendicular bisector of COF-p (p . c = |p|^2/2) and the tip line
+  // (p . c = -r^2). Counterclockwise centers must lie beyond a's bisector and beyond
+  // b's tip line, so that the force passes right of a and left of b.
+  const Rational half(1, 2);
+  region.bands.push_back({S::kEndpointA, contact.a, -slider.r2(),
+                          half * squared_length(contact.a), true});
+  region.bands.push_back({S::kEndpointB, contact.b, -slider.r2(),
+                          half * squared_length(contact.b), false});
+
+  // Step 3: the intersection.
+  std::vector<Vec3> normals;
+  for (const StableBand& band : region.bands)
+    for (const StableConstraint& c : band_constraints(band)) {
+      region.constraints.push_back(c);
+      normals.push_back(c.normal);
+    }
+  region.cone = PolyhedralCone::FromHalfspaces(normals);
+  region.irredundant = irredundant_halfspaces(normals);
+  for (const Vec3& r : region.cone.rays()) {
+    ExtremalDirection d{r, motion_kind(r), std::nullopt};
+    if (d.kind != MotionKind::kTranslation) d.cor = rotation_center(r);
+    region.extremal.push_back(d);
+  }
+  region.composite = composite_friction_cone(contact, mu);
+  return region;
+}
+
+}  // namespace pushcert

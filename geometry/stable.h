@@ -1,0 +1,86 @@
+#pragma once
+// The procedure Stable (Lynch and Mason 1996, Section 3.3.1, Fig. 11), computed exactly.
+//
+// Stable works in the plane of rotation centers (slider frame). Each of its lines is
+// one side of a band {c : low <= d . c <= high}; a band whose counterclockwise side
+// is "low" admits ccw centers with d . c <= low and cw centers with d . c >= high.
+// With c = (-vy/w, vx/w), each side becomes a half-space through the origin of
+// velocity space, and the union over both senses and the translations between them
+// is the intersection of the band's two half-spaces:
+//   ccw side low:   low*w - psi(v) >= 0  and  high*w - psi(v) >= 0,
+//   ccw side high:  psi(v) - high*w >= 0 and  psi(v) - low*w >= 0,
+// with psi(v) = d . (-vy, vx) = d.y*vx - d.x*vy (so that d . c = psi(v)/w).
+// The Stable region is the intersection of the eight half-spaces of its four bands;
+// docs/stable.md derives each band's sides.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/composite_friction_cone.h"
+#include "geometry/contact.h"
+#include "geometry/polyhedral_cone.h"
+#include "geometry/slider.h"
+#include "geometry/velocity.h"
+
+namespace pushcert {
+
+/// One band of rotation centers drawn by Stable: {c : low <= normal . c <= high}.
+struct StableBand {
+  enum class Source {
+    kFrictionRight,  ///< step 1: perpendicular to the right friction-cone edge
+    kFrictionLeft,   ///< step 1: perpendicular to the left friction-cone edge
+    kEndpointA,      ///< step 2: the left end point a (tip line and bisector)
+    kEndpointB,      ///< step 2: the right end point b
+  };
+  Source source;
+  Vec2 normal;  ///< d (a friction-cone edge) or the end point p, slider frame
+  Rational low;   ///< friction: min over support of d . x; end point: -r^2 (tip line)
+  Rational high;  ///< friction: max over support of d . x; end point: |p|^2/2 (bisector)
+  bool ccw_on_high_side = false;  ///< which side of the band counterclockwise centers take
+};
+
+/// "friction_right", "friction_left", "endpoint_a" or "endpoint_b".
+const char* to_string(StableBand::Source s);
+
+/// A half-space normal . v >= 0 of velocity space, with the band line it comes from.
+struct StableConstraint {
+  Vec3 normal;
+  StableBand::Source source;
+  bool from_high_line = false;  ///< the band's `high` line (else its `low` line)
+  /// E.g. "friction_right.low" or "endpoint_a.bisector".
+  std::string label() const;
+};
+
+/// An extreme ray of the Stable cone (an element of V_extremal).
+struct ExtremalDirection {
+  Vec3 v;                   ///< primitive integer direction (vx, vy, w)
+  MotionKind kind;          ///< ccw, cw or translation
+  std::optional<Vec2> cor;  ///< rotation center (slider frame); none for translations
+};
+
+/// The outcome of Stable for one line contact.
+struct StableRegion {
+  LineContact contact;               ///< slider frame, canonical labelling
+  Rational mu;
+  Rational r2;                       ///< squared farthest support distance
+  std::vector<StableBand> bands;     ///< friction right, friction left, end point a, b
+  std::vector<StableConstraint> constraints;  ///< two per band, in band order (low, high)
+  std::vector<std::size_t> irredundant;       ///< indices into constraints
+  PolyhedralCone cone;               ///< the set of stable pushing directions
+  std::vector<ExtremalDirection> extremal;    ///< rays of `cone`, in its cyclic order
+  CompositeFrictionCone composite;   ///< the contact's composite friction cone F
+  /// True when Stable finds no direction (the cone is {0}).
+  bool empty() const { return cone.empty(); }
+};
+
+/// Runs Stable for a line contact of `slider` (slider frame) with friction coefficient
+/// mu >= 0. The bands and r use the slider's support region. Exact.
+/// Throws std::invalid_argument for mu < 0.
+StableRegion stable(const Slider& slider, const LineContact& contact, const Rational& mu);
+
+/// The velocity-space half-spaces of one band (see the file comment), low line first.
+std::vector<StableConstraint> band_constraints(const StableBand& band);
+
+}  // namespace pushcert

@@ -1,0 +1,10 @@
+# Readers and writers: case files (JSON), results (JSON), figures (SVG).
+add_library(pushcert_reports
+  rational_literal.cpp
+  json_document.cpp
+  case_reader.cpp
+  stable_json.cpp
+  stable_svg.cpp
+  output_files.cpp)
+target_include_directories(pushcert_reports PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pushcert_reports PUBLIC pushcert_analysis nlohmann_json::nlohmann_json)

@@ -1,0 +1,277 @@
+#include "reports/case_reader.h"
+
+#include <fstream>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "geometry/polygon.h"
+#include "reports/json_document.h"
+#include "reports/rational_literal.h"
+
+namespace pushcert {
+
+CaseError::CaseError(std::string path, std::string reason)
+    : std::runtime_error(path.empty() ? reason : path + ": " + reason),
+      path_(std::move(path)),
+      reason_(std::move(reason)) {}
+
+namespace {
+
+using Type = JsonNode::Type;
+
+std::string show(const Vec2& p) { return "(" + to_string(p.x) + ", " + to_string(p.y) + ")"; }
+
+void expect(const JsonNode& n, Type t, const std::string& path) {
+  if (n.type != t)
+    throw CaseError(path, std::string("expected ") + describe(t) + ", got " + describe(n.type));
+}
+
+void only_keys(const JsonNode& obj, const std::string& path, const std::set<std::string>& allowed) {
+  for (const auto& m : obj.members)
+    if (!allowed.count(m.first))
+      throw CaseError(path.empty() ? m.first : path + "." + m.first, "unknown field");
+}
+
+const JsonNode& required(const JsonNode& obj, const std::string& key, const std::string& path) {
+  const JsonNode* n = obj.find(key);
+  if (!n) throw CaseError(path.empty() ? key : path + "." + key, "required field is missing");
+  return *n;
+}
+
+std::string child(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+std::string index(const std::string& path, std::size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+
+Rational read_number(const JsonNode& n, const std::string& path) {
+  if (n.type != Type::kNumber && n.type != Type::kString)
+    throw CaseError(path, std::string("expected a number (or a number in a string), got ") +
+                              describe(n.type));
+  std::string why;
+  std::optional<Rational> q = parse_rational_literal(n.text, &why);
+  if (!q) throw CaseError(path, why);
+  return *q;
+}
+
+Vec2 read_point(const JsonNode& n, const std::string& path) {
+  expect(n, Type::kArray, path);
+  if (n.items.size() != 2)
+    throw CaseError(path, "expected a point [x, y], got " + std::to_string(n.items.size()) +
+                              " numbers");
+  return {read_number(n.items[0], index(path, 0)), read_number(n.items[1], index(path, 1))};
+}
+
+std::vector<Vec2> read_points(const JsonNode& n, const std::string& path) {
+  expect(n, Type::kArray, path);
+  std::vector<Vec2> pts;
+  for (std::size_t i = 0; i < n.items.size(); ++i) pts.push_back(read_point(n.items[i], index(path, i)));
+  return pts;
+}
+
+void check_polygon(const std::vector<Vec2>& v, const std::string& path) {
+  const PolygonCheck check = check_simple_polygon(v);
+  if (check.defect == PolygonDefect::kTooFewVertices)
+    throw CaseError(path, "a polygon needs at least 3 vertices (got " + std::to_string(v.size()) + ")");
+  if (check.defect != PolygonDefect::kNone) throw CaseError(path, check.describe());
+}
+
+std::string read_string(const JsonNode& n, const std::string& path) {
+  expect(n, Type::kString, path);
+  return n.text;
+}
+
+struct SliderInput {
+  std::vector<Vec2> vertices;
+  std::optional<Vec2> cof;
+  std::optional<SupportRegion> support;
+};
+
+SliderInput read_slider(const JsonNode& s) {
+  const std::string path = "slider";
+  expect(s, Type::kObject, path);
+  only_keys(s, path, {"vertices", "center_of_friction", "support"});
+  SliderInput in;
+  const std::string vpath = child(path, "vertices");
+  in.vertices = read_points(required(s, "vertices", path), vpath);
+  check_polygon(in.vertices, vpath);
+  if (const JsonNode* c = s.find("center_of_friction"))
+    in.cof = read_point(*c, child(path, "center_of_friction"));
+  if (const JsonNode* sup = s.find("support")) {
+    const std::string spath = child(path, "support");
+    expect(*sup, Type::kObject, spath);
+    only_keys(*sup, spath, {"polygon", "points"});
+    const JsonNode* poly = sup->find("polygon");
+    const JsonNode* pts = sup->find("points");
+    if ((poly != nullptr) == (pts != nullptr))
+      throw CaseError(spath, "give exactly one of \"polygon\" or \"points\"");
+    SupportRegion region;
+    const std::string ppath = child(spath, poly ? "polygon" : "points");
+    region.kind = poly ? SupportRegion::Kind::kPolygon : SupportRegion::Kind::kPoints;
+    region.vertices = read_points(poly ? *poly : *pts, ppath);
+    if (poly) check_polygon(region.vertices, ppath);
+    if (region.vertices.empty()) throw CaseError(ppath, "at least one support point is required");
+    for (std::size_t i = 0; i < region.vertices.size(); ++i)
+      if (locate_in_polygon(in.vertices, region.vertices[i]) == Location::kOutside)
+        throw CaseError(index(ppath, i), show(region.vertices[i]) + " lies outside the slider polygon");
+    in.support = region;
+  }
+  const std::vector<Vec2>& support_pts = in.support ? in.support->vertices : in.vertices;
+  const Vec2 cof = in.cof ? *in.cof : area_centroid(in.vertices);
+  const Location where = locate_in_convex_hull(support_pts, cof);
+  if (where != Location::kInside)
+    throw CaseError(in.cof ? "slider.center_of_friction" : "slider.support",
+                    "the center of friction " + show(cof) +
+                        (where == Location::kOutside
+                             ? " lies outside the support region (its convex hull)"
+                             : " lies on the boundary of the support region's convex hull; it must "
+                               "be inside (on the boundary all support friction would act on one line)"));
+  return in;
+}
+
+ContactSpec read_line_contact(const JsonNode& c, const std::string& path, const Slider& slider) {
+  ContactSpec spec;
+  spec.type = ContactSpec::Type::kLine;
+  only_keys(c, path, {"id", "type", "edge", "from", "to"});
+  const JsonNode* edge = c.find("edge");
+  const bool has_ends = c.find("from") || c.find("to");
+  if (edge && has_ends) throw CaseError(path, "give either \"edge\" or \"from\"/\"to\", not both");
+  if (edge) {
+    const std::string epath = child(path, "edge");
+    const Rational e = read_number(*edge, epath);
+    const int n = static_cast<int>(slider.vertices().size());
+    if (e.denominator() != 1) throw CaseError(epath, "an edge index must be an integer");
+    if (sign(e) < 0 || e >= Rational(n))
+      throw CaseError(epath, "edge " + to_string(e) + " is out of range (the slider has " +
+                                 std::to_string(n) + " edges, 0 to " + std::to_string(n - 1) + ")");
+    const int i = static_cast<int>(to_double(e));
+    const Vec2& p = slider.vertices()[i];
+    const Vec2& q = slider.vertices()[(i + 1) % n];
+    const std::optional<HullEdge> hull = slider.hull_edge_containing(p, q);
+    if (!hull)
+      throw CaseError(epath, "edge " + std::to_string(i) + " is not on the convex hull of the slider");
+    spec.line = make_line_contact(p, q, hull->normal);
+    return spec;
+  }
+  if (!has_ends) throw CaseError(path, "a line contact needs \"edge\" or \"from\" and \"to\"");
+  const Vec2 from = slider.to_slider_frame(read_point(required(c, "from", path), child(path, "from")));
+  const Vec2 to = slider.to_slider_frame(read_point(required(c, "to", path), child(path, "to")));
+  if (from == to) throw CaseError(path, "the contact has zero length (\"from\" equals \"to\")");
+  const std::optional<HullEdge> hull = slider.hull_edge_containing(from, to);
+  if (!hull)
+    throw CaseError(path, "the segment from \"from\" to \"to\" does not lie on an edge of the convex hull of the slider");
+  spec.line = make_line_contact(from, to, hull->normal);
+  return spec;
+}
+
+ContactSpec read_point_contact(const JsonNode& c, const std::string& path, const Slider& slider) {
+  ContactSpec spec;
+  spec.type = ContactSpec::Type::kPoint;
+  only_keys(c, path, {"id", "type", "at", "normal"});
+  const Vec2 at = slider.to_slider_frame(read_point(required(c, "at", path), child(path, "at")));
+  std::optional<Vec2> given;
+  if (const JsonNode* n = c.find("normal")) {
+    given = read_point(*n, child(path, "normal"));
+    if (sign(given->x) == 0 && sign(given->y) == 0)
+      throw CaseError(child(path, "normal"), "the normal must be nonzero");
+  }
+  const std::vector<Vec2>& v = slider.vertices();
+  const int n = static_cast<int>(v.size());
+  for (int k = 0; k < n; ++k) {
+    if (v[k] != at) continue;
+    // At a vertex: the normal may be any direction between the inward normals of the
+    // two adjacent edges (Section 3.2.2).
+    if (!given) throw CaseError(path, "a point contact at a vertex needs \"normal\"");
+    const Vec2 n1 = slider.edge_inward_normal((k + n - 1) % n);
+    const Vec2 n2 = slider.edge_inward_normal(k);
+    const Rational d = cross(n1, n2);
+    bool inside;
+    if (sign(d) == 0) {
+      inside = sign(cross(n1, *given)) == 0 && sign(dot(n1, *given)) > 0;
+    } else {
+      const Rational alpha = cross(*given, n2) / d, beta = cross(n1, *given) / d;
+      inside = sign(alpha) >= 0 && sign(beta) >= 0;
+    }
+    if (!inside)
+      throw CaseError(child(path, "normal"),
+                      "the normal must lie between the inward normals of the edges meeting at vertex " +
+                          std::to_string(k));
+    spec.point = {at, *given};
+    return spec;
+  }
+  for (int k = 0; k < n; ++k) {
+    if (!on_segment(v[k], v[(k + 1) % n], at)) continue;
+    const Vec2 inward = slider.edge_inward_normal(k);
+    if (given && !(sign(cross(inward, *given)) == 0 && sign(dot(inward, *given)) > 0))
+      throw CaseError(child(path, "normal"),
+                      "the normal must point into the slider, perpendicular to edge " + std::to_string(k));
+    spec.point = {at, inward};
+    return spec;
+  }
+  throw CaseError(child(path, "at"), show(at + slider.cof_case()) + " is not on the slider boundary");
+}
+
+}  // namespace
+
+Case read_case(const std::string& json_text) {
+  JsonNode root;
+  try {
+    root = parse_json_document(json_text);
+  } catch (const JsonSyntaxError& e) {
+    throw CaseError("", std::string("malformed JSON: ") + e.what());
+  }
+  expect(root, Type::kObject, "(document)");
+  only_keys(root, "", {"name", "comment", "slider", "mu", "contacts", "expected"});
+  const std::string name = read_string(required(root, "name", ""), "name");
+  if (name.empty()) throw CaseError("name", "the name must not be empty");
+  std::string comment;
+  if (const JsonNode* c = root.find("comment")) comment = read_string(*c, "comment");
+  SliderInput in = read_slider(required(root, "slider", ""));
+  std::optional<Slider> built;
+  try {
+    built.emplace(in.vertices, in.cof, in.support);
+  } catch (const std::invalid_argument& e) {
+    throw CaseError("slider", e.what());
+  }
+  Slider slider = std::move(*built);
+  const Rational mu = read_number(required(root, "mu", ""), "mu");
+  if (sign(mu) < 0) throw CaseError("mu", "the friction coefficient must be >= 0 (got " + to_string(mu) + ")");
+
+  const JsonNode& contacts = required(root, "contacts", "");
+  expect(contacts, Type::kArray, "contacts");
+  if (contacts.items.empty()) throw CaseError("contacts", "at least one contact is required");
+  std::vector<ContactSpec> specs;
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < contacts.items.size(); ++i) {
+    const std::string path = index("contacts", i);
+    const JsonNode& c = contacts.items[i];
+    expect(c, Type::kObject, path);
+    const std::string id = read_string(required(c, "id", path), child(path, "id"));
+    if (id.empty()) throw CaseError(child(path, "id"), "the id must not be empty");
+    if (!ids.insert(id).second) throw CaseError(child(path, "id"), "duplicate contact id \"" + id + "\"");
+    const std::string type = read_string(required(c, "type", path), child(path, "type"));
+    ContactSpec spec;
+    if (type == "line")
+      spec = read_line_contact(c, path, slider);
+    else if (type == "point")
+      spec = read_point_contact(c, path, slider);
+    else
+      throw CaseError(child(path, "type"), "expected \"line\" or \"point\", got \"" + type + "\"");
+    spec.id = id;
+    specs.push_back(std::move(spec));
+  }
+  return Case{name, comment, std::move(slider), mu, std::move(specs)};
+}
+
+Case read_case_file(const std::string& file_path) {
+  std::ifstream in(file_path, std::ios::binary);
+  if (!in) throw CaseError("", "cannot open the file");
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  if (in.bad()) throw CaseError("", "cannot read the file");
+  return read_case(buf.str());
+}
+
+}  // namespace pushcert

@@ -1,0 +1,18 @@
+#pragma once
+// Exact rational literals of the case format: "3", "-0.1", "2.5e-3", "1/3".
+
+#include <optional>
+#include <string>
+
+#include "geometry/exact.h"
+
+namespace pushcert {
+
+/// Parses a literal straight into an exact rational, never through a double:
+/// an optional sign, then digits with an optional fraction and exponent
+/// ("-12.5e-3", ".5" and "5." too), or "p/q" with integer p and positive digits q.
+/// On failure returns nullopt and sets *why to the reason. Exponents beyond
+/// +-10000 are refused (they would be astronomically large exact numbers).
+std::optional<Rational> parse_rational_literal(const std::string& text, std::string* why);
+
+}  // namespace pushcert

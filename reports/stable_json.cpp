@@ -1,0 +1,131 @@
+#include "reports/stable_json.h"
+
+#include <sstream>
+
+namespace pushcert {
+
+using nlohmann::ordered_json;
+
+ordered_json exact_json(const Rational& q) { return to_string(q); }
+ordered_json exact_json(const Vec2& p) { return ordered_json::array({to_string(p.x), to_string(p.y)}); }
+ordered_json exact_json(const Vec3& v) {
+  return ordered_json::array({to_string(v.x), to_string(v.y), to_string(v.z)});
+}
+
+namespace {
+
+ordered_json cone_json(const CompositeFrictionCone& f) {
+  ordered_json gens = ordered_json::array(), rays = ordered_json::array(),
+               facets = ordered_json::array();
+  for (const Vec3& g : f.generators) gens.push_back(exact_json(g));
+  for (const Vec3& r : f.cone.rays()) rays.push_back(exact_json(r));
+  for (const Vec3& h : f.cone.halfspaces()) facets.push_back(exact_json(h));
+  return {{"generators", gens}, {"rays", rays}, {"halfspaces", facets}};
+}
+
+ordered_json region_json(const StableRegion& r) {
+  ordered_json out;
+  ordered_json hs = ordered_json::array(), sources = ordered_json::array();
+  for (std::size_t i : r.irredundant) {
+    hs.push_back(exact_json(primitive(r.constraints[i].normal)));
+    sources.push_back(r.constraints[i].label());
+  }
+  out["halfspaces"] = hs;
+  out["halfspace_sources"] = sources;
+  ordered_json ext = ordered_json::array();
+  for (const ExtremalDirection& d : r.extremal) {
+    ordered_json e{{"v", exact_json(d.v)}, {"kind", to_string(d.kind)}};
+    if (d.cor) e["cor"] = exact_json(*d.cor);
+    ext.push_back(e);
+  }
+  out["extremal_directions"] = ext;
+  out["pure_force"] = to_string(r.composite.pure_force);
+  out["empty"] = r.empty();
+  out["dimension"] = r.cone.dimension();
+  out["endpoints"] = ordered_json::array({exact_json(r.contact.a), exact_json(r.contact.b)});
+  out["normal"] = exact_json(r.contact.normal);
+  ordered_json bands = ordered_json::array();
+  for (const StableBand& b : r.bands)
+    bands.push_back({{"source", to_string(b.source)},
+                     {"normal", exact_json(b.normal)},
+                     {"low", exact_json(b.low)},
+                     {"high", exact_json(b.high)},
+                     {"ccw_side", b.ccw_on_high_side ? "high" : "low"}});
+  out["bands"] = bands;
+  out["composite_friction_cone"] = cone_json(r.composite);
+  return out;
+}
+
+}  // namespace
+
+ordered_json stable_json(const Case& c, const std::vector<ContactStable>& results) {
+  ordered_json doc;
+  doc["case"] = c.name;
+  doc["center_of_friction"] = exact_json(c.slider.cof_case());
+  doc["mu"] = exact_json(c.mu);
+  doc["r2"] = exact_json(c.slider.r2());
+  ordered_json contacts = ordered_json::array();
+  for (std::size_t i = 0; i < c.contacts.size(); ++i) {
+    const ContactSpec& spec = c.contacts[i];
+    ordered_json entry{{"id", spec.id}};
+    if (spec.type == ContactSpec::Type::kLine) {
+      entry["type"] = "line";
+      const ordered_json region = region_json(*results[i].region);
+      for (const auto& item : region.items()) entry[item.key()] = item.value();
+    } else {
+      entry["type"] = "point";
+      entry["at"] = exact_json(spec.point.at);
+      entry["normal"] = exact_json(spec.point.normal);
+      entry["stable"] = "not applicable: Stable is defined for line contacts";
+      entry["pure_force"] = to_string(results[i].composite.pure_force);
+      entry["composite_friction_cone"] = cone_json(results[i].composite);
+    }
+    contacts.push_back(entry);
+  }
+  doc["contacts"] = contacts;
+  return doc;
+}
+
+namespace {
+
+std::string show(const Vec2& p) { return "(" + to_string(p.x) + ", " + to_string(p.y) + ")"; }
+std::string show(const Vec3& v) {
+  return "(" + to_string(v.x) + ", " + to_string(v.y) + ", " + to_string(v.z) + ")";
+}
+
+}  // namespace
+
+std::string stable_summary(const Case& c, const std::vector<ContactStable>& results) {
+  std::ostringstream s;
+  s << "case " << c.name << ": COF " << show(c.slider.cof_case()) << " (case frame), mu "
+    << to_string(c.mu) << ", r^2 " << to_string(c.slider.r2()) << "\n";
+  for (std::size_t i = 0; i < c.contacts.size(); ++i) {
+    const ContactSpec& spec = c.contacts[i];
+    const ContactStable& r = results[i];
+    s << "  contact " << spec.id << " (" << (spec.type == ContactSpec::Type::kLine ? "line" : "point")
+      << "): pure force " << to_string(r.composite.pure_force) << " in F";
+    if (!r.region) {
+      s << "; Stable applies to line contacts only\n";
+      continue;
+    }
+    const StableRegion& g = *r.region;
+    s << ", from " << show(g.contact.a) << " to " << show(g.contact.b) << " (slider frame)\n";
+    if (g.empty()) {
+      s << "    Stable: no stable pushing direction\n";
+      continue;
+    }
+    s << "    Stable: " << g.extremal.size() << " extremal direction"
+      << (g.extremal.size() == 1 ? "" : "s") << ", cone of dimension " << g.cone.dimension() << "\n";
+    for (const ExtremalDirection& d : g.extremal) {
+      s << "      " << to_string(d.kind);
+      if (d.cor)
+        s << " about " << show(*d.cor);
+      else
+        s << " along " << show(Vec2{d.v.x, d.v.y});
+      s << "   v = " << show(d.v) << "\n";
+    }
+  }
+  return s.str();
+}
+
+}  // namespace pushcert

@@ -1,0 +1,107 @@
+#define BOOST_TEST_MODULE polyhedral_cone
+#include <boost/test/unit_test.hpp>
+
+#include <random>
+
+#include "geometry/polyhedral_cone.h"
+
+using namespace pushcert;
+
+namespace {
+Vec3 V(long x, long y, long z) { return {Rational(x), Rational(y), Rational(z)}; }
+bool same_set(std::vector<Vec3> a, std::vector<Vec3> b) {
+  auto less = [](const Vec3& p, const Vec3& q) { return lex_less(p, q); };
+  std::sort(a.begin(), a.end(), less);
+  std::sort(b.begin(), b.end(), less);
+  return a == b;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(TheOctantHasTheUnitVectorsAsRaysAndFacets) {
+  const PolyhedralCone c = PolyhedralCone::FromHalfspaces({V(1, 0, 0), V(0, 1, 0), V(0, 0, 1)});
+  BOOST_TEST(c.dimension() == 3);
+  BOOST_TEST(same_set(c.rays(), {V(1, 0, 0), V(0, 1, 0), V(0, 0, 1)}));
+  BOOST_TEST(same_set(c.halfspaces(), {V(1, 0, 0), V(0, 1, 0), V(0, 0, 1)}));
+  BOOST_TEST(c.contains(V(1, 2, 0)));
+  BOOST_TEST(!c.contains(V(1, -2, 0)));
+  BOOST_TEST(c.contains_in_interior(V(1, 1, 1)));
+  BOOST_TEST(!c.contains_in_interior(V(1, 1, 0)));
+}
+
+BOOST_AUTO_TEST_CASE(RaysComeInCyclicOrderAndFacetsJoinConsecutiveRays) {
+  // The cone over the square with corners (+-1, +-1, 1).
+  const PolyhedralCone c =
+      PolyhedralCone::FromGenerators({V(1, 1, 1), V(-1, -1, 1), V(1, -1, 1), V(-1, 1, 1), V(0, 0, 1)});
+  BOOST_TEST(c.rays().size() == 4u);  // (0,0,1) is not extreme
+  const Vec3 s = V(0, 0, 1);
+  for (std::size_t i = 0; i < c.rays().size(); ++i) {
+    const Vec3& a = c.rays()[i];
+    const Vec3& b = c.rays()[(i + 1) % c.rays().size()];
+    BOOST_TEST(sign(det(s, a, b)) > 0);  // counterclockwise about the axis
+    const Vec3& f = c.halfspaces()[i];
+    BOOST_TEST(sign(dot(f, a)) == 0);
+    BOOST_TEST(sign(dot(f, b)) == 0);
+    BOOST_TEST(sign(dot(f, s)) > 0);
+  }
+  BOOST_TEST((c.rays().front() == V(-1, -1, 1)));  // lexicographically smallest first
+}
+
+BOOST_AUTO_TEST_CASE(HalfspacesAndGeneratorsDescribeTheSameCone) {
+  // Round trip on seeded random cones: generators -> facets -> rays gives the
+  // extreme generators back.
+  std::mt19937 rng(20261213);
+  std::uniform_int_distribution<int> coord(-5, 5);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<Vec3> gens;
+    for (int k = 0; k < 6; ++k) gens.push_back(V(coord(rng), coord(rng), 3 + std::abs(coord(rng))));
+    const PolyhedralCone g = PolyhedralCone::FromGenerators(gens);
+    const PolyhedralCone h = PolyhedralCone::FromHalfspaces(g.halfspaces());
+    BOOST_TEST(same_set(g.rays(), h.rays()));
+    for (const Vec3& v : gens) BOOST_TEST(g.contains(v));
+    for (const Vec3& r : g.rays()) {
+      bool is_generator = false;
+      for (const Vec3& v : gens) is_generator |= !is_zero(v) && primitive(v) == r;
+      BOOST_TEST(is_generator);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(RedundantHalfspacesAreDroppedKeepingTheFirstOfDuplicates) {
+  const std::vector<Vec3> normals = {V(1, 0, 0), V(0, 1, 0), V(2, 0, 0), V(0, 0, 1), V(1, 1, 1),
+                                     V(0, 0, 0)};
+  const std::vector<std::size_t> keep = irredundant_halfspaces(normals);
+  BOOST_TEST((keep == std::vector<std::size_t>{0, 1, 3}));
+}
+
+BOOST_AUTO_TEST_CASE(LowerDimensionalConesKeepExactDescriptions) {
+  // A single ray: x = y = 0, z >= 0.
+  const PolyhedralCone ray =
+      PolyhedralCone::FromHalfspaces({V(1, 0, 0), V(-1, 0, 0), V(0, 1, 0), V(0, -1, 0), V(0, 0, 1)});
+  BOOST_TEST(ray.dimension() == 1);
+  BOOST_TEST(same_set(ray.rays(), {V(0, 0, 1)}));
+  BOOST_TEST(ray.contains(V(0, 0, 5)));
+  BOOST_TEST(!ray.contains(V(0, 1, 5)));
+  // A planar wedge in z = 0.
+  const PolyhedralCone wedge = PolyhedralCone::FromGenerators({V(1, 0, 0), V(1, 1, 0), V(0, 1, 0)});
+  BOOST_TEST(wedge.dimension() == 2);
+  BOOST_TEST(same_set(wedge.rays(), {V(1, 0, 0), V(0, 1, 0)}));
+  BOOST_TEST(wedge.contains(V(3, 1, 0)));
+  BOOST_TEST(!wedge.contains(V(3, 1, 1)));
+  BOOST_TEST(!wedge.contains(V(-1, 1, 0)));
+  // The cone {0}.
+  const PolyhedralCone zero =
+      PolyhedralCone::FromHalfspaces({V(1, 0, 0), V(0, 1, 0), V(0, 0, 1), V(-1, -1, -1)});
+  BOOST_TEST(zero.empty());
+  BOOST_TEST(zero.contains(V(0, 0, 0)));
+  BOOST_TEST(!zero.contains(V(1, 0, 0)));
+}
+
+BOOST_AUTO_TEST_CASE(ConesContainingALineAreRejected) {
+  BOOST_CHECK_THROW(PolyhedralCone::FromHalfspaces({V(1, 0, 0), V(0, 1, 0)}), std::invalid_argument);
+  BOOST_CHECK_THROW(PolyhedralCone::FromGenerators({V(1, 0, 0), V(-1, 0, 0)}), std::invalid_argument);
+  BOOST_CHECK_THROW(PolyhedralCone::FromGenerators({V(1, 0, 0), V(-1, 0, 0), V(0, 1, 0)}),
+                    std::invalid_argument);
+  BOOST_CHECK_THROW(
+      PolyhedralCone::FromGenerators({V(1, 0, 0), V(-1, 0, 0), V(0, 1, 0), V(0, -1, 0), V(0, 0, 1)}),
+      std::invalid_argument);
+}

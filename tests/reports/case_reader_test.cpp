@@ -1,0 +1,64 @@
+#define BOOST_TEST_MODULE case_reader
+#include <boost/test/unit_test.hpp>
+
+#include "reports/case_reader.h"
+
+using namespace pushcert;
+
+namespace {
+Vec2 P(const Rational& x, const Rational& y) { return {x, y}; }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(NumbersAndStringsAreReadAsExactRationals) {
+  const Case c = read_case(R"({"name": "n", "slider": {"vertices": [[0,0],["0.3",0],["0.3","1/3"],[0,"1/3"]],
+      "center_of_friction": ["0.1", "1/6"]}, "mu": 0.1, "contacts": [{"id": "a", "type": "line", "edge": 0}]})");
+  BOOST_TEST(to_string(c.mu) == "1/10");
+  BOOST_TEST((c.slider.cof_case() == P(Rational(1, 10), Rational(1, 6))));
+  // Slider frame: the COF is the origin.
+  BOOST_TEST((c.slider.vertices()[1] == P(Rational(1, 5), Rational(-1, 6))));
+}
+
+BOOST_AUTO_TEST_CASE(TheDefaultCofIsTheAreaCentroidAndTheDefaultSupportTheSlider) {
+  const Case c = read_case(R"({"name": "t", "slider": {"vertices": [[0,0],[6,0],[0,3]]}, "mu": 1,
+      "contacts": [{"id": "a", "type": "line", "edge": 0}]})");
+  BOOST_TEST((c.slider.cof_case() == P(2, 1)));
+  BOOST_TEST((c.slider.support().kind == SupportRegion::Kind::kPolygon));
+  BOOST_TEST(c.slider.support().vertices.size() == 3u);
+  BOOST_TEST(to_string(c.slider.r2()) == "17");
+}
+
+BOOST_AUTO_TEST_CASE(LineContactsAreLabelledCanonicallyInEitherOrientation) {
+  // The same square listed clockwise; edge 0 is then the left side x = -1.
+  const Case c = read_case(R"({"name": "cw", "slider": {"vertices": [[-1,-1],[-1,1],[1,1],[1,-1]]},
+      "mu": "1/2", "contacts": [{"id": "left", "type": "line", "edge": 0},
+                                {"id": "bottom", "type": "line", "from": [1,-1], "to": [-1,-1]}]})");
+  const LineContact& left = c.contacts[0].line;
+  BOOST_TEST((left.normal == P(2, 0)));  // into the slider
+  BOOST_TEST((left.a == P(-1, 1)));       // looking along +x, a is on the left
+  const LineContact& bottom = c.contacts[1].line;
+  BOOST_TEST((bottom.a == P(-1, -1)));
+  BOOST_TEST((bottom.b == P(1, -1)));
+  BOOST_TEST((bottom.normal == P(0, 2)));
+}
+
+BOOST_AUTO_TEST_CASE(PointContactsTakeTheEdgeNormalOrAGivenOneAtAVertex) {
+  const Case c = read_case(R"({"name": "p", "slider": {"vertices": [[-1,-1],[1,-1],[1,1],[-1,1]]},
+      "mu": 0, "contacts": [{"id": "mid", "type": "point", "at": [0,-1]},
+                            {"id": "corner", "type": "point", "at": [1,-1], "normal": [-1,1]}]})");
+  BOOST_TEST((c.contacts[0].point.normal == P(0, 2)));
+  BOOST_TEST((c.contacts[1].point.normal == P(-1, 1)));
+  BOOST_CHECK_THROW(read_case(R"({"name": "p", "slider": {"vertices": [[-1,-1],[1,-1],[1,1],[-1,1]]},
+      "mu": 0, "contacts": [{"id": "corner", "type": "point", "at": [1,-1], "normal": [1,1]}]})"),
+                    CaseError);
+}
+
+BOOST_AUTO_TEST_CASE(ErrorsCarryTheJsonPathAndTheReasonSeparately) {
+  try {
+    read_case(R"({"name": "x", "slider": {"vertices": [[0,0],[1,0],[0,1]]}, "mu": 0,
+        "contacts": [{"id": "a", "type": "line", "edge": 7}]})");
+    BOOST_FAIL("expected a CaseError");
+  } catch (const CaseError& e) {
+    BOOST_TEST(e.path() == "contacts[0].edge");
+    BOOST_TEST(e.reason() == "edge 7 is out of range (the slider has 3 edges, 0 to 2)");
+  }
+}
