@@ -112,7 +112,7 @@ int run_stable(const std::vector<std::string>& args, std::ostream& out, std::ost
       return kExitFailure;
     }
     if (o->json)
-      out << stable_json(r->c, r->results).dump(2) << "\n";
+      out << format_json(stable_json(r->c, r->results)) << "\n";
     else
       out << stable_summary(r->c, r->results);
     return kExitOk;
@@ -128,7 +128,7 @@ int run_stable(const std::vector<std::string>& args, std::ostream& out, std::ost
     const std::string stem = std::filesystem::path(file).stem().string();
     const std::filesystem::path base = std::filesystem::path(*o->out_dir) / stem;
     try {
-      write_file_atomically(base.string() + ".json", stable_json(r->c, r->results).dump(2) + "\n");
+      write_file_atomically(base.string() + ".json", format_json(stable_json(r->c, r->results)) + "\n");
       write_file_atomically(base.string() + ".svg", stable_svg(r->c, r->results));
     } catch (const std::runtime_error& e) {
       err << "pushcert: error: " << e.what() << "\n";

@@ -88,6 +88,51 @@ ordered_json stable_json(const Case& c, const std::vector<ContactStable>& result
 
 namespace {
 
+bool is_scalar_array(const ordered_json& j) {
+  if (!j.is_array()) return false;
+  for (const auto& e : j)
+    if (e.is_structured()) return false;
+  return true;
+}
+
+void format_into(const ordered_json& j, int indent, std::string* out) {
+  const std::string pad(static_cast<std::size_t>(indent) + 2, ' ');
+  if (j.is_object() && !j.empty()) {
+    *out += "{\n";
+    std::size_t k = 0;
+    for (const auto& item : j.items()) {
+      *out += pad + ordered_json(item.key()).dump() + ": ";
+      format_into(item.value(), indent + 2, out);
+      *out += ++k < j.size() ? ",\n" : "\n";
+    }
+    *out += std::string(static_cast<std::size_t>(indent), ' ') + "}";
+  } else if (j.is_array() && !j.empty() && !is_scalar_array(j)) {
+    *out += "[\n";
+    for (std::size_t k = 0; k < j.size(); ++k) {
+      *out += pad;
+      format_into(j[k], indent + 2, out);
+      *out += k + 1 < j.size() ? ",\n" : "\n";
+    }
+    *out += std::string(static_cast<std::size_t>(indent), ' ') + "]";
+  } else if (j.is_array()) {
+    *out += "[";
+    for (std::size_t k = 0; k < j.size(); ++k) *out += (k ? ", " : "") + j[k].dump();
+    *out += "]";
+  } else {
+    *out += j.dump();
+  }
+}
+
+}  // namespace
+
+std::string format_json(const ordered_json& doc) {
+  std::string out;
+  format_into(doc, 0, &out);
+  return out;
+}
+
+namespace {
+
 std::string show(const Vec2& p) { return "(" + to_string(p.x) + ", " + to_string(p.y) + ")"; }
 std::string show(const Vec3& v) {
   return "(" + to_string(v.x) + ", " + to_string(v.y) + ", " + to_string(v.z) + ")";

@@ -26,3 +26,11 @@ nlohmann::ordered_json stable_json(const Case& c, const std::vector<ContactStabl
 std::string stable_summary(const Case& c, const std::vector<ContactStable>& results);
 
 }  // namespace pushcert
+
+namespace pushcert {
+
+/// Pretty-prints JSON with two-space indentation, keeping arrays of scalars on one
+/// line ("v": ["1", "2", "0"]). Deterministic; ends without a newline.
+std::string format_json(const nlohmann::ordered_json& doc);
+
+}  // namespace pushcert

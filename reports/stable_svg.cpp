@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <optional>
 #include <stdexcept>
+#include <string_view>
 #include <utility>
 
 namespace pushcert {
@@ -275,9 +275,8 @@ Box text_box(double x, double y, const std::string& s, double size, const char* 
   std::size_t chars = 0;
   for (char ch : s) chars += (static_cast<unsigned char>(ch) & 0xC0) != 0x80;  // code points
   const double width = 0.58 * size * static_cast<double>(chars);
-  const double left = std::strcmp(anchor, "end") == 0      ? x - width
-                      : std::strcmp(anchor, "middle") == 0 ? x - width / 2
-                                                           : x;
+  const std::string_view a(anchor);
+  const double left = a == "end" ? x - width : a == "middle" ? x - width / 2 : x;
   return {left, y - 0.8 * size, left + width, y + 0.25 * size};
 }
 
@@ -437,7 +436,7 @@ std::vector<PendingLabel> draw_bands(std::string& out, const Window& w, const St
       if (j == i || !same_line(l, lines[j])) continue;
       if (j < i) {
         labelled_before = true;
-        drawn_before |= std::strcmp(lines[j].dash, l.dash) == 0;
+        drawn_before |= std::string_view(lines[j].dash) == l.dash;
       } else {
         label += ", " + lines[j].name;
       }

@@ -190,8 +190,8 @@ BOOST_AUTO_TEST_CASE(ValuesMayBeGivenAsExactDecimalStrings) {
       write_case("decimal", square_case(kBottom, "\"0.5\"", R"(, "center_of_friction": ["0.1", 0])"));
   const Run r = run("stable --json " + file.string());
   BOOST_TEST(r.code == 0);
-  BOOST_TEST(r.out.find(R"("center_of_friction": [
-    "1/10",)") != std::string::npos, r.out.substr(0, 200));
+  BOOST_TEST(r.out.find(R"("center_of_friction": ["1/10", "0"])") != std::string::npos,
+             r.out.substr(0, 200));
 }
 
 BOOST_AUTO_TEST_CASE(TheBatchModeWritesJsonAndSvgPerCaseAndGoesOnPastBadOnes) {

@@ -92,6 +92,7 @@ BOOST_AUTO_TEST_CASE(TheJsonOutputIsByteIdenticalAcrossRuns) {
   for (const fs::path& file : case_files()) {
     const Case c1 = read_case_file(file.string());
     const Case c2 = read_case_file(file.string());
-    BOOST_TEST(stable_json(c1, analyze_stable(c1)).dump(2) == stable_json(c2, analyze_stable(c2)).dump(2));
+    BOOST_TEST(format_json(stable_json(c1, analyze_stable(c1))) ==
+               format_json(stable_json(c2, analyze_stable(c2))));
   }
 }
