@@ -283,9 +283,12 @@ Box text_box(double x, double y, const std::string& s, double size, const char* 
 /// The plot's labels placed so far, so later labels can avoid overlapping them.
 struct LabelSpace {
   std::vector<Box> taken;
-  bool free(const Box& b) const {
-    for (const Box& t : taken)
-      if (b.x0 < t.x1 && t.x0 < b.x1 && b.y0 < t.y1 && t.y0 < b.y1) return false;
+  /// Whether b overlaps no taken box, except the one at index `own` (the labelled mark).
+  bool free(const Box& b, std::size_t own = static_cast<std::size_t>(-1)) const {
+    for (std::size_t i = 0; i < taken.size(); ++i) {
+      const Box& t = taken[i];
+      if (i != own && b.x0 < t.x1 && t.x0 < b.x1 && b.y0 < t.y1 && t.y0 < b.y1) return false;
+    }
     return true;
   }
 };
@@ -298,13 +301,24 @@ std::string plot_label_style(const char* color) {
 }
 
 /// Text anchored beside a pixel point, pushed towards the plot's interior so labels of
-/// points near the border stay readable; recorded in `space`.
+/// points near the border stay readable. When that spot is taken it tries rows above
+/// and below (keeping to the plot), else keeps the first spot; recorded in `space`.
 void label_near(std::string& out, const Window& w, double x, double y, const std::string& s,
-                const char* color, LabelSpace& space) {
+                const char* color, LabelSpace& space,
+                std::size_t own = static_cast<std::size_t>(-1)) {
   const bool right_half = x > w.origin_x + kPlot / 2;
   const bool near_top = y < w.origin_y + 24;
   const char* anchor = right_half ? "end" : "start";
-  const double lx = x + (right_half ? -9 : 9), ly = y + (near_top ? 16 : -8);
+  const double lx = x + (right_half ? -9 : 9), ly0 = y + (near_top ? 16 : -8);
+  double ly = ly0;
+  for (double shift : {0.0, 14.0, -14.0, 28.0, -28.0, 42.0, -42.0}) {
+    const Box b = text_box(lx, ly0 + shift, s, 12, anchor);
+    if (b.y0 < w.origin_y || b.y1 > w.origin_y + kPlot) continue;
+    if (space.free(b, own)) {
+      ly = ly0 + shift;
+      break;
+    }
+  }
   text(out, lx, ly, s, 12, anchor, plot_label_style(color));
   space.taken.push_back(text_box(lx, ly, s, 12, anchor));
 }
@@ -520,50 +534,84 @@ void draw_cof(std::string& out, double x, double y) {
          "\" x2=\"" + px(x) + "\" y2=\"" + px(y + 5) + "\" stroke=\"#000000\"/>\n</g>\n";
 }
 
-/// The extremal directions: rotation centers as dots (or border arrows towards them
-/// when off the window), translations as hollow arrows at the two border points where
-/// their ccw and cw centers at infinity lie. Translations are numbered t1, t2, ... in
-/// the order of region.extremal, matching the legend's compass.
-void draw_extremal(std::string& out, const Window& w, const StableRegion& region,
-                   LabelSpace& space) {
+/// One drawn mark of an extremal direction: a dot at a rotation center, or an arrow at
+/// the border towards a center off the window (hollow for centers at infinity).
+struct Mark {
+  std::string cls;    ///< extremal-ccw, extremal-cw or extremal-translation
+  const char* color;
+  std::string label;
+  bool dot;
+  double x, y;        ///< the dot, or the arrow's tip
+  double tail_x, tail_y;
+  bool hollow;
+  std::size_t direction;  ///< index into region.extremal
+};
+
+/// The marks of all extremal directions, in the order of region.extremal; a translation
+/// gives two (its ccw and its cw centers at infinity). Translations are numbered t1,
+/// t2, ... as in the legend's compass.
+std::vector<Mark> extremal_marks(const Window& w, const StableRegion& region) {
+  std::vector<Mark> marks;
+  std::size_t marks_of = 0;  // the direction whose marks are being made
+  // An arrow 30 px long whose tip is just inside the border where the ray from the COF
+  // in direction u leaves the window.
+  auto border_arrow = [&](const std::string& cls, const char* color, const std::string& label,
+                          const Vec2& u, bool hollow) {
+    const Vec2 e = exit_point(w, u);
+    const double ex = w.to_px_x(e.x), ey = w.to_px_y(e.y);
+    const auto [ux, uy] = pixel_direction(u);
+    marks.push_back({cls, color, label, false, ex - 2 * ux, ey - 2 * uy, ex - 30 * ux,
+                     ey - 30 * uy, hollow, marks_of});
+  };
   int translation = 0;
-  for (const ExtremalDirection& d : region.extremal) {
+  for (std::size_t k = 0; k < region.extremal.size(); ++k) {
+    const ExtremalDirection& d = region.extremal[k];
+    marks_of = k;
     if (d.kind == MotionKind::kTranslation) {
-      ++translation;
-      const std::string name = "t" + std::to_string(translation);
-      out += "<g class=\"extremal-translation\">\n";
-      const Vec2 ccw_dir{-d.v.y, d.v.x}, cw_dir{d.v.y, -d.v.x};
-      for (const Vec2* dir : {&ccw_dir, &cw_dir}) {
-        const bool is_ccw = dir == &ccw_dir;
-        const Vec2 e = exit_point(w, *dir);
-        const double ex = w.to_px_x(e.x), ey = w.to_px_y(e.y);
-        const auto [ux, uy] = pixel_direction(*dir);
-        const char* color = is_ccw ? kCcwMark : kCwMark;
-        arrow(out, ex - 30 * ux, ey - 30 * uy, ex - 2 * ux, ey - 2 * uy, color, 2.5, true);
-        label_near(out, w, ex - 34 * ux, ey - 34 * uy,
-                   name + (is_ccw ? " ccw at \u221e" : " cw at \u221e"), color, space);
-      }
-      out += "</g>\n";
+      const std::string name = "t" + std::to_string(++translation);
+      border_arrow("extremal-translation", kCcwMark, name + " ccw at \u221e", {-d.v.y, d.v.x}, true);
+      border_arrow("extremal-translation", kCwMark, name + " cw at \u221e", {d.v.y, -d.v.x}, true);
       continue;
     }
     const bool is_ccw = d.kind == MotionKind::kCounterclockwise;
     const char* color = is_ccw ? kCcwMark : kCwMark;
     const std::string cls = is_ccw ? "extremal-ccw" : "extremal-cw";
-    const std::string name = std::string(is_ccw ? "ccw " : "cw ") + point_text(*d.cor);
+    const std::string label = std::string(is_ccw ? "ccw " : "cw ") + point_text(*d.cor);
     if (inside(w, *d.cor)) {
       const double x = w.to_px_x(d.cor->x), y = w.to_px_y(d.cor->y);
-      out += "<circle class=\"" + cls + "\" cx=\"" + px(x) + "\" cy=\"" + px(y) +
-             "\" r=\"5.5\" fill=\"" + color + "\" stroke=\"#ffffff\" stroke-width=\"1.5\"/>\n";
-      label_near(out, w, x, y, name, color, space);
+      marks.push_back({cls, color, label, true, x, y, x, y, false, k});
     } else {
-      const Vec2 e = exit_point(w, *d.cor);
-      const double ex = w.to_px_x(e.x), ey = w.to_px_y(e.y);
-      const auto [ux, uy] = pixel_direction(*d.cor);
-      out += "<g class=\"" + cls + "\">\n";
-      arrow(out, ex - 30 * ux, ey - 30 * uy, ex - 2 * ux, ey - 2 * uy, color, 2.5);
-      label_near(out, w, ex - 34 * ux, ey - 34 * uy, name, color, space);
-      out += "</g>\n";
+      border_arrow(cls, color, label, *d.cor, false);
     }
+  }
+  return marks;
+}
+
+/// The extremal directions: rotation centers as dots (or border arrows towards them
+/// when off the window), translations as hollow arrows at the two border points where
+/// their ccw and cw centers at infinity lie. Every mark is reserved before any label
+/// is placed, so labels keep off all of them. A direction's arrows form one group.
+void draw_extremal(std::string& out, const Window& w, const StableRegion& region,
+                   LabelSpace& space) {
+  const std::vector<Mark> marks = extremal_marks(w, region);
+  const std::size_t first_mark = space.taken.size();
+  for (const Mark& m : marks)
+    space.taken.push_back({std::min(m.x, m.tail_x) - 6, std::min(m.y, m.tail_y) - 6,
+                           std::max(m.x, m.tail_x) + 6, std::max(m.y, m.tail_y) + 6});
+  for (std::size_t i = 0; i < marks.size(); ++i) {
+    const Mark& m = marks[i];
+    if (m.dot) {
+      out += "<circle class=\"" + m.cls + "\" cx=\"" + px(m.x) + "\" cy=\"" + px(m.y) +
+             "\" r=\"5.5\" fill=\"" + m.color + "\" stroke=\"#ffffff\" stroke-width=\"1.5\"/>\n";
+      label_near(out, w, m.x, m.y, m.label, m.color, space, first_mark + i);
+      continue;
+    }
+    if (i == 0 || marks[i - 1].direction != m.direction) out += "<g class=\"" + m.cls + "\">\n";
+    arrow(out, m.tail_x, m.tail_y, m.x, m.y, m.color, 2.5, m.hollow);
+    // The label just beyond the arrow's tail, on the interior side.
+    const double lx = m.tail_x + (m.tail_x - m.x) / 7, ly = m.tail_y + (m.tail_y - m.y) / 7;
+    label_near(out, w, lx, ly, m.label, m.color, space, first_mark + i);
+    if (i + 1 == marks.size() || marks[i + 1].direction != m.direction) out += "</g>\n";
   }
 }
 
@@ -603,13 +651,24 @@ void draw_compass(std::string& out, double cx, double cy, const StableRegion& re
            "\" fill=\"#999999\" fill-opacity=\"0.25\" stroke=\"none\"/>\n";
   }
   int translation = 0;
+  LabelSpace names;
   for (const ExtremalDirection& d : region.extremal) {
     if (d.kind != MotionKind::kTranslation) continue;
     ++translation;
     const auto [ux, uy] = pixel_direction(Vec2{d.v.x, d.v.y});
     arrow(out, cx, cy, cx + radius * ux, cy + radius * uy, "#444444", 1.8, true);
-    text(out, cx + (radius + 10) * ux, cy + (radius + 10) * uy + 4,
-         "t" + std::to_string(translation), 11, "middle", "fill=\"#444444\"");
+    // Nearly parallel translations would stack their names: move later ones outwards.
+    const std::string name = "t" + std::to_string(translation);
+    Box box{};
+    double lx = 0, ly = 0;
+    for (double r = radius + 10; r < radius + 60; r += 12) {
+      lx = cx + r * ux;
+      ly = cy + r * uy + 4;
+      box = text_box(lx, ly, name, 11, "middle");
+      if (names.free(box)) break;
+    }
+    text(out, lx, ly, name, 11, "middle", "fill=\"#444444\"");
+    names.taken.push_back(box);
   }
   if (translation == 0)
     text(out, cx - radius - 8, cy + 4, fan.empty() ? "no stable translation"
