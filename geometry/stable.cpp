@@ -26,18 +26,18 @@ std::string StableConstraint::label() const {
   return std::string(to_string(source)) + "." + line;
 }
 
-std::vector<StableConstraint> band_constraints(const StableBand& band) {
-  const Vec2& d = band.normal;
+std::array<Vec3, 2> band_halfspaces(const Vec2& d, const Rational& low, const Rational& high,
+                                    bool ccw_on_high_side) {
   // psi(v) = d.y*vx - d.x*vy; the half-space normal of "psi(v) - k*w >= 0" is
   // (d.y, -d.x, -k), and of "k*w - psi(v) >= 0" its negation.
   auto psi_minus = [&](const Rational& k) { return Vec3{d.y, -d.x, -k}; };
-  std::vector<StableConstraint> out;
-  for (bool high_line : {false, true}) {
-    const Rational& k = high_line ? band.high : band.low;
-    const Vec3 n = band.ccw_on_high_side ? psi_minus(k) : -psi_minus(k);
-    out.push_back({n, band.source, high_line});
-  }
-  return out;
+  if (ccw_on_high_side) return {psi_minus(low), psi_minus(high)};
+  return {-psi_minus(low), -psi_minus(high)};
+}
+
+std::vector<StableConstraint> band_constraints(const StableBand& band) {
+  const std::array<Vec3, 2> n = band_halfspaces(band.normal, band.low, band.high, band.ccw_on_high_side);
+  return {{n[0], band.source, false}, {n[1], band.source, true}};
 }
 
 StableRegion stable(const Slider& slider, const LineContact& contact, const Rational& mu) {
@@ -82,6 +82,12 @@ StableRegion stable(const Slider& slider, const LineContact& contact, const Rati
     region.extremal.push_back(d);
   }
   region.composite = composite_friction_cone(contact, mu);
+  // Theorem 4's strip as a band along the contact direction t = b - a: ccw centers
+  // must satisfy t . c <= min over the slider of t . x (the same band algebra).
+  const Vec2 t = contact.b - contact.a;
+  for (const Vec3& n : band_halfspaces(t, slider.slider_min(t), slider.slider_max(t), false))
+    for (const Vec3& r : region.cone.rays())
+      if (sign(dot(n, r)) < 0) region.outside_theorem4_strip = false;
   return region;
 }
 

@@ -13,6 +13,7 @@
 // The Stable region is the intersection of the eight half-spaces of its four bands;
 // docs/stable.md derives each band's sides.
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -71,6 +72,12 @@ struct StableRegion {
   PolyhedralCone cone;               ///< the set of stable pushing directions
   std::vector<ExtremalDirection> extremal;    ///< rays of `cone`, in its cyclic order
   CompositeFrictionCone composite;   ///< the contact's composite friction cone F
+  /// Theorem 4's condition: every rotation center of the region lies outside the
+  /// strip perpendicular to the contact that encloses the slider polygon (ccw centers
+  /// on a's side, cw centers on b's side). Always true when the support region is the
+  /// slider itself; a small support region (legs) can make it false, and then Theorem
+  /// 4 does not by itself guarantee that the directions are stable.
+  bool outside_theorem4_strip = true;
   /// True when Stable finds no direction (the cone is {0}).
   bool empty() const { return cone.empty(); }
 };
@@ -80,7 +87,13 @@ struct StableRegion {
 /// Throws std::invalid_argument for mu < 0.
 StableRegion stable(const Slider& slider, const LineContact& contact, const Rational& mu);
 
-/// The velocity-space half-spaces of one band (see the file comment), low line first.
+/// The two velocity-space half-space normals (n . v >= 0) of the band
+/// {c : low <= d . c <= high} whose ccw side is the given one (see the file comment),
+/// the low line's first.
+std::array<Vec3, 2> band_halfspaces(const Vec2& d, const Rational& low, const Rational& high,
+                                    bool ccw_on_high_side);
+
+/// The half-spaces of one of Stable's bands, with their sources, low line first.
 std::vector<StableConstraint> band_constraints(const StableBand& band);
 
 }  // namespace pushcert

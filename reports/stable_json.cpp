@@ -42,6 +42,7 @@ ordered_json region_json(const StableRegion& r) {
   out["pure_force"] = to_string(r.composite.pure_force);
   out["empty"] = r.empty();
   out["dimension"] = r.cone.dimension();
+  out["outside_theorem4_strip"] = r.outside_theorem4_strip;
   out["endpoints"] = ordered_json::array({exact_json(r.contact.a), exact_json(r.contact.b)});
   out["normal"] = exact_json(r.contact.normal);
   ordered_json bands = ordered_json::array();

@@ -54,7 +54,7 @@ std::string px(double v) {
 }
 
 /// Geometric values shown to the reader (slider-frame coordinates): four significant
-/// digits, enough to recognise a rotation center, never exact-looking noise.
+/// digits, enough to recognise a rotation center; the exact values are in the JSON.
 std::string val(double v) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.4g", v);
@@ -128,7 +128,8 @@ bool is_far(const Vec2& cor, const Rational& slider_radius2) {
 
 /// The window of one panel: a square around the slider, its support region, the COF
 /// and the rotation centers that are not far, enlarged by a quarter of its extent on
-/// every side (so the regions beyond the extremal centers and Stable's bands show).
+/// every side (so the regions beyond the extremal centers and Stable's bands show, and
+/// the window is at least 1.5 times the slider's size).
 Window make_window(const Slider& slider, const StableRegion& region) {
   std::vector<Vec2> pts = slider.vertices();
   pts.insert(pts.end(), slider.support().vertices.begin(), slider.support().vertices.end());
@@ -627,7 +628,7 @@ PolyhedralCone translation_cone(const PolyhedralCone& cone) {
 /// Compass inset: the extremal translation velocities (vx, vy) as arrows from a point,
 /// over the shaded fan of all stable translations when there are several.
 void draw_compass(std::string& out, double cx, double cy, const StableRegion& region) {
-  const double radius = 42;
+  const double radius = 36;
   out += "<g class=\"compass\">\n";
   text(out, cx - radius - 8, cy - radius - 24, "translation velocities (vx, vy)", 11);
   out += "<circle cx=\"" + px(cx) + "\" cy=\"" + px(cy) + "\" r=\"" + px(radius) +
@@ -682,7 +683,7 @@ void legend_row(std::string& out, double x, double& y, const std::string& swatch
                 const std::string& label) {
   out += swatch;
   text(out, x + 40, y + 4, label, 11.5);
-  y += 19;
+  y += 17;
 }
 
 std::string swatch_line(double x, double y, const char* color, double width, const char* dash) {
@@ -715,10 +716,14 @@ void draw_legend(std::string& out, double x, double y, const Slider& slider,
   text(out, x, y + 4, "Legend (slider frame, y up)", 12, "start", "font-weight=\"bold\"");
   y += 22;
   legend_row(out, x, y, swatch_rect(x, y, kSliderFill, 1, kSliderStroke), "slider");
-  if (support_differs(slider))
-    legend_row(out, x, y, swatch_rect(x, y, "none", 0, kSupportStroke, "4 3"),
-               slider.support().kind == SupportRegion::Kind::kPoints ? "support points"
-                                                                     : "support region");
+  if (support_differs(slider)) {
+    const bool points = slider.support().kind == SupportRegion::Kind::kPoints;
+    const std::string swatch =
+        points ? "<rect x=\"" + px(x + 11) + "\" y=\"" + px(y - 4) +
+                     "\" width=\"8\" height=\"8\" fill=\"" + kSupportStroke + "\"/>\n"
+               : swatch_rect(x, y, "none", 0, kSupportStroke, "4 3");
+    legend_row(out, x, y, swatch, points ? "support points" : "support region");
+  }
   {
     std::string contact = swatch_line(x, y + 4, kContactColor, 5, nullptr);
     arrow(contact, x + 15, y + 4, x + 15, y - 8, kContactColor, 2);
@@ -761,7 +766,7 @@ void draw_legend(std::string& out, double x, double y, const Slider& slider,
     y += 15;
   }
   y += 16;
-  if (!region.empty()) draw_compass(out, x + 60, y + 76, region);
+  if (!region.empty()) draw_compass(out, x + 60, y + 60, region);
   out += "</g>\n";
 }
 
@@ -817,8 +822,8 @@ void draw_panel(std::string& out, int index, double x0, double y0, const Case& c
          "class=\"no-direction\" fill=\"#b00020\" font-weight=\"bold\"");
   } else if (region.cone.dimension() < 3) {
     text(out, cx, w.origin_y + 35,
-         "region of dimension " + std::to_string(region.cone.dimension()) +
-             ": no area of rotation centers",
+         "Stable region of dimension " + std::to_string(region.cone.dimension()) +
+             ": no area to shade",
          13, "middle", "fill=\"#555555\"");
   }
   draw_legend(out, w.origin_x + kPlot + kLegendGap, w.origin_y, c.slider, region);
@@ -835,7 +840,7 @@ std::vector<std::string> point_contact_note(const Case& c, const std::vector<Con
                       " (pure force: " + to_string(results[i].composite.pure_force) + ")");
   std::vector<std::string> lines;
   if (items.empty()) return lines;
-  std::string line = "Point contacts (Stable is defined for line contacts; no region drawn): ";
+  std::string line = "Point contacts (slider frame; Stable is defined for line contacts, no region drawn): ";
   std::size_t on_line = 0;
   for (std::size_t i = 0; i < items.size(); ++i) {
     if (on_line == 4) {

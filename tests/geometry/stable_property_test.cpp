@@ -127,6 +127,7 @@ BOOST_AUTO_TEST_CASE(RotationCentersLieOutsideTheStripOfTheorem4) {
       const Rational s = dot(t, rotation_center(v));
       BOOST_TEST((s <= lo || s >= hi));
     }
+    BOOST_TEST(r.outside_theorem4_strip);  // the exact check over the whole cone agrees
   }
   BOOST_TEST(rotations > kInstances);  // the property was exercised
 }

@@ -144,6 +144,25 @@ BOOST_AUTO_TEST_CASE(TheSupportRegionNotTheSliderSetsTheBandsAndR) {
   BOOST_TEST((rays_of(r) == sorted({V(-1, 2, 0), V(1, 2, 0), V(0, 3, 2), V(0, 3, -2)})));
 }
 
+BOOST_AUTO_TEST_CASE(ASmallSupportRegionCanPutRotationCentersInsideTheorem4sStrip) {
+  // Support: the square [-1/10, 1/10]^2 under the 2x2 square, mu = 1. Step 1's ccw
+  // wedge is x + y <= -1/5, y >= x + 1/5 (apex (-1/5, 0)); a's bisector x + y <= -1
+  // replaces its first side (b's tip line x - y <= -1/50 is weaker than the second),
+  // leaving the ccw center (-3/5, -2/5): inside the strip -1 <= x <= 1 of the slider.
+  // The region is still computed (Stable uses the support), but it is flagged.
+  const Rational t(1, 10);
+  SupportRegion small{SupportRegion::Kind::kPolygon, {P(-t, -t), P(t, -t), P(t, t), P(-t, t)}};
+  const Slider s(kSquare, std::nullopt, small);
+  const StableRegion r = stable(s, contact_on(s, P(-1, -1), P(1, -1)), Rational(1));
+  BOOST_TEST(!r.outside_theorem4_strip);
+  bool found = false;
+  for (const ExtremalDirection& d : r.extremal)
+    found |= d.cor && *d.cor == P(Rational(-3, 5), Rational(-2, 5));
+  BOOST_TEST(found);
+  const Slider full(kSquare, std::nullopt, std::nullopt);
+  BOOST_TEST(stable(full, contact_on(full, P(-1, -1), P(1, -1)), Rational(1)).outside_theorem4_strip);
+}
+
 BOOST_AUTO_TEST_CASE(RotatingAndTranslatingTheCaseRotatesTheRegionExactly) {
   // R = [[3/5, -4/5], [4/5, 3/5]] (the 3-4-5 triple) and a shift by (7/3, -2): in the
   // slider frame only R acts, v' = (R (vx, vy), w).

@@ -62,7 +62,35 @@ void dump(const std::string& file, const std::string& svg) {
   if (const char* dir = std::getenv("PUSHCERT_SVG_DUMP_DIR")) std::ofstream(std::string(dir) + "/" + file) << svg;
 }
 
+// Element tags nest properly (a small XML check: the writer puts no '<' or '>' inside
+// attribute values or text) and every '&' starts an entity.
+bool tags_nest(const std::string& svg) {
+  std::vector<std::string> open;
+  for (std::size_t at = svg.find('<'); at != std::string::npos; at = svg.find('<', at + 1)) {
+    const std::size_t end = svg.find('>', at);
+    if (end == std::string::npos) return false;
+    const std::string tag = svg.substr(at + 1, end - at - 1);
+    if (tag.empty()) return false;
+    if (tag[0] == '/') {
+      if (open.empty() || open.back() != tag.substr(1)) return false;
+      open.pop_back();
+    } else if (tag.back() != '/') {
+      open.push_back(tag.substr(0, tag.find(' ')));
+    }
+  }
+  for (std::size_t at = svg.find('&'); at != std::string::npos; at = svg.find('&', at + 1)) {
+    const std::size_t semi = svg.find(';', at);
+    if (semi == std::string::npos) return false;
+    const std::string entity = svg.substr(at, semi - at + 1);
+    if (entity != "&amp;" && entity != "&lt;" && entity != "&gt;" && entity != "&quot;" &&
+        entity != "&apos;")
+      return false;
+  }
+  return open.empty();
+}
+
 void check_well_formed(const std::string& svg) {
+  BOOST_TEST(tags_nest(svg));
   BOOST_TEST(svg.rfind("<svg", 0) == 0);
   const std::string end = "</svg>\n";
   BOOST_TEST(svg.size() >= end.size());
@@ -178,6 +206,34 @@ BOOST_AUTO_TEST_CASE(region_without_area_marks_its_translation_only) {
   BOOST_TEST(r.svg.find("Stable finds no direction") == std::string::npos);
   BOOST_TEST(count(r.svg, "class=\"extremal-translation\"") ==
              count_kind(r.results[0].region->extremal, MotionKind::kTranslation));
+}
+
+// A long bar on three support points, pushed on its short end: the extremal centers
+// (0, 40) and (0, -40) are beyond six slider radii, so they get border arrows, not dots.
+const char* kLongBar = R"({"name": "long bar", "slider": {"vertices": [[0,0],[10,0],[10,1],[0,1]],
+  "support": {"points": [[1,"1/2"],[9,"1/2"],[5,"1/4"],[5,"3/4"]]}}, "mu": "1/10",
+  "contacts": [{"id": "end", "type": "line", "edge": 1}, {"id": "mid", "type": "line", "from": [3,0], "to": [7,0]}]})";
+
+BOOST_AUTO_TEST_CASE(far_centers_get_border_arrows_and_support_points_show) {
+  const Rendered r = render(kLongBar);
+  dump("long_bar.svg", r.svg);
+  check_well_formed(r.svg);
+  BOOST_TEST(count(r.svg, "<g class=\"panel\">") == 2u);
+  BOOST_TEST(count(r.svg, "<rect class=\"support\"") == 2 * 4u);  // four points, two panels
+  std::size_t ccw = 0, cw = 0, translations = 0;
+  for (const ContactStable& s : r.results) {
+    ccw += count_kind(s.region->extremal, MotionKind::kCounterclockwise);
+    cw += count_kind(s.region->extremal, MotionKind::kClockwise);
+    translations += count_kind(s.region->extremal, MotionKind::kTranslation);
+  }
+  BOOST_TEST(count(r.svg, "class=\"extremal-ccw\"") == ccw);
+  BOOST_TEST(count(r.svg, "class=\"extremal-cw\"") == cw);
+  BOOST_TEST(count(r.svg, "class=\"extremal-translation\"") == translations);
+  // The end contact's centers (0, +-40) are drawn as arrows (groups), not dots.
+  BOOST_TEST(count(r.svg, "<g class=\"extremal-cw\">") >= 1u);
+  BOOST_TEST(count(r.svg, "<g class=\"extremal-ccw\">") >= 1u);
+  BOOST_TEST(r.svg.find("cw (0, 40)") != std::string::npos);
+  BOOST_TEST(r.svg.find("ccw (0, -40)") != std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(mismatched_results_are_rejected) {
