@@ -6,7 +6,8 @@ set -eu
 cd "$(dirname "$0")/.."
 
 packages="cmake make g++ pkg-config libgmp-dev libmpfr-dev libcgal-dev libeigen3-dev \
-libnlopt-cxx-dev coinor-libipopt-dev libboost-test-dev nlohmann-json3-dev"
+libnlopt-cxx-dev coinor-libipopt-dev libboost-test-dev nlohmann-json3-dev \
+gfortran liblapack-dev libblas-dev"
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
@@ -16,7 +17,7 @@ if [ -n "$missing" ]; then
   sudo=""
   [ "$(id -u)" -ne 0 ] && sudo=sudo
   $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends $missing
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq $missing
 fi
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
