@@ -1,7 +1,9 @@
 # Mechanics and controllability on top of the exact geometry; no I/O.
 # NLopt and Ipopt are linked here for the support-distribution adversary.
 add_library(pushcert_analysis
-  stable_analysis.cpp)
+  stable_analysis.cpp
+  control_system.cpp
+  controllability.cpp)
 target_include_directories(pushcert_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pushcert_analysis PUBLIC pushcert_geometry Eigen3::Eigen
   NLopt::nlopt PkgConfig::IPOPT)

@@ -231,3 +231,63 @@ std::vector<std::size_t> irredundant_halfspaces(const std::vector<Vec3>& normals
 }
 
 }  // namespace pushcert
+
+namespace pushcert {
+
+namespace {
+
+// Solves sum_k x_k * g[idx[k]] = t for the given (independent) support, by Cramer's
+// rule in the span of the support; returns nullopt when t is not in that span or a
+// coefficient is negative.
+std::optional<std::vector<Rational>> solve_on_support(const std::vector<Vec3>& g,
+                                                      const std::vector<std::size_t>& idx,
+                                                      const Vec3& t) {
+  std::vector<Rational> x(idx.size());
+  if (idx.size() == 1) {
+    const Vec3& u = g[idx[0]];
+    if (is_zero(u) || !is_zero(cross(u, t))) return std::nullopt;
+    x[0] = dot(u, t) / dot(u, u);
+  } else if (idx.size() == 2) {
+    const Vec3 &u = g[idx[0]], &w = g[idx[1]];
+    const Vec3 n = cross(u, w);
+    if (is_zero(n) || sign(dot(n, t)) != 0) return std::nullopt;
+    const Rational d = dot(n, n);
+    x[0] = dot(cross(t, w), n) / d;
+    x[1] = dot(cross(u, t), n) / d;
+  } else {
+    const Vec3 &u = g[idx[0]], &w = g[idx[1]], &z = g[idx[2]];
+    const Rational d = det(u, w, z);
+    if (sign(d) == 0) return std::nullopt;
+    x[0] = det(t, w, z) / d;
+    x[1] = det(u, t, z) / d;
+    x[2] = det(u, w, t) / d;
+  }
+  for (const Rational& c : x)
+    if (sign(c) < 0) return std::nullopt;
+  return x;
+}
+
+}  // namespace
+
+std::optional<std::vector<Rational>> conic_combination(const std::vector<Vec3>& generators,
+                                                       const Vec3& target) {
+  const std::size_t k = generators.size();
+  std::vector<Rational> coefficients(k, Rational(0));
+  if (is_zero(target)) return coefficients;
+  auto fill = [&](const std::vector<std::size_t>& idx, const std::vector<Rational>& x) {
+    for (std::size_t i = 0; i < idx.size(); ++i) coefficients[idx[i]] = x[i];
+    return coefficients;
+  };
+  for (std::size_t i = 0; i < k; ++i)
+    if (auto x = solve_on_support(generators, {i}, target)) return fill({i}, *x);
+  for (std::size_t i = 0; i < k; ++i)
+    for (std::size_t j = i + 1; j < k; ++j)
+      if (auto x = solve_on_support(generators, {i, j}, target)) return fill({i, j}, *x);
+  for (std::size_t i = 0; i < k; ++i)
+    for (std::size_t j = i + 1; j < k; ++j)
+      for (std::size_t l = j + 1; l < k; ++l)
+        if (auto x = solve_on_support(generators, {i, j, l}, target)) return fill({i, j, l}, *x);
+  return std::nullopt;
+}
+
+}  // namespace pushcert

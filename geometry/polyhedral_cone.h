@@ -5,6 +5,7 @@
 // Both descriptions are kept exactly: half-spaces a . v >= 0 and extreme rays.
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "geometry/exact.h"
@@ -67,5 +68,16 @@ std::vector<std::size_t> irredundant_halfspaces(const std::vector<Vec3>& normals
 
 /// Rank (0..3) of a set of vectors.
 int rank(const std::vector<Vec3>& vectors);
+
+}  // namespace pushcert
+
+namespace pushcert {
+
+/// Nonnegative coefficients c (one per generator, at most three nonzero) with
+/// sum c_i * g_i = target, or nullopt when target is not in the conic hull of the
+/// generators (which may contain a line). Exact; tries supports of size 1, 2, 3 in
+/// lexicographic order, so the answer is deterministic. O(k^3) for k generators.
+std::optional<std::vector<Rational>> conic_combination(const std::vector<Vec3>& generators,
+                                                       const Vec3& target);
 
 }  // namespace pushcert

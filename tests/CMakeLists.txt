@@ -14,6 +14,8 @@ pushcert_test(polyhedral_cone_test geometry/polyhedral_cone_test.cpp pushcert_ge
 pushcert_test(composite_friction_cone_test geometry/composite_friction_cone_test.cpp pushcert_geometry)
 pushcert_test(stable_test geometry/stable_test.cpp pushcert_geometry)
 pushcert_test(stable_property_test geometry/stable_property_test.cpp pushcert_geometry)
+pushcert_test(control_system_test analysis/control_system_test.cpp pushcert_analysis)
+pushcert_test(controllability_test analysis/controllability_test.cpp pushcert_reports)
 pushcert_test(optimizer_backends_test analysis/optimizer_backends_test.cpp pushcert_analysis)
 pushcert_test(rational_literal_test reports/rational_literal_test.cpp pushcert_reports)
 pushcert_test(case_reader_test reports/case_reader_test.cpp pushcert_reports)

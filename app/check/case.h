@@ -1,0 +1,99 @@
+// pushcert-check: the case file (docs/case-format.md) read with GMP rationals, its
+// canonical text (docs/certificates.md), and the eight band half-spaces of Stable
+// (docs/stable.md) re-derived from first principles. Nothing here is shared with the
+// pushcert libraries: the checker is an independent second implementation.
+#pragma once
+
+#include <gmpxx.h>
+
+#include <array>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "json.h"
+
+namespace check {
+
+using Q = mpq_class;
+struct Vec2 {
+  Q x, y;
+};
+using Vec3 = std::array<Q, 3>;
+
+// Exit codes of the checker (docs/certificates.md) and the failure that carries one.
+enum Code { kOk = 0, kUsage = 1, kMalformed = 2, kRefuted = 3, kWrongCase = 4 };
+struct Failure : std::runtime_error {
+  int code;
+  Failure(int c, const std::string& message) : std::runtime_error(message), code(c) {}
+};
+[[noreturn]] void malformed(const std::string& message);
+[[noreturn]] void refuted(const std::string& message);
+
+// An exact rational from a literal: [+-]p/q with digit strings p, q (q != 0), or
+// [+-]digits[.digits][(e|E)[+-]digits] with at least one mantissa digit and an exponent
+// of at most 10000 in magnitude. Returns false on anything else.
+bool parse_rational(const std::string& text, Q* out);
+// Lowest terms, sign on the numerator: "3", "-3/4", "0".
+std::string str(const Q& q);
+std::string str(const Vec3& v);  // "(a, b, c)"
+
+struct CaseContact {
+  enum class Kind { kEdge, kSegment, kPoint };
+  std::string id;
+  Kind kind = Kind::kEdge;
+  long edge = 0;            // kEdge
+  Vec2 p, q;                // kSegment: from, to; kPoint: at, normal (if has_normal)
+  bool has_normal = false;  // kPoint
+  bool is_line() const { return kind != Kind::kPoint; }
+};
+
+struct Case {
+  enum class Support { kDefault, kPolygon, kPoints };
+  // As given in the file (case frame).
+  std::string name;
+  Q mu;
+  std::vector<Vec2> vertices;
+  std::optional<Vec2> cof_given;
+  Support support_kind = Support::kDefault;
+  std::vector<Vec2> support_given;
+  std::vector<CaseContact> contacts;
+  // Derived.
+  Vec2 cof;                   // case frame
+  std::vector<Vec2> support;  // support vertices or points, slider frame
+  Q r2;                       // max |x - COF|^2 over the support
+
+  const CaseContact* find(const std::string& id) const;
+};
+
+// Reads and validates a case document. Throws Failure(kMalformed) naming the JSON path.
+Case read_case(const Json& root);
+
+// The canonical case text whose SHA-256 is the fingerprint.
+std::string canonical_text(const Case& c);
+
+// The eight band half-spaces of Stable, index k has label kLabels[k]: band k/2, its
+// low line (k even) or its high line (k odd).
+extern const std::array<const char*, 8> kLabels;
+
+struct Band {
+  const char* source;  // friction_right, friction_left, endpoint_a, endpoint_b
+  Vec2 d;
+  Q low, high;
+  bool ccw_low;  // the ccw side is "low"
+};
+
+struct LineGeometry {
+  Vec2 a, b, n;                   // slider frame; n = perp(b - a) points into the slider
+  std::array<Band, 4> bands;
+  std::array<Vec3, 8> halfspaces;  // primitive normals: a . v >= 0
+};
+
+// Throws Failure(kRefuted) when the contact does not lie on the convex hull of the slider.
+LineGeometry line_geometry(const Case& c, const CaseContact& contact);
+
+// The positive multiple with coprime integer components (zero stays zero).
+Vec3 primitive(const Vec3& v);
+
+}  // namespace check
