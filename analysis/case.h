@@ -28,6 +28,10 @@ struct Case {
   Slider slider;
   Rational mu;          ///< pusher-slider friction coefficient, >= 0
   std::vector<ContactSpec> contacts;
+  /// The canonical text of the case as given (docs/certificates.md) and its SHA-256,
+  /// set by the reader: they tie certificates to their input.
+  std::string canonical;
+  std::string fingerprint;
 };
 
 }  // namespace pushcert

@@ -1,5 +1,11 @@
 # The pushcert command line: parses flags, calls the library, writes files, sets exit codes.
-add_executable(pushcert main.cpp stable_command.cpp)
+add_executable(pushcert main.cpp stable_command.cpp certify_command.cpp)
 target_link_libraries(pushcert PRIVATE pushcert_reports)
 # The built command line is build/pushcert (docs/cli.md, README).
 set_target_properties(pushcert PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# pushcert-check: the independent certificate checker (docs/certificates.md). It shares no
+# code with the libraries above and links GMP only.
+add_executable(pushcert-check check/main.cpp check/case.cpp check/json.cpp check/sha256.cpp)
+target_link_libraries(pushcert-check PRIVATE gmpxx gmp)
+set_target_properties(pushcert-check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

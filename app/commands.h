@@ -16,4 +16,7 @@ inline constexpr int kExitBadInput = 2;
 /// `pushcert stable CASE.json... -o DIR`.
 int run_stable(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
+/// `pushcert certify CASE.json [--set a,b | --sets all] [--json] [-o DIR]`.
+int run_certify(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
 }  // namespace pushcert::cli

@@ -14,6 +14,8 @@ const char* kUsage =
     "commands:\n"
     "  stable CASE.json [--json] [--svg OUT.svg]   Stable's pushing directions for each contact\n"
     "  stable CASE.json... -o DIR                  the same for many cases: DIR/<file>.json, .svg\n"
+    "  certify CASE.json [--set a,b | --sets all] [--json] [-o DIR]\n"
+    "                                              controllability and STLC with certificates\n"
     "\n"
     "See docs/cli.md. Exit codes: 0 success, 1 internal or output failure, 2 bad input.\n";
 
@@ -34,6 +36,7 @@ int main(int argc, char** argv) {
       return kExitOk;
     }
     if (command == "stable") return run_stable(args, std::cout, std::cerr);
+    if (command == "certify") return run_certify(args, std::cout, std::cerr);
     std::cerr << "pushcert: unknown command '" << command << "'\n\n" << kUsage;
     return kExitBadInput;
   } catch (const std::exception& e) {

@@ -5,6 +5,8 @@ add_library(pushcert_reports
   case_reader.cpp
   stable_json.cpp
   stable_svg.cpp
-  output_files.cpp)
+  output_files.cpp
+  sha256.cpp
+  certificate_json.cpp)
 target_include_directories(pushcert_reports PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pushcert_reports PUBLIC pushcert_analysis nlohmann_json::nlohmann_json)

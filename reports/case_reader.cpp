@@ -8,6 +8,7 @@
 #include "geometry/polygon.h"
 #include "reports/json_document.h"
 #include "reports/rational_literal.h"
+#include "reports/sha256.h"
 
 namespace pushcert {
 
@@ -83,6 +84,23 @@ std::string read_string(const JsonNode& n, const std::string& path) {
   return n.text;
 }
 
+std::string hex(const std::string& bytes) {
+  static const char* digits = "0123456789abcdef";
+  std::string out;
+  for (unsigned char ch : bytes) {
+    out += digits[ch >> 4];
+    out += digits[ch & 15];
+  }
+  return out;
+}
+
+std::string canon(const Vec2& p) { return to_string(p.x) + " " + to_string(p.y); }
+std::string canon(const std::vector<Vec2>& pts) {
+  std::string out = std::to_string(pts.size());
+  for (const Vec2& p : pts) out += " " + canon(p);
+  return out;
+}
+
 struct SliderInput {
   std::vector<Vec2> vertices;
   std::optional<Vec2> cof;
@@ -131,7 +149,8 @@ SliderInput read_slider(const JsonNode& s) {
   return in;
 }
 
-ContactSpec read_line_contact(const JsonNode& c, const std::string& path, const Slider& slider) {
+ContactSpec read_line_contact(const JsonNode& c, const std::string& path, const Slider& slider,
+                              std::string* canonical) {
   ContactSpec spec;
   spec.type = ContactSpec::Type::kLine;
   only_keys(c, path, {"id", "type", "edge", "from", "to"});
@@ -153,11 +172,15 @@ ContactSpec read_line_contact(const JsonNode& c, const std::string& path, const 
     if (!hull)
       throw CaseError(epath, "edge " + std::to_string(i) + " is not on the convex hull of the slider");
     spec.line = make_line_contact(p, q, hull->normal);
+    *canonical = "line edge " + std::to_string(i);
     return spec;
   }
   if (!has_ends) throw CaseError(path, "a line contact needs \"edge\" or \"from\" and \"to\"");
-  const Vec2 from = slider.to_slider_frame(read_point(required(c, "from", path), child(path, "from")));
-  const Vec2 to = slider.to_slider_frame(read_point(required(c, "to", path), child(path, "to")));
+  const Vec2 from_case = read_point(required(c, "from", path), child(path, "from"));
+  const Vec2 to_case = read_point(required(c, "to", path), child(path, "to"));
+  *canonical = "line segment " + canon(from_case) + " " + canon(to_case);
+  const Vec2 from = slider.to_slider_frame(from_case);
+  const Vec2 to = slider.to_slider_frame(to_case);
   if (from == to) throw CaseError(path, "the contact has zero length (\"from\" equals \"to\")");
   const std::optional<HullEdge> hull = slider.hull_edge_containing(from, to);
   if (!hull)
@@ -166,14 +189,18 @@ ContactSpec read_line_contact(const JsonNode& c, const std::string& path, const 
   return spec;
 }
 
-ContactSpec read_point_contact(const JsonNode& c, const std::string& path, const Slider& slider) {
+ContactSpec read_point_contact(const JsonNode& c, const std::string& path, const Slider& slider,
+                               std::string* canonical) {
   ContactSpec spec;
   spec.type = ContactSpec::Type::kPoint;
   only_keys(c, path, {"id", "type", "at", "normal"});
-  const Vec2 at = slider.to_slider_frame(read_point(required(c, "at", path), child(path, "at")));
+  const Vec2 at_case = read_point(required(c, "at", path), child(path, "at"));
+  *canonical = "point " + canon(at_case);
+  const Vec2 at = slider.to_slider_frame(at_case);
   std::optional<Vec2> given;
   if (const JsonNode* n = c.find("normal")) {
     given = read_point(*n, child(path, "normal"));
+    *canonical += " normal " + canon(*given);
     if (sign(given->x) == 0 && sign(given->y) == 0)
       throw CaseError(child(path, "normal"), "the normal must be nonzero");
   }
@@ -238,6 +265,16 @@ Case read_case(const std::string& json_text) {
   Slider slider = std::move(*built);
   const Rational mu = read_number(required(root, "mu", ""), "mu");
   if (sign(mu) < 0) throw CaseError("mu", "the friction coefficient must be >= 0 (got " + to_string(mu) + ")");
+  // The canonical text of the input (docs/certificates.md), for the fingerprint.
+  std::string canonical = "pushcert-case-v1\nname " + hex(name) + "\nmu " + to_string(mu) +
+                          "\nvertices " + canon(in.vertices) + "\n";
+  canonical += in.cof ? "cof " + canon(*in.cof) + "\n" : "cof default\n";
+  if (!in.support)
+    canonical += "support default\n";
+  else
+    canonical += std::string("support ") +
+                 (in.support->kind == SupportRegion::Kind::kPolygon ? "polygon " : "points ") +
+                 canon(in.support->vertices) + "\n";
 
   const JsonNode& contacts = required(root, "contacts", "");
   expect(contacts, Type::kArray, "contacts");
@@ -253,16 +290,19 @@ Case read_case(const std::string& json_text) {
     if (!ids.insert(id).second) throw CaseError(child(path, "id"), "duplicate contact id \"" + id + "\"");
     const std::string type = read_string(required(c, "type", path), child(path, "type"));
     ContactSpec spec;
+    std::string contact_text;
     if (type == "line")
-      spec = read_line_contact(c, path, slider);
+      spec = read_line_contact(c, path, slider, &contact_text);
     else if (type == "point")
-      spec = read_point_contact(c, path, slider);
+      spec = read_point_contact(c, path, slider, &contact_text);
     else
       throw CaseError(child(path, "type"), "expected \"line\" or \"point\", got \"" + type + "\"");
     spec.id = id;
     specs.push_back(std::move(spec));
+    canonical += "contact " + hex(id) + " " + contact_text + "\n";
   }
-  return Case{name, comment, std::move(slider), mu, std::move(specs)};
+  Case result{name, comment, std::move(slider), mu, std::move(specs), canonical, sha256_hex(canonical)};
+  return result;
 }
 
 Case read_case_file(const std::string& file_path) {

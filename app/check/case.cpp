@@ -1,0 +1,442 @@
+#include "case.h"
+
+#include <set>
+
+namespace check {
+
+void malformed(const std::string& message) { throw Failure(kMalformed, "malformed: " + message); }
+void refuted(const std::string& message) { throw Failure(kRefuted, "refuted: " + message); }
+
+// ---------------------------------------------------------------- numbers
+
+namespace {
+
+bool all_digits(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (c < '0' || c > '9') return false;
+  return true;
+}
+
+mpz_class integer(const std::string& digits) { return digits.empty() ? mpz_class(0) : mpz_class(digits, 10); }
+
+mpz_class pow10(unsigned long e) {
+  mpz_class z;
+  mpz_ui_pow_ui(z.get_mpz_t(), 10, e);
+  return z;
+}
+
+}  // namespace
+
+bool parse_rational(const std::string& text, Q* out) {
+  std::size_t i = 0;
+  bool negative = false;
+  if (i < text.size() && (text[i] == '+' || text[i] == '-')) negative = text[i++] == '-';
+  const std::string body = text.substr(i);
+  Q value;
+  const std::size_t slash = body.find('/');
+  if (slash != std::string::npos) {
+    const std::string p = body.substr(0, slash), q = body.substr(slash + 1);
+    if (!all_digits(p) || !all_digits(q)) return false;
+    const mpz_class den = integer(q);
+    if (den == 0) return false;
+    value = Q(integer(p), den);
+  } else {
+    const std::size_t e = body.find_first_of("eE");
+    const std::string mantissa = body.substr(0, e);
+    const std::size_t dot = mantissa.find('.');
+    const std::string int_part = mantissa.substr(0, dot);
+    const std::string frac_part = dot == std::string::npos ? "" : mantissa.substr(dot + 1);
+    if (int_part.empty() && frac_part.empty()) return false;
+    if ((!int_part.empty() && !all_digits(int_part)) || (!frac_part.empty() && !all_digits(frac_part)))
+      return false;
+    long exponent = 0;
+    if (e != std::string::npos) {
+      std::string ex = body.substr(e + 1);
+      bool ex_negative = false;
+      if (!ex.empty() && (ex[0] == '+' || ex[0] == '-')) {
+        ex_negative = ex[0] == '-';
+        ex = ex.substr(1);
+      }
+      if (!all_digits(ex) || ex.size() > 5) return false;
+      exponent = std::stol(ex);  // at most 5 digits: cannot throw
+      if (exponent > 10000) return false;
+      if (ex_negative) exponent = -exponent;
+    }
+    exponent -= static_cast<long>(frac_part.size());
+    value = Q(integer(int_part + frac_part));
+    if (exponent > 0) value *= Q(pow10(static_cast<unsigned long>(exponent)));
+    if (exponent < 0) value /= Q(pow10(static_cast<unsigned long>(-exponent)));
+  }
+  value.canonicalize();
+  *out = negative ? Q(-value) : value;
+  return true;
+}
+
+std::string str(const Q& q) {
+  Q c = q;
+  c.canonicalize();
+  return c.get_str();
+}
+
+std::string str(const Vec3& v) { return "(" + str(v[0]) + ", " + str(v[1]) + ", " + str(v[2]) + ")"; }
+
+// ---------------------------------------------------------------- plane geometry
+
+namespace {
+
+Vec2 sub(const Vec2& a, const Vec2& b) { return {a.x - b.x, a.y - b.y}; }
+Q dot(const Vec2& a, const Vec2& b) { return a.x * b.x + a.y * b.y; }
+Q cross(const Vec2& a, const Vec2& b) { return a.x * b.y - a.y * b.x; }
+bool same(const Vec2& a, const Vec2& b) { return a.x == b.x && a.y == b.y; }
+Vec2 perp(const Vec2& v) { return {-v.y, v.x}; }    // +90 degrees
+Vec2 perp_cw(const Vec2& v) { return {v.y, -v.x}; } // -90 degrees
+int orient(const Vec2& a, const Vec2& b, const Vec2& c) { return sgn(cross(sub(b, a), sub(c, a))); }
+
+// c on the closed segment [a, b], given that a, b, c are collinear.
+bool within(const Vec2& a, const Vec2& b, const Vec2& c) { return sgn(dot(sub(c, a), sub(c, b))) <= 0; }
+
+bool segments_meet(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  return (o1 == 0 && within(a, b, c)) || (o2 == 0 && within(a, b, d)) || (o3 == 0 && within(c, d, a)) ||
+         (o4 == 0 && within(c, d, b));
+}
+
+// Twice the signed area.
+Q area2(const std::vector<Vec2>& v) {
+  Q s = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) s += cross(v[i], v[(i + 1) % v.size()]);
+  return s;
+}
+
+// At least 3 distinct vertices, nonzero area, no two edges meeting except adjacent ones
+// at their shared vertex (an edge may not fold back onto the previous one).
+void check_polygon(const std::vector<Vec2>& v, const std::string& path) {
+  const std::size_t n = v.size();
+  if (n < 3) malformed(path + ": a polygon needs at least 3 vertices");
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (same(v[i], v[j]))
+        malformed(path + ": vertices " + std::to_string(i) + " and " + std::to_string(j) + " coincide");
+  if (sgn(area2(v)) == 0) malformed(path + ": the polygon has zero area");
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 &a = v[i], &b = v[(i + 1) % n], &c = v[(i + 2) % n];
+    if (orient(a, b, c) == 0 && sgn(dot(sub(b, a), sub(c, b))) < 0)
+      malformed(path + ": the polygon folds back at vertex " + std::to_string((i + 1) % n));
+    for (std::size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // adjacent through vertex 0
+      if (segments_meet(a, b, v[j], v[(j + 1) % n]))
+        malformed(path + ": edges " + std::to_string(i) + " and " + std::to_string(j) + " intersect");
+    }
+  }
+}
+
+// c strictly inside conv(s): no line through c has all of s on one closed side. If such a
+// line exists it can be turned about c until it passes through some s_i != c.
+bool strictly_inside_hull(const std::vector<Vec2>& s, const Vec2& c) {
+  bool any = false;
+  for (const Vec2& si : s) {
+    if (same(si, c)) continue;
+    any = true;
+    bool left = false, right = false;
+    for (const Vec2& sj : s) {
+      const int o = orient(c, si, sj);
+      left = left || o > 0;
+      right = right || o < 0;
+    }
+    if (!left || !right) return false;
+  }
+  return any;
+}
+
+// ---------------------------------------------------------------- case reading
+
+std::string at(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+std::string at(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+void expect(const Json& j, Json::Type t, const std::string& path) {
+  if (j.type != t) malformed(path + ": expected " + describe(t) + ", got " + describe(j.type));
+}
+
+void only_keys(const Json& obj, const std::string& path, const std::set<std::string>& allowed) {
+  for (const auto& m : obj.members)
+    if (!allowed.count(m.first)) malformed(at(path, m.first) + ": unknown field");
+}
+
+const Json& required(const Json& obj, const std::string& key, const std::string& path) {
+  const Json* j = obj.find(key);
+  if (!j) malformed(at(path, key) + ": required field is missing");
+  return *j;
+}
+
+// A case number: a JSON number or a string holding a rational.
+Q number(const Json& j, const std::string& path) {
+  if (j.type != Json::Type::kNumber && j.type != Json::Type::kString)
+    malformed(path + ": expected a number, got " + describe(j.type));
+  Q q;
+  if (!parse_rational(j.text, &q)) malformed(path + ": '" + j.text + "' is not an exact rational");
+  return q;
+}
+
+Vec2 point(const Json& j, const std::string& path) {
+  expect(j, Json::Type::kArray, path);
+  if (j.items.size() != 2) malformed(path + ": expected a point [x, y]");
+  return {number(j.items[0], at(path, 0)), number(j.items[1], at(path, 1))};
+}
+
+std::vector<Vec2> points(const Json& j, const std::string& path) {
+  expect(j, Json::Type::kArray, path);
+  std::vector<Vec2> out;
+  for (std::size_t i = 0; i < j.items.size(); ++i) out.push_back(point(j.items[i], at(path, i)));
+  return out;
+}
+
+std::string text(const Json& j, const std::string& path) {
+  expect(j, Json::Type::kString, path);
+  return j.text;
+}
+
+CaseContact read_contact(const Json& j, const std::string& path, std::size_t n_vertices) {
+  expect(j, Json::Type::kObject, path);
+  CaseContact c;
+  c.id = text(required(j, "id", path), at(path, "id"));
+  if (c.id.empty()) malformed(at(path, "id") + ": the id must not be empty");
+  const std::string type = text(required(j, "type", path), at(path, "type"));
+  if (type == "point") {
+    only_keys(j, path, {"id", "type", "at", "normal"});
+    c.kind = CaseContact::Kind::kPoint;
+    c.p = point(required(j, "at", path), at(path, "at"));
+    if (const Json* n = j.find("normal")) {
+      c.has_normal = true;
+      c.q = point(*n, at(path, "normal"));
+      if (sgn(c.q.x) == 0 && sgn(c.q.y) == 0) malformed(at(path, "normal") + ": the normal must be nonzero");
+    }
+    return c;
+  }
+  if (type != "line") malformed(at(path, "type") + ": expected \"line\" or \"point\"");
+  only_keys(j, path, {"id", "type", "edge", "from", "to"});
+  if (const Json* e = j.find("edge")) {
+    if (j.find("from") || j.find("to")) malformed(path + ": give either \"edge\" or \"from\"/\"to\"");
+    const Q q = number(*e, at(path, "edge"));
+    if (q.get_den() != 1 || sgn(q) < 0 || q >= Q(static_cast<long>(n_vertices)))
+      malformed(at(path, "edge") + ": not an edge index 0.." + std::to_string(n_vertices - 1));
+    c.kind = CaseContact::Kind::kEdge;
+    c.edge = q.get_num().get_si();
+    return c;
+  }
+  c.kind = CaseContact::Kind::kSegment;
+  c.p = point(required(j, "from", path), at(path, "from"));
+  c.q = point(required(j, "to", path), at(path, "to"));
+  if (same(c.p, c.q)) malformed(path + ": the contact has zero length");
+  return c;
+}
+
+std::string hex(const std::string& bytes) {
+  static const char* digits = "0123456789abcdef";
+  std::string out;
+  for (unsigned char b : bytes) {
+    out += digits[b >> 4];
+    out += digits[b & 0xF];
+  }
+  return out;
+}
+
+void append_points(std::string& out, const std::vector<Vec2>& pts) {
+  out += std::to_string(pts.size());
+  for (const Vec2& p : pts) out += " " + str(p.x) + " " + str(p.y);
+}
+
+}  // namespace
+
+const CaseContact* Case::find(const std::string& id) const {
+  for (const CaseContact& c : contacts)
+    if (c.id == id) return &c;
+  return nullptr;
+}
+
+Case read_case(const Json& root) {
+  expect(root, Json::Type::kObject, "(case)");
+  only_keys(root, "", {"name", "comment", "slider", "mu", "contacts", "expected"});
+  Case c;
+  c.name = text(required(root, "name", ""), "name");
+  if (c.name.empty()) malformed("name: the name must not be empty");
+  if (const Json* comment = root.find("comment")) text(*comment, "comment");
+
+  const Json& slider = required(root, "slider", "");
+  expect(slider, Json::Type::kObject, "slider");
+  only_keys(slider, "slider", {"vertices", "center_of_friction", "support"});
+  c.vertices = points(required(slider, "vertices", "slider"), "slider.vertices");
+  check_polygon(c.vertices, "slider.vertices");
+  if (const Json* cof = slider.find("center_of_friction")) c.cof_given = point(*cof, "slider.center_of_friction");
+  if (const Json* sup = slider.find("support")) {
+    expect(*sup, Json::Type::kObject, "slider.support");
+    only_keys(*sup, "slider.support", {"polygon", "points"});
+    const Json* poly = sup->find("polygon");
+    const Json* pts = sup->find("points");
+    if ((poly != nullptr) == (pts != nullptr))
+      malformed("slider.support: give exactly one of \"polygon\" or \"points\"");
+    c.support_kind = poly ? Case::Support::kPolygon : Case::Support::kPoints;
+    const std::string path = poly ? "slider.support.polygon" : "slider.support.points";
+    c.support_given = points(poly ? *poly : *pts, path);
+    if (poly) check_polygon(c.support_given, path);
+    if (c.support_given.empty()) malformed(path + ": at least one support point is required");
+  }
+
+  c.mu = number(required(root, "mu", ""), "mu");
+  if (sgn(c.mu) < 0) malformed("mu: the friction coefficient must be >= 0");
+
+  const Json& contacts = required(root, "contacts", "");
+  expect(contacts, Json::Type::kArray, "contacts");
+  if (contacts.items.empty()) malformed("contacts: at least one contact is required");
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < contacts.items.size(); ++i) {
+    c.contacts.push_back(read_contact(contacts.items[i], at("contacts", i), c.vertices.size()));
+    if (!ids.insert(c.contacts.back().id).second)
+      malformed(at(at("contacts", i), "id") + ": duplicate contact id \"" + c.contacts.back().id + "\"");
+  }
+
+  // COF: given, or the area centroid sum((p_i + p_{i+1}) cross(p_i, p_{i+1})) / (3 sum cross).
+  if (c.cof_given) {
+    c.cof = *c.cof_given;
+  } else {
+    Q sx = 0, sy = 0;
+    const std::size_t n = c.vertices.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 &p = c.vertices[i], &q = c.vertices[(i + 1) % n];
+      const Q k = cross(p, q);
+      sx += (p.x + q.x) * k;
+      sy += (p.y + q.y) * k;
+    }
+    const Q den = 3 * area2(c.vertices);
+    c.cof = {sx / den, sy / den};
+  }
+  const std::vector<Vec2>& sup = c.support_kind == Case::Support::kDefault ? c.vertices : c.support_given;
+  if (!strictly_inside_hull(sup, c.cof))
+    malformed("slider: the center of friction is not strictly inside the convex hull of the support");
+  c.r2 = 0;
+  for (const Vec2& s : sup) {
+    c.support.push_back(sub(s, c.cof));
+    const Q d2 = dot(c.support.back(), c.support.back());
+    if (d2 > c.r2) c.r2 = d2;
+  }
+  return c;
+}
+
+std::string canonical_text(const Case& c) {
+  std::string out = "pushcert-case-v1\n";
+  out += "name " + hex(c.name) + "\n";
+  out += "mu " + str(c.mu) + "\n";
+  out += "vertices ";
+  append_points(out, c.vertices);
+  out += "\n";
+  out += c.cof_given ? "cof " + str(c.cof_given->x) + " " + str(c.cof_given->y) + "\n" : "cof default\n";
+  if (c.support_kind == Case::Support::kDefault) {
+    out += "support default\n";
+  } else {
+    out += c.support_kind == Case::Support::kPolygon ? "support polygon " : "support points ";
+    append_points(out, c.support_given);
+    out += "\n";
+  }
+  for (const CaseContact& k : c.contacts) {
+    out += "contact " + hex(k.id);
+    switch (k.kind) {
+      case CaseContact::Kind::kEdge: out += " line edge " + std::to_string(k.edge); break;
+      case CaseContact::Kind::kSegment:
+        out += " line segment " + str(k.p.x) + " " + str(k.p.y) + " " + str(k.q.x) + " " + str(k.q.y);
+        break;
+      case CaseContact::Kind::kPoint:
+        out += " point " + str(k.p.x) + " " + str(k.p.y);
+        if (k.has_normal) out += " normal " + str(k.q.x) + " " + str(k.q.y);
+        break;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------- Stable's half-spaces
+
+const std::array<const char*, 8> kLabels = {
+    "friction_right.low", "friction_right.high", "friction_left.low",   "friction_left.high",
+    "endpoint_a.tip_line", "endpoint_a.bisector", "endpoint_b.tip_line", "endpoint_b.bisector"};
+
+Vec3 primitive(const Vec3& v) {
+  mpz_class l = 1, g = 0;
+  for (const Q& c : v) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), c.get_den_mpz_t());
+  Vec3 out;
+  for (int k = 0; k < 3; ++k) {
+    out[k] = v[k] * Q(l);  // integers now
+    mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), out[k].get_num_mpz_t());
+  }
+  if (g == 0) return out;  // the zero vector
+  for (Q& c : out) c /= Q(g);
+  return out;
+}
+
+LineGeometry line_geometry(const Case& c, const CaseContact& k) {
+  const std::size_t n = c.vertices.size();
+  Vec2 p, q;
+  if (k.kind == CaseContact::Kind::kEdge) {
+    p = c.vertices[static_cast<std::size_t>(k.edge)];
+    q = c.vertices[(static_cast<std::size_t>(k.edge) + 1) % n];
+  } else {
+    p = k.p;
+    q = k.q;
+  }
+  // The hull side: all vertices on one closed side of the line; the inward normal
+  // n = perp(q - p) points to that side (swap p and q if needed).
+  bool pos = false, neg = false;
+  for (const Vec2& v : c.vertices) {
+    const int s = sgn(dot(sub(v, p), perp(sub(q, p))));
+    pos = pos || s > 0;
+    neg = neg || s < 0;
+  }
+  if (pos && neg) refuted("contact \"" + k.id + "\" is not on the convex hull of the slider (vertices on both sides)");
+  if (neg) std::swap(p, q);
+  // The segment must lie within the hull edge: between the extreme vertices on its line.
+  const Vec2 u = sub(q, p);
+  bool first = true;
+  Q tmin, tmax;
+  for (const Vec2& v : c.vertices) {
+    if (sgn(dot(sub(v, p), perp(u))) != 0) continue;
+    const Q t = dot(sub(v, p), u);
+    if (first || t < tmin) tmin = t;
+    if (first || t > tmax) tmax = t;
+    first = false;
+  }
+  if (first || sgn(tmin) > 0 || tmax < dot(u, u))
+    refuted("contact \"" + k.id + "\" does not lie within an edge of the convex hull of the slider");
+
+  LineGeometry g;
+  g.a = sub(p, c.cof);
+  g.b = sub(q, c.cof);
+  g.n = perp(sub(g.b, g.a));
+  const Vec2 t = perp_cw(g.n);
+  const Vec2 dr = {g.n.x + c.mu * t.x, g.n.y + c.mu * t.y};
+  const Vec2 dl = {g.n.x - c.mu * t.x, g.n.y - c.mu * t.y};
+  auto friction = [&](const char* source, const Vec2& d, bool ccw_low) {
+    Band b{source, d, dot(d, c.support[0]), dot(d, c.support[0]), ccw_low};
+    for (const Vec2& s : c.support) {
+      const Q x = dot(d, s);
+      if (x < b.low) b.low = x;
+      if (x > b.high) b.high = x;
+    }
+    return b;
+  };
+  g.bands[0] = friction("friction_right", dr, true);
+  g.bands[1] = friction("friction_left", dl, false);
+  g.bands[2] = Band{"endpoint_a", g.a, -c.r2, dot(g.a, g.a) / 2, false};
+  g.bands[3] = Band{"endpoint_b", g.b, -c.r2, dot(g.b, g.b) / 2, true};
+  // Band (d, low, high): ccw side low gives low*w - psi_d(v) >= 0 and high*w - psi_d(v) >= 0,
+  // ccw side high the negatives; psi_d(v) = d.y*vx - d.x*vy.
+  for (int i = 0; i < 4; ++i) {
+    const Band& b = g.bands[i];
+    const Q s = b.ccw_low ? 1 : -1;
+    g.halfspaces[2 * i] = primitive({Q(-s * b.d.y), Q(s * b.d.x), Q(s * b.low)});
+    g.halfspaces[2 * i + 1] = primitive({Q(-s * b.d.y), Q(s * b.d.x), Q(s * b.high)});
+  }
+  return g;
+}
+
+}  // namespace check

@@ -1,0 +1,476 @@
+// pushcert-check CERT.json CASE.json: the independent certificate checker
+// (docs/certificates.md). It reads the case with GMP rationals, recomputes the canonical
+// case text, its SHA-256 and the eight band half-spaces of Stable for each contact of the
+// certificate's set, and checks every witness with exact arithmetic. It shares no code
+// with the pushcert libraries.
+//
+// Exit codes: 0 all claims established, 1 bad usage, 2 malformed, 3 refuted, 4 wrong case.
+// Order: both files are parsed (2), then the fingerprint is compared (4), then the rest of
+// the certificate's form is read (2), then the witnesses are checked (3).
+//
+// Debugging hooks: --sha256 FILE, --canonical CASE.json, --fingerprint CASE.json,
+// --halfspaces CASE.json (bands and the eight primitive half-spaces of every line contact).
+
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "case.h"
+#include "json.h"
+#include "sha256.h"
+
+namespace check {
+namespace {
+
+// ---------------------------------------------------------------- vectors
+
+Q dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {Q(a[1] * b[2] - a[2] * b[1]), Q(a[2] * b[0] - a[0] * b[2]), Q(a[0] * b[1] - a[1] * b[0])};
+}
+Vec3 neg(const Vec3& a) { return {Q(-a[0]), Q(-a[1]), Q(-a[2])}; }
+bool is_zero(const Vec3& a) { return sgn(a[0]) == 0 && sgn(a[1]) == 0 && sgn(a[2]) == 0; }
+bool equal(const Vec3& a, const Vec3& b) { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2]; }
+
+// ---------------------------------------------------------------- the certificate's form
+
+struct Direction {
+  std::string path, contact;
+  Vec3 v;
+};
+
+struct Bound {
+  std::string path, contact;
+  Vec3 normal;
+  std::array<Q, 8> multipliers;  // by kLabels index; unlisted labels are 0
+};
+
+struct Witness {
+  std::string section, kind;
+  std::vector<Direction> directions;  // "pair": v1, v2; "opposite_pairs": directions
+  std::vector<std::array<std::vector<Q>, 2>> pairs;  // plus, minus
+  std::vector<Vec3> normals;
+  Vec3 line;
+  std::vector<Bound> bounds;
+};
+
+struct Certificate {
+  std::vector<std::string> contacts;
+  bool small_time_accessible = false, accessible = false, controllable = false, stlc = false;
+  Witness controllability, stlc_witness;
+};
+
+std::string at(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+std::string at(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+const Json& field(const Json& obj, const std::string& key, const std::string& path) {
+  if (obj.type != Json::Type::kObject) malformed(path + ": expected an object, got " + describe(obj.type));
+  const Json* j = obj.find(key);
+  if (!j) malformed(at(path, key) + ": required field is missing");
+  return *j;
+}
+
+void only_keys(const Json& obj, const std::string& path, const std::set<std::string>& allowed) {
+  for (const auto& m : obj.members)
+    if (!allowed.count(m.first)) malformed(at(path, m.first) + ": unknown field");
+}
+
+const Json& typed(const Json& j, Json::Type t, const std::string& path) {
+  if (j.type != t) malformed(path + ": expected " + describe(t) + ", got " + describe(j.type));
+  return j;
+}
+
+std::string string_at(const Json& obj, const std::string& key, const std::string& path) {
+  return typed(field(obj, key, path), Json::Type::kString, at(path, key)).text;
+}
+
+// Certificate numbers are strings holding exact rationals.
+Q rational(const Json& j, const std::string& path) {
+  typed(j, Json::Type::kString, path);
+  Q q;
+  if (!parse_rational(j.text, &q)) malformed(path + ": '" + j.text + "' is not an exact rational");
+  return q;
+}
+
+Vec3 vec3(const Json& j, const std::string& path) {
+  typed(j, Json::Type::kArray, path);
+  if (j.items.size() != 3) malformed(path + ": expected 3 numbers");
+  return {rational(j.items[0], at(path, 0)), rational(j.items[1], at(path, 1)), rational(j.items[2], at(path, 2))};
+}
+
+Direction direction(const Json& j, const std::string& path) {
+  typed(j, Json::Type::kObject, path);
+  only_keys(j, path, {"contact", "v"});
+  return {path, string_at(j, "contact", path), vec3(field(j, "v", path), at(path, "v"))};
+}
+
+std::vector<Bound> bounds(const Json& w, const std::string& path) {
+  const std::string bpath = at(path, "bounds");
+  const Json& arr = typed(field(w, "bounds", path), Json::Type::kArray, bpath);
+  std::vector<Bound> out;
+  for (std::size_t i = 0; i < arr.items.size(); ++i) {
+    const std::string p = at(bpath, i);
+    const Json& b = typed(arr.items[i], Json::Type::kObject, p);
+    only_keys(b, p, {"contact", "normal", "multipliers"});
+    Bound bound{p, string_at(b, "contact", p), vec3(field(b, "normal", p), at(p, "normal")), {}};
+    const std::string mpath = at(p, "multipliers");
+    for (const auto& m : typed(field(b, "multipliers", p), Json::Type::kObject, mpath).members) {
+      std::size_t k = 0;
+      while (k < kLabels.size() && m.first != kLabels[k]) ++k;
+      if (k == kLabels.size()) malformed(at(mpath, m.first) + ": unknown half-space label");
+      bound.multipliers[k] = rational(m.second, at(mpath, m.first));
+    }
+    out.push_back(bound);
+  }
+  return out;
+}
+
+std::vector<Vec3> normals(const Json& w, const std::string& path, std::size_t count) {
+  const std::string npath = at(path, "normals");
+  const Json& arr = typed(field(w, "normals", path), Json::Type::kArray, npath);
+  if (arr.items.size() != count) malformed(npath + ": expected " + std::to_string(count) + " normals");
+  std::vector<Vec3> out;
+  for (std::size_t i = 0; i < count; ++i) out.push_back(vec3(arr.items[i], at(npath, i)));
+  return out;
+}
+
+void reason(const Json& w, const std::string& path, const std::set<std::string>& allowed) {
+  if (!allowed.count(string_at(w, "reason", path))) malformed(at(path, "reason") + ": unknown reason");
+}
+
+Witness witness(const Json& root, const std::string& section) {
+  const Json& w = typed(field(root, section, ""), Json::Type::kObject, section);
+  Witness out;
+  out.section = section;
+  out.kind = string_at(w, "kind", section);
+  const std::string& k = out.kind;
+  if (section == "controllability" && k == "pair") {
+    only_keys(w, section, {"kind", "v1", "v2"});
+    out.directions.push_back(direction(field(w, "v1", section), at(section, "v1")));
+    out.directions.push_back(direction(field(w, "v2", section), at(section, "v2")));
+  } else if (section == "controllability" && k == "translations_only") {
+    only_keys(w, section, {"kind", "reason", "bounds"});
+    reason(w, section, {"empty", "translations_only"});
+    out.bounds = bounds(w, section);
+  } else if (section == "controllability" && k == "one_line") {
+    only_keys(w, section, {"kind", "reason", "line", "normals", "bounds"});
+    reason(w, section, {"empty", "one_direction", "one_antipodal_pair"});
+    // "line": [u] (an array holding the vector); the bare vector u is accepted too.
+    const Json& line = typed(field(w, "line", section), Json::Type::kArray, at(section, "line"));
+    if (line.items.size() == 1) out.line = vec3(line.items[0], at(at(section, "line"), 0));
+    else out.line = vec3(line, at(section, "line"));
+    out.normals = normals(w, section, 2);
+    out.bounds = bounds(w, section);
+  } else if (section == "stlc" && k == "opposite_pairs") {
+    only_keys(w, section, {"kind", "directions", "pairs"});
+    const std::string dpath = at(section, "directions");
+    const Json& dirs = typed(field(w, "directions", section), Json::Type::kArray, dpath);
+    if (dirs.items.empty() || dirs.items.size() > 4) malformed(dpath + ": expected 1 to 4 directions");
+    for (std::size_t i = 0; i < dirs.items.size(); ++i) out.directions.push_back(direction(dirs.items[i], at(dpath, i)));
+    const std::string ppath = at(section, "pairs");
+    const Json& pairs = typed(field(w, "pairs", section), Json::Type::kArray, ppath);
+    if (pairs.items.size() != 2) malformed(ppath + ": expected 2 pairs");
+    for (std::size_t i = 0; i < 2; ++i) {
+      const std::string p = at(ppath, i);
+      typed(pairs.items[i], Json::Type::kObject, p);
+      only_keys(pairs.items[i], p, {"plus", "minus"});
+      std::array<std::vector<Q>, 2> pm;
+      for (int s = 0; s < 2; ++s) {
+        const char* key = s == 0 ? "plus" : "minus";
+        const Json& coef = typed(field(pairs.items[i], key, p), Json::Type::kArray, at(p, key));
+        if (coef.items.size() != dirs.items.size())
+          malformed(at(p, key) + ": expected one coefficient per direction (" + std::to_string(dirs.items.size()) + ")");
+        for (std::size_t j = 0; j < coef.items.size(); ++j) pm[s].push_back(rational(coef.items[j], at(at(p, key), j)));
+      }
+      out.pairs.push_back(pm);
+    }
+  } else if (section == "stlc" && (k == "two_normals" || k == "one_sense")) {
+    only_keys(w, section, {"kind", "normals", "bounds"});
+    out.normals = normals(w, section, k == "two_normals" ? 2 : 1);
+    out.bounds = bounds(w, section);
+  } else {
+    malformed(at(section, "kind") + ": unknown witness kind \"" + k + "\"");
+  }
+  return out;
+}
+
+bool claim(const Json& claims, const char* key) {
+  return typed(field(claims, key, "claims"), Json::Type::kBool, at("claims", key)).boolean;
+}
+
+// Everything but "format" and "case_fingerprint", which main reads first.
+Certificate read_certificate(const Json& root) {
+  only_keys(root, "", {"format", "case", "case_fingerprint", "contacts", "claims", "controllability", "stlc"});
+  Certificate c;
+  const Json& contacts = typed(field(root, "contacts", ""), Json::Type::kArray, "contacts");
+  if (contacts.items.empty()) malformed("contacts: the contact set must not be empty");
+  for (std::size_t i = 0; i < contacts.items.size(); ++i)
+    c.contacts.push_back(typed(contacts.items[i], Json::Type::kString, at("contacts", i)).text);
+  const Json& claims = typed(field(root, "claims", ""), Json::Type::kObject, "claims");
+  only_keys(claims, "claims", {"small_time_accessible", "accessible", "controllable", "stlc"});
+  c.small_time_accessible = claim(claims, "small_time_accessible");
+  c.accessible = claim(claims, "accessible");
+  c.controllable = claim(claims, "controllable");
+  c.stlc = claim(claims, "stlc");
+  c.controllability = witness(root, "controllability");
+  c.stlc_witness = witness(root, "stlc");
+  return c;
+}
+
+// ---------------------------------------------------------------- the checks
+
+class Verifier {
+ public:
+  Verifier(const Case& c, const Certificate& cert) : case_(c), cert_(cert) {}
+
+  void run() {
+    contact_set();
+    if (!(cert_.small_time_accessible == cert_.accessible && cert_.accessible == cert_.controllable))
+      refuted("claims: small_time_accessible, accessible and controllable must agree (Props. 1 and 2)");
+    if (cert_.stlc && !cert_.controllable) refuted("claims: stlc true with controllable false (STLC implies controllability)");
+    controllability(cert_.controllability);
+    stlc(cert_.stlc_witness);
+  }
+
+ private:
+  const Case& case_;
+  const Certificate& cert_;
+  std::map<std::string, LineGeometry> geometry_;  // the contacts of the set
+
+  // The set: known line contacts of the case, each once, in case order.
+  void contact_set() {
+    std::size_t last = 0;
+    for (std::size_t i = 0; i < cert_.contacts.size(); ++i) {
+      const std::string& id = cert_.contacts[i];
+      const std::string where = "contacts[" + std::to_string(i) + "]: ";
+      const CaseContact* k = case_.find(id);
+      if (!k) refuted(where + "the case has no contact \"" + id + "\"");
+      if (!k->is_line()) refuted(where + "\"" + id + "\" is a point contact; the set holds line contacts only");
+      if (geometry_.count(id)) refuted(where + "\"" + id + "\" is listed twice");
+      const std::size_t pos = static_cast<std::size_t>(k - case_.contacts.data());
+      if (i > 0 && pos < last) refuted(where + "\"" + id + "\" is not in case order");
+      last = pos;
+      geometry_.emplace(id, line_geometry(case_, *k));
+    }
+  }
+
+  const LineGeometry& of(const std::string& section, const std::string& path, const std::string& id) const {
+    const auto it = geometry_.find(id);
+    if (it == geometry_.end()) refuted(section + ": " + path + ": contact \"" + id + "\" is not in the certificate's set");
+    return it->second;
+  }
+
+  // v nonzero and in Stable(contact): a . v >= 0 for all eight band half-spaces.
+  void direction(const std::string& section, const Direction& d) const {
+    const LineGeometry& g = of(section, d.path, d.contact);
+    if (is_zero(d.v)) refuted(section + ": " + d.path + ": the direction is zero");
+    for (std::size_t k = 0; k < 8; ++k)
+      if (sgn(dot(g.halfspaces[k], d.v)) < 0)
+        refuted(section + ": " + d.path + ": " + str(d.v) + " violates " + kLabels[k] + " " + str(g.halfspaces[k]) +
+                " of Stable(" + d.contact + ")");
+  }
+
+  // Farkas: normal = sum multiplier_k * a_k, multipliers >= 0, a_k primitive.
+  void bound(const std::string& section, const Bound& b) const {
+    const LineGeometry& g = of(section, b.path, b.contact);
+    Vec3 sum = {Q(0), Q(0), Q(0)};
+    for (std::size_t k = 0; k < 8; ++k) {
+      if (sgn(b.multipliers[k]) < 0) refuted(section + ": " + b.path + ".multipliers." + kLabels[k] + " is negative");
+      for (int i = 0; i < 3; ++i) sum[i] += b.multipliers[k] * g.halfspaces[k][i];
+    }
+    if (!equal(sum, b.normal))
+      refuted(section + ": " + b.path + ": the multipliers give " + str(sum) + ", not the normal " + str(b.normal));
+  }
+
+  // Every bound valid, and one with normal n for every contact of the set.
+  void require_bounds(const Witness& w, const std::vector<Vec3>& required) const {
+    for (const Bound& b : w.bounds) bound(w.section, b);
+    for (const std::string& id : cert_.contacts)
+      for (const Vec3& n : required) {
+        bool found = false;
+        for (const Bound& b : w.bounds) found = found || (b.contact == id && equal(b.normal, n));
+        if (!found) refuted(w.section + ": no bound with normal " + str(n) + " for contact \"" + id + "\"");
+      }
+  }
+
+  void controllability(const Witness& w) const {
+    const std::string& s = w.section;
+    const bool proves_true = w.kind == "pair";
+    if (proves_true != cert_.controllable)
+      refuted(s + ": a \"" + w.kind + "\" witness proves the opposite of the claim controllable = " +
+              (cert_.controllable ? "true" : "false"));
+    if (w.kind == "pair") {
+      for (const Direction& d : w.directions) direction(s, d);
+      const Vec3 &v1 = w.directions[0].v, &v2 = w.directions[1].v;
+      if (sgn(v1[2]) == 0 && sgn(v2[2]) == 0) refuted(s + ": v1 and v2 are both translations (w = 0)");
+      if (is_zero(cross(v1, v2))) refuted(s + ": v1 x v2 = 0 (the same or opposite directions)");
+    } else if (w.kind == "translations_only") {
+      require_bounds(w, {{Q(0), Q(0), Q(1)}, {Q(0), Q(0), Q(-1)}});
+    } else {  // one_line
+      const Vec3 &n1 = w.normals[0], &n2 = w.normals[1];
+      if (is_zero(w.line)) refuted(s + ": line: the vector u is zero");
+      if (sgn(dot(n1, w.line)) != 0 || sgn(dot(n2, w.line)) != 0) refuted(s + ": the normals are not orthogonal to u");
+      if (is_zero(cross(n1, n2))) refuted(s + ": normals: n1 x n2 = 0");
+      require_bounds(w, {n1, neg(n1), n2, neg(n2)});
+    }
+  }
+
+  void stlc(const Witness& w) const {
+    const std::string& s = w.section;
+    const bool proves_true = w.kind == "opposite_pairs";
+    if (proves_true != cert_.stlc)
+      refuted(s + ": a \"" + w.kind + "\" witness proves the opposite of the claim stlc = " + (cert_.stlc ? "true" : "false"));
+    if (w.kind == "opposite_pairs") {
+      for (const Direction& d : w.directions) direction(s, d);
+      std::array<Vec3, 2> p;
+      for (std::size_t i = 0; i < 2; ++i) {
+        const std::string where = s + ": pairs[" + std::to_string(i) + "]";
+        std::array<Vec3, 2> sums = {Vec3{Q(0), Q(0), Q(0)}, Vec3{Q(0), Q(0), Q(0)}};
+        for (int pm = 0; pm < 2; ++pm)
+          for (std::size_t j = 0; j < w.directions.size(); ++j) {
+            const Q& c = w.pairs[i][pm][j];
+            if (sgn(c) < 0) refuted(where + (pm ? ".minus[" : ".plus[") + std::to_string(j) + "] is negative");
+            for (int k = 0; k < 3; ++k) sums[pm][k] += c * w.directions[j].v[k];
+          }
+        p[i] = sums[0];
+        if (is_zero(p[i])) refuted(where + ".plus sums to zero");
+        if (!equal(sums[1], neg(p[i]))) refuted(where + ".minus does not sum to -p (" + str(sums[1]) + " vs p = " + str(p[i]) + ")");
+      }
+      if (is_zero(cross(p[0], p[1]))) refuted(s + ": the vectors of the two pairs are dependent (p x q = 0)");
+      if (sgn(p[0][2]) == 0 && sgn(p[1][2]) == 0)
+        refuted(s + ": neither pair rotates (w = 0): the plane is w = 0");
+    } else if (w.kind == "two_normals") {
+      if (is_zero(cross(w.normals[0], w.normals[1]))) refuted(s + ": normals: n x m = 0");
+      require_bounds(w, w.normals);
+    } else {  // one_sense
+      const Vec3& n = w.normals[0];
+      if (!(sgn(n[0]) == 0 && sgn(n[1]) == 0 && (n[2] == 1 || n[2] == -1)))
+        refuted(s + ": normals[0] must be (0, 0, 1) or (0, 0, -1)");
+      require_bounds(w, w.normals);
+    }
+  }
+};
+
+// ---------------------------------------------------------------- files and the command
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Failure(kMalformed, "malformed: " + path + ": cannot open the file");
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  if (in.bad()) throw Failure(kMalformed, "malformed: " + path + ": cannot read the file");
+  return buf.str();
+}
+
+// Runs f; a malformed-input failure gets the file name after "malformed: ".
+template <class F>
+auto in_file(const std::string& file, F f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const JsonError& e) {
+    throw Failure(kMalformed, "malformed: " + file + ": invalid JSON: " + e.what());
+  } catch (const Failure& e) {
+    const std::string m = e.what(), prefix = "malformed: ";
+    if (e.code != kMalformed || m.compare(0, prefix.size(), prefix) != 0) throw;
+    throw Failure(kMalformed, prefix + file + ": " + m.substr(prefix.size()));
+  }
+}
+
+Case load_case(const std::string& path) {
+  const std::string text = slurp(path);
+  return in_file(path, [&] { return read_case(parse_json(text)); });
+}
+
+int check(const std::string& cert_path, const std::string& case_path) {
+  const std::string cert_text = slurp(cert_path);
+  const Json root = in_file(cert_path, [&] { return parse_json(cert_text); });
+  const Case c = load_case(case_path);
+  const std::string fingerprint = in_file(cert_path, [&] {
+    typed(root, Json::Type::kObject, "(certificate)");
+    if (string_at(root, "format", "") != "pushcert-certificate-v1")
+      malformed("format: expected \"pushcert-certificate-v1\"");
+    return string_at(root, "case_fingerprint", "");
+  });
+  const std::string expected = sha256_hex(canonical_text(c));
+  if (fingerprint != expected)
+    throw Failure(kWrongCase, "wrong case: the certificate's case_fingerprint " + fingerprint + " is not " + expected +
+                                  ", the fingerprint of " + case_path);
+  const std::string name = in_file(cert_path, [&] { return string_at(root, "case", ""); });
+  if (name != c.name)
+    throw Failure(kWrongCase, "wrong case: the certificate names case \"" + name + "\", " + case_path + " is \"" + c.name + "\"");
+  const Certificate cert = in_file(cert_path, [&] { return read_certificate(root); });
+  Verifier(c, cert).run();
+  std::string set;
+  for (const std::string& id : cert.contacts) set += (set.empty() ? "" : ",") + id;
+  std::cout << "pushcert-check: all 4 claims established for " << c.name << " {" << set << "}\n";
+  return kOk;
+}
+
+void print_halfspaces(const Case& c) {
+  for (const CaseContact& k : c.contacts) {
+    if (!k.is_line()) continue;
+    const LineGeometry g = line_geometry(c, k);
+    std::cout << "contact " << k.id << " a " << str(g.a.x) << " " << str(g.a.y) << " b " << str(g.b.x) << " "
+              << str(g.b.y) << " n " << str(g.n.x) << " " << str(g.n.y) << "\n";
+    for (const Band& b : g.bands)
+      std::cout << "band " << k.id << " " << b.source << " " << str(b.d.x) << " " << str(b.d.y) << " " << str(b.low)
+                << " " << str(b.high) << " " << (b.ccw_low ? "low" : "high") << "\n";
+    for (std::size_t i = 0; i < 8; ++i)
+      std::cout << "halfspace " << k.id << " " << kLabels[i] << " " << str(g.halfspaces[i][0]) << " "
+                << str(g.halfspaces[i][1]) << " " << str(g.halfspaces[i][2]) << "\n";
+  }
+}
+
+const char* kUsageText =
+    "usage: pushcert-check CERT.json CASE.json\n"
+    "       pushcert-check --canonical CASE.json | --fingerprint CASE.json | --halfspaces CASE.json\n"
+    "       pushcert-check --sha256 FILE\n"
+    "exit: 0 established, 1 bad usage, 2 malformed, 3 refuted, 4 wrong case\n";
+
+int run(int argc, char** argv) {
+  const std::string first = argc > 1 ? argv[1] : "";
+  if (argc == 2 && (first == "--help" || first == "-h")) {
+    std::cout << kUsageText;
+    return kOk;
+  }
+  if (argc == 3 && first == "--sha256") {
+    std::cout << sha256_hex(slurp(argv[2])) << "\n";
+    return kOk;
+  }
+  if (argc == 3 && (first == "--canonical" || first == "--fingerprint" || first == "--halfspaces")) {
+    const Case c = load_case(argv[2]);
+    if (first == "--canonical") std::cout << canonical_text(c);
+    if (first == "--fingerprint") std::cout << sha256_hex(canonical_text(c)) << "\n";
+    if (first == "--halfspaces") print_halfspaces(c);
+    return kOk;
+  }
+  if (argc != 3 || first.rfind("-", 0) == 0 || std::string(argv[2]).rfind("-", 0) == 0) {
+    std::cerr << kUsageText;
+    return kUsage;
+  }
+  return check(argv[1], argv[2]);
+}
+
+}  // namespace
+}  // namespace check
+
+int main(int argc, char** argv) {
+  try {
+    return check::run(argc, argv);
+  } catch (const check::Failure& f) {
+    std::cerr << "pushcert-check: " << f.what() << "\n";
+    return f.code;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "pushcert-check: malformed: out of memory while reading or checking\n";
+    return check::kMalformed;
+  } catch (const std::exception& e) {
+    std::cerr << "pushcert-check: malformed: cannot be checked: " << e.what() << "\n";
+    return check::kMalformed;
+  } catch (...) {
+    std::cerr << "pushcert-check: malformed: cannot be checked\n";
+    return check::kMalformed;
+  }
+}

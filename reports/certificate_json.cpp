@@ -1,0 +1,123 @@
+#include "reports/certificate_json.h"
+
+#include "reports/stable_json.h"
+
+namespace pushcert {
+
+using nlohmann::ordered_json;
+
+namespace {
+
+ordered_json direction_json(const Case& c, const SetDirection& d) {
+  return {{"contact", c.contacts[d.contact].id}, {"v", exact_json(d.v)}};
+}
+
+ordered_json bounds_json(const Case& c, const std::vector<ContactStable>& stable,
+                         const std::vector<ConeBound>& bounds) {
+  ordered_json out = ordered_json::array();
+  for (const ConeBound& b : bounds) {
+    ordered_json m = ordered_json::object();
+    const std::vector<StableConstraint>& cs = stable[b.contact].region->constraints;
+    for (std::size_t j = 0; j < cs.size(); ++j)
+      if (sign(b.multipliers[j]) != 0) m[cs[j].label()] = to_string(b.multipliers[j]);
+    out.push_back({{"contact", c.contacts[b.contact].id}, {"normal", exact_json(b.normal)}, {"multipliers", m}});
+  }
+  return out;
+}
+
+ordered_json coefficients_json(const std::vector<Rational>& x) {
+  ordered_json out = ordered_json::array();
+  for (const Rational& q : x) out.push_back(to_string(q));
+  return out;
+}
+
+ordered_json controllability_json(const Case& c, const std::vector<ContactStable>& stable,
+                                  const ControllabilityWitness& w) {
+  using K = ControllabilityWitness::Kind;
+  switch (w.kind) {
+    case K::kPair:
+      return {{"kind", "pair"}, {"v1", direction_json(c, w.v1)}, {"v2", direction_json(c, w.v2)}};
+    case K::kTranslationsOnly:
+      return {{"kind", "translations_only"}, {"reason", w.reason}, {"bounds", bounds_json(c, stable, w.bounds)}};
+    case K::kOneLine: {
+      ordered_json normals = ordered_json::array();
+      for (const Vec3& n : w.normals) normals.push_back(exact_json(n));
+      return {{"kind", "one_line"}, {"reason", w.reason}, {"line", exact_json(w.line)},
+              {"normals", normals}, {"bounds", bounds_json(c, stable, w.bounds)}};
+    }
+  }
+  return {};
+}
+
+ordered_json stlc_json(const Case& c, const std::vector<ContactStable>& stable, const StlcWitness& w) {
+  using K = StlcWitness::Kind;
+  if (w.kind == K::kOppositePairs) {
+    ordered_json dirs = ordered_json::array(), pairs = ordered_json::array();
+    for (const SetDirection& d : w.directions) dirs.push_back(direction_json(c, d));
+    for (const StlcWitness::Pair& p : w.pairs)
+      pairs.push_back({{"plus", coefficients_json(p.plus)}, {"minus", coefficients_json(p.minus)}});
+    return {{"kind", "opposite_pairs"}, {"directions", dirs}, {"pairs", pairs}};
+  }
+  ordered_json normals = ordered_json::array();
+  for (const Vec3& n : w.normals) normals.push_back(exact_json(n));
+  return {{"kind", w.kind == K::kTwoNormals ? "two_normals" : "one_sense"},
+          {"normals", normals},
+          {"bounds", bounds_json(c, stable, w.bounds)}};
+}
+
+ordered_json ids_json(const Case& c, const std::vector<std::size_t>& contacts) {
+  ordered_json ids = ordered_json::array();
+  for (std::size_t i : contacts) ids.push_back(c.contacts[i].id);
+  return ids;
+}
+
+}  // namespace
+
+ordered_json certificate_json(const Case& c, const std::vector<ContactStable>& stable, const SetVerdicts& v) {
+  return {{"format", "pushcert-certificate-v1"},
+          {"case", c.name},
+          {"case_fingerprint", c.fingerprint},
+          {"contacts", ids_json(c, v.contacts)},
+          {"claims",
+           {{"small_time_accessible", v.controllable},
+            {"accessible", v.controllable},
+            {"controllable", v.controllable},
+            {"stlc", v.stlc}}},
+          {"controllability", controllability_json(c, stable, v.controllability)},
+          {"stlc", stlc_json(c, stable, v.stlc_witness)}};
+}
+
+ordered_json set_verdicts_json(const Case& c, const std::vector<ContactStable>& stable, const SetVerdicts& v) {
+  return {{"contacts", ids_json(c, v.contacts)},
+          {"small_time_accessible", v.controllable},
+          {"controllable", v.controllable},
+          {"stlc", v.stlc},
+          {"theorems",
+           {{"theorem5", {{"holds", !v.theorems.theorem5_contacts.empty()},
+                          {"contacts", ids_json(c, v.theorems.theorem5_contacts)}}},
+            {"theorem7", {{"holds", v.theorems.theorem7}}}}},
+          {"certificate", certificate_json(c, stable, v)}};
+}
+
+ordered_json theorem6_json(const Case& c) {
+  ordered_json edges = ordered_json::array();
+  const std::vector<Vec2>& h = c.slider.hull();
+  for (std::size_t i : theorem6_edges(c.slider, c.mu))
+    edges.push_back({{"from", exact_json(h[i])}, {"to", exact_json(h[(i + 1) % h.size()])}});
+  return {{"qualifying_hull_edges", edges}, {"hull_edges", h.size()}};
+}
+
+std::string set_label(const Case& c, const std::vector<std::size_t>& contacts) {
+  std::string label;
+  for (std::size_t i : contacts) {
+    if (!label.empty()) label += "+";
+    for (char ch : c.contacts[i].id) {
+      const bool ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
+                      ch == '_' || ch == '-';
+      label += ok ? ch : '_';
+    }
+  }
+  return label;
+}
+
+}  // namespace pushcert

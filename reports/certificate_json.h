@@ -1,0 +1,31 @@
+#pragma once
+// Certificates (docs/certificates.md) and the `pushcert certify --json` document.
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/case.h"
+#include "analysis/controllability.h"
+#include "analysis/stable_analysis.h"
+
+namespace pushcert {
+
+/// The certificate of one contact set: fingerprint, claims and exact witnesses.
+nlohmann::ordered_json certificate_json(const Case& c, const std::vector<ContactStable>& stable,
+                                        const SetVerdicts& v);
+
+/// One entry of `certify --json`: the set's contact ids, its verdicts, the theorem
+/// checks and the certificate.
+nlohmann::ordered_json set_verdicts_json(const Case& c, const std::vector<ContactStable>& stable,
+                                         const SetVerdicts& v);
+
+/// Theorem 6 for the case's slider: the qualifying convex-hull edges (slider frame).
+nlohmann::ordered_json theorem6_json(const Case& c);
+
+/// A file-name-safe label of a contact set: the ids joined by "+" with characters
+/// outside [A-Za-z0-9_-] replaced by "_".
+std::string set_label(const Case& c, const std::vector<std::size_t>& contacts);
+
+}  // namespace pushcert
