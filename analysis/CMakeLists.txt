@@ -3,7 +3,8 @@
 add_library(pushcert_analysis
   stable_analysis.cpp
   control_system.cpp
-  controllability.cpp)
+  controllability.cpp
+  steering.cpp)
 target_include_directories(pushcert_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pushcert_analysis PUBLIC pushcert_geometry Eigen3::Eigen
   NLopt::nlopt PkgConfig::IPOPT)

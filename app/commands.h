@@ -19,4 +19,7 @@ int run_stable(const std::vector<std::string>& args, std::ostream& out, std::ost
 /// `pushcert certify CASE.json [--set a,b | --sets all] [--json] [-o DIR]`.
 int run_certify(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
+/// `pushcert steer CASE.json --set a,b --from x,y,theta --to x,y,theta [--json]`.
+int run_steer(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
 }  // namespace pushcert::cli

@@ -16,6 +16,8 @@ const char* kUsage =
     "  stable CASE.json... -o DIR                  the same for many cases: DIR/<file>.json, .svg\n"
     "  certify CASE.json [--set a,b | --sets all] [--json] [-o DIR]\n"
     "                                              controllability and STLC with certificates\n"
+    "  steer CASE.json --set a,b --from x,y,theta --to x,y,theta [--json]\n"
+    "                                              a push sequence between two poses (Prop. 2)\n"
     "\n"
     "See docs/cli.md. Exit codes: 0 success, 1 internal or output failure, 2 bad input.\n";
 
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
     }
     if (command == "stable") return run_stable(args, std::cout, std::cerr);
     if (command == "certify") return run_certify(args, std::cout, std::cerr);
+    if (command == "steer") return run_steer(args, std::cout, std::cerr);
     std::cerr << "pushcert: unknown command '" << command << "'\n\n" << kUsage;
     return kExitBadInput;
   } catch (const std::exception& e) {

@@ -257,19 +257,24 @@ class Verifier {
     }
   }
 
+  // "stlc: directions[2]" for the path "stlc.directions[2]".
+  static std::string where(const std::string& section, const std::string& path) {
+    return section + ": " + (path.rfind(section + ".", 0) == 0 ? path.substr(section.size() + 1) : path);
+  }
+
   const LineGeometry& of(const std::string& section, const std::string& path, const std::string& id) const {
     const auto it = geometry_.find(id);
-    if (it == geometry_.end()) refuted(section + ": " + path + ": contact \"" + id + "\" is not in the certificate's set");
+    if (it == geometry_.end()) refuted(where(section, path) + ": contact \"" + id + "\" is not in the certificate's set");
     return it->second;
   }
 
   // v nonzero and in Stable(contact): a . v >= 0 for all eight band half-spaces.
   void direction(const std::string& section, const Direction& d) const {
     const LineGeometry& g = of(section, d.path, d.contact);
-    if (is_zero(d.v)) refuted(section + ": " + d.path + ": the direction is zero");
+    if (is_zero(d.v)) refuted(where(section, d.path) + ": the direction is zero");
     for (std::size_t k = 0; k < 8; ++k)
       if (sgn(dot(g.halfspaces[k], d.v)) < 0)
-        refuted(section + ": " + d.path + ": " + str(d.v) + " violates " + kLabels[k] + " " + str(g.halfspaces[k]) +
+        refuted(where(section, d.path) + ": " + str(d.v) + " violates " + kLabels[k] + " " + str(g.halfspaces[k]) +
                 " of Stable(" + d.contact + ")");
   }
 
@@ -278,11 +283,11 @@ class Verifier {
     const LineGeometry& g = of(section, b.path, b.contact);
     Vec3 sum = {Q(0), Q(0), Q(0)};
     for (std::size_t k = 0; k < 8; ++k) {
-      if (sgn(b.multipliers[k]) < 0) refuted(section + ": " + b.path + ".multipliers." + kLabels[k] + " is negative");
+      if (sgn(b.multipliers[k]) < 0) refuted(where(section, b.path) + ".multipliers." + kLabels[k] + " is negative");
       for (int i = 0; i < 3; ++i) sum[i] += b.multipliers[k] * g.halfspaces[k][i];
     }
     if (!equal(sum, b.normal))
-      refuted(section + ": " + b.path + ": the multipliers give " + str(sum) + ", not the normal " + str(b.normal));
+      refuted(where(section, b.path) + ": the multipliers give " + str(sum) + ", not the normal " + str(b.normal));
   }
 
   // Every bound valid, and one with normal n for every contact of the set.

@@ -1,0 +1,123 @@
+#define BOOST_TEST_MODULE certify_cli
+#include <boost/test/unit_test.hpp>
+
+// `pushcert certify` and `pushcert steer` as a user runs them.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "reports/json_document.h"
+
+namespace fs = std::filesystem;
+using pushcert::JsonNode;
+
+namespace {
+
+struct Run {
+  int code;
+  std::string out;
+  std::string err;
+};
+
+fs::path scratch() {
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("pushcert_certify_cli_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Run run(const std::string& binary, const std::string& args) {
+  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
+  const std::string cmd = binary + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+Run run_pushcert(const std::string& args) { return run(PUSHCERT_BINARY, args); }
+
+const std::string kSquare = std::string(PUSHCERT_CASES_DIR) + "/square.json";
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(TheDefaultSetsAreEachContactAloneAndAllTogether) {
+  const Run r = run_pushcert("certify " + kSquare);
+  BOOST_TEST(r.code == 0);
+  BOOST_TEST(r.out.find("{bottom}: controllable, not STLC") != std::string::npos, r.out);
+  BOOST_TEST(r.out.find("{top}: controllable, not STLC") != std::string::npos);
+  BOOST_TEST(r.out.find("{bottom, top}: controllable, STLC") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(TheJsonHasTheIssuesShapeAndIsByteIdentical) {
+  const Run a = run_pushcert("certify " + kSquare + " --json");
+  const Run b = run_pushcert("certify " + kSquare + " --json");
+  BOOST_TEST(a.code == 0);
+  BOOST_TEST(a.out == b.out);
+  const JsonNode doc = pushcert::parse_json_document(a.out);
+  BOOST_TEST(doc.find("case")->text == "square");
+  const JsonNode* sets = doc.find("sets");
+  BOOST_REQUIRE(sets);
+  BOOST_TEST(sets->items.size() == 3u);
+  for (const char* key : {"contacts", "small_time_accessible", "controllable", "stlc", "theorems", "certificate"})
+    BOOST_TEST(sets->items[2].find(key) != nullptr, "missing " << key);
+  BOOST_TEST(sets->items[2].find("stlc")->boolean);
+}
+
+BOOST_AUTO_TEST_CASE(EverySubsetIsCertifiedWithSetsAll) {
+  const Run r = run_pushcert("certify " + std::string(PUSHCERT_CASES_DIR) + "/l_shape.json --sets all --json");
+  BOOST_TEST(r.code == 0);
+  const JsonNode doc = pushcert::parse_json_document(r.out);
+  BOOST_TEST(doc.find("sets")->items.size() == 3u);  // two line contacts: 2^2 - 1 sets
+}
+
+BOOST_AUTO_TEST_CASE(WrittenCertificatesAreAcceptedByTheChecker) {
+  const fs::path dir = scratch() / "certs";
+  const Run r = run_pushcert("certify " + kSquare + " -o " + dir.string());
+  BOOST_TEST(r.code == 0, r.err);
+  for (const char* name : {"bottom.cert.json", "top.cert.json", "bottom+top.cert.json", "certify.json"})
+    BOOST_TEST(fs::exists(dir / name), "missing " << name);
+  const Run check = run(PUSHCERT_CHECK_BINARY, (dir / "bottom+top.cert.json").string() + " " + kSquare);
+  BOOST_TEST(check.code == 0, check.err);
+  // The same certificate against another case is the wrong case.
+  const Run wrong = run(PUSHCERT_CHECK_BINARY,
+                        (dir / "bottom+top.cert.json").string() + " " + PUSHCERT_CASES_DIR + "/legs.json");
+  BOOST_TEST(wrong.code == 4);
+}
+
+BOOST_AUTO_TEST_CASE(BadSetsAreBadInput) {
+  BOOST_TEST(run_pushcert("certify " + kSquare + " --set nosuch").code == 2);
+  BOOST_TEST(run_pushcert("certify " + kSquare + " --set bottom,bottom").code == 2);
+  BOOST_TEST(run_pushcert("certify " + std::string(PUSHCERT_CASES_DIR) + "/l_shape.json --set corner").code == 2);
+  BOOST_TEST(run_pushcert("certify " + kSquare + " --sets some").code == 2);
+  BOOST_TEST(run_pushcert("certify").code == 2);
+}
+
+BOOST_AUTO_TEST_CASE(SteerPrintsAPlanThatLandsOnTheGoal) {
+  const Run r = run_pushcert("steer " + kSquare + " --set bottom --from 0,0,0 --to=-3,1/2,90 --json");
+  BOOST_TEST(r.code == 0, r.err);
+  const JsonNode doc = pushcert::parse_json_document(r.out);
+  const JsonNode& segments = *doc.find("segments");
+  BOOST_REQUIRE(!segments.items.empty());
+  const JsonNode& end = *segments.items.back().find("end");
+  BOOST_TEST(std::abs(std::stod(end.items[0].text) + 3) < 1e-9);
+  BOOST_TEST(std::abs(std::stod(end.items[1].text) - 0.5) < 1e-9);
+  BOOST_TEST(std::abs(std::stod(end.items[2].text) - 90) < 1e-7);
+  BOOST_TEST(std::stod(doc.find("landing_error")->text) < 1e-9);
+  // Not controllable: a frictionless edge only translates.
+  BOOST_TEST(run_pushcert("steer " + std::string(PUSHCERT_CASES_DIR) + "/frictionless.json --set bottom --from 0,0,0 --to 1,1,1")
+                 .code == 2);
+  BOOST_TEST(run_pushcert("steer " + kSquare + " --set bottom --from 0,0 --to 1,1,1").code == 2);
+}

@@ -1,0 +1,625 @@
+#define BOOST_TEST_MODULE checker
+#include <boost/test/unit_test.hpp>
+
+// pushcert-check, the independent certificate checker (docs/certificates.md), run as a
+// user runs it on hand-written certificates for the bundled cases: valid certificates
+// are established (exit 0), and each mutant is rejected with its exit code (1 usage,
+// 2 malformed, 3 refuted, 4 wrong case) and a message naming the failed check.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "reports/json_document.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// SHA-256 of the canonical text of cases/square.json (docs/certificates.md), computed
+// once with the checker's SHA-256 and confirmed with an independent implementation
+// (Python's hashlib) of the text spelled out in CanonicalTextOfTheSquare below.
+const std::string kSquareFingerprint = "dfe494f526dae55e4accd9a8734d139129001e92057513931ae90d8bfc2d590e";
+
+struct Run {
+  int code;
+  std::string out;
+  std::string err;
+};
+
+fs::path scratch() {
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("pushcert_checker_test_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path write_file(const std::string& name, const std::string& text) {
+  const fs::path p = scratch() / name;
+  std::ofstream(p, std::ios::binary) << text;
+  return p;
+}
+
+Run run_binary(const std::string& binary, const std::string& args) {
+  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
+  const std::string cmd = binary + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+Run checker(const std::string& args) { return run_binary(PUSHCERT_CHECK_BINARY, args); }
+
+std::string bundled(const std::string& name) { return std::string(PUSHCERT_CASES_DIR) + "/" + name + ".json"; }
+
+// Checks the certificate text against a case file.
+Run check(const std::string& cert, const std::string& case_file = bundled("square")) {
+  return checker(write_file("cert.json", cert).string() + " " + case_file);
+}
+
+std::string fingerprint_of(const std::string& case_file) {
+  const Run r = checker("--fingerprint " + case_file);
+  BOOST_REQUIRE_EQUAL(r.code, 0);
+  BOOST_REQUIRE_EQUAL(r.out.size(), 65u);
+  return r.out.substr(0, 64);
+}
+
+// `text` with its only occurrence of `from` replaced by `to` (a mutant).
+std::string mutate(const std::string& text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  BOOST_REQUIRE_MESSAGE(at != std::string::npos, "mutation target '" << from << "' not found");
+  BOOST_REQUIRE_MESSAGE(text.find(from, at + 1) == std::string::npos, "mutation target '" << from << "' is not unique");
+  return text.substr(0, at) + to + text.substr(at + from.size());
+}
+
+std::string header(const std::string& name, const std::string& fingerprint, const std::string& contacts,
+                   bool controllable, bool stlc) {
+  const std::string c = controllable ? "true" : "false";
+  return R"({"format": "pushcert-certificate-v1", "case": ")" + name + R"(", "case_fingerprint": ")" +
+         fingerprint + R"(", "contacts": )" + contacts + R"(, "claims": {"small_time_accessible": )" + c +
+         R"(, "accessible": )" + c + R"(, "controllable": )" + c + R"(, "stlc": )" + (stlc ? "true" : "false") +
+         "},\n";
+}
+
+// Square {bottom, top}: controllable (a rotation and a translation of Stable(bottom)) and
+// STLC: (0,3,1) of bottom and (0,-3,-1) of top are opposite, so are (1,2,0) of bottom and
+// (-1,-2,0) of top; the plane they span is not w = 0.
+const std::string kV1 = R"("v1": {"contact": "bottom", "v": ["0", "3", "1"]})";
+const std::string kV2 = R"("v2": {"contact": "bottom", "v": ["1", "2", "0"]})";
+const std::string kPair = R"("controllability": {"kind": "pair", )" + kV1 + ", " + kV2 + "},\n";
+std::string square_true() {
+  return header("square", kSquareFingerprint, R"(["bottom", "top"])", true, true) + kPair +
+         R"("stlc": {"kind": "opposite_pairs",
+         "directions": [{"contact": "bottom", "v": ["0", "3", "1"]}, {"contact": "top", "v": ["0", "-3", "-1"]},
+                        {"contact": "bottom", "v": ["1", "2", "0"]}, {"contact": "top", "v": ["-1", "-2", "0"]}],
+         "pairs": [{"plus": ["1", "0", "0", "0"], "minus": ["0", "1", "0", "0"]},
+                   {"plus": ["0", "0", "1", "0"], "minus": ["0", "0", "0", "1"]}]}})";
+}
+
+// Square {bottom} alone: controllable, but not STLC. Stable(bottom) lies in the wedge
+// vy >= 0 (the four friction half-spaces (-2,1,-3), (-2,1,3), (2,1,3), (2,1,-3) of
+// bottom, 1/4 each, sum to (0,1,0)) and -2vx + vy - 3w >= 0 (friction_right.low itself).
+std::string square_bottom_false() {
+  return header("square", kSquareFingerprint, R"(["bottom"])", true, false) + kPair +
+         R"("stlc": {"kind": "two_normals", "normals": [["0", "1", "0"], ["-2", "1", "-3"]], "bounds": [
+  {"contact": "bottom", "normal": ["0", "1", "0"], "multipliers": {"friction_right.low": "1/4", "friction_right.high": "1/4", "friction_left.low": "1/4", "friction_left.high": "1/4"}}, )"
+         R"({"contact": "bottom", "normal": ["-2", "1", "-3"], "multipliers": {"friction_right.low": "1"}}]}})";
+}
+
+// frictionless {bottom}: mu = 0, Stable(bottom) is the single translation (0,1,0). The
+// friction half-spaces are (-1,0,-1), (-1,0,1), (1,0,1), (1,0,-1): halves of pairs give
+// (+-1,0,0) and (0,0,+-1), so every direction has vx = 0 and w = 0.
+const std::string kFrictionlessBounds = R"([
+  {"contact": "bottom", "normal": ["1", "0", "0"], "multipliers": {"friction_left.low": "1/2", "friction_left.high": "1/2"}},
+  {"contact": "bottom", "normal": ["-1", "0", "0"], "multipliers": {"friction_right.low": "1/2", "friction_right.high": "1/2"}},
+  {"contact": "bottom", "normal": ["0", "0", "1"], "multipliers": {"friction_right.high": "1/2", "friction_left.low": "1/2"}},
+  {"contact": "bottom", "normal": ["0", "0", "-1"], "multipliers": {"friction_right.low": "1/2", "friction_left.high": "1/2"}}])";
+
+std::string frictionless(const std::string& controllability_kind) {
+  const std::string fp = fingerprint_of(bundled("frictionless"));
+  const std::string witness =
+      controllability_kind == "one_line"
+          ? R"({"kind": "one_line", "reason": "one_direction", "line": [["0", "1", "0"]],
+               "normals": [["1", "0", "0"], ["0", "0", "1"]], "bounds": )" + kFrictionlessBounds + "}"
+          : R"({"kind": "translations_only", "reason": "translations_only", "bounds": )" + kFrictionlessBounds + "}";
+  return header("frictionless", fp, R"(["bottom"])", false, false) + R"("controllability": )" + witness +
+         R"(, "stlc": {"kind": "one_sense", "normals": [["0", "0", "1"]], "bounds": [{"contact": "bottom", )"
+         R"("normal": ["0", "0", "1"], "multipliers": {"friction_right.high": "1/2", "friction_left.low": "1/2"}}]}})";
+}
+
+void expect_code(const Run& r, int code, const std::string& message) {
+  BOOST_TEST(r.code == code);
+  BOOST_TEST(r.err.find(message) != std::string::npos, "stderr '" << r.err << "' lacks '" << message << "'");
+  if (code != 0) BOOST_TEST(r.out.empty());
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(Sha256OfTheStandardVectors) {
+  Run r = checker("--sha256 " + write_file("abc.txt", "abc").string());
+  BOOST_TEST(r.code == 0);
+  BOOST_TEST(r.out == "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad\n");
+  r = checker("--sha256 " + write_file("empty.txt", "").string());
+  BOOST_TEST(r.out == "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855\n");
+  // 56 bytes: the padding spills into a second block.
+  r = checker("--sha256 " + write_file("two_blocks.txt", "abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq").string());
+  BOOST_TEST(r.out == "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1\n");
+}
+
+BOOST_AUTO_TEST_CASE(CanonicalTextOfTheSquare) {
+  const Run r = checker("--canonical " + bundled("square"));
+  BOOST_TEST(r.code == 0);
+  BOOST_TEST(r.out ==
+             "pushcert-case-v1\n"
+             "name 737175617265\n"
+             "mu 1/2\n"
+             "vertices 4 -1 -1 1 -1 1 1 -1 1\n"
+             "cof default\n"
+             "support default\n"
+             "contact 626f74746f6d line edge 0\n"
+             "contact 746f70 line edge 2\n");
+  BOOST_TEST(fingerprint_of(bundled("square")) == kSquareFingerprint);
+  const Run h = checker("--sha256 " + write_file("canonical.txt", r.out).string());
+  BOOST_TEST(h.out == kSquareFingerprint + "\n");
+}
+
+BOOST_AUTO_TEST_CASE(CanonicalTextUsesValuesAsGivenInLowestTerms) {
+  const fs::path p = write_file("canon.json", R"({"name": "caf\u00e9", "comment": "ignored",
+    "slider": {"vertices": [[0, 0], ["4", 0], [4, "2.0"], [0, 2]], "center_of_friction": ["2.0", "2/2"],
+               "support": {"points": [["0.5", "0.5"], [3, "1/2"], ["25e-1", "1.5"]]}},
+    "mu": "-0", "contacts": [{"id": "s", "type": "line", "from": ["+3", 0], "to": ["1e0", 0]},
+                             {"id": "p", "type": "point", "at": [4, 1]},
+                             {"id": "q", "type": "point", "at": [0, 0], "normal": ["4/8", 1]}],
+    "expected": {"s": {"anything": true}}})");
+  const Run r = checker("--canonical " + p.string());
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(r.out ==
+             "pushcert-case-v1\n"
+             "name 636166c3a9\n"
+             "mu 0\n"
+             "vertices 4 0 0 4 0 4 2 0 2\n"
+             "cof 2 1\n"
+             "support points 3 1/2 1/2 3 1/2 5/2 3/2\n"
+             "contact 73 line segment 3 0 1 0\n"
+             "contact 70 point 4 1\n"
+             "contact 71 point 0 0 normal 1/2 1\n");
+}
+
+// The checker's bands and half-spaces agree with pushcert stable --json for every line
+// contact of every bundled case (two independent derivations of docs/stable.md), and
+// pushcert's extremal directions satisfy the checker's eight half-spaces.
+BOOST_AUTO_TEST_CASE(HalfSpacesAgreeWithPushcertStable) {
+  int compared = 0;
+  for (const auto& entry : fs::directory_iterator(PUSHCERT_CASES_DIR)) {
+    if (entry.path().extension() != ".json") continue;
+    BOOST_TEST_CONTEXT(entry.path().filename()) {
+      const Run mine = checker("--halfspaces " + entry.path().string());
+      BOOST_REQUIRE(mine.code == 0);
+      std::map<std::string, std::vector<std::string>> lines;  // "kind id label" -> numbers
+      std::istringstream in(mine.out);
+      for (std::string line; std::getline(in, line);) {
+        std::istringstream words(line);
+        std::string kind, id, label, w;
+        words >> kind >> id;
+        if (kind != "contact") words >> label;
+        std::vector<std::string> rest;
+        while (words >> w) rest.push_back(w);
+        lines[kind + " " + id + (kind == "contact" ? "" : " " + label)] = rest;
+      }
+      const Run theirs = run_binary(PUSHCERT_BINARY, "stable " + entry.path().string() + " --json");
+      BOOST_REQUIRE(theirs.code == 0);
+      const pushcert::JsonNode doc = pushcert::parse_json_document(theirs.out);
+      for (const auto& c : doc.find("contacts")->items) {
+        if (c.find("type")->text != "line") continue;
+        const std::string id = c.find("id")->text;
+        auto texts = [](const pushcert::JsonNode& arr) {
+          std::vector<std::string> out;
+          for (const auto& x : arr.items) out.push_back(x.text);
+          return out;
+        };
+        for (const auto& b : c.find("bands")->items) {
+          std::vector<std::string> expected = texts(*b.find("normal"));
+          for (const char* k : {"low", "high", "ccw_side"}) expected.push_back(b.find(k)->text);
+          BOOST_TEST(lines["band " + id + " " + b.find("source")->text] == expected, id);
+          ++compared;
+        }
+        const auto& hs = c.find("halfspaces")->items;
+        const auto& sources = c.find("halfspace_sources")->items;
+        BOOST_REQUIRE(hs.size() == sources.size());
+        for (std::size_t i = 0; i < hs.size(); ++i) {
+          BOOST_TEST(lines["halfspace " + id + " " + sources[i].text] == texts(hs[i]), id << " " << sources[i].text);
+          ++compared;
+        }
+        const auto& ends = c.find("endpoints")->items;
+        const std::vector<std::string> mine_ends = lines["contact " + id];
+        BOOST_REQUIRE(mine_ends.size() == 9u);
+        BOOST_TEST(std::vector<std::string>({mine_ends[1], mine_ends[2], mine_ends[4], mine_ends[5], mine_ends[7],
+                                             mine_ends[8]}) ==
+                   std::vector<std::string>({ends[0].items[0].text, ends[0].items[1].text, ends[1].items[0].text,
+                                             ends[1].items[1].text, c.find("normal")->items[0].text,
+                                             c.find("normal")->items[1].text}));
+        // Every extremal direction of pushcert is a direction of the set for the checker:
+        // a one-direction certificate would be checked the same way, so use the hook data.
+        for (const auto& e : c.find("extremal_directions")->items) {
+          const std::vector<std::string> v = texts(*e.find("v"));
+          for (const auto& kv : lines) {
+            if (kv.first.rfind("halfspace " + id + " ", 0) != 0) continue;
+            long long s = 0;  // bundled numbers are small integers
+            for (int k = 0; k < 3; ++k) s += std::stoll(kv.second[k]) * std::stoll(v[k]);
+            BOOST_TEST(s >= 0, id << " " << kv.first);
+          }
+        }
+      }
+    }
+  }
+  BOOST_TEST(compared > 100);
+}
+
+BOOST_AUTO_TEST_CASE(ValidCertificatesAreEstablished) {
+  Run r = check(square_true());
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(r.out == "pushcert-check: all 4 claims established for square {bottom,top}\n");
+  BOOST_TEST(r.err.empty());
+
+  r = check(square_bottom_false());
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(r.out == "pushcert-check: all 4 claims established for square {bottom}\n");
+
+  for (const char* kind : {"one_line", "translations_only"}) {
+    r = check(frictionless(kind), bundled("frictionless"));
+    BOOST_TEST(r.code == 0, kind << ": " << r.err);
+    BOOST_TEST(r.out == "pushcert-check: all 4 claims established for frictionless {bottom}\n");
+  }
+
+  // The comment and the expected block do not enter the fingerprint; "0.5" is 1/2.
+  const std::string square_text = slurp(bundled("square"));
+  const fs::path restated = write_file("square_restated.json",
+                                       mutate(mutate(square_text, R"("mu": "1/2")", R"("mu": "0.5")"),
+                                              R"("comment": ")", R"("comment": "restated. )"));
+  BOOST_TEST(check(square_true(), restated.string()).code == 0);
+
+  // Numbers need not be in lowest terms, and directions are rays.
+  r = check(mutate(square_true(), kV1, R"("v1": {"contact": "bottom", "v": ["0", "6/2", "2/2"]})"));
+  BOOST_TEST(r.code == 0, r.err);
+}
+
+BOOST_AUTO_TEST_CASE(AStlcWitnessInThePlaneWZeroIsRefuted) {
+  // p = (-1,2,0) and q = (1,2,0) are both balanced by top's translations, but both are
+  // translations: the plane they span is w = 0, which does not make the system STLC.
+  const std::string cert =
+      header("square", kSquareFingerprint, R"(["bottom", "top"])", true, true) + kPair +
+      R"("stlc": {"kind": "opposite_pairs",
+         "directions": [{"contact": "bottom", "v": ["-1", "2", "0"]}, {"contact": "bottom", "v": ["1", "2", "0"]},
+                        {"contact": "top", "v": ["1", "-2", "0"]}, {"contact": "top", "v": ["-1", "-2", "0"]}],
+         "pairs": [{"plus": ["1", "0", "0", "0"], "minus": ["0", "0", "1", "0"]},
+                   {"plus": ["0", "1", "0", "0"], "minus": ["0", "0", "0", "1"]}]}})";
+  expect_code(check(cert), 3, "refuted: stlc: neither pair rotates");
+}
+
+BOOST_AUTO_TEST_CASE(MutantsAreRefuted) {
+  const std::string good = square_true();
+  // A sign flipped in a direction: (0,-3,1) is not in Stable(bottom).
+  expect_code(check(mutate(good, R"({"contact": "bottom", "v": ["0", "3", "1"]}, {"contact": "top")",
+                           R"({"contact": "bottom", "v": ["0", "-3", "1"]}, {"contact": "top")")),
+              3, "refuted: stlc: directions[0]: (0, -3, 1) violates");
+  // A coefficient zeroed.
+  expect_code(check(mutate(good, R"("minus": ["0", "1", "0", "0"])", R"("minus": ["0", "0", "0", "0"])")), 3,
+              "refuted: stlc: pairs[0].minus does not sum to -p");
+  // A direction dropped (with its coefficients): nothing balances q = (1,2,0) any more.
+  expect_code(check(mutate(mutate(mutate(good, R"(, {"contact": "top", "v": ["-1", "-2", "0"]}])", "]"),
+                                  R"("plus": ["1", "0", "0", "0"], "minus": ["0", "1", "0", "0"])",
+                                  R"("plus": ["1", "0", "0"], "minus": ["0", "1", "0"])"),
+                           R"({"plus": ["0", "0", "1", "0"], "minus": ["0", "0", "0", "1"]})",
+                           R"({"plus": ["0", "0", "1"], "minus": ["0", "0", "0"]})")),
+              3, "refuted: stlc: pairs[1].minus does not sum to -p");
+  // A rational nudged by 1/1000: (0, 3, 1001/1000) leaves Stable(bottom) ...
+  expect_code(check(mutate(good, kV1, R"("v1": {"contact": "bottom", "v": ["0", "3", "1001/1000"]})")), 3,
+              "refuted: controllability: v1: (0, 3, 1001/1000) violates friction_right.low (-2, 1, -3) of Stable(bottom)");
+  // ... and a nudged coefficient unbalances its pair.
+  expect_code(check(mutate(good, R"("plus": ["1", "0", "0", "0"])", R"("plus": ["1001/1000", "0", "0", "0"])")), 3,
+              "refuted: stlc: pairs[0].minus does not sum to -p");
+  // A negative coefficient.
+  expect_code(check(mutate(good, R"("plus": ["1", "0", "0", "0"], "minus": ["0", "1", "0", "0"])",
+                           R"("plus": ["1", "0", "0", "0"], "minus": ["0", "1", "0", "-1"])")),
+              3, "refuted: stlc: pairs[0].minus[3] is negative");
+  // The pair v1, v2 replaced by two translations, and by opposite rays.
+  expect_code(check(mutate(good, kV1, R"("v1": {"contact": "bottom", "v": ["-1", "2", "0"]})")), 3,
+              "refuted: controllability: v1 and v2 are both translations");
+  expect_code(check(mutate(good, kV2, R"("v2": {"contact": "bottom", "v": ["0", "6", "2"]})")),
+              3, "refuted: controllability: v1 x v2 = 0");
+  // The two pairs made dependent.
+  expect_code(check(mutate(good, R"({"plus": ["0", "0", "1", "0"], "minus": ["0", "0", "0", "1"]})",
+                           R"({"plus": ["2", "0", "0", "0"], "minus": ["0", "2", "0", "0"]})")),
+              3, "refuted: stlc: the vectors of the two pairs are dependent");
+  // A direction said to be of top that belongs to bottom.
+  expect_code(check(mutate(good, R"({"contact": "top", "v": ["0", "-3", "-1"]})",
+                           R"({"contact": "top", "v": ["0", "3", "1"]})")),
+              3, "of Stable(top)");
+}
+
+BOOST_AUTO_TEST_CASE(FarkasMutantsAreRefuted) {
+  const std::string good = square_bottom_false();
+  // A multiplier made negative (and compensated so that the sum still matches).
+  expect_code(check(mutate(good, R"("multipliers": {"friction_right.low": "1"})",
+                           R"("multipliers": {"friction_right.low": "2", "friction_right.high": "-1", "friction_left.high": "0"})")),
+              3, "refuted: stlc: bounds[1].multipliers.friction_right.high is negative");
+  // A multiplier nudged: the sum is not the normal.
+  expect_code(check(mutate(good, R"("friction_left.high": "1/4")", R"("friction_left.high": "251/1000")")), 3,
+              "refuted: stlc: bounds[0]: the multipliers give (1/500, 1001/1000, -3/1000), not the normal (0, 1, 0)");
+  // A bound dropped.
+  expect_code(check(mutate(good, R"(, {"contact": "bottom", "normal": ["-2", "1", "-3"], "multipliers": {"friction_right.low": "1"}})",
+                           "")),
+              3, "refuted: stlc: no bound with normal (-2, 1, -3) for contact \"bottom\"");
+  // Dependent normals.
+  expect_code(check(mutate(mutate(good, R"([["0", "1", "0"], ["-2", "1", "-3"]])", R"([["0", "1", "0"], ["0", "2", "0"]])"),
+                           R"("normal": ["-2", "1", "-3"], "multipliers": {"friction_right.low": "1"})",
+                           R"("normal": ["0", "2", "0"], "multipliers": {"friction_right.low": "2"})")),
+              3, "refuted: stlc: normals: n x m = 0");
+  // Multipliers refer to the primitive half-spaces. In legs.json, friction_right.low of
+  // bottom is low*w - psi_d(v) with d = (1,2), low = -3/2: (-2, 1, -3/2), primitive
+  // (-4, 2, -3). The normal (-2, 1, -3/2) is 1/2 of the primitive one, not 1 of it.
+  const std::string legs = bundled("legs");
+  const std::string legs_cert =
+      header("legs", fingerprint_of(legs), R"(["bottom"])", true, false) +
+      R"("controllability": {"kind": "pair", "v1": {"contact": "bottom", "v": ["0", "3", "2"]}, )" + kV2 + "},\n" +
+      R"("stlc": {"kind": "two_normals", "normals": [["0", "1", "0"], ["-2", "1", "-3/2"]], "bounds": [
+  {"contact": "bottom", "normal": ["0", "1", "0"], "multipliers": {"friction_right.low": "1/8", "friction_right.high": "1/8", "friction_left.low": "1/8", "friction_left.high": "1/8"}}, )"
+      R"({"contact": "bottom", "normal": ["-2", "1", "-3/2"], "multipliers": {"friction_right.low": "1/2"}}]}})";
+  const Run legs_run = check(legs_cert, legs);
+  BOOST_TEST(legs_run.code == 0, legs_run.err);
+  expect_code(check(mutate(legs_cert, R"({"friction_right.low": "1/2"})", R"({"friction_right.low": "1"})"), legs), 3,
+              "refuted: stlc: bounds[1]: the multipliers give (-4, 2, -3), not the normal (-2, 1, -3/2)");
+  // one_sense with a normal that is not (0,0,+-1).
+  expect_code(check(mutate(good, R"("kind": "two_normals", "normals": [["0", "1", "0"], ["-2", "1", "-3"]])",
+                           R"("kind": "one_sense", "normals": [["0", "1", "0"]])")),
+              3, "refuted: stlc: normals[0] must be (0, 0, 1) or (0, 0, -1)");
+  // Square {bottom} rotates both ways: a one_sense bound for w >= 0 cannot be made.
+  expect_code(check(mutate(good, R"("kind": "two_normals", "normals": [["0", "1", "0"], ["-2", "1", "-3"]])",
+                           R"("kind": "one_sense", "normals": [["0", "0", "1"]])")),
+              3, "refuted: stlc: no bound with normal (0, 0, 1)");
+  // The frictionless certificates: a one_line line vector not orthogonal to the normals,
+  // a missing bound for -n2, a wrong sum.
+  const std::string one_line = frictionless("one_line");
+  const fs::path fcase = bundled("frictionless");
+  expect_code(check(mutate(one_line, R"([["0", "1", "0"]])", R"([["0", "1", "1"]])"), fcase.string()), 3,
+              "refuted: controllability: the normals are not orthogonal to u");
+  expect_code(check(mutate(frictionless("translations_only"), R"("friction_left.high": "1/2"}}])",
+                           R"("friction_left.high": "1/3"}}])"),
+                    fcase.string()),
+              3, "the multipliers give (-1/6, 0, -5/6), not the normal (0, 0, -1)");
+}
+
+BOOST_AUTO_TEST_CASE(FlippedClaimsAreRefuted) {
+  const std::string good = square_true();
+  // stlc claimed false with a witness that proves it true.
+  expect_code(check(mutate(good, R"("stlc": true)", R"("stlc": false)")), 3,
+              "refuted: stlc: a \"opposite_pairs\" witness proves the opposite of the claim stlc = false");
+  // Only one of the three equivalent claims flipped.
+  expect_code(check(mutate(good, R"("accessible": true)", R"("accessible": false)")), 3,
+              "refuted: claims: small_time_accessible, accessible and controllable must agree");
+  // All three flipped: the pair witness proves the opposite; stlc true needs controllability.
+  std::string flipped = mutate(good, R"("small_time_accessible": true)", R"("small_time_accessible": false)");
+  flipped = mutate(mutate(flipped, R"("accessible": true)", R"("accessible": false)"), R"("controllable": true)",
+                   R"("controllable": false)");
+  expect_code(check(flipped), 3, "refuted: claims: stlc true with controllable false");
+  flipped = mutate(flipped, R"("stlc": true)", R"("stlc": false)");
+  expect_code(check(flipped), 3, "refuted: controllability: a \"pair\" witness proves the opposite");
+  // The false certificate with its stlc claim flipped to true.
+  expect_code(check(mutate(square_bottom_false(), R"("stlc": false)", R"("stlc": true)")), 3,
+              "refuted: stlc: a \"two_normals\" witness proves the opposite of the claim stlc = true");
+}
+
+BOOST_AUTO_TEST_CASE(TheContactSetIsChecked) {
+  const std::string good = square_true();
+  // Unknown id: refuted (3), the certificate is well formed but its set is not the case's.
+  expect_code(check(mutate(good, R"(["bottom", "top"])", R"(["bottom", "left"])")), 3,
+              "refuted: contacts[1]: the case has no contact \"left\"");
+  expect_code(check(mutate(good, R"(["bottom", "top"])", R"(["bottom", "bottom"])")), 3,
+              "refuted: contacts[1]: \"bottom\" is listed twice");
+  expect_code(check(mutate(good, R"(["bottom", "top"])", R"(["top", "bottom"])")), 3,
+              "refuted: contacts[1]: \"bottom\" is not in case order");
+  // A direction of a contact outside the set.
+  expect_code(check(mutate(good, R"(["bottom", "top"])", R"(["bottom"])")), 3,
+              "refuted: stlc: directions[1]: contact \"top\" is not in the certificate's set");
+  // A point contact in the set (l_shape's corner).
+  const std::string l_shape = bundled("l_shape");
+  const std::string cert = header("l_shape", fingerprint_of(l_shape), R"(["bottom", "corner"])", true, true) + kPair +
+                           R"("stlc": {"kind": "one_sense", "normals": [["0", "0", "1"]], "bounds": []}})";
+  expect_code(check(cert, l_shape), 3, "refuted: contacts[1]: \"corner\" is a point contact");
+}
+
+BOOST_AUTO_TEST_CASE(ALineContactOffTheHullIsRefuted) {
+  // The L's notch edge (2,1)-(1,1) is a polygon edge but not on the convex hull.
+  const fs::path p = write_file("notch.json", R"({"name": "notch",
+    "slider": {"vertices": [[0, 0], [2, 0], [2, 1], [1, 1], [1, 2], [0, 2]]}, "mu": "1/2",
+    "contacts": [{"id": "notch", "type": "line", "edge": 2},
+                 {"id": "long", "type": "line", "from": [0, 0], "to": [3, 0]}]})");
+  const std::string fp = fingerprint_of(p.string());
+  const std::string tail = R"("controllability": {"kind": "translations_only", "reason": "empty", "bounds": []},
+                              "stlc": {"kind": "one_sense", "normals": [["0", "0", "1"]], "bounds": []}})";
+  expect_code(check(header("notch", fp, R"(["notch"])", false, false) + tail, p.string()), 3,
+              "refuted: contact \"notch\" is not on the convex hull of the slider");
+  expect_code(check(header("notch", fp, R"(["long"])", false, false) + tail, p.string()), 3,
+              "refuted: contact \"long\" does not lie within an edge of the convex hull");
+}
+
+BOOST_AUTO_TEST_CASE(TheWrongCaseIsReportedFirst) {
+  // A valid square certificate against legs.json (which also has a "bottom").
+  expect_code(check(square_true(), bundled("legs")), 4, "wrong case: the certificate's case_fingerprint");
+  // Another case's fingerprint in the certificate, against square.json.
+  const std::string other = mutate(square_true(), kSquareFingerprint, fingerprint_of(bundled("legs")));
+  expect_code(check(other), 4, "wrong case");
+  // Wrong case wins over refutation.
+  expect_code(check(mutate(other, R"("stlc": true)", R"("stlc": false)")), 4, "wrong case");
+  // A value of the case changed (mu), but not its comment.
+  const fs::path changed = write_file("square_mu.json", mutate(slurp(bundled("square")), R"("mu": "1/2")", R"("mu": "0.51")"));
+  expect_code(check(square_true(), changed.string()), 4, "wrong case");
+  // The right fingerprint but another name in "case".
+  expect_code(check(mutate(square_true(), R"("case": "square")", R"("case": "squar")")), 4,
+              "wrong case: the certificate names case \"squar\"");
+}
+
+BOOST_AUTO_TEST_CASE(MalformedCertificatesAndCases) {
+  const std::string good = square_true();
+  // Missing fields.
+  expect_code(check(mutate(good, R"("contact": "top", "v": ["0", "-3", "-1"])", R"("v": ["0", "-3", "-1"])")), 2,
+              "malformed: ");
+  expect_code(check(mutate(good, "\"accessible\": true, ", "")), 2, "claims.accessible: required field is missing");
+  const std::size_t stlc_at = good.find("\"stlc\": {");
+  expect_code(check(good.substr(0, stlc_at - 2) + "}"), 2, "stlc: required field is missing");
+  // Malformed JSON.
+  expect_code(check(good.substr(0, good.size() - 1)), 2, "invalid JSON");
+  expect_code(check(good + ","), 2, "invalid JSON");
+  expect_code(check(mutate(good, R"("case": "square")", R"("case": "square", "case": "square")")), 2,
+              "duplicate key");
+  // Wrong types: a JSON number where the format asks for a string; a string claim.
+  expect_code(check(mutate(good, kV2, R"("v2": {"contact": "bottom", "v": [1, "2", "0"]})")), 2,
+              "controllability.v2.v[0]: expected a string, got a number");
+  expect_code(check(mutate(good, R"("stlc": true)", R"("stlc": "true")")), 2, "claims.stlc: expected a boolean");
+  expect_code(check(mutate(good, kV2, R"("v2": {"contact": "bottom", "v": ["1", "2"]})")), 2, "expected 3 numbers");
+  expect_code(check(mutate(good, kV2, R"("v2": {"contact": "bottom", "v": ["1", "2", "0x0"]})")), 2,
+              "'0x0' is not an exact rational");
+  expect_code(check(mutate(good, kV2, R"("v2": {"contact": "bottom", "v": ["1", "2/0", "0"]})")), 2,
+              "'2/0' is not an exact rational");
+  // Unknown kinds, fields, labels, reasons, formats.
+  expect_code(check(mutate(good, R"("kind": "pair")", R"("kind": "pairs")")), 2,
+              "controllability.kind: unknown witness kind \"pairs\"");
+  expect_code(check(mutate(good, R"("kind": "opposite_pairs")", R"("kind": "pair")")), 2, "unknown witness kind");
+  expect_code(check(mutate(good, R"("kind": "pair",)", R"("kind": "pair", "note": "x",)")), 2,
+              "controllability.note: unknown field");
+  expect_code(check(mutate(square_bottom_false(), R"({"friction_right.low": "1"})", R"({"friction_right.lo": "1"})")),
+              2, "unknown half-space label");
+  expect_code(check(mutate(frictionless("one_line"), R"("one_direction")", R"("one direction")"),
+                    bundled("frictionless")),
+              2, "controllability.reason: unknown reason");
+  expect_code(check(mutate(good, "pushcert-certificate-v1", "pushcert-certificate-v2")), 2, "format:");
+  // Coefficient lists of the wrong length; too many directions; one pair only.
+  expect_code(check(mutate(good, R"("minus": ["0", "1", "0", "0"])", R"("minus": ["0", "1", "0"])")), 2,
+              "stlc.pairs[0].minus: expected one coefficient per direction (4)");
+  expect_code(check(mutate(good, R"({"contact": "top", "v": ["-1", "-2", "0"]}])",
+                           R"({"contact": "top", "v": ["-1", "-2", "0"]}, {"contact": "top", "v": ["-1", "-2", "0"]}])")),
+              2, "expected 1 to 4 directions");
+  expect_code(check(mutate(good, R"("pairs": [)", R"("pairs": [{"plus": ["1", "0", "0", "0"], "minus": ["0", "1", "0", "0"]}, )")),
+              2, "stlc.pairs: expected 2 pairs");
+  // An empty contact set; a non-object document; deep nesting; a missing file.
+  expect_code(check(mutate(good, R"(["bottom", "top"])", "[]")), 2, "contacts: the contact set must not be empty");
+  expect_code(check("[1, 2]"), 2, "expected an object");
+  expect_code(check(std::string(100000, '[') + std::string(100000, ']')), 2, "nesting deeper than 64");
+  expect_code(checker(write_file("cert.json", good).string() + " /nonexistent/case.json"), 2, "cannot open the file");
+  // A malformed case file.
+  const fs::path bad_case = write_file("bad_case.json", mutate(slurp(bundled("square")), R"("mu": "1/2")", R"("mu": "-1/2")"));
+  expect_code(check(good, bad_case.string()), 2, "bad_case.json: mu: the friction coefficient must be >= 0");
+  const fs::path typo = write_file("typo_case.json", mutate(slurp(bundled("square")), R"("vertices")", R"("vertex")"));
+  expect_code(check(good, typo.string()), 2, "slider.vertex: unknown field");
+}
+
+BOOST_AUTO_TEST_CASE(HugeNumbersAndBadUsage) {
+  // Huge exact numbers are fine (GMP); a huge exponent is refused, not computed.
+  const std::string big = "1" + std::string(3000, '0');
+  auto v2 = [](const std::string& x, const std::string& y) {
+    return R"("v2": {"contact": "bottom", "v": [")" + x + R"(", ")" + y + R"(", "0"]})";
+  };
+  Run r = check(mutate(square_true(), kV2, v2(big + big, big)));
+  BOOST_TEST(r.code == 3);  // about (10^6000, 10^3000, 0): outside the friction cone
+  r = check(mutate(square_true(), kV2, v2(big, "2" + big)));  // (10^3000, 2 10^3000, 0)
+  BOOST_TEST(r.code == 0, r.err);
+  expect_code(check(mutate(square_true(), kV2, v2("1e100000", "2"))), 2,
+              "not an exact rational");
+  // Usage.
+  BOOST_TEST(checker("").code == 1);
+  BOOST_TEST(checker("one.json").code == 1);
+  BOOST_TEST(checker("a.json b.json c.json").code == 1);
+  BOOST_TEST(checker("--frobnicate x.json").code == 1);
+  BOOST_TEST(checker("--help").code == 0);
+  // Binary garbage never crashes the checker.
+  std::string garbage;
+  for (int i = 0; i < 4096; ++i) garbage += static_cast<char>((i * 7919 + 13) % 256);
+  BOOST_TEST(check(garbage).code == 2);
+  BOOST_TEST(checker("--canonical " + write_file("garbage.json", garbage).string()).code == 2);
+}
+
+namespace {
+
+// The number strings of a certificate's witnesses that no valid certificate can have
+// changed: multipliers, normals, the line vector and the pair coefficients (a direction
+// component may move a ray within its cone, so those are left alone). Each is returned
+// as (offset of the literal, key it belongs to).
+std::vector<std::pair<std::size_t, std::string>> rigid_numbers(const std::string& text) {
+  std::vector<std::pair<std::size_t, std::string>> out;
+  std::string key;
+  const std::size_t start = text.find("\"controllability\"");
+  for (std::size_t i = start; i != std::string::npos && i < text.size();) {
+    const std::size_t open = text.find('"', i);
+    if (open == std::string::npos) break;
+    const std::size_t close = text.find('"', open + 1);
+    const std::string token = text.substr(open + 1, close - open - 1);
+    std::size_t after = close + 1;
+    while (after < text.size() && text[after] == ' ') ++after;
+    if (after < text.size() && text[after] == ':') {
+      key = token;
+    } else {
+      const bool number = !token.empty() && token.find_first_not_of("-0123456789/") == std::string::npos;
+      if (number && key != "v") out.emplace_back(open + 1, key);
+    }
+    i = close + 1;
+  }
+  return out;
+}
+
+// p/q times 1001/1000, or 1/1000 for zero.
+std::string nudged(const std::string& literal) {
+  const std::size_t slash = literal.find('/');
+  const long long p = std::stoll(literal.substr(0, slash));
+  const long long q = slash == std::string::npos ? 1 : std::stoll(literal.substr(slash + 1));
+  if (p == 0) return "1/1000";
+  return std::to_string(p * 1001) + "/" + std::to_string(q * 1000);
+}
+
+}  // namespace
+
+// pushcert certify's certificates for every contact set of every bundled case are
+// established by the checker (the two canonicalizations agree), and every rigid number
+// of every one of them, nudged by a factor 1001/1000, makes the checker refuse it.
+BOOST_AUTO_TEST_CASE(PushcertCertificatesAreEstablishedAndTheirMutantsRefuted) {
+  int certificates = 0, mutants = 0;
+  for (const auto& entry : fs::directory_iterator(PUSHCERT_CASES_DIR)) {
+    if (entry.path().extension() != ".json") continue;
+    const fs::path dir = scratch() / ("certify_" + entry.path().stem().string());
+    const Run certify = run_binary(PUSHCERT_BINARY, "certify " + entry.path().string() + " --sets all -o " + dir.string());
+    BOOST_REQUIRE_MESSAGE(certify.code == 0, entry.path() << ": " << certify.err);
+    for (const auto& cert : fs::directory_iterator(dir)) {
+      const std::string name = cert.path().filename().string();
+      if (name.size() < 10 || name.substr(name.size() - 10) != ".cert.json") continue;
+      BOOST_TEST_CONTEXT(entry.path().filename().string() << " " << name) {
+        const std::string text = slurp(cert.path());
+        const Run r = check(text, entry.path().string());
+        BOOST_TEST(r.code == 0, r.err);
+        ++certificates;
+        for (const auto& [at, key] : rigid_numbers(text)) {
+          const std::size_t end = text.find('"', at);
+          const std::string literal = text.substr(at, end - at);
+          const std::string mutant = text.substr(0, at) + nudged(literal) + text.substr(end);
+          const Run m = check(mutant, entry.path().string());
+          BOOST_TEST(m.code == 3, key << " '" << literal << "' at " << at << ": exit " << m.code << " " << m.err);
+          ++mutants;
+        }
+      }
+    }
+  }
+  BOOST_TEST(certificates >= 15);
+  BOOST_TEST(mutants > 100);
+  BOOST_TEST_MESSAGE(certificates << " certificates, " << mutants << " mutants");
+}
