@@ -283,6 +283,52 @@ SetVerdicts certify_set(const Case& c, const std::vector<ContactStable>& stable,
   return v;
 }
 
+SetProperties set_properties(const std::vector<ContactStable>& stable, const std::vector<std::size_t>& contacts) {
+  std::vector<Vec3> g;
+  for (std::size_t i : contacts)
+    for (const Vec3& r : stable.at(i).region.value().cone.rays()) g.push_back(r);
+  SetProperties p;
+  for (const Vec3& r : g) {
+    if (sign(r.z) == 0) continue;
+    for (const Vec3& other : g)
+      if (!is_zero(cross(r, other))) p.controllable = true;
+    break;  // every direction not parallel to one rotation pairs with it
+  }
+  p.stlc = spans_rotating_great_circle(lineality(g));
+  return p;
+}
+
+MinimalSets minimal_sets(const Case& c, const std::vector<ContactStable>& stable, std::size_t max_line_contacts) {
+  std::vector<std::size_t> lines;
+  for (std::size_t i = 0; i < c.contacts.size(); ++i)
+    if (c.contacts[i].type == ContactSpec::Type::kLine) lines.push_back(i);
+  if (lines.size() > max_line_contacts)
+    throw std::invalid_argument("minimal_sets: " + std::to_string(lines.size()) +
+                                " line contacts exceed the limit of " + std::to_string(max_line_contacts));
+  std::vector<std::vector<std::size_t>> subsets;
+  for (std::size_t mask = 1; mask < (std::size_t{1} << lines.size()); ++mask) {
+    std::vector<std::size_t> s;
+    for (std::size_t k = 0; k < lines.size(); ++k)
+      if (mask & (std::size_t{1} << k)) s.push_back(lines[k]);
+    subsets.push_back(s);
+  }
+  std::stable_sort(subsets.begin(), subsets.end(), [](const auto& a, const auto& b) { return a.size() < b.size(); });
+  auto contains_found = [](const std::vector<std::vector<std::size_t>>& found, const std::vector<std::size_t>& s) {
+    return std::any_of(found.begin(), found.end(), [&](const std::vector<std::size_t>& f) {
+      return std::includes(s.begin(), s.end(), f.begin(), f.end());
+    });
+  };
+  MinimalSets m;
+  for (const std::vector<std::size_t>& s : subsets) {
+    const bool need_c = !contains_found(m.controllable, s), need_s = !contains_found(m.stlc, s);
+    if (!need_c && !need_s) continue;
+    const SetProperties p = set_properties(stable, s);
+    if (need_c && p.controllable) m.controllable.push_back(s);
+    if (need_s && p.stlc) m.stlc.push_back(s);
+  }
+  return m;
+}
+
 std::vector<std::size_t> theorem6_edges(const Slider& slider, const Rational& mu) {
   std::vector<std::size_t> edges;
   const std::vector<Vec2>& h = slider.hull();

@@ -210,3 +210,27 @@ BOOST_AUTO_TEST_CASE(TheTheoremsNeverContradictTheDirectVerdicts) {
   BOOST_TEST(stlc > 0);
   BOOST_TEST(controllable > stlc);
 }
+
+BOOST_AUTO_TEST_CASE(MinimalSetsOfTheSquareAreSingleEdgesAndOpposingPairs) {
+  // Each edge alone is controllable (Theorem 5); STLC needs two opposing edges: the
+  // minimal STLC sets are {bottom, top} and {right, left}, and every larger STLC set
+  // (three or four edges) contains one of them.
+  const Case c = square_case("\"1/2\"", kEdges);
+  const std::vector<ContactStable> st = analyze_stable(c);
+  const MinimalSets m = minimal_sets(c, st);
+  BOOST_TEST((m.controllable == std::vector<std::vector<std::size_t>>{{0}, {1}, {2}, {3}}));
+  BOOST_TEST((m.stlc == std::vector<std::vector<std::size_t>>{{0, 2}, {1, 3}}));
+  // The quick properties agree with the certified verdicts on every subset.
+  for (std::size_t mask = 1; mask < 16; ++mask) {
+    std::vector<std::size_t> s;
+    for (std::size_t k = 0; k < 4; ++k)
+      if (mask & (1u << k)) s.push_back(k);
+    const SetProperties p = set_properties(st, s);
+    const SetVerdicts v = certify_set(c, st, s);
+    BOOST_TEST(p.controllable == v.controllable);
+    BOOST_TEST(p.stlc == v.stlc);
+  }
+  const MinimalSets none = minimal_sets(square_case("0", kEdges), analyze_stable(square_case("0", kEdges)));
+  BOOST_TEST(none.controllable.empty());
+  BOOST_TEST(none.stlc.empty());
+}
