@@ -10,6 +10,7 @@
 
 #include "analysis/controllability.h"
 #include "analysis/stable_analysis.h"
+#include "app/checker_process.h"
 #include "app/commands.h"
 #include "reports/case_reader.h"
 #include "reports/certificate_json.h"
@@ -173,37 +174,6 @@ std::string describe(const Case& c, const SetVerdicts& v) {
   if (!v.theorems.theorem5_contacts.empty()) s << "; Theorem 5 holds";
   if (v.theorems.theorem7) s << "; Theorem 7 holds";
   return s.str();
-}
-
-// Runs pushcert-check (beside this executable) on a certificate; returns its exit code
-// and its stderr through *message.
-int run_checker(const std::string& cert, const std::string& case_file, std::string* message) {
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  const fs::path checker = (ec ? fs::path(".") : self.parent_path()) / "pushcert-check";
-  const fs::path err_file = fs::path(cert).string() + ".check.txt";
-  const pid_t pid = fork();
-  if (pid < 0) {
-    *message = "cannot start pushcert-check";
-    return -1;
-  }
-  if (pid == 0) {
-    FILE* e = std::freopen(err_file.c_str(), "w", stderr);
-    FILE* o = std::freopen("/dev/null", "w", stdout);
-    if (e && o) execl(checker.c_str(), checker.c_str(), cert.c_str(), case_file.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  std::ifstream in(err_file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  *message = text.str();
-  fs::remove(err_file, ec);
-  if (!WIFEXITED(status)) return -1;
-  const int code = WEXITSTATUS(status);
-  if (code == 127 && message->empty()) *message = "pushcert-check not found beside pushcert (" + checker.string() + ")";
-  return code;
 }
 
 }  // namespace

@@ -22,4 +22,7 @@ int run_certify(const std::vector<std::string>& args, std::ostream& out, std::os
 /// `pushcert steer CASE.json --set a,b --from x,y,theta --to x,y,theta [--json]`.
 int run_steer(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
+/// `pushcert batch DIR -o OUT`.
+int run_batch(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
 }  // namespace pushcert::cli

@@ -18,6 +18,7 @@ const char* kUsage =
     "                                              controllability and STLC with certificates\n"
     "  steer CASE.json --set a,b --from x,y,theta --to x,y,theta [--json]\n"
     "                                              a push sequence between two poses (Prop. 2)\n"
+    "  batch DIR -o OUT                            certificates and reports for a part library\n"
     "\n"
     "See docs/cli.md. Exit codes: 0 success, 1 internal or output failure, 2 bad input.\n";
 
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
     if (command == "stable") return run_stable(args, std::cout, std::cerr);
     if (command == "certify") return run_certify(args, std::cout, std::cerr);
     if (command == "steer") return run_steer(args, std::cout, std::cerr);
+    if (command == "batch") return run_batch(args, std::cout, std::cerr);
     std::cerr << "pushcert: unknown command '" << command << "'\n\n" << kUsage;
     return kExitBadInput;
   } catch (const std::exception& e) {

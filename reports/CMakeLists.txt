@@ -7,6 +7,7 @@ add_library(pushcert_reports
   stable_svg.cpp
   output_files.cpp
   sha256.cpp
-  certificate_json.cpp)
+  certificate_json.cpp
+  part_report.cpp)
 target_include_directories(pushcert_reports PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pushcert_reports PUBLIC pushcert_analysis nlohmann_json::nlohmann_json)

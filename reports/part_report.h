@@ -1,0 +1,54 @@
+#pragma once
+// Human reports: one self-contained HTML page per part, and the index of a batch.
+
+#include <string>
+#include <vector>
+
+#include "analysis/case.h"
+#include "analysis/controllability.h"
+#include "analysis/stable_analysis.h"
+
+namespace pushcert {
+
+/// What pushcert-check said about one written certificate.
+struct CheckerResult {
+  std::string certificate_file;  ///< file name, relative to the report
+  int exit_code = -1;            ///< 0: every claim established
+  std::string message;           ///< its one-line verdict
+};
+
+/// The direction set of a contact set on the velocity sphere, as an equirectangular
+/// map: longitude the direction of (vx, vy), latitude asin(w/|v|), so translations lie
+/// on the equator, counterclockwise directions above and clockwise below. Each
+/// contact's Stable cone is shaded in its colour, its extreme rays dotted, and the
+/// witness directions of the verdicts marked. Doubles for drawing only; deterministic.
+std::string direction_sphere_svg(const Case& c, const std::vector<ContactStable>& stable, const SetVerdicts& v);
+
+/// A self-contained HTML page for one part: the slider with its contacts and COF, the
+/// Stable region of each line contact (stable_svg), for every certified set the
+/// direction set on the sphere, each verdict in words with its witness, the
+/// certificate, and the checker's result; and the minimal controllable and STLC sets.
+/// `checks[i]` belongs to `sets[i]`.
+std::string part_report_html(const Case& c, const std::vector<ContactStable>& stable,
+                             const std::vector<SetVerdicts>& sets, const std::vector<CheckerResult>& checks,
+                             const MinimalSets& minimal);
+
+/// One row of a batch index.
+struct IndexRow {
+  std::string part;         ///< file stem of the case
+  std::string report_link;  ///< relative link to its report (empty for a bad part)
+  std::string error;        ///< the reader's message for a bad part (else empty)
+  std::size_t line_contacts = 0;
+  bool controllable = false;  ///< with all line contacts together
+  bool stlc = false;          ///< with all line contacts together
+  std::string minimal_stlc;   ///< the smallest minimal STLC set, ids joined by ", "
+  bool all_checked = false;   ///< every certificate accepted by pushcert-check
+};
+
+/// The batch index page: a table of the parts linking to their reports.
+std::string index_html(const std::string& title, const std::vector<IndexRow>& rows);
+
+/// Text escaped for HTML and XML content and attributes.
+std::string html_escape(const std::string& text);
+
+}  // namespace pushcert
