@@ -1,13 +1,16 @@
 #!/bin/sh
 # The README's first command: on a fresh Debian machine, installs the Debian packages
-# that are missing, configures and builds pushcert in build/, and runs the main job:
-# `pushcert stable` over every case in cases/, writing out/stable/<case>.json and .svg.
+# that are missing (chromium only for the test that looks at the reports in a real
+# browser), configures and builds pushcert in build/, and runs the main job:
+# `pushcert batch` over the part library cases/library, writing certificates and
+# reports to out/library/ (open out/library/index.html), and `pushcert stable` over
+# the cases in cases/, writing out/stable/<case>.json and .svg.
 set -eu
 cd "$(dirname "$0")/.."
 
 packages="cmake make g++ pkg-config libgmp-dev libmpfr-dev libcgal-dev libeigen3-dev \
 libnlopt-cxx-dev coinor-libipopt-dev libboost-test-dev nlohmann-json3-dev \
-gfortran liblapack-dev libblas-dev"
+gfortran liblapack-dev libblas-dev chromium"
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
@@ -22,4 +25,5 @@ fi
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j2
+build/pushcert batch cases/library -o out/library
 build/pushcert stable cases/*.json -o out/stable

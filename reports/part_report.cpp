@@ -296,10 +296,12 @@ std::string index_html(const std::string& title, const std::vector<IndexRow>& ro
     s << "<td>" << r.line_contacts << "</td><td class=\"" << (r.controllable ? "yes" : "no") << "\">"
       << (r.controllable ? "yes" : "no") << "</td><td class=\"" << (r.stlc ? "yes" : "no") << "\">"
       << (r.stlc ? "yes" : "no") << "</td><td>" << (r.minimal_stlc.empty() ? "none" : html_escape(r.minimal_stlc))
-      << "</td><td>not computed (pushcert design is not implemented yet)</td><td>"
+      << "</td><td>&mdash;</td><td>"
       << (r.all_checked ? "all accepted" : "REJECTED") << "</td></tr>\n";
   }
-  s << "</table>\n</body></html>\n";
+  s << "</table>\n<p>Margins (the friction and COF uncertainty under which the minimal STLC certificate "
+       "still holds) are to come from <code>pushcert design</code>, which is not implemented yet.</p>\n"
+       "</body></html>\n";
   return s.str();
 }
 
