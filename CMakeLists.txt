@@ -27,11 +27,42 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Boost 1.71 REQUIRED COMPONENTS unit_test_framework)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+include(GNUInstallDirs)
 
 add_subdirectory(geometry)
 add_subdirectory(analysis)
 add_subdirectory(reports)
 add_subdirectory(app)
+
+# Installation: headers, libraries, the two executables and a CMake package, so that
+# find_package(pushcert) gives pushcert::pushcert_geometry, _analysis and _reports.
+include(CMakePackageConfigHelpers)
+install(TARGETS pushcert_geometry pushcert_analysis pushcert_reports EXPORT pushcertTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS pushcert pushcert-check RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(layer geometry analysis reports)
+  install(DIRECTORY ${layer} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pushcert FILES_MATCHING PATTERN "*.h")
+endforeach()
+set(PUSHCERT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/pushcert)
+install(EXPORT pushcertTargets NAMESPACE pushcert:: DESTINATION ${PUSHCERT_CMAKE_DIR})
+file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/pushcertConfig.cmake.in CONTENT [[
+@PACKAGE_INIT@
+include(CMakeFindDependencyMacro)
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_dependency(CGAL)
+find_dependency(Eigen3 3.3 NO_MODULE)
+find_dependency(NLopt)
+find_dependency(nlohmann_json 3.10)
+find_dependency(PkgConfig)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+include("${CMAKE_CURRENT_LIST_DIR}/pushcertTargets.cmake")
+]] @ONLY)
+configure_package_config_file(${PROJECT_BINARY_DIR}/pushcertConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/pushcertConfig.cmake INSTALL_DESTINATION ${PUSHCERT_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/pushcertConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/pushcertConfig.cmake ${PROJECT_BINARY_DIR}/pushcertConfigVersion.cmake
+  DESTINATION ${PUSHCERT_CMAKE_DIR})
 
 enable_testing()
 add_subdirectory(tests)

@@ -9,5 +9,6 @@ add_library(pushcert_geometry
   composite_friction_cone.cpp
   stable.cpp
   velocity.cpp)
-target_include_directories(pushcert_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(pushcert_geometry PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pushcert>)
 target_link_libraries(pushcert_geometry PUBLIC CGAL::CGAL gmp)

@@ -9,5 +9,6 @@ add_library(pushcert_reports
   sha256.cpp
   certificate_json.cpp
   part_report.cpp)
-target_include_directories(pushcert_reports PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(pushcert_reports PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pushcert>)
 target_link_libraries(pushcert_reports PUBLIC pushcert_analysis nlohmann_json::nlohmann_json)

@@ -38,3 +38,7 @@ pushcert_test(batch_cli_test app/batch_cli_test.cpp pushcert_reports)
 add_dependencies(batch_cli_test pushcert pushcert-check)
 pushcert_test(report_browser_test app/report_browser_test.cpp pushcert_reports)
 add_dependencies(report_browser_test pushcert pushcert-check)
+# cmake --install and find_package(pushcert) from a program outside the tree.
+add_test(NAME install_consumer_test
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
+          -DWORK=${PROJECT_BINARY_DIR}/install_consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
