@@ -4,7 +4,8 @@ add_library(pushcert_analysis
   stable_analysis.cpp
   control_system.cpp
   controllability.cpp
-  steering.cpp)
+  steering.cpp
+  robustness.cpp)
 target_include_directories(pushcert_analysis PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pushcert>)
 target_link_libraries(pushcert_analysis PUBLIC pushcert_geometry Eigen3::Eigen

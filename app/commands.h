@@ -25,4 +25,7 @@ int run_steer(const std::vector<std::string>& args, std::ostream& out, std::ostr
 /// `pushcert batch DIR -o OUT`.
 int run_batch(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
+/// `pushcert design CASE.json [--bits K] [--json]`.
+int run_design(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
 }  // namespace pushcert::cli

@@ -19,6 +19,7 @@ const char* kUsage =
     "  steer CASE.json --set a,b --from x,y,theta --to x,y,theta [--json]\n"
     "                                              a push sequence between two poses (Prop. 2)\n"
     "  batch DIR -o OUT                            certificates and reports for a part library\n"
+    "  design CASE.json [--bits K] [--json]        minimal contact sets ranked by friction margin\n"
     "\n"
     "See docs/cli.md. Exit codes: 0 success, 1 internal or output failure, 2 bad input.\n";
 
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
     if (command == "certify") return run_certify(args, std::cout, std::cerr);
     if (command == "steer") return run_steer(args, std::cout, std::cerr);
     if (command == "batch") return run_batch(args, std::cout, std::cerr);
+    if (command == "design") return run_design(args, std::cout, std::cerr);
     std::cerr << "pushcert: unknown command '" << command << "'\n\n" << kUsage;
     return kExitBadInput;
   } catch (const std::exception& e) {

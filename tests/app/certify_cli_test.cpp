@@ -121,3 +121,17 @@ BOOST_AUTO_TEST_CASE(SteerPrintsAPlanThatLandsOnTheGoal) {
                  .code == 2);
   BOOST_TEST(run_pushcert("steer " + kSquare + " --set bottom --from 0,0 --to 1,1,1").code == 2);
 }
+
+BOOST_AUTO_TEST_CASE(DesignRanksMinimalSetsByFrictionMargin) {
+  const Run r = run_pushcert("design " + kSquare + " --bits 8 --json");
+  BOOST_TEST(r.code == 0, r.err);
+  const JsonNode doc = pushcert::parse_json_document(r.out);
+  const JsonNode& stlc = *doc.find("stlc");
+  BOOST_REQUIRE(stlc.items.size() == 1u);
+  BOOST_TEST(stlc.items[0].find("contacts")->items.size() == 2u);
+  // {bottom, top} stays STLC for every mu' > 0: the margin is mu (1 - 2^-8).
+  BOOST_TEST(stlc.items[0].find("friction_margin")->text == "255/512");
+  BOOST_TEST(doc.find("controllable")->items.size() == 2u);
+  BOOST_TEST(run_pushcert("design " + kSquare + " --bits 0").code == 2);
+  BOOST_TEST(run_pushcert("design").code == 2);
+}

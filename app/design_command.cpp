@@ -1,0 +1,133 @@
+#include <algorithm>
+#include <cctype>
+#include <iostream>
+#include <optional>
+
+#include "analysis/controllability.h"
+#include "analysis/robustness.h"
+#include "analysis/stable_analysis.h"
+#include "app/commands.h"
+#include "reports/case_reader.h"
+#include "reports/stable_json.h"
+
+namespace pushcert::cli {
+
+namespace {
+
+const char* kDesignUsage =
+    "usage: pushcert design CASE.json [--bits K] [--json]\n"
+    "\n"
+    "Fixture design over the case's candidate line contacts: the minimal contact sets\n"
+    "that make the slider controllable and those that make it STLC, ranked by their\n"
+    "friction margin: the largest delta such that the property holds with the pushes\n"
+    "Stable guarantees for every mu' in [mu - delta, mu] (Section 4.5), found by exact\n"
+    "bisection to mu/2^K (default K = 12). The margin for a displaced center of friction\n"
+    "is not computed yet.\n";
+
+struct Ranked {
+  std::vector<std::size_t> set;
+  FrictionMargin margin;
+};
+
+std::vector<Ranked> rank(const Case& c, const std::vector<std::vector<std::size_t>>& sets, DesignProperty p, int bits) {
+  std::vector<Ranked> out;
+  for (const auto& s : sets) out.push_back({s, friction_margin(c, s, p, bits)});
+  std::stable_sort(out.begin(), out.end(), [](const Ranked& a, const Ranked& b) {
+    if (a.margin.delta != b.margin.delta) return a.margin.delta > b.margin.delta;
+    return a.set.size() < b.set.size();
+  });
+  return out;
+}
+
+nlohmann::ordered_json ranked_json(const Case& c, const std::vector<Ranked>& r) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const Ranked& x : r) {
+    nlohmann::ordered_json ids = nlohmann::ordered_json::array();
+    for (std::size_t i : x.set) ids.push_back(c.contacts[i].id);
+    out.push_back({{"contacts", ids},
+                   {"friction_margin", exact_json(x.margin.delta)},
+                   {"friction_margin_fails_by", exact_json(x.margin.upper)},
+                   {"cof_margin", nullptr}});
+  }
+  return out;
+}
+
+}  // namespace
+
+int run_design(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  std::string file;
+  bool json = false;
+  int bits = 12;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--help" || a == "-h") {
+      out << kDesignUsage;
+      return kExitOk;
+    }
+    if (a == "--json") {
+      json = true;
+    } else if (a == "--bits" && i + 1 < args.size()) {
+      const std::string v = args[++i];
+      if (v.empty() || v.size() > 2 || !std::all_of(v.begin(), v.end(), ::isdigit) || std::stoi(v) < 1 || std::stoi(v) > 64) {
+        err << "pushcert design: --bits takes an integer from 1 to 64\n";
+        return kExitBadInput;
+      }
+      bits = std::stoi(v);
+    } else if (!a.empty() && a[0] != '-' && file.empty()) {
+      file = a;
+    } else {
+      err << "pushcert design: unexpected argument '" << a << "'\n\n" << kDesignUsage;
+      return kExitBadInput;
+    }
+  }
+  if (file.empty()) {
+    err << "pushcert design: no case file given\n\n" << kDesignUsage;
+    return kExitBadInput;
+  }
+  std::optional<Case> c;
+  try {
+    c = read_case_file(file);
+  } catch (const CaseError& e) {
+    err << "pushcert: error: " << file << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  MinimalSets minimal;
+  try {
+    minimal = minimal_sets(*c, analyze_stable(*c));
+  } catch (const std::invalid_argument& e) {
+    err << "pushcert: error: " << file << ": contacts: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (sign(c->mu) == 0) {  // nothing is controllable by Stable's pushes without friction
+    minimal.controllable.clear();
+    minimal.stlc.clear();
+  }
+  const std::vector<Ranked> ctrl = rank(*c, minimal.controllable, DesignProperty::kControllable, bits);
+  const std::vector<Ranked> stlc = rank(*c, minimal.stlc, DesignProperty::kStlc, bits);
+  if (json) {
+    nlohmann::ordered_json doc{{"case", c->name},
+                               {"mu", exact_json(c->mu)},
+                               {"controllable", ranked_json(*c, ctrl)},
+                               {"stlc", ranked_json(*c, stlc)},
+                               {"cof_margin", "not computed: COF uncertainty is not propagated through Stable yet"}};
+    doc["bits"] = bits;
+    out << format_json(doc) << "\n";
+    return kExitOk;
+  }
+  auto show = [&](const char* title, const std::vector<Ranked>& r) {
+    out << title << (r.empty() ? ": none\n" : ":\n");
+    for (const Ranked& x : r) {
+      std::string ids;
+      for (std::size_t i : x.set) ids += (ids.empty() ? "" : ", ") + c->contacts[i].id;
+      out << "  {" << ids << "}  holds for mu' in [" << to_string(c->mu - x.margin.delta) << ", " << to_string(c->mu)
+          << "] (friction margin " << to_string(x.margin.delta) << " ~ " << to_double(x.margin.delta) << ")\n";
+    }
+  };
+  out << "case " << c->name << " (mu " << to_string(c->mu) << "), margins to mu/2^" << bits << "\n";
+  show("minimal controllable sets", ctrl);
+  show("minimal STLC sets", stlc);
+  out << "COF margin: not computed (COF uncertainty is not propagated through Stable yet)\n";
+  return kExitOk;
+}
+
+}  // namespace pushcert::cli
