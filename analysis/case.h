@@ -14,11 +14,19 @@ namespace pushcert {
 
 /// One candidate pushing contact of a case.
 struct ContactSpec {
-  enum class Type { kLine, kPoint };
+  enum class Type {
+    kLine,       ///< a line contact on a convex-hull edge (Stable applies)
+    kPoint,      ///< a point contact at a given point with a given normal
+    kPointEdge,  ///< a point pusher anywhere on one polygon edge
+    kBoundary,   ///< a point pusher anywhere on the boundary (Theorem 3)
+  };
   std::string id;
   Type type = Type::kLine;
   LineContact line;    ///< valid when type == kLine (slider frame)
   PointContact point;  ///< valid when type == kPoint (slider frame)
+  int edge = -1;       ///< valid when type == kPointEdge: the polygon edge index
+  /// Whether this is one of the point-type contacts (kPoint, kPointEdge, kBoundary).
+  bool is_point_type() const { return type != Type::kLine; }
 };
 
 /// A validated case.

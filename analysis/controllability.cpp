@@ -238,7 +238,7 @@ StlcWitness stlc_negative(const SetAnalysis& set) {
 bool theorem7_holds(const std::vector<ContactStable>& stable, const std::vector<std::size_t>& contacts) {
   std::vector<Vec2> ends;
   for (std::size_t i : contacts) {
-    if (stable[i].composite.pure_force != PureForce::kInterior) continue;
+    if (stable[i].pure_force != PureForce::kInterior) continue;
     for (const Vec3& r : stable[i].region->cone.rays())
       if (sign(r.z) == 0) ends.push_back({r.x, r.y});
   }
@@ -278,7 +278,7 @@ SetVerdicts certify_set(const Case& c, const std::vector<ContactStable>& stable,
   v.stlc = spans_rotating_great_circle(lineality(set.generators()));
   v.stlc_witness = v.stlc ? stlc_positive(set) : stlc_negative(set);
   for (std::size_t i : contacts)
-    if (stable[i].composite.pure_force == PureForce::kInterior) v.theorems.theorem5_contacts.push_back(i);
+    if (stable[i].pure_force == PureForce::kInterior) v.theorems.theorem5_contacts.push_back(i);
   v.theorems.theorem7 = theorem7_holds(stable, contacts);
   return v;
 }

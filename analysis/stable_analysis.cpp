@@ -1,5 +1,7 @@
 #include "analysis/stable_analysis.h"
 
+#include "geometry/wrench_pieces.h"
+
 namespace pushcert {
 
 std::vector<ContactStable> analyze_stable(const Case& c) {
@@ -7,12 +9,30 @@ std::vector<ContactStable> analyze_stable(const Case& c) {
   out.reserve(c.contacts.size());
   for (const ContactSpec& spec : c.contacts) {
     ContactStable result;
-    if (spec.type == ContactSpec::Type::kLine) {
-      result.region = stable(c.slider, spec.line, c.mu);
-      result.composite = result.region->composite;
-    } else {
-      result.composite = composite_friction_cone(spec.point, c.mu);
+    switch (spec.type) {
+      case ContactSpec::Type::kLine:
+        result.region = stable(c.slider, spec.line, c.mu);
+        result.composite = result.region->composite;
+        break;
+      case ContactSpec::Type::kPoint:
+        result.composite = composite_friction_cone(spec.point, c.mu);
+        break;
+      case ContactSpec::Type::kPointEdge: {
+        const std::vector<Vec2>& v = c.slider.vertices();
+        const std::size_t k = static_cast<std::size_t>(spec.edge);
+        result.composite = segment_piece(v[k], v[(k + 1) % v.size()], c.slider.edge_inward_normal(spec.edge), c.mu).cone;
+        break;
+      }
+      case ContactSpec::Type::kBoundary:
+        // The best class over the edges and vertices (a union, not one cone).
+        for (const WrenchPiece& piece : boundary_pieces(c.slider, c.mu)) {
+          const PureForce p = piece.cone.pure_force;
+          if (p == PureForce::kInterior || (p == PureForce::kBoundary && result.pure_force == PureForce::kNone))
+            result.pure_force = p;
+        }
+        break;
     }
+    if (result.composite) result.pure_force = result.composite->pure_force;
     out.push_back(std::move(result));
   }
   return out;

@@ -14,8 +14,14 @@ namespace pushcert {
 struct ContactStable {
   /// Stable's region; only line contacts have one (Stable is defined for line contact).
   std::optional<StableRegion> region;
-  /// The contact's composite friction cone (for a line contact, region->composite).
-  CompositeFrictionCone composite;
+  /// The contact's composite friction cone: for a line contact region->composite, for
+  /// a point contact its friction cone, for a point pusher on an edge the edge's
+  /// composite cone; none for the whole boundary (a union of cones, not one cone).
+  std::optional<CompositeFrictionCone> composite;
+  /// Whether the contact can apply a pure force (its wrench set meets m = 0) in the
+  /// interior of its cone, only on its boundary, or not at all. For the whole boundary:
+  /// the best class over its edges and vertices.
+  PureForce pure_force = PureForce::kNone;
 };
 
 /// Runs Stable on every line contact of `c` and builds every contact's composite

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "analysis/controllability.h"
+#include "analysis/point_contact.h"
 #include "analysis/stable_analysis.h"
 #include "app/checker_process.h"
 #include "app/commands.h"
@@ -104,13 +105,34 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
     row.all_checked = row.all_checked && check.exit_code == 0;
     checks.push_back(check);
   }
+  std::vector<std::size_t> points;
+  for (std::size_t i = 0; i < c.contacts.size(); ++i)
+    if (c.contacts[i].is_point_type()) points.push_back(i);
+  std::vector<PointSetVerdicts> point_verdicts;
+  std::vector<CheckerResult> point_checks;
+  if (c.slider.support().kind != SupportRegion::Kind::kPoints) {  // Prop. 5 needs a bounded distribution
+    std::vector<std::vector<std::size_t>> point_sets;
+    for (std::size_t i : points) point_sets.push_back({i});
+    if (points.size() > 1) point_sets.push_back(points);
+    for (const auto& set : point_sets) {
+      point_verdicts.push_back(certify_point_set(c, set));
+      const std::string name = set_label(c, set) + ".cert.json";
+      const fs::path cert = dir / name;
+      write_file_atomically(cert.string(), format_json(point_certificate_json(c, point_verdicts.back())) + "\n");
+      CheckerResult check{name, -1, ""};
+      check.exit_code = run_checker(cert.string(), case_file, &check.message);
+      row.all_checked = row.all_checked && check.exit_code == 0;
+      point_checks.push_back(check);
+    }
+  }
   if (!lines.empty()) {
     const SetProperties all = set_properties(stable, lines);
     row.controllable = all.controllable;
     row.stlc = all.stlc;
   }
   if (!minimal.stlc.empty()) row.minimal_stlc = joined_ids(c, minimal.stlc.front());
-  write_file_atomically((dir / "report.html").string(), part_report_html(c, stable, verdicts, checks, minimal));
+  write_file_atomically((dir / "report.html").string(),
+                        part_report_html(c, stable, verdicts, checks, minimal, point_verdicts, point_checks));
   nlohmann::ordered_json summary{{"format", kSummaryFormat},     {"part", part},
                                  {"case_fingerprint", c.fingerprint}, {"report", row.report_link},
                                  {"line_contacts", row.line_contacts}, {"controllable", row.controllable},

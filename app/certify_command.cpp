@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "analysis/controllability.h"
+#include "analysis/point_contact.h"
 #include "analysis/stable_analysis.h"
 #include "app/checker_process.h"
 #include "app/commands.h"
@@ -92,13 +93,30 @@ std::optional<Options> parse(const std::vector<std::string>& args, std::ostream&
   return o;
 }
 
-// The contact sets to certify, or nullopt after printing why (bad input).
-std::optional<std::vector<std::vector<std::size_t>>> choose_sets(const Case& c, const Options& o,
-                                                                 const std::string& file, std::ostream& err) {
-  std::vector<std::size_t> lines;
-  for (std::size_t i = 0; i < c.contacts.size(); ++i)
-    if (c.contacts[i].type == ContactSpec::Type::kLine) lines.push_back(i);
+// The contact sets to certify: sets of line contacts (Stable's pushes) and sets of
+// point-type contacts (point pushing, Section 3.2); never mixed.
+struct Sets {
+  std::vector<std::vector<std::size_t>> line, point;
+};
+
+std::vector<std::vector<std::size_t>> all_subsets(const std::vector<std::size_t>& items) {
   std::vector<std::vector<std::size_t>> sets;
+  for (std::size_t mask = 1; mask < (std::size_t{1} << items.size()); ++mask) {
+    std::vector<std::size_t> set;
+    for (std::size_t k = 0; k < items.size(); ++k)
+      if (mask & (std::size_t{1} << k)) set.push_back(items[k]);
+    sets.push_back(set);
+  }
+  std::stable_sort(sets.begin(), sets.end(), [](const auto& a, const auto& b) { return a.size() < b.size(); });
+  return sets;
+}
+
+// Chooses the sets, or returns nullopt after printing why (bad input).
+std::optional<Sets> choose_sets(const Case& c, const Options& o, const std::string& file, std::ostream& err) {
+  std::vector<std::size_t> lines, points;
+  for (std::size_t i = 0; i < c.contacts.size(); ++i) (c.contacts[i].is_point_type() ? points : lines).push_back(i);
+  const bool bounded = c.slider.support().kind != SupportRegion::Kind::kPoints;
+  Sets sets;
   if (o.set) {
     std::vector<std::size_t> set;
     std::stringstream ids(*o.set);
@@ -107,11 +125,6 @@ std::optional<std::vector<std::vector<std::size_t>>> choose_sets(const Case& c, 
       auto it = std::find_if(c.contacts.begin(), c.contacts.end(), [&](const ContactSpec& s) { return s.id == id; });
       if (it == c.contacts.end()) {
         err << "pushcert: error: " << file << ": --set: no contact with id \"" << id << "\"\n";
-        return std::nullopt;
-      }
-      if (it->type != ContactSpec::Type::kLine) {
-        err << "pushcert: error: " << file << ": --set: contact \"" << id
-            << "\" is a point contact; certificates cover line contacts (Stable)\n";
         return std::nullopt;
       }
       const std::size_t index = static_cast<std::size_t>(it - c.contacts.begin());
@@ -126,31 +139,63 @@ std::optional<std::vector<std::vector<std::size_t>>> choose_sets(const Case& c, 
       return std::nullopt;
     }
     std::sort(set.begin(), set.end());
-    sets.push_back(set);
-    return sets;
-  }
-  if (lines.empty()) {
-    err << "pushcert: error: " << file << ": contacts: the case has no line contact to certify\n";
-    return std::nullopt;
-  }
-  if (o.all_sets) {
-    if (lines.size() > kMaxAllSubsets) {
-      err << "pushcert: error: " << file << ": --sets all: " << lines.size()
-          << " line contacts give too many subsets (at most " << kMaxAllSubsets << " contacts); use --set\n";
+    const bool any_point = std::any_of(set.begin(), set.end(), [&](std::size_t i) { return c.contacts[i].is_point_type(); });
+    const bool any_line = std::any_of(set.begin(), set.end(), [&](std::size_t i) { return !c.contacts[i].is_point_type(); });
+    if (any_point && any_line) {
+      err << "pushcert: error: " << file << ": --set: mixes line contacts (stable pushes) with point contacts "
+                                             "(point pushing); certify them as separate sets\n";
       return std::nullopt;
     }
-    for (std::size_t mask = 1; mask < (std::size_t{1} << lines.size()); ++mask) {
-      std::vector<std::size_t> set;
-      for (std::size_t k = 0; k < lines.size(); ++k)
-        if (mask & (std::size_t{1} << k)) set.push_back(lines[k]);
-      sets.push_back(set);
+    if (any_point && !bounded) {
+      err << "pushcert: error: " << file << ": --set: point-contact verdicts assume a bounded support "
+                                             "distribution (Prop. 5); this case's support is a set of points\n";
+      return std::nullopt;
     }
-    std::stable_sort(sets.begin(), sets.end(), [](const auto& a, const auto& b) { return a.size() < b.size(); });
+    (any_point ? sets.point : sets.line).push_back(set);
     return sets;
   }
-  for (std::size_t i : lines) sets.push_back({i});
-  if (lines.size() > 1) sets.push_back(lines);
+  if (lines.empty() && (points.empty() || !bounded)) {
+    err << "pushcert: error: " << file << ": contacts: the case has no contact set to certify\n";
+    return std::nullopt;
+  }
+  if (!bounded && !points.empty())
+    err << "pushcert: note: " << file << ": point contacts skipped: their verdicts assume a bounded support "
+                                         "distribution (Prop. 5) and the support is a set of points\n";
+  if (o.all_sets) {
+    for (const std::vector<std::size_t>* items : {&lines, &points}) {
+      if (items->size() > kMaxAllSubsets) {
+        err << "pushcert: error: " << file << ": --sets all: " << items->size()
+            << " contacts of one kind give too many subsets (at most " << kMaxAllSubsets << "); use --set\n";
+        return std::nullopt;
+      }
+    }
+    sets.line = all_subsets(lines);
+    if (bounded) sets.point = all_subsets(points);
+    return sets;
+  }
+  for (std::size_t i : lines) sets.line.push_back({i});
+  if (lines.size() > 1) sets.line.push_back(lines);
+  if (bounded) {
+    for (std::size_t i : points) sets.point.push_back({i});
+    if (points.size() > 1) sets.point.push_back(points);
+  }
   return sets;
+}
+
+std::string describe(const Case& c, const PointSetVerdicts& v) {
+  std::ostringstream s;
+  s << "{";
+  for (std::size_t k = 0; k < v.contacts.size(); ++k) s << (k ? ", " : "") << c.contacts[v.contacts[k]].id;
+  s << "} (point pushing): " << (v.controllable ? "controllable" : "not controllable") << ", ";
+  if (!v.stlc)
+    s << "STLC undetermined (depends on the support distribution)";
+  else if (*v.stlc)
+    s << "STLC";
+  else
+    s << "not STLC (" << (v.stlc_kind == PointSetVerdicts::StlcKind::kPureOnly ? "every force passes through the COF"
+                                                                                : "rotates one way only")
+      << ")";
+  return s.str();
 }
 
 std::string describe(const Case& c, const SetVerdicts& v) {
@@ -196,7 +241,7 @@ int run_certify(const std::vector<std::string>& args, std::ostream& out, std::os
     err << "pushcert: error: " << o->case_file << ": " << e.what() << "\n";
     return kExitBadInput;
   }
-  const std::optional<std::vector<std::vector<std::size_t>>> sets = choose_sets(*c, *o, o->case_file, err);
+  const std::optional<Sets> sets = choose_sets(*c, *o, o->case_file, err);
   if (!sets) return kExitBadInput;
   const std::vector<ContactStable> stable = analyze_stable(*c);
   nlohmann::ordered_json doc;
@@ -205,15 +250,27 @@ int run_certify(const std::vector<std::string>& args, std::ostream& out, std::os
   doc["theorem6"] = theorem6_json(*c);
   doc["sets"] = nlohmann::ordered_json::array();
   std::vector<SetVerdicts> verdicts;
-  for (const std::vector<std::size_t>& set : *sets) {
+  for (const std::vector<std::size_t>& set : sets->line) {
     verdicts.push_back(certify_set(*c, stable, set));
     doc["sets"].push_back(set_verdicts_json(*c, stable, verdicts.back()));
   }
+  std::vector<PointSetVerdicts> point_verdicts;
+  doc["point_sets"] = nlohmann::ordered_json::array();
+  for (const std::vector<std::size_t>& set : sets->point) {
+    point_verdicts.push_back(certify_point_set(*c, set));
+    doc["point_sets"].push_back(point_set_verdicts_json(*c, point_verdicts.back()));
+  }
+  // Every certificate to write, with its file name.
+  std::vector<std::pair<std::string, nlohmann::ordered_json>> certificates;
+  for (const SetVerdicts& v : verdicts)
+    certificates.push_back({set_label(*c, v.contacts) + ".cert.json", certificate_json(*c, stable, v)});
+  for (const PointSetVerdicts& v : point_verdicts)
+    certificates.push_back({set_label(*c, v.contacts) + ".cert.json", point_certificate_json(*c, v)});
   if (o->out_dir) {
     try {
-      for (const SetVerdicts& v : verdicts) {
-        const fs::path cert = fs::path(*o->out_dir) / (set_label(*c, v.contacts) + ".cert.json");
-        write_file_atomically(cert.string(), format_json(certificate_json(*c, stable, v)) + "\n");
+      for (const auto& [name, json] : certificates) {
+        const fs::path cert = fs::path(*o->out_dir) / name;
+        write_file_atomically(cert.string(), format_json(json) + "\n");
         std::string message;
         const int code = run_checker(cert.string(), o->case_file, &message);
         if (code != 0) {
@@ -232,9 +289,10 @@ int run_certify(const std::vector<std::string>& args, std::ostream& out, std::os
   if (o->json) {
     out << format_json(doc) << "\n";
   } else {
-    out << "case " << c->name << " (mu " << to_string(c->mu) << "): " << verdicts.size() << " contact set"
-        << (verdicts.size() == 1 ? "" : "s") << "\n";
+    const std::size_t n = verdicts.size() + point_verdicts.size();
+    out << "case " << c->name << " (mu " << to_string(c->mu) << "): " << n << " contact set" << (n == 1 ? "" : "s") << "\n";
     for (const SetVerdicts& v : verdicts) out << "  " << describe(*c, v) << "\n";
+    for (const PointSetVerdicts& v : point_verdicts) out << "  " << describe(*c, v) << "\n";
     if (o->out_dir) out << "certificates written to " << *o->out_dir << ", each accepted by pushcert-check\n";
   }
   return kExitOk;

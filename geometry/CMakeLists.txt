@@ -8,7 +8,8 @@ add_library(pushcert_geometry
   polyhedral_cone.cpp
   composite_friction_cone.cpp
   stable.cpp
-  velocity.cpp)
+  velocity.cpp
+  wrench_pieces.cpp)
 target_include_directories(pushcert_geometry PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pushcert>)
 target_link_libraries(pushcert_geometry PUBLIC CGAL::CGAL gmp)

@@ -149,6 +149,17 @@ SliderInput read_slider(const JsonNode& s) {
   return in;
 }
 
+// An integer polygon edge index 0..n-1.
+int read_edge_index(const JsonNode& node, const std::string& epath, const Slider& slider) {
+  const Rational e = read_number(node, epath);
+  const int n = static_cast<int>(slider.vertices().size());
+  if (e.denominator() != 1) throw CaseError(epath, "an edge index must be an integer");
+  if (sign(e) < 0 || e >= Rational(n))
+    throw CaseError(epath, "edge " + to_string(e) + " is out of range (the slider has " + std::to_string(n) +
+                               " edges, 0 to " + std::to_string(n - 1) + ")");
+  return static_cast<int>(to_double(e));
+}
+
 ContactSpec read_line_contact(const JsonNode& c, const std::string& path, const Slider& slider,
                               std::string* canonical) {
   ContactSpec spec;
@@ -159,13 +170,8 @@ ContactSpec read_line_contact(const JsonNode& c, const std::string& path, const 
   if (edge && has_ends) throw CaseError(path, "give either \"edge\" or \"from\"/\"to\", not both");
   if (edge) {
     const std::string epath = child(path, "edge");
-    const Rational e = read_number(*edge, epath);
     const int n = static_cast<int>(slider.vertices().size());
-    if (e.denominator() != 1) throw CaseError(epath, "an edge index must be an integer");
-    if (sign(e) < 0 || e >= Rational(n))
-      throw CaseError(epath, "edge " + to_string(e) + " is out of range (the slider has " +
-                                 std::to_string(n) + " edges, 0 to " + std::to_string(n - 1) + ")");
-    const int i = static_cast<int>(to_double(e));
+    const int i = read_edge_index(*edge, epath, slider);
     const Vec2& p = slider.vertices()[i];
     const Vec2& q = slider.vertices()[(i + 1) % n];
     const std::optional<HullEdge> hull = slider.hull_edge_containing(p, q);
@@ -193,6 +199,14 @@ ContactSpec read_point_contact(const JsonNode& c, const std::string& path, const
                                std::string* canonical) {
   ContactSpec spec;
   spec.type = ContactSpec::Type::kPoint;
+  if (const JsonNode* edge = c.find("edge")) {
+    // A point pusher anywhere on one polygon edge, with that edge's inward normal.
+    only_keys(c, path, {"id", "type", "edge"});
+    spec.type = ContactSpec::Type::kPointEdge;
+    spec.edge = read_edge_index(*edge, child(path, "edge"), slider);
+    *canonical = "point edge " + std::to_string(spec.edge);
+    return spec;
+  }
   only_keys(c, path, {"id", "type", "at", "normal"});
   const Vec2 at_case = read_point(required(c, "at", path), child(path, "at"));
   *canonical = "point " + canon(at_case);
@@ -295,8 +309,12 @@ Case read_case(const std::string& json_text) {
       spec = read_line_contact(c, path, slider, &contact_text);
     else if (type == "point")
       spec = read_point_contact(c, path, slider, &contact_text);
-    else
-      throw CaseError(child(path, "type"), "expected \"line\" or \"point\", got \"" + type + "\"");
+    else if (type == "boundary") {
+      only_keys(c, path, {"id", "type"});
+      spec.type = ContactSpec::Type::kBoundary;
+      contact_text = "boundary";
+    } else
+      throw CaseError(child(path, "type"), "expected \"line\", \"point\" or \"boundary\", got \"" + type + "\"");
     spec.id = id;
     specs.push_back(std::move(spec));
     canonical += "contact " + hex(id) + " " + contact_text + "\n";

@@ -99,6 +99,82 @@ ordered_json set_verdicts_json(const Case& c, const std::vector<ContactStable>& 
           {"certificate", certificate_json(c, stable, v)}};
 }
 
+namespace {
+
+ordered_json push_json(const Case& c, const ForcePush& p) {
+  return {{"contact", c.contacts[p.contact].id}, {"at", exact_json(p.at)}, {"force", exact_json(p.force)}};
+}
+
+ordered_json point_controllability_json(const Case& c, const PointSetVerdicts& v) {
+  using K = PointSetVerdicts::ControlKind;
+  switch (v.control_kind) {
+    case K::kForcePair:
+      return {{"kind", "force_pair"}, {"f1", push_json(c, v.f1)}, {"f2", push_json(c, v.f2)}};
+    case K::kPureOnly:
+      return {{"kind", "pure_only"}};
+    case K::kOneLine:
+      return {{"kind", "one_line"}, {"line", exact_json(v.line)}};
+  }
+  return {};
+}
+
+ordered_json point_stlc_json(const Case& c, const PointSetVerdicts& v) {
+  using K = PointSetVerdicts::StlcKind;
+  switch (v.stlc_kind) {
+    case K::kOppositePairs: {
+      ordered_json pairs = ordered_json::array();
+      for (const auto& p : v.pairs) pairs.push_back({{"plus", push_json(c, p.plus)}, {"minus", push_json(c, p.minus)}});
+      ordered_json out{{"kind", "opposite_force_pairs"}, {"pairs", pairs}};
+      if (!v.spin.empty()) out["spin"] = ordered_json::array({push_json(c, v.spin[0]), push_json(c, v.spin[1])});
+      return out;
+    }
+    case K::kPureOnly:
+      return {{"kind", "pure_only"}};
+    case K::kOneSense:
+      return {{"kind", "one_sense"}, {"sense", v.ccw_only ? "ccw" : "cw"}};
+    case K::kUndetermined:
+      return {{"kind", "undetermined"}};
+  }
+  return {};
+}
+
+ordered_json optional_bool(const std::optional<bool>& b) { return b ? ordered_json(*b) : ordered_json(nullptr); }
+
+}  // namespace
+
+ordered_json point_certificate_json(const Case& c, const PointSetVerdicts& v) {
+  return {{"format", "pushcert-certificate-v1"},
+          {"kind", "point"},
+          {"case", c.name},
+          {"case_fingerprint", c.fingerprint},
+          {"contacts", ids_json(c, v.contacts)},
+          {"claims", {{"controllable", v.controllable}, {"stlc", optional_bool(v.stlc)}}},
+          {"controllability", point_controllability_json(c, v)},
+          {"stlc", point_stlc_json(c, v)}};
+}
+
+ordered_json point_set_verdicts_json(const Case& c, const PointSetVerdicts& v) {
+  std::vector<std::size_t> theorem2;
+  bool theorem3 = false;
+  for (std::size_t i : v.contacts) {
+    const ContactSpec& s = c.contacts[i];
+    theorem3 |= s.type == ContactSpec::Type::kBoundary;
+    bool at_vertex = false;
+    for (const Vec2& p : c.slider.vertices()) at_vertex |= s.type == ContactSpec::Type::kPoint && p == s.point.at;
+    // Theorem 2: any edge; a vertex with friction that is not the COF.
+    if (s.type == ContactSpec::Type::kPointEdge || (at_vertex && sign(c.mu) > 0)) theorem2.push_back(i);
+  }
+  return {{"contacts", ids_json(c, v.contacts)},
+          {"kind", "point"},
+          {"small_time_accessible", v.controllable},
+          {"controllable", v.controllable},
+          {"stlc", optional_bool(v.stlc)},
+          {"theorems",
+           {{"theorem2", {{"holds", !theorem2.empty()}, {"contacts", ids_json(c, theorem2)}}},
+            {"theorem3", {{"holds", theorem3}}}}},
+          {"certificate", point_certificate_json(c, v)}};
+}
+
 ordered_json theorem6_json(const Case& c) {
   ordered_json edges = ordered_json::array();
   const std::vector<Vec2>& h = c.slider.hull();

@@ -8,6 +8,7 @@
 
 #include "analysis/case.h"
 #include "analysis/controllability.h"
+#include "analysis/point_contact.h"
 #include "analysis/stable_analysis.h"
 
 namespace pushcert {
@@ -20,6 +21,13 @@ nlohmann::ordered_json certificate_json(const Case& c, const std::vector<Contact
 /// checks and the certificate.
 nlohmann::ordered_json set_verdicts_json(const Case& c, const std::vector<ContactStable>& stable,
                                          const SetVerdicts& v);
+
+/// The certificate of a set of point-type contacts (docs/certificates.md, "Point-contact
+/// sets").
+nlohmann::ordered_json point_certificate_json(const Case& c, const PointSetVerdicts& v);
+
+/// One entry of `certify --json` for a point-type set.
+nlohmann::ordered_json point_set_verdicts_json(const Case& c, const PointSetVerdicts& v);
 
 /// Theorem 6 for the case's slider: the qualifying convex-hull edges (slider frame).
 nlohmann::ordered_json theorem6_json(const Case& c);

@@ -200,6 +200,50 @@ std::string verdict_text(const Case& c, const SetVerdicts& v) {
   return s.str();
 }
 
+std::string describe_push(const Case& c, const ForcePush& p) {
+  const Vec3 w = p.wrench();
+  return "force " + show(p.force) + " at " + show(p.at) + " by " + html_escape(c.contacts[p.contact].id) +
+         " (moment " + to_string(w.z) + ")";
+}
+
+std::string point_verdict_text(const Case& c, const PointSetVerdicts& v) {
+  std::ostringstream s;
+  s << "<p>Point pushing (Section 3.2), for any bounded support distribution. ";
+  using CK = PointSetVerdicts::ControlKind;
+  if (v.controllable)
+    s << "<b>Controllable</b> (Prop. 5): the pusher can apply the " << describe_push(c, v.f1) << " and the "
+      << describe_push(c, v.f2) << ", not both through the COF and not opposite.";
+  else if (v.control_kind == CK::kPureOnly)
+    s << "<b>Not controllable</b>: every force the pusher can apply passes through the COF.";
+  else
+    s << "<b>Not controllable</b>: every force the pusher can apply has the wrench direction " << show(v.line) << ".";
+  s << "</p>\n<p>";
+  using SK = PointSetVerdicts::StlcKind;
+  switch (v.stlc_kind) {
+    case SK::kOppositePairs:
+      s << "<b>Small-time locally controllable</b>: opposite force pairs ";
+      for (std::size_t k = 0; k < v.pairs.size(); ++k)
+        s << (k ? "; " : "") << describe_push(c, v.pairs[k].plus) << " against the " << describe_push(c, v.pairs[k].minus);
+      s << (v.spin.empty() ? " map to two pairs of opposite velocities spanning a great circle outside w = 0"
+                           : ", with forces of both moment signs, positively span the velocity sphere")
+        << " (Theorem 3's argument, Prop. 4).";
+      break;
+    case SK::kPureOnly:
+      s << "<b>Not small-time locally controllable</b>: the slider cannot rotate.";
+      break;
+    case SK::kOneSense:
+      s << "<b>Not small-time locally controllable</b>: every force has a moment of one sign, so the slider turns "
+        << (v.ccw_only ? "counterclockwise" : "clockwise") << " only.";
+      break;
+    case SK::kUndetermined:
+      s << "STLC <b>undetermined</b>: the forces give no two independent opposite pairs and turn both ways; the "
+           "answer depends on the support distribution.";
+      break;
+  }
+  s << "</p>\n";
+  return s.str();
+}
+
 const char* kStyle =
     "body{font-family:sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}"
     "h1{font-size:1.6em}h2{font-size:1.25em;border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:2em}"
@@ -214,7 +258,8 @@ const char* kStyle =
 
 std::string part_report_html(const Case& c, const std::vector<ContactStable>& stable,
                              const std::vector<SetVerdicts>& sets, const std::vector<CheckerResult>& checks,
-                             const MinimalSets& minimal) {
+                             const MinimalSets& minimal, const std::vector<PointSetVerdicts>& point_sets,
+                             const std::vector<CheckerResult>& point_checks) {
   std::ostringstream s;
   s << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>pushcert: "
     << html_escape(c.name) << "</title><style>" << kStyle << "</style></head><body>\n";
@@ -262,6 +307,15 @@ std::string part_report_html(const Case& c, const std::vector<ContactStable>& st
       s << "<p class=\"" << (checks[k].exit_code == 0 ? "checked" : "unchecked") << "\">pushcert-check "
         << html_escape(checks[k].certificate_file) << ": " << html_escape(checks[k].message) << "</p>\n";
     s << "<details><summary>Certificate</summary><pre>" << html_escape(format_json(certificate_json(c, stable, v)))
+      << "</pre></details>\n";
+  }
+  for (std::size_t k = 0; k < point_sets.size(); ++k) {
+    const PointSetVerdicts& v = point_sets[k];
+    s << "<h2>Point pushing: " << html_escape(ids(c, v.contacts)) << "</h2>\n" << point_verdict_text(c, v);
+    if (k < point_checks.size())
+      s << "<p class=\"" << (point_checks[k].exit_code == 0 ? "checked" : "unchecked") << "\">pushcert-check "
+        << html_escape(point_checks[k].certificate_file) << ": " << html_escape(point_checks[k].message) << "</p>\n";
+    s << "<details><summary>Certificate</summary><pre>" << html_escape(format_json(point_certificate_json(c, v)))
       << "</pre></details>\n";
   }
   s << "</body></html>\n";

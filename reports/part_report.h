@@ -6,6 +6,7 @@
 
 #include "analysis/case.h"
 #include "analysis/controllability.h"
+#include "analysis/point_contact.h"
 #include "analysis/stable_analysis.h"
 
 namespace pushcert {
@@ -28,10 +29,12 @@ std::string direction_sphere_svg(const Case& c, const std::vector<ContactStable>
 /// Stable region of each line contact (stable_svg), for every certified set the
 /// direction set on the sphere, each verdict in words with its witness, the
 /// certificate, and the checker's result; and the minimal controllable and STLC sets.
-/// `checks[i]` belongs to `sets[i]`.
+/// `checks[i]` belongs to `sets[i]`; sets of point-type contacts (Section 3.2) follow
+/// with their verdicts in words, `point_checks[i]` belonging to `point_sets[i]`.
 std::string part_report_html(const Case& c, const std::vector<ContactStable>& stable,
                              const std::vector<SetVerdicts>& sets, const std::vector<CheckerResult>& checks,
-                             const MinimalSets& minimal);
+                             const MinimalSets& minimal, const std::vector<PointSetVerdicts>& point_sets = {},
+                             const std::vector<CheckerResult>& point_checks = {});
 
 /// One row of a batch index.
 struct IndexRow {

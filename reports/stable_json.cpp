@@ -74,12 +74,17 @@ ordered_json stable_json(const Case& c, const std::vector<ContactStable>& result
       const ordered_json region = region_json(*results[i].region);
       for (const auto& item : region.items()) entry[item.key()] = item.value();
     } else {
-      entry["type"] = "point";
-      entry["at"] = exact_json(spec.point.at);
-      entry["normal"] = exact_json(spec.point.normal);
+      entry["type"] = spec.type == ContactSpec::Type::kPoint       ? "point"
+                      : spec.type == ContactSpec::Type::kPointEdge ? "point_edge"
+                                                                   : "boundary";
+      if (spec.type == ContactSpec::Type::kPoint) {
+        entry["at"] = exact_json(spec.point.at);
+        entry["normal"] = exact_json(spec.point.normal);
+      }
+      if (spec.type == ContactSpec::Type::kPointEdge) entry["edge"] = spec.edge;
       entry["stable"] = "not applicable: Stable is defined for line contacts";
-      entry["pure_force"] = to_string(results[i].composite.pure_force);
-      entry["composite_friction_cone"] = cone_json(results[i].composite);
+      entry["pure_force"] = to_string(results[i].pure_force);
+      if (results[i].composite) entry["composite_friction_cone"] = cone_json(*results[i].composite);
     }
     contacts.push_back(entry);
   }
@@ -148,8 +153,12 @@ std::string stable_summary(const Case& c, const std::vector<ContactStable>& resu
   for (std::size_t i = 0; i < c.contacts.size(); ++i) {
     const ContactSpec& spec = c.contacts[i];
     const ContactStable& r = results[i];
-    s << "  contact " << spec.id << " (" << (spec.type == ContactSpec::Type::kLine ? "line" : "point")
-      << "): pure force " << to_string(r.composite.pure_force) << " in F";
+    s << "  contact " << spec.id << " ("
+      << (spec.type == ContactSpec::Type::kLine        ? "line"
+          : spec.type == ContactSpec::Type::kPoint     ? "point"
+          : spec.type == ContactSpec::Type::kPointEdge ? "point pusher on an edge"
+                                                       : "point pusher on the boundary")
+      << "): pure force " << to_string(r.pure_force) << " in F";
     if (!r.region) {
       s << "; Stable applies to line contacts only\n";
       continue;

@@ -837,7 +837,7 @@ std::vector<std::string> point_contact_note(const Case& c, const std::vector<Con
     if (c.contacts[i].type == ContactSpec::Type::kPoint)
       items.push_back("\u201c" + c.contacts[i].id + "\u201d at " +
                       point_text(c.contacts[i].point.at) +
-                      " (pure force: " + to_string(results[i].composite.pure_force) + ")");
+                      " (pure force: " + to_string(results[i].pure_force) + ")");
   std::vector<std::string> lines;
   if (items.empty()) return lines;
   std::string line = "Point contacts (slider frame; Stable is defined for line contacts, no region drawn): ";

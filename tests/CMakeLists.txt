@@ -18,6 +18,7 @@ pushcert_test(control_system_test analysis/control_system_test.cpp pushcert_anal
 pushcert_test(controllability_test analysis/controllability_test.cpp pushcert_reports)
 pushcert_test(steering_test analysis/steering_test.cpp pushcert_analysis)
 pushcert_test(robustness_test analysis/robustness_test.cpp pushcert_reports)
+pushcert_test(point_contact_test analysis/point_contact_test.cpp pushcert_reports)
 pushcert_test(optimizer_backends_test analysis/optimizer_backends_test.cpp pushcert_analysis)
 pushcert_test(rational_literal_test reports/rational_literal_test.cpp pushcert_reports)
 pushcert_test(fingerprint_test reports/fingerprint_test.cpp pushcert_reports)

@@ -100,7 +100,7 @@ BOOST_AUTO_TEST_CASE(WrittenCertificatesAreAcceptedByTheChecker) {
 BOOST_AUTO_TEST_CASE(BadSetsAreBadInput) {
   BOOST_TEST(run_pushcert("certify " + kSquare + " --set nosuch").code == 2);
   BOOST_TEST(run_pushcert("certify " + kSquare + " --set bottom,bottom").code == 2);
-  BOOST_TEST(run_pushcert("certify " + std::string(PUSHCERT_CASES_DIR) + "/l_shape.json --set corner").code == 2);
+  BOOST_TEST(run_pushcert("certify " + std::string(PUSHCERT_CASES_DIR) + "/l_shape.json --set bottom,corner").code == 2);
   BOOST_TEST(run_pushcert("certify " + kSquare + " --sets some").code == 2);
   BOOST_TEST(run_pushcert("certify").code == 2);
 }

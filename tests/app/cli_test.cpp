@@ -132,7 +132,7 @@ std::vector<BadInput> bad_inputs() {
       {"point_contact_off_boundary", square_case(R"({"id":"p","type":"point","at":[0,0]})"),
        "contacts[0].at: (0, 0) is not on the slider boundary"},
       {"bad_contact_type", square_case(R"({"id":"p","type":"edge","edge":0})"),
-       "contacts[0].type: expected \"line\" or \"point\", got \"edge\""},
+       "contacts[0].type: expected \"line\", \"point\" or \"boundary\", got \"edge\""},
       {"malformed_json", "{\"name\": \"t\", ", "malformed JSON"},
   };
 }

@@ -69,7 +69,7 @@ BOOST_AUTO_TEST_CASE(EveryBundledCaseGivesItsExpectedStableResults) {
           const JsonNode* e = expected->find(c.contacts[i].id);
           BOOST_REQUIRE(e);  // every contact has an expectation
           const ContactStable& r = results[i];
-          BOOST_TEST(to_string(r.composite.pure_force) == e->find("pure_force")->text);
+          BOOST_TEST(to_string(r.pure_force) == e->find("pure_force")->text);
           if (const JsonNode* rays = e->find("extremal_directions")) {
             std::set<Ray> got;
             for (const Vec3& v : r.region->cone.rays()) got.insert(text(v));

@@ -94,7 +94,7 @@ void check_part(const fs::path& file, Tally& tally) {
         const std::size_t i = index_of(c, id);
         BOOST_REQUIRE(i < c.contacts.size());
         if (const JsonNode* pf = facts.find("pure_force"))
-          BOOST_TEST(std::string(to_string(results[i].composite.pure_force)) == pf->text);
+          BOOST_TEST(std::string(to_string(results[i].pure_force)) == pf->text);
       }
     }
   }
