@@ -44,3 +44,6 @@ add_dependencies(report_browser_test pushcert pushcert-check)
 add_test(NAME install_consumer_test
   COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
           -DWORK=${PROJECT_BINARY_DIR}/install_consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
+# Benchmarks: built, run by hand, never timed as tests.
+add_executable(pipeline_bench bench/pipeline_bench.cpp)
+target_link_libraries(pipeline_bench PRIVATE pushcert_reports)
