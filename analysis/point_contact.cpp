@@ -16,6 +16,8 @@ std::vector<WrenchPiece> contact_pieces(const Case& c, std::size_t contact) {
       return {segment_piece(v[k], v[(k + 1) % v.size()], c.slider.edge_inward_normal(spec.edge), c.mu)};
     }
     case ContactSpec::Type::kBoundary:
+      if (c.slider.circle())
+        throw std::invalid_argument("contact_pieces: the boundary of a disk is not a finite union of pieces");
       return boundary_pieces(c.slider, c.mu);
     case ContactSpec::Type::kLine:
       break;
@@ -35,6 +37,57 @@ ForcePush push_of(const Piece& p, const Vec3& w) {
   return {p.contact, r.first, r.second};
 }
 
+// Theorem 3 on a disk (slider frame, COF at the origin): witnesses from rational
+// points of the circle. With the center off the COF, two diameters whose normal forces
+// miss the COF; with the center at the COF and friction, two chords just short of
+// diameters, inside both friction cones; the frictionless disk at its COF cannot rotate.
+void certify_disk_boundary(const Case& c, std::size_t contact, PointSetVerdicts* v) {
+  const Circle& d = *c.slider.circle();
+  const Rational zero(0), one(1);
+  if (sign(c.mu) == 0 && is_zero(Vec3{d.center.x, d.center.y, zero})) {
+    v->controllable = false;
+    v->control_kind = PointSetVerdicts::ControlKind::kPureOnly;
+    v->stlc = false;
+    v->stlc_kind = PointSetVerdicts::StlcKind::kPureOnly;
+    return;
+  }
+  // Rational unit vectors (Pythagorean), tried in order.
+  const Vec2 units[] = {{one, zero}, {zero, one}, {Rational(3, 5), Rational(4, 5)}, {Rational(4, 5), Rational(-3, 5)}};
+  std::vector<PointSetVerdicts::OppositePair> pairs;
+  if (!is_zero(Vec3{d.center.x, d.center.y, zero})) {
+    for (const Vec2& u : units) {
+      const Vec2 p = d.center + d.radius * u, q = d.center - d.radius * u;
+      const PointSetVerdicts::OppositePair pair{{contact, p, -u}, {contact, q, u}};
+      if (pairs.empty() ? sign(pair.plus.wrench().z) != 0
+                        : !is_zero(cross(pairs.front().plus.wrench(), pair.plus.wrench())))
+        pairs.push_back(pair);
+      if (pairs.size() == 2) break;
+    }
+  } else {
+    for (const Vec2& u : {units[0], units[1]}) {
+      // q = the antipode of p turned by a small Pythagorean angle 2 atan(1/k).
+      for (long k = 2;; k *= 2) {
+        const Rational t(1, k), den = one + t * t;
+        const Vec2 turn{(one - t * t) / den, Rational(2) * t / den};  // cos, sin
+        const Vec2 w{-(u.x * turn.x - u.y * turn.y), -(u.x * turn.y + u.y * turn.x)};
+        const Vec2 p = d.radius * u, q = d.radius * w, f = q - p;
+        const Vec2 n = -p;  // the inward normal at p
+        if (cross(n, f) * cross(n, f) <= c.mu * c.mu * dot(n, f) * dot(n, f) && sign(dot(n, f)) > 0) {
+          pairs.push_back({{contact, p, f}, {contact, q, -f}});
+          break;
+        }
+      }
+    }
+  }
+  v->controllable = true;
+  v->control_kind = PointSetVerdicts::ControlKind::kForcePair;
+  v->f1 = pairs[0].plus;
+  v->f2 = pairs[1].plus;
+  v->stlc = true;
+  v->stlc_kind = PointSetVerdicts::StlcKind::kOppositePairs;
+  v->pairs = pairs;
+}
+
 }  // namespace
 
 PointSetVerdicts certify_point_set(const Case& c, std::vector<std::size_t> contacts) {
@@ -45,10 +98,21 @@ PointSetVerdicts certify_point_set(const Case& c, std::vector<std::size_t> conta
   if (c.slider.support().kind == SupportRegion::Kind::kPoints)
     throw std::invalid_argument(
         "certify_point_set: the support is a set of points; Prop. 5 assumes a bounded support distribution");
-  std::vector<Piece> pieces;
-  for (std::size_t i : contacts) {
+  for (std::size_t i : contacts)
     if (i >= c.contacts.size() || !c.contacts[i].is_point_type())
       throw std::invalid_argument("certify_point_set: not a point-type contact");
+  if (c.slider.circle()) {
+    // The boundary contains every point contact of the disk: its verdicts are the set's.
+    for (std::size_t i : contacts)
+      if (c.contacts[i].type == ContactSpec::Type::kBoundary) {
+        PointSetVerdicts v;
+        v.contacts = contacts;
+        certify_disk_boundary(c, i, &v);
+        return v;
+      }
+  }
+  std::vector<Piece> pieces;
+  for (std::size_t i : contacts) {
     for (WrenchPiece& p : contact_pieces(c, i)) pieces.push_back({i, std::move(p)});
   }
   // The generators of every piece, as pushes: they generate the union of the pieces.

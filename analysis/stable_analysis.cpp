@@ -24,6 +24,12 @@ std::vector<ContactStable> analyze_stable(const Case& c) {
         break;
       }
       case ContactSpec::Type::kBoundary:
+        // A disk: the diameter through the COF is a pure normal force, and no single
+        // point's (planar) cone has an interior.
+        if (c.slider.circle()) {
+          result.pure_force = PureForce::kBoundary;
+          break;
+        }
         // The best class over the edges and vertices (a union, not one cone).
         for (const WrenchPiece& piece : boundary_pieces(c.slider, c.mu)) {
           const PureForce p = piece.cone.pure_force;

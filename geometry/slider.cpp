@@ -64,6 +64,20 @@ Slider::Slider(const std::vector<Vec2>& vertices_case, const std::optional<Vec2>
     throw std::invalid_argument("Slider: the support region is the center of friction alone");
 }
 
+Slider::Slider(const Circle& circle_case, const std::optional<Vec2>& cof_case) {
+  if (sign(circle_case.radius) <= 0) throw std::invalid_argument("Slider: the radius must be positive");
+  cof_case_ = cof_case ? *cof_case : circle_case.center;
+  const Circle c{circle_case.center - cof_case_, circle_case.radius};
+  if (!(squared_length(c.center) < c.radius * c.radius))
+    throw std::invalid_argument("Slider: the center of friction must lie inside the disk");
+  circle_ = c;
+}
+
+const Rational& Slider::r2() const {
+  if (circle_) throw std::logic_error("Slider: r^2 is not defined for a disk slider");
+  return r2_;
+}
+
 Rational Slider::support_min(const Vec2& d) const { return min_dot(support_.vertices, d); }
 Rational Slider::support_max(const Vec2& d) const { return max_dot(support_.vertices, d); }
 Rational Slider::slider_min(const Vec2& d) const { return min_dot(vertices_, d); }

@@ -24,7 +24,14 @@ struct HullEdge {
   Vec2 normal;  ///< perp(to - from): points into the slider
 };
 
-/// A validated slider, expressed in its own frame.
+/// A disk slider (Theorem 3's exception needs one): center and radius.
+struct Circle {
+  Vec2 center;
+  Rational radius;
+};
+
+/// A validated slider, expressed in its own frame: a simple polygon, or a disk (for
+/// the point-pushing analysis only: it has no straight edge for a line contact).
 ///
 /// Construction checks its preconditions and throws std::invalid_argument naming the
 /// violated one; readers validate first so users see messages with their field names.
@@ -38,6 +45,15 @@ class Slider final {
   Slider(const std::vector<Vec2>& vertices_case, const std::optional<Vec2>& cof_case,
          const std::optional<SupportRegion>& support_case);
 
+  /// A disk slider with center `circle_case.center` (case frame) and a positive radius;
+  /// the COF defaults to the center and must lie strictly inside the disk. Its support
+  /// region is the disk; it has no vertices, hull or support polygon, and r2() is not
+  /// defined for it (throws).
+  Slider(const Circle& circle_case, const std::optional<Vec2>& cof_case);
+
+  /// The disk (slider frame), for a disk slider.
+  const std::optional<Circle>& circle() const { return circle_; }
+
   /// Polygon vertices in input order, slider frame. Edge i joins vertices i and i+1.
   const std::vector<Vec2>& vertices() const { return vertices_; }
   /// Whether the input order is counterclockwise.
@@ -49,7 +65,8 @@ class Slider final {
   /// Support region, slider frame.
   const SupportRegion& support() const { return support_; }
   /// Squared distance from the COF to the farthest support point, r^2. Exact.
-  const Rational& r2() const { return r2_; }
+  /// Polygon sliders only (for a disk it is irrational in general; throws).
+  const Rational& r2() const;
 
   /// Minimum of d . x over the support region (attained at a vertex or point).
   Rational support_min(const Vec2& d) const;
@@ -76,6 +93,7 @@ class Slider final {
   Vec2 cof_case_;
   SupportRegion support_;
   Rational r2_;
+  std::optional<Circle> circle_;
 };
 
 }  // namespace pushcert

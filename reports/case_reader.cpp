@@ -105,12 +105,39 @@ struct SliderInput {
   std::vector<Vec2> vertices;
   std::optional<Vec2> cof;
   std::optional<SupportRegion> support;
+  std::optional<Circle> circle;  ///< a disk slider instead of vertices
 };
+
+// A disk slider: {"circle": {"center": [x, y], "radius": r}} with an optional COF.
+SliderInput read_circle_slider(const JsonNode& s) {
+  const std::string path = "slider";
+  only_keys(s, path, {"circle", "center_of_friction"});
+  const std::string cpath = child(path, "circle");
+  const JsonNode& c = *s.find("circle");
+  expect(c, Type::kObject, cpath);
+  only_keys(c, cpath, {"center", "radius"});
+  SliderInput in;
+  in.circle = Circle{read_point(required(c, "center", cpath), child(cpath, "center")),
+                     read_number(required(c, "radius", cpath), child(cpath, "radius"))};
+  if (sign(in.circle->radius) <= 0) throw CaseError(child(cpath, "radius"), "the radius must be positive");
+  if (const JsonNode* f = s.find("center_of_friction")) {
+    in.cof = read_point(*f, child(path, "center_of_friction"));
+    const Vec2 d = *in.cof - in.circle->center;
+    if (!(squared_length(d) < in.circle->radius * in.circle->radius))
+      throw CaseError("slider.center_of_friction",
+                      "the center of friction " + show(*in.cof) + " must lie inside the disk");
+  }
+  return in;
+}
 
 SliderInput read_slider(const JsonNode& s) {
   const std::string path = "slider";
   expect(s, Type::kObject, path);
-  only_keys(s, path, {"vertices", "center_of_friction", "support"});
+  if (s.find("circle")) {
+    if (s.find("vertices")) throw CaseError(path, "give either \"vertices\" or \"circle\", not both");
+    return read_circle_slider(s);
+  }
+  only_keys(s, path, {"vertices", "center_of_friction", "support", "circle"});
   SliderInput in;
   const std::string vpath = child(path, "vertices");
   in.vertices = read_points(required(s, "vertices", path), vpath);
@@ -254,6 +281,30 @@ ContactSpec read_point_contact(const JsonNode& c, const std::string& path, const
   throw CaseError(child(path, "at"), show(at + slider.cof_case()) + " is not on the slider boundary");
 }
 
+// A point contact on a disk slider: on the circle, normal towards the center.
+ContactSpec read_circle_point_contact(const JsonNode& c, const std::string& path, const Slider& slider,
+                                      std::string* canonical) {
+  ContactSpec spec;
+  spec.type = ContactSpec::Type::kPoint;
+  if (c.find("edge")) throw CaseError(child(path, "edge"), "a circle slider has no edges");
+  only_keys(c, path, {"id", "type", "at", "normal"});
+  const Vec2 at_case = read_point(required(c, "at", path), child(path, "at"));
+  *canonical = "point " + canon(at_case);
+  const Circle& disk = *slider.circle();
+  const Vec2 at = slider.to_slider_frame(at_case);
+  if (squared_length(at - disk.center) != disk.radius * disk.radius)
+    throw CaseError(child(path, "at"), show(at_case) + " is not on the circle");
+  const Vec2 inward = disk.center - at;
+  if (const JsonNode* n = c.find("normal")) {
+    const Vec2 given = read_point(*n, child(path, "normal"));
+    *canonical += " normal " + canon(given);
+    if (!(sign(cross(inward, given)) == 0 && sign(dot(inward, given)) > 0))
+      throw CaseError(child(path, "normal"), "the normal must point from the contact to the circle's center");
+  }
+  spec.point = {at, inward};
+  return spec;
+}
+
 }  // namespace
 
 Case read_case(const std::string& json_text) {
@@ -272,7 +323,10 @@ Case read_case(const std::string& json_text) {
   SliderInput in = read_slider(required(root, "slider", ""));
   std::optional<Slider> built;
   try {
-    built.emplace(in.vertices, in.cof, in.support);
+    if (in.circle)
+      built.emplace(*in.circle, in.cof);
+    else
+      built.emplace(in.vertices, in.cof, in.support);
   } catch (const std::invalid_argument& e) {
     throw CaseError("slider", e.what());
   }
@@ -280,8 +334,9 @@ Case read_case(const std::string& json_text) {
   const Rational mu = read_number(required(root, "mu", ""), "mu");
   if (sign(mu) < 0) throw CaseError("mu", "the friction coefficient must be >= 0 (got " + to_string(mu) + ")");
   // The canonical text of the input (docs/certificates.md), for the fingerprint.
-  std::string canonical = "pushcert-case-v1\nname " + hex(name) + "\nmu " + to_string(mu) +
-                          "\nvertices " + canon(in.vertices) + "\n";
+  std::string canonical = "pushcert-case-v1\nname " + hex(name) + "\nmu " + to_string(mu) + "\n";
+  canonical += in.circle ? "circle " + canon(in.circle->center) + " " + to_string(in.circle->radius) + "\n"
+                         : "vertices " + canon(in.vertices) + "\n";
   canonical += in.cof ? "cof " + canon(*in.cof) + "\n" : "cof default\n";
   if (!in.support)
     canonical += "support default\n";
@@ -305,7 +360,11 @@ Case read_case(const std::string& json_text) {
     const std::string type = read_string(required(c, "type", path), child(path, "type"));
     ContactSpec spec;
     std::string contact_text;
-    if (type == "line")
+    if (slider.circle() && type == "line")
+      throw CaseError(child(path, "type"), "a circle slider has no straight edge for a line contact");
+    if (slider.circle() && type == "point")
+      spec = read_circle_point_contact(c, path, slider, &contact_text);
+    else if (type == "line")
       spec = read_line_contact(c, path, slider, &contact_text);
     else if (type == "point")
       spec = read_point_contact(c, path, slider, &contact_text);

@@ -266,7 +266,9 @@ std::string part_report_html(const Case& c, const std::vector<ContactStable>& st
   s << "<h1>Part " << html_escape(c.name) << "</h1>\n";
   if (!c.comment.empty()) s << "<p>" << html_escape(c.comment) << "</p>\n";
   s << "<p>Pusher-slider friction &mu; = " << to_string(c.mu) << "; center of friction "
-    << show(c.slider.cof_case()) << " (case frame); r<sup>2</sup> = " << to_string(c.slider.r2())
+    << show(c.slider.cof_case()) << " (case frame); "
+    << (c.slider.circle() ? "a disk of radius " + to_string(c.slider.circle()->radius)
+                          : "r<sup>2</sup> = " + to_string(c.slider.r2()))
     << ". All geometry below is in the slider frame (origin at the COF). Case fingerprint <code>"
     << c.fingerprint << "</code>.</p>\n";
   s << "<h2>Summary</h2>\n<table><tr><th>contact set</th><th>controllable</th><th>STLC</th><th>certificate</th>"

@@ -64,7 +64,10 @@ ordered_json stable_json(const Case& c, const std::vector<ContactStable>& result
   doc["case"] = c.name;
   doc["center_of_friction"] = exact_json(c.slider.cof_case());
   doc["mu"] = exact_json(c.mu);
-  doc["r2"] = exact_json(c.slider.r2());
+  if (c.slider.circle())
+    doc["circle"] = {{"center", exact_json(c.slider.circle()->center)}, {"radius", exact_json(c.slider.circle()->radius)}};
+  else
+    doc["r2"] = exact_json(c.slider.r2());
   ordered_json contacts = ordered_json::array();
   for (std::size_t i = 0; i < c.contacts.size(); ++i) {
     const ContactSpec& spec = c.contacts[i];
@@ -148,8 +151,12 @@ std::string show(const Vec3& v) {
 
 std::string stable_summary(const Case& c, const std::vector<ContactStable>& results) {
   std::ostringstream s;
-  s << "case " << c.name << ": COF " << show(c.slider.cof_case()) << " (case frame), mu "
-    << to_string(c.mu) << ", r^2 " << to_string(c.slider.r2()) << "\n";
+  s << "case " << c.name << ": COF " << show(c.slider.cof_case()) << " (case frame), mu " << to_string(c.mu);
+  if (c.slider.circle())
+    s << ", disk of radius " << to_string(c.slider.circle()->radius) << " centered at "
+      << show(c.slider.circle()->center) << " (slider frame)\n";
+  else
+    s << ", r^2 " << to_string(c.slider.r2()) << "\n";
   for (std::size_t i = 0; i < c.contacts.size(); ++i) {
     const ContactSpec& spec = c.contacts[i];
     const ContactStable& r = results[i];

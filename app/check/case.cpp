@@ -80,6 +80,7 @@ std::string str(const Q& q) {
 }
 
 std::string str(const Vec3& v) { return "(" + str(v[0]) + ", " + str(v[1]) + ", " + str(v[2]) + ")"; }
+std::string str(const Vec2& v) { return "(" + str(v.x) + ", " + str(v.y) + ")"; }
 
 // ---------------------------------------------------------------- plane geometry
 
@@ -197,13 +198,33 @@ std::string text(const Json& j, const std::string& path) {
   return j.text;
 }
 
+// An edge index: an integer 0..n-1, as a JSON number or a string.
+long edge_index(const Json& j, const std::string& path, std::size_t n_vertices) {
+  const Q q = number(j, path);
+  if (q.get_den() != 1 || sgn(q) < 0 || q >= Q(static_cast<long>(n_vertices)))
+    malformed(path + ": not an edge index 0.." + std::to_string(n_vertices - 1));
+  return q.get_num().get_si();
+}
+
 CaseContact read_contact(const Json& j, const std::string& path, std::size_t n_vertices) {
   expect(j, Json::Type::kObject, path);
   CaseContact c;
   c.id = text(required(j, "id", path), at(path, "id"));
   if (c.id.empty()) malformed(at(path, "id") + ": the id must not be empty");
   const std::string type = text(required(j, "type", path), at(path, "type"));
+  if (type == "boundary") {
+    only_keys(j, path, {"id", "type"});
+    c.kind = CaseContact::Kind::kBoundary;
+    return c;
+  }
   if (type == "point") {
+    if (const Json* e = j.find("edge")) {
+      if (j.find("at") || j.find("normal")) malformed(path + ": give either \"edge\" or \"at\" (and \"normal\")");
+      only_keys(j, path, {"id", "type", "edge"});
+      c.kind = CaseContact::Kind::kPointEdge;
+      c.edge = edge_index(*e, at(path, "edge"), n_vertices);
+      return c;
+    }
     only_keys(j, path, {"id", "type", "at", "normal"});
     c.kind = CaseContact::Kind::kPoint;
     c.p = point(required(j, "at", path), at(path, "at"));
@@ -214,15 +235,12 @@ CaseContact read_contact(const Json& j, const std::string& path, std::size_t n_v
     }
     return c;
   }
-  if (type != "line") malformed(at(path, "type") + ": expected \"line\" or \"point\"");
+  if (type != "line") malformed(at(path, "type") + ": expected \"line\", \"point\" or \"boundary\"");
   only_keys(j, path, {"id", "type", "edge", "from", "to"});
   if (const Json* e = j.find("edge")) {
     if (j.find("from") || j.find("to")) malformed(path + ": give either \"edge\" or \"from\"/\"to\"");
-    const Q q = number(*e, at(path, "edge"));
-    if (q.get_den() != 1 || sgn(q) < 0 || q >= Q(static_cast<long>(n_vertices)))
-      malformed(at(path, "edge") + ": not an edge index 0.." + std::to_string(n_vertices - 1));
     c.kind = CaseContact::Kind::kEdge;
-    c.edge = q.get_num().get_si();
+    c.edge = edge_index(*e, at(path, "edge"), n_vertices);
     return c;
   }
   c.kind = CaseContact::Kind::kSegment;
@@ -349,6 +367,8 @@ std::string canonical_text(const Case& c) {
         out += " point " + str(k.p.x) + " " + str(k.p.y);
         if (k.has_normal) out += " normal " + str(k.q.x) + " " + str(k.q.y);
         break;
+      case CaseContact::Kind::kPointEdge: out += " point edge " + std::to_string(k.edge); break;
+      case CaseContact::Kind::kBoundary: out += " boundary"; break;
     }
     out += "\n";
   }
@@ -437,6 +457,123 @@ LineGeometry line_geometry(const Case& c, const CaseContact& k) {
     g.halfspaces[2 * i + 1] = primitive({Q(-s * b.d.y), Q(s * b.d.x), Q(s * b.high)});
   }
   return g;
+}
+
+// ---------------------------------------------------------------- point-type contacts
+
+bool in_cone(const ForceCone& c, const Vec2& f) {
+  if (sgn(f.x) == 0 && sgn(f.y) == 0) return false;
+  const int s = sgn(cross(c.g1, c.g2));
+  // A ray (mu = 0): a positive multiple of g1.
+  if (s == 0) return sgn(cross(c.g1, f)) == 0 && sgn(dot(c.g1, f)) > 0;
+  // f = a g1 + b g2 with a = cross(f, g2) / cross(g1, g2), b = cross(g1, f) / cross(g1, g2).
+  const int a = sgn(cross(f, c.g2)), b = sgn(cross(c.g1, f));
+  return (a == 0 || a == s) && (b == 0 || b == s);
+}
+
+namespace {
+
+Vec2 scaled(const Vec2& v, const Q& k) { return {v.x * k, v.y * k}; }
+Vec2 add(const Vec2& a, const Vec2& b) { return {a.x + b.x, a.y + b.y}; }
+
+// FC(n) = cone(n + mu perp_cw(n), n - mu perp_cw(n)).
+ForceCone friction_cone(const Vec2& n, const Q& mu) {
+  const Vec2 t = scaled(perp_cw(n), mu);
+  return {add(n, t), sub(n, t)};
+}
+
+// The inward normal of polygon edge i: perp(v_{i+1} - v_i), negated for a clockwise polygon.
+Vec2 edge_normal(const std::vector<Vec2>& v, std::size_t i) {
+  const Vec2 n = perp(sub(v[(i + 1) % v.size()], v[i]));
+  return sgn(area2(v)) > 0 ? n : scaled(n, -1);
+}
+
+bool on_closed_segment(const Vec2& a, const Vec2& b, const Vec2& p) { return orient(a, b, p) == 0 && within(a, b, p); }
+
+std::string show(const ForceCone& c) { return "cone(" + str(c.g1) + ", " + str(c.g2) + ")"; }
+
+}  // namespace
+
+PointGeometry point_geometry(const Case& c, const CaseContact& k) {
+  const std::size_t n = c.vertices.size();
+  std::vector<Vec2> v;  // slider frame
+  for (const Vec2& x : c.vertices) v.push_back(sub(x, c.cof));
+  std::vector<Vec2> normals;
+  for (std::size_t i = 0; i < n; ++i) normals.push_back(edge_normal(v, i));
+  const std::string who = "contact \"" + k.id + "\": ";
+
+  PointGeometry g;
+  auto edge_piece = [&](std::size_t i) {
+    return Piece{"edge " + std::to_string(i), v[i], v[(i + 1) % n], {friction_cone(normals[i], c.mu)}, 1};
+  };
+  switch (k.kind) {
+    case CaseContact::Kind::kPoint: {
+      const Vec2 at = sub(k.p, c.cof);
+      std::optional<Vec2> normal;
+      for (std::size_t i = 0; i < n && !normal; ++i) {
+        if (!same(v[i], at)) continue;
+        const ForceCone between{normals[(i + n - 1) % n], normals[i]};
+        if (!k.has_normal) refuted(who + "a point contact at vertex " + std::to_string(i) + " needs \"normal\" (the case is invalid)");
+        if (!in_cone(between, k.q))
+          refuted(who + "the normal " + str(k.q) + " is not between the inward normals " + str(between.g1) + " and " +
+                  str(between.g2) + " of the edges meeting at vertex " + std::to_string(i) + " (the case is invalid)");
+        normal = k.q;
+      }
+      for (std::size_t i = 0; i < n && !normal; ++i) {
+        if (!on_closed_segment(v[i], v[(i + 1) % n], at)) continue;
+        if (k.has_normal && !(sgn(cross(normals[i], k.q)) == 0 && sgn(dot(normals[i], k.q)) > 0))
+          refuted(who + "the normal " + str(k.q) + " is not a positive multiple of the inward normal " + str(normals[i]) +
+                  " of edge " + std::to_string(i) + " (the case is invalid)");
+        normal = k.has_normal ? k.q : normals[i];
+      }
+      if (!normal) refuted(who + "the point " + str(k.p) + " is not on the slider boundary (the case is invalid)");
+      g.pieces.push_back({"the point " + str(at), at, at, {friction_cone(*normal, c.mu)}, 1});
+      break;
+    }
+    case CaseContact::Kind::kPointEdge: g.pieces.push_back(edge_piece(static_cast<std::size_t>(k.edge))); break;
+    case CaseContact::Kind::kBoundary:
+      for (std::size_t i = 0; i < n; ++i) g.pieces.push_back(edge_piece(i));
+      for (std::size_t i = 0; i < n; ++i) {
+        const Vec2& before = normals[(i + n - 1) % n];
+        g.pieces.push_back({"vertex " + std::to_string(i), v[i], v[i],
+                            {friction_cone(before, c.mu), friction_cone(normals[i], c.mu), ForceCone{before, normals[i]}},
+                            2});
+      }
+      break;
+    default: refuted(who + "a line contact has no wrench pieces");
+  }
+  for (const Piece& p : g.pieces) {
+    std::vector<Vec2> ends = {p.a};
+    if (!same(p.a, p.b)) ends.push_back(p.b);
+    for (const Vec2& q : ends)
+      for (std::size_t i = 0; i < p.friction_cones; ++i)
+        for (const Vec2& d : {p.cones[i].g1, p.cones[i].g2}) g.generators.push_back({d.x, d.y, cross(q, d)});
+  }
+  return g;
+}
+
+std::string cannot_apply(const PointGeometry& g, const Vec2& at, const Vec2& force) {
+  if (sgn(force.x) == 0 && sgn(force.y) == 0) return "the force is zero";
+  std::string outside;
+  for (const Piece& p : g.pieces) {
+    if (!on_closed_segment(p.a, p.b, at)) continue;
+    std::string cones;
+    for (const ForceCone& c : p.cones) {
+      if (in_cone(c, force)) return "";
+      cones += (cones.empty() ? "" : " or ") + show(c);
+    }
+    outside += (outside.empty() ? "" : "; ") + p.name + " allows " + cones;
+  }
+  if (!outside.empty()) return "the force " + str(force) + " at " + str(at) + " is outside the cones there: " + outside;
+  std::string places;
+  for (const Piece& p : g.pieces) {
+    if (places.size() > 200) {
+      places += ", ...";
+      break;
+    }
+    places += (places.empty() ? "" : ", ") + p.name + (same(p.a, p.b) ? "" : " " + str(p.a) + "-" + str(p.b));
+  }
+  return str(at) + " is not where the pusher may touch (" + places + ")";
 }
 
 }  // namespace check

@@ -1,6 +1,7 @@
 // pushcert-check: the case file (docs/case-format.md) read with GMP rationals, its
-// canonical text (docs/certificates.md), and the eight band half-spaces of Stable
-// (docs/stable.md) re-derived from first principles. Nothing here is shared with the
+// canonical text (docs/certificates.md), the eight band half-spaces of Stable
+// (docs/stable.md) and the wrench pieces of point-type contacts (docs/certificates.md,
+// "Point-contact sets") re-derived from first principles. Nothing here is shared with the
 // pushcert libraries: the checker is an independent second implementation.
 #pragma once
 
@@ -38,15 +39,18 @@ bool parse_rational(const std::string& text, Q* out);
 // Lowest terms, sign on the numerator: "3", "-3/4", "0".
 std::string str(const Q& q);
 std::string str(const Vec3& v);  // "(a, b, c)"
+std::string str(const Vec2& v);  // "(x, y)"
 
 struct CaseContact {
-  enum class Kind { kEdge, kSegment, kPoint };
+  // kEdge, kSegment: line contacts; kPoint ("at"), kPointEdge (a point pusher anywhere on
+  // a polygon edge) and kBoundary (anywhere on the boundary): point-type contacts.
+  enum class Kind { kEdge, kSegment, kPoint, kPointEdge, kBoundary };
   std::string id;
   Kind kind = Kind::kEdge;
-  long edge = 0;            // kEdge
+  long edge = 0;            // kEdge, kPointEdge
   Vec2 p, q;                // kSegment: from, to; kPoint: at, normal (if has_normal)
   bool has_normal = false;  // kPoint
-  bool is_line() const { return kind != Kind::kPoint; }
+  bool is_line() const { return kind == Kind::kEdge || kind == Kind::kSegment; }
 };
 
 struct Case {
@@ -95,5 +99,37 @@ LineGeometry line_geometry(const Case& c, const CaseContact& contact);
 
 // The positive multiple with coprime integer components (zero stays zero).
 Vec3 primitive(const Vec3& v);
+
+// ---------------------------------------------------------------- point-type contacts
+
+// cone(g1, g2): the angle from g1 to g2 is below 180 degrees; g1 = g2 (a ray) is allowed.
+struct ForceCone {
+  Vec2 g1, g2;
+};
+// f != 0 and f = a g1 + b g2 with a, b >= 0, decided with exact cross and dot products.
+bool in_cone(const ForceCone& c, const Vec2& f);
+
+// One place of a pusher: the closed segment [a, b] (a = b: one point) of the slider
+// boundary, slider frame, and the cones of forces it may apply there.
+struct Piece {
+  std::string name;               // "the point (0, -1)", "edge 0", "vertex 1"
+  Vec2 a, b;
+  std::vector<ForceCone> cones;   // friction cones first, then at a boundary vertex cone(n_{k-1}, n_k)
+  std::size_t friction_cones = 0; // the first ones: the generators' directions
+};
+
+struct PointGeometry {
+  std::vector<Piece> pieces;
+  std::vector<Vec3> generators;   // (d, q x d): q the piece's end points, d its friction cones' edges
+};
+
+// The pieces and generators of the table of docs/certificates.md. Throws Failure(kRefuted)
+// for a point contact the case file may not have: off the boundary, at a vertex without
+// a normal or with one outside the adjacent edge normals, or on an edge with a normal that
+// is not a positive multiple of the edge's inward normal.
+PointGeometry point_geometry(const Case& c, const CaseContact& contact);
+
+// Empty when the pusher can apply `force` at `at` (slider frame); otherwise the reason.
+std::string cannot_apply(const PointGeometry& g, const Vec2& at, const Vec2& force);
 
 }  // namespace check

@@ -8,8 +8,14 @@
 // Order: both files are parsed (2), then the fingerprint is compared (4), then the rest of
 // the certificate's form is read (2), then the witnesses are checked (3).
 //
+// Two kinds of certificate: line-contact sets (no "kind", or "kind": "line"), checked
+// against the band half-spaces of Stable, and point-contact sets ("kind": "point",
+// Section 3.2: Prop. 5, Theorems 2 and 3), checked against the wrench pieces of the
+// point-type contacts.
+//
 // Debugging hooks: --sha256 FILE, --canonical CASE.json, --fingerprint CASE.json,
-// --halfspaces CASE.json (bands and the eight primitive half-spaces of every line contact).
+// --halfspaces CASE.json (bands and the eight primitive half-spaces of every line contact),
+// --generators CASE.json (the wrench generators of every point-type contact).
 
 #include <fstream>
 #include <iostream>
@@ -201,14 +207,20 @@ bool claim(const Json& claims, const char* key) {
   return typed(field(claims, key, "claims"), Json::Type::kBool, at("claims", key)).boolean;
 }
 
-// Everything but "format" and "case_fingerprint", which main reads first.
-Certificate read_certificate(const Json& root) {
-  only_keys(root, "", {"format", "case", "case_fingerprint", "contacts", "claims", "controllability", "stlc"});
-  Certificate c;
+std::vector<std::string> contact_ids(const Json& root) {
   const Json& contacts = typed(field(root, "contacts", ""), Json::Type::kArray, "contacts");
   if (contacts.items.empty()) malformed("contacts: the contact set must not be empty");
+  std::vector<std::string> out;
   for (std::size_t i = 0; i < contacts.items.size(); ++i)
-    c.contacts.push_back(typed(contacts.items[i], Json::Type::kString, at("contacts", i)).text);
+    out.push_back(typed(contacts.items[i], Json::Type::kString, at("contacts", i)).text);
+  return out;
+}
+
+// Everything but "format" and "case_fingerprint", which main reads first.
+Certificate read_certificate(const Json& root) {
+  only_keys(root, "", {"format", "kind", "case", "case_fingerprint", "contacts", "claims", "controllability", "stlc"});
+  Certificate c;
+  c.contacts = contact_ids(root);
   const Json& claims = typed(field(root, "claims", ""), Json::Type::kObject, "claims");
   only_keys(claims, "claims", {"small_time_accessible", "accessible", "controllable", "stlc"});
   c.small_time_accessible = claim(claims, "small_time_accessible");
@@ -221,6 +233,11 @@ Certificate read_certificate(const Json& root) {
 }
 
 // ---------------------------------------------------------------- the checks
+
+// "stlc: directions[2]" for the path "stlc.directions[2]".
+std::string where(const std::string& section, const std::string& path) {
+  return section + ": " + (path.rfind(section + ".", 0) == 0 ? path.substr(section.size() + 1) : path);
+}
 
 class Verifier {
  public:
@@ -255,11 +272,6 @@ class Verifier {
       last = pos;
       geometry_.emplace(id, line_geometry(case_, *k));
     }
-  }
-
-  // "stlc: directions[2]" for the path "stlc.directions[2]".
-  static std::string where(const std::string& section, const std::string& path) {
-    return section + ": " + (path.rfind(section + ".", 0) == 0 ? path.substr(section.size() + 1) : path);
   }
 
   const LineGeometry& of(const std::string& section, const std::string& path, const std::string& id) const {
@@ -359,6 +371,240 @@ class Verifier {
   }
 };
 
+// ---------------------------------------------------------------- point-contact certificates
+
+// {"contact": id, "at": [x, y], "force": [fx, fy]}, slider frame.
+struct Force {
+  std::string path, contact;
+  Vec2 at, f;
+};
+
+struct PointWitness {
+  std::string section, kind;
+  std::vector<Force> forces;  // force_pair: f1, f2; opposite_force_pairs: plus, minus, plus, minus
+  std::vector<Force> spin;    // opposite_force_pairs, when given
+  bool has_spin = false;
+  Vec3 line;                  // one_line
+  std::string sense;          // one_sense: "ccw" or "cw"
+};
+
+struct PointCertificate {
+  std::vector<std::string> contacts;
+  bool controllable = false;
+  std::optional<bool> stlc;  // null: undetermined
+  PointWitness controllability, stlc_witness;
+};
+
+Vec2 vec2(const Json& j, const std::string& path) {
+  typed(j, Json::Type::kArray, path);
+  if (j.items.size() != 2) malformed(path + ": expected 2 numbers [x, y]");
+  return {rational(j.items[0], at(path, 0)), rational(j.items[1], at(path, 1))};
+}
+
+Force force(const Json& j, const std::string& path) {
+  typed(j, Json::Type::kObject, path);
+  only_keys(j, path, {"contact", "at", "force"});
+  return {path, string_at(j, "contact", path), vec2(field(j, "at", path), at(path, "at")),
+          vec2(field(j, "force", path), at(path, "force"))};
+}
+
+std::vector<Force> forces(const Json& arr, const std::string& path, std::size_t count) {
+  typed(arr, Json::Type::kArray, path);
+  if (arr.items.size() != count) malformed(path + ": expected " + std::to_string(count) + " forces");
+  std::vector<Force> out;
+  for (std::size_t i = 0; i < count; ++i) out.push_back(force(arr.items[i], at(path, i)));
+  return out;
+}
+
+PointWitness point_witness(const Json& root, const std::string& section) {
+  const Json& w = typed(field(root, section, ""), Json::Type::kObject, section);
+  PointWitness out;
+  out.section = section;
+  out.kind = string_at(w, "kind", section);
+  const std::string& k = out.kind;
+  if (section == "controllability" && k == "force_pair") {
+    only_keys(w, section, {"kind", "f1", "f2"});
+    out.forces.push_back(force(field(w, "f1", section), at(section, "f1")));
+    out.forces.push_back(force(field(w, "f2", section), at(section, "f2")));
+  } else if (k == "pure_only" || (section == "stlc" && k == "undetermined")) {
+    only_keys(w, section, {"kind"});
+  } else if (section == "controllability" && k == "one_line") {
+    only_keys(w, section, {"kind", "line"});
+    // "line": [u] (an array holding the vector); the bare vector u is accepted too, as
+    // for line certificates.
+    const Json& line = typed(field(w, "line", section), Json::Type::kArray, at(section, "line"));
+    if (line.items.size() == 1) out.line = vec3(line.items[0], at(at(section, "line"), 0));
+    else out.line = vec3(line, at(section, "line"));
+  } else if (section == "stlc" && k == "opposite_force_pairs") {
+    only_keys(w, section, {"kind", "pairs", "spin"});
+    const std::string ppath = at(section, "pairs");
+    const Json& pairs = typed(field(w, "pairs", section), Json::Type::kArray, ppath);
+    if (pairs.items.size() != 2) malformed(ppath + ": expected 2 pairs");
+    for (std::size_t i = 0; i < 2; ++i) {
+      const std::string p = at(ppath, i);
+      typed(pairs.items[i], Json::Type::kObject, p);
+      only_keys(pairs.items[i], p, {"plus", "minus"});
+      out.forces.push_back(force(field(pairs.items[i], "plus", p), at(p, "plus")));
+      out.forces.push_back(force(field(pairs.items[i], "minus", p), at(p, "minus")));
+    }
+    if (const Json* spin = w.find("spin")) {
+      out.has_spin = true;
+      out.spin = forces(*spin, at(section, "spin"), 2);
+    }
+  } else if (section == "stlc" && k == "one_sense") {
+    only_keys(w, section, {"kind", "sense"});
+    out.sense = string_at(w, "sense", section);
+    if (out.sense != "ccw" && out.sense != "cw") malformed(at(section, "sense") + ": expected \"ccw\" or \"cw\"");
+  } else {
+    malformed(at(section, "kind") + ": unknown witness kind \"" + k + "\" for a point certificate");
+  }
+  return out;
+}
+
+// Everything but "format", "kind" and "case_fingerprint", which main reads first.
+PointCertificate read_point_certificate(const Json& root) {
+  only_keys(root, "", {"format", "kind", "case", "case_fingerprint", "contacts", "claims", "controllability", "stlc"});
+  PointCertificate c;
+  c.contacts = contact_ids(root);
+  const Json& claims = typed(field(root, "claims", ""), Json::Type::kObject, "claims");
+  only_keys(claims, "claims", {"controllable", "stlc"});
+  c.controllable = claim(claims, "controllable");
+  const Json& stlc = field(claims, "stlc", "claims");
+  if (stlc.type == Json::Type::kBool) c.stlc = stlc.boolean;
+  else if (stlc.type != Json::Type::kNull)
+    malformed("claims.stlc: expected a boolean or null, got " + std::string(describe(stlc.type)));
+  c.controllability = point_witness(root, "controllability");
+  c.stlc_witness = point_witness(root, "stlc");
+  return c;
+}
+
+std::string bool_text(bool b) { return b ? "true" : "false"; }
+
+class PointVerifier {
+ public:
+  PointVerifier(const Case& c, const PointCertificate& cert) : case_(c), cert_(cert) {}
+
+  void run() {
+    if (case_.support_kind == Case::Support::kPoints)
+      refuted("the case's support region is a set of points: a point certificate rests on Prop. 5, which assumes a "
+              "bounded support distribution (a pressure density, not point loads)");
+    contact_set();
+    if (cert_.stlc == true && !cert_.controllable)
+      refuted("claims: stlc true with controllable false (STLC implies controllability)");
+    controllability(cert_.controllability);
+    stlc(cert_.stlc_witness);
+  }
+
+ private:
+  const Case& case_;
+  const PointCertificate& cert_;
+  std::map<std::string, PointGeometry> geometry_;  // the contacts of the set
+
+  // The set: known point-type contacts of the case, each once, in case order.
+  void contact_set() {
+    std::size_t last = 0;
+    for (std::size_t i = 0; i < cert_.contacts.size(); ++i) {
+      const std::string& id = cert_.contacts[i];
+      const std::string here = "contacts[" + std::to_string(i) + "]: ";
+      const CaseContact* k = case_.find(id);
+      if (!k) refuted(here + "the case has no contact \"" + id + "\"");
+      if (k->is_line())
+        refuted(here + "\"" + id + "\" is a line contact; a point certificate's set holds point-type contacts only");
+      if (geometry_.count(id)) refuted(here + "\"" + id + "\" is listed twice");
+      const std::size_t pos = static_cast<std::size_t>(k - case_.contacts.data());
+      if (i > 0 && pos < last) refuted(here + "\"" + id + "\" is not in case order");
+      last = pos;
+      geometry_.emplace(id, point_geometry(case_, *k));
+    }
+  }
+
+  // The wrench (fx, fy, at x force) of a force the pusher of its contact can apply.
+  Vec3 wrench(const std::string& section, const Force& f) const {
+    const auto it = geometry_.find(f.contact);
+    if (it == geometry_.end())
+      refuted(where(section, f.path) + ": contact \"" + f.contact + "\" is not in the certificate's set");
+    const std::string why = cannot_apply(it->second, f.at, f.f);
+    if (!why.empty()) refuted(where(section, f.path) + ": " + why + " (contact \"" + f.contact + "\")");
+    return {f.f.x, f.f.y, Q(f.at.x * f.f.y - f.at.y * f.f.x)};
+  }
+
+  // Every generator of every contact of the set passes `ok`.
+  template <class Ok>
+  void every_generator(const std::string& section, const std::string& claim, Ok ok) const {
+    for (const std::string& id : cert_.contacts)
+      for (const Vec3& g : geometry_.at(id).generators)
+        if (!ok(g)) refuted(section + ": the generator " + str(g) + " of \"" + id + "\" " + claim);
+  }
+
+  void pure_only(const std::string& section) const {
+    every_generator(section, "has a nonzero moment (not pure_only)", [](const Vec3& g) { return sgn(g[2]) == 0; });
+  }
+
+  void controllability(const PointWitness& w) const {
+    const std::string& s = w.section;
+    const bool proves_true = w.kind == "force_pair";
+    if (proves_true != cert_.controllable)
+      refuted(s + ": a \"" + w.kind + "\" witness proves the opposite of the claim controllable = " +
+              bool_text(cert_.controllable));
+    if (w.kind == "force_pair") {
+      const Vec3 w1 = wrench(s, w.forces[0]), w2 = wrench(s, w.forces[1]);
+      if (is_zero(cross(w1, w2)))
+        refuted(s + ": W1 x W2 = 0 for W1 = " + str(w1) + ", W2 = " + str(w2) + " (dependent wrenches)");
+      if (sgn(w1[2]) == 0 && sgn(w2[2]) == 0) refuted(s + ": both wrenches have moment 0 (pure forces)");
+    } else if (w.kind == "pure_only") {
+      pure_only(s);
+    } else {  // one_line
+      if (is_zero(w.line)) refuted(s + ": line: the vector u is zero");
+      const Vec3 u = w.line;
+      every_generator(s, "is not parallel to u = " + str(u), [&](const Vec3& g) { return is_zero(cross(u, g)); });
+    }
+  }
+
+  void stlc(const PointWitness& w) const {
+    const std::string& s = w.section;
+    if (!cert_.stlc) {
+      if (w.kind != "undetermined")
+        refuted(s + ": the claim stlc = null (undetermined) takes an \"undetermined\" witness, not \"" + w.kind + "\"");
+      return;  // nothing to establish
+    }
+    if (w.kind == "undetermined")
+      refuted(s + ": an \"undetermined\" witness establishes nothing, not the claim stlc = " + bool_text(*cert_.stlc));
+    const bool proves_true = w.kind == "opposite_force_pairs";
+    if (proves_true != *cert_.stlc)
+      refuted(s + ": a \"" + w.kind + "\" witness proves the opposite of the claim stlc = " + bool_text(*cert_.stlc));
+    if (w.kind == "opposite_force_pairs") {
+      std::array<Vec3, 2> plus;
+      for (std::size_t i = 0; i < 2; ++i) {
+        const std::string pair = s + ": pairs[" + std::to_string(i) + "]";
+        plus[i] = wrench(s, w.forces[2 * i]);
+        const Vec3 minus = wrench(s, w.forces[2 * i + 1]);
+        // minus = -k plus with k > 0: parallel, and opposite senses.
+        if (!is_zero(cross(plus[i], minus)) || sgn(dot(plus[i], minus)) >= 0)
+          refuted(pair + ": W_minus = " + str(minus) + " is not a negative multiple of W_plus = " + str(plus[i]));
+      }
+      if (is_zero(cross(plus[0], plus[1])))
+        refuted(s + ": the W_plus of the two pairs are dependent (" + str(plus[0]) + ", " + str(plus[1]) + ")");
+      const bool both_pure = sgn(plus[0][2]) == 0 && sgn(plus[1][2]) == 0;
+      if (both_pure && !w.has_spin)
+        refuted(s + ": both pairs have moment 0 (pure forces, the plane w = 0): spin forces are required");
+      if (!both_pure && w.has_spin) refuted(s + ": spin is given although a pair rotates (omit spin then)");
+      if (w.has_spin) {
+        const Vec3 a = wrench(s, w.spin[0]), b = wrench(s, w.spin[1]);
+        const int sa = sgn(a[2]), sb = sgn(b[2]);
+        if (!((sa > 0 && sb < 0) || (sa < 0 && sb > 0)))
+          refuted(s + ": spin needs one force with positive and one with negative moment, the moments are " +
+                  str(a[2]) + " and " + str(b[2]));
+      }
+    } else if (w.kind == "pure_only") {
+      pure_only(s);
+    } else {  // one_sense
+      const bool ccw = w.sense == "ccw";
+      every_generator(s, ccw ? "has a negative moment (not one_sense ccw)" : "has a positive moment (not one_sense cw)",
+                      [&](const Vec3& g) { return ccw ? sgn(g[2]) >= 0 : sgn(g[2]) <= 0; });
+    }
+  }
+};
+
 // ---------------------------------------------------------------- files and the command
 
 std::string slurp(const std::string& path) {
@@ -406,11 +652,32 @@ int check(const std::string& cert_path, const std::string& case_path) {
   const std::string name = in_file(cert_path, [&] { return string_at(root, "case", ""); });
   if (name != c.name)
     throw Failure(kWrongCase, "wrong case: the certificate names case \"" + name + "\", " + case_path + " is \"" + c.name + "\"");
+  const std::string kind = in_file(cert_path, [&] {
+    const Json* k = root.find("kind");
+    if (!k) return std::string("line");
+    const std::string text = typed(*k, Json::Type::kString, "kind").text;
+    if (text != "line" && text != "point") malformed("kind: expected \"line\" or \"point\"");
+    return text;
+  });
+  auto set_text = [](const std::vector<std::string>& ids) {
+    std::string set;
+    for (const std::string& id : ids) set += (set.empty() ? "" : ",") + id;
+    return "{" + set + "}";
+  };
+  if (kind == "point") {
+    const PointCertificate cert = in_file(cert_path, [&] { return read_point_certificate(root); });
+    PointVerifier(c, cert).run();
+    if (cert.stlc)
+      std::cout << "pushcert-check: all 2 claims established for " << c.name << " " << set_text(cert.contacts)
+                << " (point contacts)\n";
+    else
+      std::cout << "pushcert-check: 1 claim established for " << c.name << " " << set_text(cert.contacts)
+                << " (point contacts; stlc undetermined, nothing to check)\n";
+    return kOk;
+  }
   const Certificate cert = in_file(cert_path, [&] { return read_certificate(root); });
   Verifier(c, cert).run();
-  std::string set;
-  for (const std::string& id : cert.contacts) set += (set.empty() ? "" : ",") + id;
-  std::cout << "pushcert-check: all 4 claims established for " << c.name << " {" << set << "}\n";
+  std::cout << "pushcert-check: all 4 claims established for " << c.name << " " << set_text(cert.contacts) << "\n";
   return kOk;
 }
 
@@ -429,9 +696,18 @@ void print_halfspaces(const Case& c) {
   }
 }
 
+void print_generators(const Case& c) {
+  for (const CaseContact& k : c.contacts) {
+    if (k.is_line()) continue;
+    for (const Vec3& g : point_geometry(c, k).generators)
+      std::cout << "generator " << k.id << " " << str(g[0]) << " " << str(g[1]) << " " << str(g[2]) << "\n";
+  }
+}
+
 const char* kUsageText =
     "usage: pushcert-check CERT.json CASE.json\n"
     "       pushcert-check --canonical CASE.json | --fingerprint CASE.json | --halfspaces CASE.json\n"
+    "       pushcert-check --generators CASE.json\n"
     "       pushcert-check --sha256 FILE\n"
     "exit: 0 established, 1 bad usage, 2 malformed, 3 refuted, 4 wrong case\n";
 
@@ -445,11 +721,13 @@ int run(int argc, char** argv) {
     std::cout << sha256_hex(slurp(argv[2])) << "\n";
     return kOk;
   }
-  if (argc == 3 && (first == "--canonical" || first == "--fingerprint" || first == "--halfspaces")) {
+  if (argc == 3 && (first == "--canonical" || first == "--fingerprint" || first == "--halfspaces" ||
+                    first == "--generators")) {
     const Case c = load_case(argv[2]);
     if (first == "--canonical") std::cout << canonical_text(c);
     if (first == "--fingerprint") std::cout << sha256_hex(canonical_text(c)) << "\n";
     if (first == "--halfspaces") print_halfspaces(c);
+    if (first == "--generators") print_generators(c);
     return kOk;
   }
   if (argc != 3 || first.rfind("-", 0) == 0 || std::string(argv[2]).rfind("-", 0) == 0) {

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 
 #include "reports/json_document.h"
@@ -594,7 +595,7 @@ std::string nudged(const std::string& literal) {
 // established by the checker (the two canonicalizations agree), and every rigid number
 // of every one of them, nudged by a factor 1001/1000, makes the checker refuse it.
 BOOST_AUTO_TEST_CASE(PushcertCertificatesAreEstablishedAndTheirMutantsRefuted) {
-  int certificates = 0, mutants = 0;
+  int certificates = 0, point_certificates = 0, mutants = 0;
   for (const auto& entry : fs::directory_iterator(PUSHCERT_CASES_DIR)) {
     if (entry.path().extension() != ".json") continue;
     const fs::path dir = scratch() / ("certify_" + entry.path().stem().string());
@@ -608,6 +609,22 @@ BOOST_AUTO_TEST_CASE(PushcertCertificatesAreEstablishedAndTheirMutantsRefuted) {
         const Run r = check(text, entry.path().string());
         BOOST_TEST(r.code == 0, r.err);
         ++certificates;
+        // Point certificates (docs/certificates.md, Section 3.2) have no rigid numbers
+        // (forces are rays in cones, u a ray): their mutant is the controllable claim
+        // flipped, which the witness (or stlc true) contradicts.
+        const pushcert::JsonNode doc = pushcert::parse_json_document(text);
+        const pushcert::JsonNode* kind = doc.find("kind");
+        if (kind && kind->text == "point") {
+          const std::regex claim("\"controllable\"(\\s*):(\\s*)(true|false)");
+          std::smatch m;
+          BOOST_REQUIRE(std::regex_search(text, m, claim));
+          const std::string flipped = m.prefix().str() + "\"controllable\"" + m[1].str() + ":" + m[2].str() +
+                                      (m[3].str() == "true" ? "false" : "true") + m.suffix().str();
+          const Run f = check(flipped, entry.path().string());
+          BOOST_TEST(f.code == 3, "controllable flipped: exit " << f.code << " " << f.err);
+          ++point_certificates;
+          continue;
+        }
         for (const auto& [at, key] : rigid_numbers(text)) {
           const std::size_t end = text.find('"', at);
           const std::string literal = text.substr(at, end - at);
@@ -621,5 +638,522 @@ BOOST_AUTO_TEST_CASE(PushcertCertificatesAreEstablishedAndTheirMutantsRefuted) {
   }
   BOOST_TEST(certificates >= 15);
   BOOST_TEST(mutants > 100);
-  BOOST_TEST_MESSAGE(certificates << " certificates, " << mutants << " mutants");
+  BOOST_TEST_MESSAGE(certificates << " certificates (" << point_certificates << " of point contacts), " << mutants
+                                   << " mutants");
+}
+
+// ---------------------------------------------------------------- point-contact sets
+//
+// docs/certificates.md, "Point-contact sets (Section 3.2)". The test slider is the
+// square [-1,1]^2 (counterclockwise, COF at the centroid (0,0), so case and slider frames
+// agree) with the point-type contacts p at (0,-1), q at (0,1), e anywhere on edge 0
+// (the bottom) and all (anywhere on the boundary), and a line contact "side" (edge 1).
+// Inward edge normals n_i = perp(v_{i+1} - v_i): n0 = (0,2), n1 = (-2,0), n2 = (0,-2),
+// n3 = (2,0). With mu = 1/2, FC(n0) = cone((1,2), (-1,2)) (n0 +- mu perp_cw(n0),
+// perp_cw(n0) = (2,0)) and FC(n2) = cone((-1,-2), (1,-2)).
+//
+// Wrenches (f, at x f), at x f = at.x f.y - at.y f.x:
+// - p: at (0,-1) the moment is f.x: generators (1,2,1), (-1,2,-1).
+// - q: at (0,1) the moment is -f.x: generators (-1,-2,1), (1,-2,-1).
+// - e: at (x,-1) the moment is x f.y + f.x; generators at v0 = (-1,-1): (1,2,-1),
+//   (-1,2,-3); at v1 = (1,-1): (1,2,3), (-1,2,1).
+// An opposite pair of p and q needs (a, b, a) = -k (c, d, -c), so a = c = 0: only the
+// pure pair (0,1) at p, (0,-1) at q. So {p, q} is controllable ((1,2,1) x (-1,2,-1) != 0)
+// but its STLC is undetermined. {q, e} is STLC: besides the pure pair, (-1,2) at
+// v1 = (1,-1), W = (-1,2,1), has its line of action through (0,1), where q pushes back
+// with (1,-2), W = (1,-2,-1). For {all}, the diagonal pair (-1,1) at v1 (in
+// cone(n0, n1), in neither friction cone) and (1,-1) at v3 = (-1,1) is pure too, so the
+// two pure pairs need spin forces: (1,2) and (-1,2) at (0,-1), moments 1 and -1.
+//
+// Frictionless (mu = 0): every force is along the inward normal. p alone has the one
+// wrench (0,1,0): pure_only for both claims. The boundary is controllable ((0,1) at
+// (1/2,-1) has moment 1/2) and STLC ((0,1) at (1/2,-1) against (0,-1) at (1/2,1)).
+
+namespace {
+
+const std::string kPointContacts = R"([{"id": "p", "type": "point", "at": [0, -1]}, {"id": "q", "type": "point", "at": [0, 1]},
+    {"id": "e", "type": "point", "edge": 0}, {"id": "all", "type": "boundary"}, {"id": "side", "type": "line", "edge": 1}])";
+
+// The test square with mu and optional extra slider fields, written to the scratch folder.
+fs::path point_case(const std::string& name, const std::string& mu, const std::string& extra_slider = "",
+                    const std::string& contacts = kPointContacts) {
+  return write_file(name + ".json", R"({"name": ")" + name + R"(", "slider": {"vertices": [[-1, -1], [1, -1], [1, 1], [-1, 1]])" +
+                                        extra_slider + R"(}, "mu": ")" + mu + R"(", "contacts": )" + contacts + "}");
+}
+fs::path points() { return point_case("points", "1/2"); }
+fs::path points0() { return point_case("points_frictionless", "0"); }
+
+// A force witness.
+std::string F(const std::string& contact, const std::string& ax, const std::string& ay, const std::string& fx,
+              const std::string& fy) {
+  return R"({"contact": ")" + contact + R"(", "at": [")" + ax + R"(", ")" + ay + R"("], "force": [")" + fx + R"(", ")" +
+         fy + R"("]})";
+}
+std::string pair_of(const std::string& plus, const std::string& minus) {
+  return R"({"plus": )" + plus + R"(, "minus": )" + minus + "}";
+}
+std::string force_pair(const std::string& f1, const std::string& f2) {
+  return R"({"kind": "force_pair", "f1": )" + f1 + R"(, "f2": )" + f2 + "}";
+}
+std::string opposite(const std::string& pair1, const std::string& pair2, const std::string& spin = "") {
+  return R"({"kind": "opposite_force_pairs", "pairs": [)" + pair1 + ", " + pair2 + "]" +
+         (spin.empty() ? "" : R"(, "spin": )" + spin) + "}";
+}
+const std::string kUndetermined = R"({"kind": "undetermined"})";
+const std::string kPureOnly = R"({"kind": "pure_only"})";
+
+std::string point_cert(const fs::path& case_file, const std::string& contacts, const std::string& controllable,
+                       const std::string& stlc, const std::string& controllability, const std::string& stlc_witness) {
+  return R"({"format": "pushcert-certificate-v1", "kind": "point", "case": ")" + case_file.stem().string() +
+         R"(", "case_fingerprint": ")" + fingerprint_of(case_file.string()) + R"(", "contacts": )" + contacts +
+         R"(, "claims": {"controllable": )" + controllable + R"(, "stlc": )" + stlc + "},\n" +
+         R"("controllability": )" + controllability + ",\n" + R"("stlc": )" + stlc_witness + "}";
+}
+
+// The forces of the derivation above.
+const std::string kP12 = F("p", "0", "-1", "1", "2"), kPm12 = F("p", "0", "-1", "-1", "2");
+const std::string kEUp = F("e", "0", "-1", "0", "1"), kEAtV1 = F("e", "1", "-1", "-1", "2");
+const std::string kQDown = F("q", "0", "1", "0", "-1"), kQBack = F("q", "0", "1", "1", "-2");
+
+// {p, q}: controllable, STLC undetermined.
+std::string pq_cert() {
+  return point_cert(points(), R"(["p", "q"])", "true", "null", force_pair(kP12, kPm12), kUndetermined);
+}
+// {q, e}: controllable and STLC, one pair rotates (no spin).
+std::string qe_cert() {
+  return point_cert(points(), R"(["q", "e"])", "true", "true", force_pair(kEUp, kEAtV1),
+                    opposite(pair_of(kEUp, kQDown), pair_of(kEAtV1, kQBack)));
+}
+// {all}: two pure pairs and spin.
+const std::string kAllUp = F("all", "0", "-1", "0", "1"), kAllDown = F("all", "0", "1", "0", "-1");
+const std::string kAllDiag = F("all", "1", "-1", "-1", "1"), kAllDiagBack = F("all", "-1", "1", "1", "-1");
+const std::string kSpin = "[" + F("all", "0", "-1", "1", "2") + ", " + F("all", "0", "-1", "-1", "2") + "]";
+std::string all_cert() {
+  return point_cert(points(), R"(["all"])", "true", "true", force_pair(kAllUp, F("all", "0", "-1", "1", "2")),
+                    opposite(pair_of(kAllUp, kAllDown), pair_of(kAllDiag, kAllDiagBack), kSpin));
+}
+// Frictionless {p}: pure_only, pure_only.
+std::string p0_cert() { return point_cert(points0(), R"(["p"])", "false", "false", kPureOnly, kPureOnly); }
+// Frictionless {all}: controllable and STLC.
+std::string all0_cert() {
+  const std::string up = F("all", "0", "-1", "0", "1"), off = F("all", "1/2", "-1", "0", "1");
+  return point_cert(points0(), R"(["all"])", "true", "true", force_pair(up, off),
+                    opposite(pair_of(up, F("all", "0", "1", "0", "-1")), pair_of(off, F("all", "1/2", "1", "0", "-1"))));
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(CanonicalTextOfPointTypeContacts) {
+  const Run r = checker("--canonical " + points().string());
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(r.out ==
+             "pushcert-case-v1\n"
+             "name 706f696e7473\n"
+             "mu 1/2\n"
+             "vertices 4 -1 -1 1 -1 1 1 -1 1\n"
+             "cof default\n"
+             "support default\n"
+             "contact 70 point 0 -1\n"
+             "contact 71 point 0 1\n"
+             "contact 65 point edge 0\n"
+             "contact 616c6c boundary\n"
+             "contact 73696465 line edge 1\n");
+  // The edge index as a string or a JSON number, not in lowest-terms form: "2/2" is 1.
+  const fs::path p = point_case("edges", "1/2", "",
+                                R"([{"id": "a", "type": "point", "edge": "2/2"}, {"id": "b", "type": "point", "edge": 3}])");
+  const Run e = checker("--canonical " + p.string());
+  BOOST_TEST(e.code == 0, e.err);
+  BOOST_TEST(e.out.find("contact 61 point edge 1\ncontact 62 point edge 3\n") != std::string::npos, e.out);
+}
+
+BOOST_AUTO_TEST_CASE(TheNewContactFormsAreRead) {
+  auto read = [](const std::string& contacts) {
+    return checker("--canonical " + point_case("forms", "1/2", "", contacts).string());
+  };
+  expect_code(read(R"([{"id": "a", "type": "point", "edge": 4}])"), 2, "contacts[0].edge: not an edge index 0..3");
+  expect_code(read(R"([{"id": "a", "type": "point", "edge": "1/2"}])"), 2, "contacts[0].edge: not an edge index");
+  expect_code(read(R"([{"id": "a", "type": "point", "edge": -1}])"), 2, "contacts[0].edge: not an edge index");
+  expect_code(read(R"([{"id": "a", "type": "point", "edge": 0, "at": [0, -1]}])"), 2,
+              "contacts[0]: give either \"edge\" or \"at\"");
+  expect_code(read(R"([{"id": "a", "type": "point", "edge": 0, "normal": [0, 1]}])"), 2, "give either \"edge\" or \"at\"");
+  expect_code(read(R"([{"id": "a", "type": "boundary", "edge": 0}])"), 2, "contacts[0].edge: unknown field");
+  expect_code(read(R"([{"id": "a", "type": "boundary", "at": [0, -1]}])"), 2, "contacts[0].at: unknown field");
+  expect_code(read(R"([{"id": "a", "type": "corner"}])"), 2,
+              "contacts[0].type: expected \"line\", \"point\" or \"boundary\"");
+  expect_code(read(R"([{"id": "a", "type": "point"}])"), 2, "contacts[0].at: required field is missing");
+  // The generators of the table (hook --generators): p's two and e's four of the derivation.
+  const Run g = checker("--generators " + points().string());
+  BOOST_TEST(g.code == 0, g.err);
+  BOOST_TEST(g.out.find("generator p 1 2 1\ngenerator p -1 2 -1\ngenerator q -1 -2 1\ngenerator q 1 -2 -1\n"
+                        "generator e 1 2 -1\ngenerator e -1 2 -3\ngenerator e 1 2 3\ngenerator e -1 2 1\n") == 0,
+             g.out);
+  // The boundary: 4 per edge and 4 per vertex; no line contact.
+  std::size_t all = 0;
+  for (std::size_t at = g.out.find("generator all "); at != std::string::npos; at = g.out.find("generator all ", at + 1)) ++all;
+  BOOST_TEST(all == 32u);
+  BOOST_TEST(g.out.find("side") == std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(ValidPointCertificatesAreEstablished) {
+  Run r = check(pq_cert(), points().string());
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(r.out ==
+             "pushcert-check: 1 claim established for points {p,q} (point contacts; stlc undetermined, nothing to check)\n");
+  r = check(qe_cert(), points().string());
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(r.out == "pushcert-check: all 2 claims established for points {q,e} (point contacts)\n");
+  r = check(all_cert(), points().string());
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(r.out == "pushcert-check: all 2 claims established for points {all} (point contacts)\n");
+  // {p} alone: controllable, undetermined.
+  r = check(point_cert(points(), R"(["p"])", "true", "null", force_pair(kP12, kPm12), kUndetermined), points().string());
+  BOOST_TEST(r.code == 0, r.err);
+  // The opposite pairs in the other order, plus and minus swapped, forces scaled.
+  r = check(point_cert(points(), R"(["q", "e"])", "true", "true", force_pair(kEAtV1, kEUp),
+                       opposite(pair_of(kQBack, F("e", "1", "-1", "-3", "6")), pair_of(F("q", "0", "1", "0", "-7/3"), kEUp))),
+            points().string());
+  BOOST_TEST(r.code == 0, r.err);
+  // The spin forces in either order; the edge e carries a pure pair with q too.
+  r = check(mutate(all_cert(), kSpin, "[" + F("all", "0", "-1", "-1", "2") + ", " + F("all", "0", "-1", "1", "2") + "]"),
+            points().string());
+  BOOST_TEST(r.code == 0, r.err);
+  // "kind": "point" is what makes it a point certificate; "kind": "line" is the default.
+  r = check(mutate(square_true(), R"("case": "square")", R"("kind": "line", "case": "square")"));
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(r.out == "pushcert-check: all 4 claims established for square {bottom,top}\n");
+
+  // Frictionless.
+  r = check(p0_cert(), points0().string());
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(r.out == "pushcert-check: all 2 claims established for points_frictionless {p} (point contacts)\n");
+  // The other false witnesses also hold for {p}: its one wrench lies on the line (0,1,0)
+  // (either form of "line"), and its moments are 0, so >= 0 and <= 0.
+  for (const std::string line : {R"([["0", "1", "0"]])", R"(["0", "-3", "0"])"})
+    for (const char* sense : {"ccw", "cw"}) {
+      r = check(point_cert(points0(), R"(["p"])", "false", "false", R"({"kind": "one_line", "line": )" + line + "}",
+                           R"({"kind": "one_sense", "sense": ")" + std::string(sense) + R"("})"),
+                points0().string());
+      BOOST_TEST(r.code == 0, line << " " << sense << ": " << r.err);
+    }
+  // {p, q} frictionless: (0,1,0) and (0,-1,0), pure only; not controllable, stlc false.
+  r = check(point_cert(points0(), R"(["p", "q"])", "false", "false", R"({"kind": "one_line", "line": [["0", "1", "0"]]})",
+                       kPureOnly),
+            points0().string());
+  BOOST_TEST(r.code == 0, r.err);
+  r = check(all0_cert(), points0().string());
+  BOOST_TEST(r.code == 0, r.err);
+  // Frictionless {all} with two pure pairs (vertical, horizontal) and spin ((0,1) at
+  // (1/2,-1) and at (-1/2,-1), moments 1/2 and -1/2).
+  r = check(point_cert(points0(), R"(["all"])", "true", "true",
+                       force_pair(F("all", "0", "-1", "0", "1"), F("all", "1/2", "-1", "0", "1")),
+                       opposite(pair_of(F("all", "0", "-1", "0", "1"), F("all", "0", "1", "0", "-1")),
+                                pair_of(F("all", "-1", "0", "1", "0"), F("all", "1", "0", "-1", "0")),
+                                "[" + F("all", "1/2", "-1", "0", "1") + ", " + F("all", "-1/2", "-1", "0", "1") + "]")),
+            points0().string());
+  BOOST_TEST(r.code == 0, r.err);
+  // Frictionless {e}: controllable ((0,1) at (0,-1) and at (1,-1), moments 0 and 1),
+  // both senses (generators (0,2,-2), (0,2,2)), no opposite forces: undetermined.
+  const std::string e0 = point_cert(points0(), R"(["e"])", "true", "null",
+                                    force_pair(F("e", "0", "-1", "0", "1"), F("e", "1", "-1", "0", "1")), kUndetermined);
+  r = check(e0, points0().string());
+  BOOST_TEST(r.code == 0, r.err);
+  expect_code(check(mutate(mutate(e0, R"("stlc": null)", R"("stlc": false)"), kUndetermined, R"({"kind": "one_sense", "sense": "ccw"})"),
+                    points0().string()),
+              3, "refuted: stlc: the generator (0, 2, -2) of \"e\" has a negative moment (not one_sense ccw)");
+  // Without friction the cone is the ray of the normal: a force off it by 1/1000 is refuted.
+  expect_code(check(mutate(e0, F("e", "1", "-1", "0", "1"), F("e", "1", "-1", "1/1000", "1")), points0().string()), 3,
+              "refuted: controllability: f2: the force (1/1000, 1) at (1, -1) is outside the cones there: edge 0 allows "
+              "cone((0, 2), (0, 2)) (contact \"e\")");
+}
+
+BOOST_AUTO_TEST_CASE(PointCertificateMutantsAreRefuted) {
+  const std::string sq = points().string();
+  const std::string qe = qe_cert(), all = all_cert();
+  // Forces: off the friction cone, at the wrong place, zero.
+  expect_code(check(mutate(pq_cert(), kP12, F("p", "0", "-1", "2", "2")), sq), 3,
+              "refuted: controllability: f1: the force (2, 2) at (0, -1) is outside the cones there: the point (0, -1) "
+              "allows cone((1, 2), (-1, 2)) (contact \"p\")");
+  expect_code(check(mutate(pq_cert(), kP12, F("p", "1/2", "-1", "1", "2")), sq), 3,
+              "refuted: controllability: f1: (1/2, -1) is not where the pusher may touch (the point (0, -1))");
+  expect_code(check(mutate(pq_cert(), kP12, F("p", "0", "-1", "0", "0")), sq), 3,
+              "refuted: controllability: f1: the force is zero");
+  expect_code(check(mutate(qe, kEAtV1 + "},", F("e", "2", "-1", "-1", "2") + "},"), sq), 3,
+              "refuted: controllability: f2: (2, -1) is not where the pusher may touch (edge 0 (-1, -1)-(1, -1))");
+  // The diagonal force at the vertex v1 lies in cone(n0, n1): a boundary force, but
+  // not one of the edge e (FC(n0) only).
+  expect_code(check(mutate(qe, kEAtV1 + "},", F("e", "1", "-1", "-1", "1") + "},"), sq), 3,
+              "f2: the force (-1, 1) at (1, -1) is outside the cones there: edge 0 allows cone((1, 2), (-1, 2))");
+  // At v1 = (1,-1) the boundary allows FC(n0) U cone(n0, n1) U FC(n1), from (1,2)
+  // counterclockwise to (-2,-1); (1,1) is just outside.
+  expect_code(check(mutate(all, kAllDiag, F("all", "1", "-1", "1", "1")), sq), 3,
+              "refuted: stlc: pairs[1].plus: the force (1, 1) at (1, -1) is outside the cones there: edge 0 allows "
+              "cone((1, 2), (-1, 2)); edge 1 allows cone((-2, 1), (-2, -1)); vertex 1 allows cone((1, 2), (-1, 2)) or "
+              "cone((-2, 1), (-2, -1)) or cone((0, 2), (-2, 0))");
+  // A force of a contact outside the set.
+  expect_code(check(mutate(qe, kEUp + ", \"f2\"", kP12 + ", \"f2\""), sq), 3,
+              "refuted: controllability: f1: contact \"p\" is not in the certificate's set");
+  // force_pair: dependent wrenches, both pure.
+  expect_code(check(mutate(pq_cert(), kPm12, F("p", "0", "-1", "2", "4")), sq), 3,
+              "refuted: controllability: W1 x W2 = 0 for W1 = (1, 2, 1), W2 = (2, 4, 2)");
+  expect_code(check(mutate(all, F("all", "0", "-1", "1", "2") + "},", F("all", "-1", "0", "1", "0") + "},"), sq), 3,
+              "refuted: controllability: both wrenches have moment 0");
+  // Opposite pairs: a nudged minus force (still in FC(n2)), the same sense, dependent pairs.
+  expect_code(check(mutate(qe, kQBack, F("q", "0", "1", "1", "-3")), sq), 3,
+              "refuted: stlc: pairs[1]: W_minus = (1, -3, -1) is not a negative multiple of W_plus = (-1, 2, 1)");
+  expect_code(check(mutate(qe, kQDown, F("e", "1/2", "-1", "0", "1")), sq), 3,
+              "refuted: stlc: pairs[0]: W_minus = (0, 1, 1/2) is not a negative multiple of W_plus = (0, 1, 0)");
+  expect_code(check(mutate(qe, kQDown, F("q", "0", "1", "0", "2")), sq), 3,
+              "refuted: stlc: pairs[0].minus: the force (0, 2) at (0, 1)");
+  expect_code(check(mutate(all, pair_of(kAllDiag, kAllDiagBack), pair_of(F("all", "0", "-1", "0", "3"), kAllDown)), sq), 3,
+              "refuted: stlc: the W_plus of the two pairs are dependent ((0, 1, 0), (0, 3, 0))");
+  // Spin: required iff both pairs are pure.
+  expect_code(check(mutate(all, ", \"spin\": " + kSpin, ""), sq), 3,
+              "refuted: stlc: both pairs have moment 0 (pure forces, the plane w = 0): spin forces are required");
+  expect_code(check(mutate(qe, "]}}]}}", "]}}], \"spin\": " + kSpin + "}}"), sq), 3,
+              "refuted: stlc: spin is given although a pair rotates");
+  expect_code(check(mutate(all, kSpin, "[" + F("all", "0", "-1", "1", "2") + ", " + F("all", "1/2", "-1", "0", "1") + "]"), sq),
+              3, "refuted: stlc: spin needs one force with positive and one with negative moment, the moments are 1 and 1/2");
+  expect_code(check(mutate(all, kSpin, "[" + F("all", "0", "-1", "1", "2") + ", " + F("all", "0", "-1", "0", "1") + "]"), sq),
+              3, "the moments are 1 and 0");
+  expect_code(check(mutate(all, kSpin, "[" + F("all", "0", "-1", "1", "2") + ", " + F("all", "0", "-1", "-3", "2") + "]"), sq),
+              3, "refuted: stlc: spin[1]: the force (-3, 2) at (0, -1) is outside the cones there");
+  // False witnesses that do not hold for the set.
+  expect_code(check(point_cert(points(), R"(["p"])", "false", "null", kPureOnly, kUndetermined), sq), 3,
+              "refuted: controllability: the generator (1, 2, 1) of \"p\" has a nonzero moment (not pure_only)");
+  expect_code(check(point_cert(points(), R"(["p"])", "false", "null", R"({"kind": "one_line", "line": [["1", "2", "1"]]})",
+                               kUndetermined),
+                    sq),
+              3, "refuted: controllability: the generator (-1, 2, -1) of \"p\" is not parallel to u = (1, 2, 1)");
+  expect_code(check(point_cert(points0(), R"(["p"])", "false", "false", R"({"kind": "one_line", "line": [["0", "0", "0"]]})",
+                               kPureOnly),
+                    points0().string()),
+              3, "refuted: controllability: line: the vector u is zero");
+  expect_code(check(point_cert(points0(), R"(["p"])", "false", "false", R"({"kind": "one_line", "line": [["0", "1", "1/1000"]]})",
+                               kPureOnly),
+                    points0().string()),
+              3, "the generator (0, 2, 0) of \"p\" is not parallel to u = (0, 1, 1/1000)");
+  expect_code(check(point_cert(points(), R"(["p", "q"])", "true", "false", force_pair(kP12, kPm12),
+                               R"({"kind": "one_sense", "sense": "cw"})"),
+                    sq),
+              3, "refuted: stlc: the generator (1, 2, 1) of \"p\" has a positive moment (not one_sense cw)");
+  expect_code(check(point_cert(points(), R"(["p", "q"])", "true", "false", force_pair(kP12, kPm12), kPureOnly), sq), 3,
+              "refuted: stlc: the generator (1, 2, 1) of \"p\" has a nonzero moment (not pure_only)");
+  // The frictionless {all}: the same certificate with friction forces is refuted.
+  expect_code(check(mutate(all0_cert(), F("all", "1/2", "-1", "0", "1") + "},", F("all", "1/2", "-1", "1", "2") + "},"),
+                    points0().string()),
+              3, "refuted: controllability: f2: the force (1, 2) at (1/2, -1) is outside the cones there: edge 0 allows "
+                 "cone((0, 2), (0, 2))");
+}
+
+BOOST_AUTO_TEST_CASE(PointClaimsAndWitnessesMustAgree) {
+  const std::string sq = points().string();
+  // stlc true needs controllable true.
+  expect_code(check(mutate(qe_cert(), R"("controllable": true)", R"("controllable": false)"), sq), 3,
+              "refuted: claims: stlc true with controllable false");
+  // A witness for the other verdict.
+  expect_code(check(mutate(pq_cert(), R"("controllable": true)", R"("controllable": false)"), sq), 3,
+              "refuted: controllability: a \"force_pair\" witness proves the opposite of the claim controllable = false");
+  expect_code(check(mutate(p0_cert(), R"("controllable": false)", R"("controllable": true)"), points0().string()), 3,
+              "refuted: controllability: a \"pure_only\" witness proves the opposite of the claim controllable = true");
+  expect_code(check(mutate(qe_cert(), R"("stlc": true)", R"("stlc": false)"), sq), 3,
+              "refuted: stlc: a \"opposite_force_pairs\" witness proves the opposite of the claim stlc = false");
+  expect_code(check(mutate(p0_cert(), R"("stlc": false)", R"("stlc": true)"), points0().string()), 3,
+              "refuted: claims: stlc true with controllable false");
+  // null takes "undetermined", and "undetermined" establishes no verdict.
+  expect_code(check(mutate(qe_cert(), R"("stlc": true)", R"("stlc": null)"), sq), 3,
+              "refuted: stlc: the claim stlc = null (undetermined) takes an \"undetermined\" witness, not "
+              "\"opposite_force_pairs\"");
+  expect_code(check(mutate(pq_cert(), R"("stlc": null)", R"("stlc": true)"), sq), 3,
+              "refuted: stlc: an \"undetermined\" witness establishes nothing, not the claim stlc = true");
+  expect_code(check(mutate(pq_cert(), R"("stlc": null)", R"("stlc": false)"), sq), 3,
+              "an \"undetermined\" witness establishes nothing, not the claim stlc = false");
+  // controllable false with stlc null is allowed (a one_line set with both senses on the
+  // line has no stlc witness): the frictionless points (1/2,-1) and (1/2,1) push along
+  // one line, wrenches (0,1,1/2) and (0,-1,-1/2).
+  const fs::path c = point_case("one_line", "0", "",
+                                R"([{"id": "a", "type": "point", "at": ["1/2", -1]}, {"id": "b", "type": "point", "at": ["1/2", 1]}])");
+  const Run r = check(point_cert(c, R"(["a", "b"])", "false", "null", R"({"kind": "one_line", "line": [["0", "2", "1"]]})",
+                                 kUndetermined),
+                      c.string());
+  BOOST_TEST(r.code == 0, r.err);
+  expect_code(check(point_cert(c, R"(["a", "b"])", "false", "false", R"({"kind": "one_line", "line": [["0", "2", "1"]]})",
+                               R"({"kind": "one_sense", "sense": "ccw"})"),
+                    c.string()),
+              3, "refuted: stlc: the generator (0, -2, -1) of \"b\" has a negative moment (not one_sense ccw)");
+}
+
+BOOST_AUTO_TEST_CASE(MalformedPointCertificates) {
+  const std::string sq = points().string();
+  const std::string good = qe_cert();
+  // The claims object is exactly {controllable, stlc}.
+  expect_code(check(mutate(good, R"("claims": {)", R"("claims": {"accessible": true, )"), sq), 2,
+              "claims.accessible: unknown field");
+  expect_code(check(mutate(good, R"("controllable": true, )", ""), sq), 2, "claims.controllable: required field is missing");
+  expect_code(check(mutate(good, R"("stlc": true})", R"("stlc": "maybe"})"), sq), 2,
+              "claims.stlc: expected a boolean or null, got a string");
+  expect_code(check(mutate(good, R"("controllable": true)", R"("controllable": null)"), sq), 2,
+              "claims.controllable: expected a boolean");
+  // Forces: two string numbers each, exactly {contact, at, force}.
+  expect_code(check(mutate(good, kEUp + ", \"f2\"", R"({"contact": "e", "at": ["0", "-1", "0"], "force": ["0", "1"]}, "f2")"), sq),
+              2, "controllability.f1.at: expected 2 numbers");
+  expect_code(check(mutate(good, kEUp + ", \"f2\"", R"({"contact": "e", "at": ["0", "-1"], "force": [0, 1]}, "f2")"), sq), 2,
+              "controllability.f1.force[0]: expected a string, got a number");
+  expect_code(check(mutate(good, kEUp + ", \"f2\"", R"({"contact": "e", "force": ["0", "1"]}, "f2")"), sq), 2,
+              "controllability.f1.at: required field is missing");
+  expect_code(check(mutate(good, kEUp + ", \"f2\"", R"({"contact": "e", "at": ["0", "-1"], "force": ["0", "1"], "normal": ["0", "1"]}, "f2")"), sq),
+              2, "controllability.f1.normal: unknown field");
+  // Witness kinds: those of line certificates are unknown here, and the reverse.
+  expect_code(check(mutate(good, R"("kind": "force_pair")", R"("kind": "pair")"), sq), 2,
+              "controllability.kind: unknown witness kind \"pair\" for a point certificate");
+  expect_code(check(mutate(good, R"("kind": "opposite_force_pairs")", R"("kind": "opposite_pairs")"), sq), 2,
+              "stlc.kind: unknown witness kind \"opposite_pairs\"");
+  expect_code(check(mutate(pq_cert(), R"("kind": "undetermined")", R"("kind": "undetermined", "why": "x")"), sq), 2,
+              "stlc.why: unknown field");
+  expect_code(check(point_cert(points(), R"(["p"])", "true", "null", force_pair(kP12, kPm12), R"({"kind": "one_line", "line": [["1", "2", "1"]]})"),
+                    sq),
+              2, "stlc.kind: unknown witness kind \"one_line\"");
+  expect_code(check(point_cert(points(), R"(["p"])", "true", "null", kUndetermined, kUndetermined), sq), 2,
+              "controllability.kind: unknown witness kind \"undetermined\"");
+  expect_code(check(point_cert(points(), R"(["p", "q"])", "true", "false", force_pair(kP12, kPm12),
+                               R"({"kind": "one_sense", "sense": "up"})"),
+                    sq),
+              2, "stlc.sense: expected \"ccw\" or \"cw\"");
+  expect_code(check(mutate(good, "]}}]}}", "]}}], \"spin\": [" + kEUp + "]}}"), sq), 2, "stlc.spin: expected 2 forces");
+  expect_code(check(mutate(good, R"("pairs": [)", R"("pairs": [)" + pair_of(kEUp, kQDown) + ", "), sq), 2,
+              "stlc.pairs: expected 2 pairs");
+  expect_code(check(mutate(good, R"({"plus": )" + kEUp, R"({"plus": )" + kEUp + R"(, "also": 1)"), sq), 2,
+              "stlc.pairs[0].also: unknown field");
+  // A point certificate keeps the top-level fields of the format; "kind" is "line" or "point".
+  expect_code(check(mutate(good, R"("kind": "point")", R"("kind": "points")"), sq), 2, "kind: expected \"line\" or \"point\"");
+  expect_code(check(mutate(good, R"("kind": "point")", R"("kind": 1)"), sq), 2, "kind: expected a string");
+  expect_code(check(mutate(good, R"("kind": "point", )", R"("kind": "point", "note": "", )"), sq), 2, "note: unknown field");
+  expect_code(check(mutate(good, R"(["q", "e"])", "[]"), sq), 2, "contacts: the contact set must not be empty");
+  // A point certificate read as a line certificate is malformed (no such claims).
+  expect_code(check(mutate(good, R"("kind": "point", )", ""), sq), 2, "claims.small_time_accessible: required field is missing");
+}
+
+BOOST_AUTO_TEST_CASE(PointContactSetsAreChecked) {
+  const std::string sq = points().string();
+  const std::string good = qe_cert();
+  expect_code(check(mutate(good, R"(["q", "e"])", R"(["q", "e", "side"])"), sq), 3,
+              "refuted: contacts[2]: \"side\" is a line contact; a point certificate's set holds point-type contacts only");
+  expect_code(check(mutate(good, R"(["q", "e"])", R"(["q", "f"])"), sq), 3, "refuted: contacts[1]: the case has no contact \"f\"");
+  expect_code(check(mutate(good, R"(["q", "e"])", R"(["q", "q"])"), sq), 3, "refuted: contacts[1]: \"q\" is listed twice");
+  expect_code(check(mutate(good, R"(["q", "e"])", R"(["e", "q"])"), sq), 3, "refuted: contacts[1]: \"q\" is not in case order");
+  expect_code(check(mutate(good, R"(["q", "e"])", R"(["e"])"), sq), 3,
+              "refuted: stlc: pairs[0].minus: contact \"q\" is not in the certificate's set");
+  // A line certificate refuses point-type contacts, of each form.
+  for (const char* id : {"p", "e", "all"}) {
+    const std::string line_cert =
+        header("points", fingerprint_of(sq), R"(["side", ")" + std::string(id) + R"("])", false, false) +
+        R"("controllability": {"kind": "translations_only", "reason": "empty", "bounds": []},
+           "stlc": {"kind": "one_sense", "normals": [["0", "0", "1"]], "bounds": []}})";
+    expect_code(check(line_cert, sq), 3, "refuted: contacts[1]: \"" + std::string(id) + "\" is a point contact");
+  }
+}
+
+BOOST_AUTO_TEST_CASE(InvalidPointContactsAreRefutedWhenUsed) {
+  // The checker validates a point contact when a point certificate uses it, as it
+  // validates a line contact when a line certificate uses it (refuted, 3).
+  const fs::path c = point_case("bad_points", "1/2", "", R"([
+      {"id": "inside", "type": "point", "at": [0, 0]},
+      {"id": "bare_vertex", "type": "point", "at": [1, -1]},
+      {"id": "outward", "type": "point", "at": [1, -1], "normal": [1, 1]},
+      {"id": "tilted", "type": "point", "at": [0, -1], "normal": [1, 1]},
+      {"id": "backwards", "type": "point", "at": [0, -1], "normal": [0, -1]},
+      {"id": "scaled", "type": "point", "at": [0, -1], "normal": ["0", "5"]},
+      {"id": "corner", "type": "point", "at": [1, -1], "normal": [-1, 1]},
+      {"id": "bottom", "type": "line", "edge": 0}])");
+  auto cert = [&](const std::string& id) {
+    return point_cert(c, R"([")" + id + R"("])", "false", "false", kPureOnly, kPureOnly);
+  };
+  expect_code(check(cert("inside"), c.string()), 3,
+              "refuted: contact \"inside\": the point (0, 0) is not on the slider boundary (the case is invalid)");
+  expect_code(check(cert("bare_vertex"), c.string()), 3,
+              "refuted: contact \"bare_vertex\": a point contact at vertex 1 needs \"normal\"");
+  expect_code(check(cert("outward"), c.string()), 3,
+              "refuted: contact \"outward\": the normal (1, 1) is not between the inward normals (0, 2) and (-2, 0) of the "
+              "edges meeting at vertex 1");
+  expect_code(check(cert("tilted"), c.string()), 3,
+              "refuted: contact \"tilted\": the normal (1, 1) is not a positive multiple of the inward normal (0, 2) of edge 0");
+  expect_code(check(cert("backwards"), c.string()), 3, "the normal (0, -1) is not a positive multiple");
+  // Valid ones: a normal on an edge may be any positive multiple; at a vertex any normal
+  // between the edge normals, its friction cone FC((-1,1)) = cone((-1/2,3/2), (-3/2,1/2)).
+  Run r = check(point_cert(c, R"(["scaled"])", "true", "null", force_pair(F("scaled", "0", "-1", "1", "2"), F("scaled", "0", "-1", "-1", "2")),
+                           kUndetermined),
+                c.string());
+  BOOST_TEST(r.code == 0, r.err);
+  const std::string corner = point_cert(c, R"(["corner"])", "true", "null",
+                                        force_pair(F("corner", "1", "-1", "-1", "3"), F("corner", "1", "-1", "-3", "1")), kUndetermined);
+  r = check(corner, c.string());
+  BOOST_TEST(r.code == 0, r.err);
+  expect_code(check(mutate(corner, F("corner", "1", "-1", "-1", "3"), F("corner", "1", "-1", "0", "1")), c.string()), 3,
+              "the point (1, -1) allows cone((-1/2, 3/2), (-3/2, 1/2))");
+  // A line certificate of the same case does not look at its point contacts: the
+  // square's {bottom} certificate holds here as well (same slider, mu and support).
+  const std::string line_cert = mutate(mutate(square_bottom_false(), kSquareFingerprint, fingerprint_of(c.string())),
+                                       R"("case": "square")", R"("case": "bad_points")");
+  r = check(line_cert, c.string());
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(r.out == "pushcert-check: all 4 claims established for bad_points {bottom}\n");
+}
+
+BOOST_AUTO_TEST_CASE(PointCertificatesNeedABoundedSupport) {
+  // Prop. 5 assumes a bounded support distribution: legs (support points) are refused.
+  const fs::path legs = point_case("point_legs", "1/2", R"(, "support": {"points": [[-1, -1], [1, -1], [1, 1], [-1, 1]]})");
+  const std::string cert = point_cert(legs, R"(["p", "q"])", "true", "null", force_pair(kP12, kPm12), kUndetermined);
+  expect_code(check(cert, legs.string()), 3,
+              "refuted: the case's support region is a set of points: a point certificate rests on Prop. 5, which assumes a "
+              "bounded support distribution");
+  // A support polygon is fine.
+  const fs::path poly = point_case("point_polygon", "1/2", R"(, "support": {"polygon": [[-1, -1], [1, -1], [1, 1], [-1, 1]]})");
+  const Run r = check(point_cert(poly, R"(["p", "q"])", "true", "null", force_pair(kP12, kPm12), kUndetermined), poly.string());
+  BOOST_TEST(r.code == 0, r.err);
+}
+
+BOOST_AUTO_TEST_CASE(APointCertificateForTheWrongCaseIsReportedFirst) {
+  const std::string good = qe_cert();
+  expect_code(check(good, points0().string()), 4, "wrong case: the certificate's case_fingerprint");
+  // Wrong case wins over malformed and refuted bodies.
+  expect_code(check(mutate(good, R"("kind": "force_pair")", R"("kind": "pair")"), points0().string()), 4, "wrong case");
+  expect_code(check(mutate(good, R"("kind": "point")", R"("kind": "points")"), points0().string()), 4, "wrong case");
+  expect_code(check(mutate(good, R"("stlc": true)", R"("stlc": false)"), points0().string()), 4, "wrong case");
+  expect_code(check(mutate(good, R"("case": "points")", R"("case": "point")"), points().string()), 4,
+              "wrong case: the certificate names case \"point\"");
+}
+
+BOOST_AUTO_TEST_CASE(ClockwiseAndNonconvexSliders) {
+  // The square listed clockwise: edge 0 is the top, from (-1,1) to (1,1), its inward
+  // normal -perp((2,0)) = (0,-2); FC = cone((-1,-2), (1,-2)); generators at (-1,1):
+  // (-1,-2,3), (1,-2,1); at (1,1): (-1,-2,-1), (1,-2,-3).
+  const fs::path cw = write_file("cw.json", R"({"name": "cw", "slider": {"vertices": [[-1, 1], [1, 1], [1, -1], [-1, -1]]},
+      "mu": "1/2", "contacts": [{"id": "top", "type": "point", "edge": 0}]})");
+  const Run g = checker("--generators " + cw.string());
+  BOOST_TEST(g.out == "generator top -1 -2 3\ngenerator top 1 -2 1\ngenerator top -1 -2 -1\ngenerator top 1 -2 -3\n");
+  const std::string cw_cert = point_cert(cw, R"(["top"])", "true", "null",
+                                         force_pair(F("top", "0", "1", "0", "-1"), F("top", "1", "1", "1", "-2")), kUndetermined);
+  Run r = check(cw_cert, cw.string());
+  BOOST_TEST(r.code == 0, r.err);
+  expect_code(check(mutate(cw_cert, F("top", "0", "1", "0", "-1"), F("top", "0", "1", "0", "1")), cw.string()), 3,
+              "the force (0, 1) at (0, 1) is outside the cones there: edge 0 allows cone((-1, -2), (1, -2))");
+  // The L's notch edge 2, (2,1)-(1,1), is a polygon edge off the hull: a point pusher may
+  // use it. COF (5/6, 5/6), so the edge runs from (7/6, 1/6) to (1/6, 1/6), normal (0,-1),
+  // FC = cone((-1/2,-1), (1/2,-1)); every moment x f.y - f.x/6 is negative there:
+  // generators (-1/2,-1,-13/12), (1/2,-1,-5/4), (-1/2,-1,-1/12), (1/2,-1,-1/4).
+  const fs::path l = write_file("notch_points.json", R"({"name": "notch_points",
+      "slider": {"vertices": [[0, 0], [2, 0], [2, 1], [1, 1], [1, 2], [0, 2]]}, "mu": "1/2",
+      "contacts": [{"id": "notch", "type": "point", "edge": 2}]})");
+  const Run lg = checker("--generators " + l.string());
+  BOOST_TEST(lg.out == "generator notch -1/2 -1 -13/12\ngenerator notch 1/2 -1 -5/4\ngenerator notch -1/2 -1 -1/12\n"
+                       "generator notch 1/2 -1 -1/4\n");
+  const std::string notch = point_cert(l, R"(["notch"])", "true", "false",
+                                       force_pair(F("notch", "2/3", "1/6", "0", "-1"), F("notch", "2/3", "1/6", "1", "-2")),
+                                       R"({"kind": "one_sense", "sense": "cw"})");
+  r = check(notch, l.string());
+  BOOST_TEST(r.code == 0, r.err);
+  expect_code(check(mutate(notch, R"("sense": "cw")", R"("sense": "ccw")"), l.string()), 3,
+              "refuted: stlc: the generator (-1/2, -1, -13/12) of \"notch\" has a negative moment (not one_sense ccw)");
+  // Points on the notch edge in the case frame are not the slider frame: (3/2, 1) is off it.
+  expect_code(check(mutate(notch, F("notch", "2/3", "1/6", "0", "-1"), F("notch", "3/2", "1", "0", "-1")), l.string()), 3,
+              "(3/2, 1) is not where the pusher may touch (edge 2 (7/6, 1/6)-(1/6, 1/6))");
 }
