@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "analysis/point_contact.h"
 #include "analysis/stable_analysis.h"
 #include "reports/case_reader.h"
 #include "reports/json_document.h"
@@ -82,6 +83,15 @@ BOOST_AUTO_TEST_CASE(EveryBundledCaseGivesItsExpectedStableResults) {
             BOOST_TEST((got == expected_rays(*rays)));
           }
           if (const JsonNode* empty = e->find("empty")) BOOST_TEST(r.region->empty() == empty->boolean);
+          if (const JsonNode* point = e->find("point")) {  // point pushing, Section 3.2
+            const PointSetVerdicts pv = certify_point_set(c, {i});
+            BOOST_TEST(pv.controllable == point->find("controllable")->boolean);
+            const JsonNode* stlc = point->find("stlc");
+            if (stlc->type == JsonNode::Type::kNull)
+              BOOST_TEST(!pv.stlc.has_value());
+            else
+              BOOST_TEST((pv.stlc == std::optional<bool>(stlc->boolean)));
+          }
         }
       }
     }
