@@ -59,43 +59,32 @@ class SetAnalysis {
 // does not span R^3, the normals of its span and their perpendiculars in the span.
 // Primitive and deduplicated, in a deterministic order.
 std::vector<Vec3> dual_generators(const std::vector<Vec3>& g) {
-  std::vector<Vec3> candidates;
-  for (std::size_t i = 0; i < g.size(); ++i)
-    for (std::size_t j = i + 1; j < g.size(); ++j) {
-      candidates.push_back(cross(g[i], g[j]));
-      candidates.push_back(-cross(g[i], g[j]));
-    }
+  std::vector<Vec3> dual = pairwise_feasible_crosses(g);
+  std::vector<Vec3> extra;
   const int r = rank(g);
   if (r == 2) {
     Vec3 p;
     for (std::size_t i = 0; i < g.size() && is_zero(p); ++i)
       for (std::size_t j = i + 1; j < g.size() && is_zero(p); ++j) p = cross(g[i], g[j]);
-    candidates.push_back(p);
-    candidates.push_back(-p);
+    extra.push_back(p);
+    extra.push_back(-p);
     for (const Vec3& v : g) {
-      candidates.push_back(cross(p, v));
-      candidates.push_back(-cross(p, v));
+      extra.push_back(cross(p, v));
+      extra.push_back(-cross(p, v));
     }
   } else if (r == 1) {
     const Vec3& u = g.front();
     Vec3 e = cross(u, kSpin);
     if (is_zero(e)) e = cross(u, Vec3{Rational(1), Rational(0), Rational(0)});
     const Vec3 f = cross(u, e);
-    candidates.insert(candidates.end(), {e, -e, f, -f, u});
+    extra = {e, -e, f, -f, u};
   } else if (r == 0) {
     const Rational one(1), zero(0);
-    candidates = {{one, zero, zero}, {-one, zero, zero}, {zero, one, zero}, {zero, -one, zero}, kSpin, -kSpin};
+    extra = {{one, zero, zero}, {-one, zero, zero}, {zero, one, zero}, {zero, -one, zero}, kSpin, -kSpin};
   }
-  std::vector<Vec3> dual;
-  for (const Vec3& n : candidates) {
+  for (const Vec3& n : extra) {
     if (is_zero(n)) continue;
-    bool ok = true;
-    for (const Vec3& v : g)
-      if (sign(dot(n, v)) < 0) {
-        ok = false;
-        break;
-      }
-    if (!ok) continue;
+    if (!std::all_of(g.begin(), g.end(), [&](const Vec3& v) { return sign(dot(n, v)) >= 0; })) continue;
     const Vec3 pn = primitive(n);
     if (std::find(dual.begin(), dual.end(), pn) == dual.end()) dual.push_back(pn);
   }

@@ -1,6 +1,8 @@
 #include "geometry/polyhedral_cone.h"
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 #include <stdexcept>
 
 namespace pushcert {
@@ -19,29 +21,72 @@ std::vector<Vec3> nonzero(const std::vector<Vec3>& in) {
   return out;
 }
 
+// A filtered determinant sign: a floating-point evaluation with an error bound, and
+// the exact rational evaluation only when the bound cannot decide. The inputs are the
+// nearest doubles of exact rationals (relative error <= 2^-53 each); the six triple
+// products and their sum then err by at most about 12 * 2^-53 of the sum of the
+// absolute triple products, so 1e-14 of that sum (some 45 units in the last place) is
+// a safe bound.
+struct Approx {
+  double x, y, z;
+  bool usable;  ///< every nonzero component within [1e-100, 1e100]: no underflow or overflow
+};
+
+Approx approx(const Vec3& v) {
+  Approx a{to_double(v.x), to_double(v.y), to_double(v.z), true};
+  for (const std::pair<double, const Rational*> c : {std::make_pair(a.x, &v.x), {a.y, &v.y}, {a.z, &v.z}}) {
+    const double m = std::abs(c.first);
+    if (sign(*c.second) != 0 && !(m >= 1e-100 && m <= 1e100)) a.usable = false;
+  }
+  return a;
+}
+
+int det_sign(const Approx& a, const Approx& b, const Approx& c, const Vec3& ea, const Vec3& eb, const Vec3& ec) {
+  if (!(a.usable && b.usable && c.usable)) return sign(det(ea, eb, ec));
+  const double t1 = a.x * (b.y * c.z), t2 = a.x * (b.z * c.y), t3 = a.y * (b.z * c.x);
+  const double t4 = a.y * (b.x * c.z), t5 = a.z * (b.x * c.y), t6 = a.z * (b.y * c.x);
+  const double d = (t1 - t2) + (t3 - t4) + (t5 - t6);
+  const double bound = 1e-14 * (std::abs(t1) + std::abs(t2) + std::abs(t3) + std::abs(t4) + std::abs(t5) + std::abs(t6));
+  if (d > bound) return 1;
+  if (d < -bound) return -1;
+  return sign(det(ea, eb, ec));
+}
+
+}  // namespace
+
+std::vector<Vec3> pairwise_feasible_crosses(const std::vector<Vec3>& a_in) {
+  const std::vector<Vec3> a = nonzero(a_in);
+  std::vector<Approx> d;
+  for (const Vec3& v : a) d.push_back(approx(v));
+  std::vector<Vec3> out;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    for (std::size_t j = i + 1; j < a.size(); ++j) {
+      // The sign of a_k . (a_i x a_j) = det(a_k, a_i, a_j) for every k decides both
+      // candidates +-(a_i x a_j) at once.
+      bool any_pos = false, any_neg = false;
+      for (std::size_t k = 0; k < a.size() && !(any_pos && any_neg); ++k) {
+        if (k == i || k == j) continue;
+        const int sgn = det_sign(d[k], d[i], d[j], a[k], a[i], a[j]);
+        any_pos |= sgn > 0;
+        any_neg |= sgn < 0;
+      }
+      if (any_pos && any_neg) continue;
+      const Vec3 u = cross(a[i], a[j]);
+      if (is_zero(u)) continue;
+      if (!any_neg) out.push_back(primitive(u));
+      if (!any_pos) out.push_back(primitive(-u));
+    }
+  }
+  sort_unique(&out);
+  return out;
+}
+
+namespace {
+
 // Extreme rays of { v : a . v >= 0 }, given that the normals have rank 3 (so the cone
 // is pointed). A ray is extreme iff it is feasible and tight at two independent
 // constraints, so every extreme ray is +-(a_i x a_j) for some pair.
-std::vector<Vec3> rays_of_pointed(const std::vector<Vec3>& a) {
-  std::vector<Vec3> rays;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    for (std::size_t j = i + 1; j < a.size(); ++j) {
-      const Vec3 u = cross(a[i], a[j]);
-      if (is_zero(u)) continue;
-      for (const Vec3& cand : {u, -u}) {
-        bool feasible = true;
-        for (const Vec3& ak : a)
-          if (sign(dot(ak, cand)) < 0) {
-            feasible = false;
-            break;
-          }
-        if (feasible) rays.push_back(primitive(cand));
-      }
-    }
-  }
-  sort_unique(&rays);
-  return rays;
-}
+std::vector<Vec3> rays_of_pointed(const std::vector<Vec3>& a) { return pairwise_feasible_crosses(a); }
 
 // Any nonzero vector orthogonal to the nonzero vector r.
 Vec3 some_orthogonal(const Vec3& r) {

@@ -66,6 +66,13 @@ class PolyhedralCone final {
 /// the earliest of duplicated normals is kept. Zero normals are always dropped.
 std::vector<std::size_t> irredundant_halfspaces(const std::vector<Vec3>& normals);
 
+/// The primitive vectors n = +-(a_i x a_j) over all pairs i < j with n . a_k >= 0 for
+/// every k, sorted and deduplicated. For normals of rank 3 these are the extreme rays of
+/// the cone { v : a . v >= 0 }; for generators of rank 3 they are the facet normals of
+/// their conic hull (the generators of its dual). Exact, with a 128-bit integer fast
+/// path for small primitive components and GMP otherwise. O(k^3).
+std::vector<Vec3> pairwise_feasible_crosses(const std::vector<Vec3>& a);
+
 /// Rank (0..3) of a set of vectors.
 int rank(const std::vector<Vec3>& vectors);
 

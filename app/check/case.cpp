@@ -206,7 +206,33 @@ long edge_index(const Json& j, const std::string& path, std::size_t n_vertices) 
   return q.get_num().get_si();
 }
 
-CaseContact read_contact(const Json& j, const std::string& path, std::size_t n_vertices) {
+// A contact of a disk slider: a point exactly on the circle, with an optional normal that
+// is a positive multiple of center - at, or the boundary. No edges, no line contacts.
+CaseContact read_disk_contact(const Json& j, const std::string& path, const Case& slider, CaseContact c,
+                              const std::string& type) {
+  if (type == "line") malformed(at(path, "type") + ": a disk slider has no straight edges (no line contacts)");
+  if (type != "point") malformed(at(path, "type") + ": expected \"point\" or \"boundary\" on a disk slider");
+  if (j.find("edge")) malformed(at(path, "edge") + ": a disk slider has no edges");
+  only_keys(j, path, {"id", "type", "at", "normal"});
+  c.kind = CaseContact::Kind::kPoint;
+  c.p = point(required(j, "at", path), at(path, "at"));
+  const Vec2 d = sub(c.p, slider.center);
+  if (dot(d, d) != slider.radius * slider.radius)
+    malformed(at(path, "at") + ": the point " + str(c.p) + " is not on the circle (|at - center|^2 = " + str(dot(d, d)) +
+              ", r^2 = " + str(slider.radius * slider.radius) + ")");
+  if (const Json* n = j.find("normal")) {
+    c.has_normal = true;
+    c.q = point(*n, at(path, "normal"));
+    const Vec2 inward = sub(slider.center, c.p);
+    if (!(sgn(cross(inward, c.q)) == 0 && sgn(dot(inward, c.q)) > 0))
+      malformed(at(path, "normal") + ": the normal " + str(c.q) + " is not a positive multiple of center - at = " +
+                str(inward));
+  }
+  return c;
+}
+
+CaseContact read_contact(const Json& j, const std::string& path, const Case& slider) {
+  const std::size_t n_vertices = slider.vertices.size();
   expect(j, Json::Type::kObject, path);
   CaseContact c;
   c.id = text(required(j, "id", path), at(path, "id"));
@@ -217,6 +243,7 @@ CaseContact read_contact(const Json& j, const std::string& path, std::size_t n_v
     c.kind = CaseContact::Kind::kBoundary;
     return c;
   }
+  if (slider.disk) return read_disk_contact(j, path, slider, c, type);
   if (type == "point") {
     if (const Json* e = j.find("edge")) {
       if (j.find("at") || j.find("normal")) malformed(path + ": give either \"edge\" or \"at\" (and \"normal\")");
@@ -283,9 +310,22 @@ Case read_case(const Json& root) {
 
   const Json& slider = required(root, "slider", "");
   expect(slider, Json::Type::kObject, "slider");
-  only_keys(slider, "slider", {"vertices", "center_of_friction", "support"});
-  c.vertices = points(required(slider, "vertices", "slider"), "slider.vertices");
-  check_polygon(c.vertices, "slider.vertices");
+  only_keys(slider, "slider", {"vertices", "circle", "center_of_friction", "support"});
+  if ((slider.find("vertices") != nullptr) == (slider.find("circle") != nullptr))
+    malformed("slider: give exactly one of \"vertices\" or \"circle\"");
+  c.disk = slider.find("circle") != nullptr;
+  if (c.disk) {
+    if (slider.find("support")) malformed("slider.support: a disk slider has no \"support\" (its support region is the disk)");
+    const Json& circle = *slider.find("circle");
+    expect(circle, Json::Type::kObject, "slider.circle");
+    only_keys(circle, "slider.circle", {"center", "radius"});
+    c.center = point(required(circle, "center", "slider.circle"), "slider.circle.center");
+    c.radius = number(required(circle, "radius", "slider.circle"), "slider.circle.radius");
+    if (sgn(c.radius) <= 0) malformed("slider.circle.radius: the radius must be positive");
+  } else {
+    c.vertices = points(required(slider, "vertices", "slider"), "slider.vertices");
+    check_polygon(c.vertices, "slider.vertices");
+  }
   if (const Json* cof = slider.find("center_of_friction")) c.cof_given = point(*cof, "slider.center_of_friction");
   if (const Json* sup = slider.find("support")) {
     expect(*sup, Json::Type::kObject, "slider.support");
@@ -309,11 +349,21 @@ Case read_case(const Json& root) {
   if (contacts.items.empty()) malformed("contacts: at least one contact is required");
   std::set<std::string> ids;
   for (std::size_t i = 0; i < contacts.items.size(); ++i) {
-    c.contacts.push_back(read_contact(contacts.items[i], at("contacts", i), c.vertices.size()));
+    c.contacts.push_back(read_contact(contacts.items[i], at("contacts", i), c));
     if (!ids.insert(c.contacts.back().id).second)
       malformed(at(at("contacts", i), "id") + ": duplicate contact id \"" + c.contacts.back().id + "\"");
   }
 
+  if (c.disk) {
+    // COF: given, strictly inside the disk, or the center. The support region is the disk
+    // itself; r2 and the support list serve Stable only, which a disk does not have.
+    c.cof = c.cof_given ? *c.cof_given : c.center;
+    const Vec2 d = sub(c.cof, c.center);
+    if (!(dot(d, d) < c.radius * c.radius))
+      malformed("slider.center_of_friction: the center of friction " + str(c.cof) + " is not strictly inside the disk");
+    c.r2 = 0;
+    return c;
+  }
   // COF: given, or the area centroid sum((p_i + p_{i+1}) cross(p_i, p_{i+1})) / (3 sum cross).
   if (c.cof_given) {
     c.cof = *c.cof_given;
@@ -345,9 +395,13 @@ std::string canonical_text(const Case& c) {
   std::string out = "pushcert-case-v1\n";
   out += "name " + hex(c.name) + "\n";
   out += "mu " + str(c.mu) + "\n";
-  out += "vertices ";
-  append_points(out, c.vertices);
-  out += "\n";
+  if (c.disk) {
+    out += "circle " + str(c.center.x) + " " + str(c.center.y) + " " + str(c.radius) + "\n";
+  } else {
+    out += "vertices ";
+    append_points(out, c.vertices);
+    out += "\n";
+  }
   out += c.cof_given ? "cof " + str(c.cof_given->x) + " " + str(c.cof_given->y) + "\n" : "cof default\n";
   if (c.support_kind == Case::Support::kDefault) {
     out += "support default\n";
@@ -395,6 +449,7 @@ Vec3 primitive(const Vec3& v) {
 }
 
 LineGeometry line_geometry(const Case& c, const CaseContact& k) {
+  if (c.disk || !k.is_line()) refuted("contact \"" + k.id + "\" is not a line contact of a polygon slider");
   const std::size_t n = c.vertices.size();
   Vec2 p, q;
   if (k.kind == CaseContact::Kind::kEdge) {
@@ -494,7 +549,45 @@ std::string show(const ForceCone& c) { return "cone(" + str(c.g1) + ", " + str(c
 
 }  // namespace
 
+namespace {
+
+// The pieces of a disk's contacts, slider frame: the center is center - COF.
+PointGeometry disk_geometry(const Case& c, const CaseContact& k) {
+  const Vec2 center = sub(c.center, c.cof);
+  const Q r2 = c.radius * c.radius;
+  const std::string who = "contact \"" + k.id + "\": ";
+  PointGeometry g;
+  switch (k.kind) {
+    case CaseContact::Kind::kPoint: {
+      // Validated when the case was read; checked again here, failing closed.
+      const Vec2 at = sub(k.p, c.cof), inward = sub(center, at);
+      if (dot(inward, inward) != r2) refuted(who + "the point " + str(k.p) + " is not on the circle (the case is invalid)");
+      if (k.has_normal && !(sgn(cross(inward, k.q)) == 0 && sgn(dot(inward, k.q)) > 0))
+        refuted(who + "the normal " + str(k.q) + " is not a positive multiple of center - at = " + str(inward) +
+                " (the case is invalid)");
+      g.pieces.push_back({"the point " + str(at), at, at, {friction_cone(k.has_normal ? k.q : inward, c.mu)}, 1});
+      const ForceCone& fc = g.pieces.back().cones[0];
+      for (const Vec2& d : {fc.g1, fc.g2}) g.generators.push_back({d.x, d.y, cross(at, d)});
+      return g;
+    }
+    case CaseContact::Kind::kBoundary: {
+      Piece circle{"the circle |at - " + str(center) + "|^2 = " + str(r2), center, center, {}, 0};
+      circle.circle = true;
+      circle.r2 = r2;
+      circle.mu = c.mu;
+      g.pieces.push_back(circle);
+      g.disk_boundary = true;
+      g.pure_disk = sgn(c.mu) == 0 && sgn(center.x) == 0 && sgn(center.y) == 0;
+      return g;
+    }
+    default: refuted(who + "a disk slider has only point contacts on its circle and boundary contacts");
+  }
+}
+
+}  // namespace
+
 PointGeometry point_geometry(const Case& c, const CaseContact& k) {
+  if (c.disk) return disk_geometry(c, k);
   const std::size_t n = c.vertices.size();
   std::vector<Vec2> v;  // slider frame
   for (const Vec2& x : c.vertices) v.push_back(sub(x, c.cof));
@@ -556,6 +649,15 @@ std::string cannot_apply(const PointGeometry& g, const Vec2& at, const Vec2& for
   if (sgn(force.x) == 0 && sgn(force.y) == 0) return "the force is zero";
   std::string outside;
   for (const Piece& p : g.pieces) {
+    if (p.circle) {
+      // A disk's boundary: at on the circle, force in FC(center - at).
+      const Vec2 inward = sub(p.a, at);
+      if (dot(inward, inward) != p.r2) continue;
+      const ForceCone fc = friction_cone(inward, p.mu);
+      if (in_cone(fc, force)) return "";
+      outside += (outside.empty() ? "" : "; ") + p.name + " allows " + show(fc) + " at " + str(at);
+      continue;
+    }
     if (!on_closed_segment(p.a, p.b, at)) continue;
     std::string cones;
     for (const ForceCone& c : p.cones) {

@@ -3,6 +3,10 @@
 // (docs/stable.md) and the wrench pieces of point-type contacts (docs/certificates.md,
 // "Point-contact sets") re-derived from first principles. Nothing here is shared with the
 // pushcert libraries: the checker is an independent second implementation.
+//
+// A slider is a polygon ("vertices") or a disk ("circle", docs/certificates.md, "Disk
+// sliders"): a disk has only point contacts on its circle and boundary contacts, and its
+// boundary has no finite set of wrench generators.
 #pragma once
 
 #include <gmpxx.h>
@@ -58,15 +62,18 @@ struct Case {
   // As given in the file (case frame).
   std::string name;
   Q mu;
-  std::vector<Vec2> vertices;
+  std::vector<Vec2> vertices;  // a polygon slider; empty for a disk
+  bool disk = false;           // a disk slider: center, radius; support default (the disk)
+  Vec2 center;
+  Q radius;
   std::optional<Vec2> cof_given;
   Support support_kind = Support::kDefault;
   std::vector<Vec2> support_given;
   std::vector<CaseContact> contacts;
   // Derived.
   Vec2 cof;                   // case frame
-  std::vector<Vec2> support;  // support vertices or points, slider frame
-  Q r2;                       // max |x - COF|^2 over the support
+  std::vector<Vec2> support;  // support vertices or points, slider frame (polygon sliders)
+  Q r2;                       // max |x - COF|^2 over the support (polygon sliders; 0 for a disk)
 
   const CaseContact* find(const std::string& id) const;
 };
@@ -94,7 +101,8 @@ struct LineGeometry {
   std::array<Vec3, 8> halfspaces;  // primitive normals: a . v >= 0
 };
 
-// Throws Failure(kRefuted) when the contact does not lie on the convex hull of the slider.
+// Throws Failure(kRefuted) when the contact does not lie on the convex hull of the slider
+// (or the slider is a disk).
 LineGeometry line_geometry(const Case& c, const CaseContact& contact);
 
 // The positive multiple with coprime integer components (zero stays zero).
@@ -110,23 +118,34 @@ struct ForceCone {
 bool in_cone(const ForceCone& c, const Vec2& f);
 
 // One place of a pusher: the closed segment [a, b] (a = b: one point) of the slider
-// boundary, slider frame, and the cones of forces it may apply there.
+// boundary, slider frame, and the cones of forces it may apply there; or (circle) the
+// whole circle of a disk, |at - a|^2 = r2 with a the center, where the pusher may apply
+// FC(a - at).
 struct Piece {
-  std::string name;               // "the point (0, -1)", "edge 0", "vertex 1"
+  std::string name;               // "the point (0, -1)", "edge 0", "vertex 1", "the circle ..."
   Vec2 a, b;
   std::vector<ForceCone> cones;   // friction cones first, then at a boundary vertex cone(n_{k-1}, n_k)
   std::size_t friction_cones = 0; // the first ones: the generators' directions
+  bool circle = false;            // a disk's boundary: a = b the center, r2 the squared radius, mu
+  Q r2 = 0, mu = 0;               // the friction coefficient of FC(a - at); no cones listed
 };
 
 struct PointGeometry {
   std::vector<Piece> pieces;
   std::vector<Vec3> generators;   // (d, q x d): q the piece's end points, d its friction cones' edges
+  // A disk's boundary contact: infinitely many places, no finite set of generators (the
+  // generators above do not span its wrenches). Only "pure_only" can be established for
+  // it, when pure_disk holds: mu = 0 and the center is the COF (every force is normal,
+  // through the center).
+  bool disk_boundary = false;
+  bool pure_disk = false;
 };
 
 // The pieces and generators of the table of docs/certificates.md. Throws Failure(kRefuted)
 // for a point contact the case file may not have: off the boundary, at a vertex without
 // a normal or with one outside the adjacent edge normals, or on an edge with a normal that
-// is not a positive multiple of the edge's inward normal.
+// is not a positive multiple of the edge's inward normal. On a disk, a point contact has
+// its one piece (normal center - at) and the boundary one circle piece.
 PointGeometry point_geometry(const Case& c, const CaseContact& contact);
 
 // Empty when the pusher can apply `force` at `at` (slider frame); otherwise the reason.

@@ -15,7 +15,13 @@
 //
 // Debugging hooks: --sha256 FILE, --canonical CASE.json, --fingerprint CASE.json,
 // --halfspaces CASE.json (bands and the eight primitive half-spaces of every line contact),
-// --generators CASE.json (the wrench generators of every point-type contact).
+// --generators CASE.json (the wrench generators of every point-type contact; a disk's
+// boundary has none: "no_generators ID (a disk's boundary[, pure only])").
+//
+// Disk sliders (docs/certificates.md, "Disk sliders"): point certificates only; a force
+// on a disk's boundary lies on the circle and in FC(center - at); the only negative
+// witness for a set with a disk's boundary is pure_only, for mu = 0 and the center at
+// the COF.
 
 #include <fstream>
 #include <iostream>
@@ -528,16 +534,36 @@ class PointVerifier {
     return {f.f.x, f.f.y, Q(f.at.x * f.f.y - f.at.y * f.f.x)};
   }
 
-  // Every generator of every contact of the set passes `ok`.
+  // Every generator of every contact of the set passes `ok`. A disk's boundary has no
+  // finite set of generators: a claim that rests on generators cannot be verified for it.
   template <class Ok>
-  void every_generator(const std::string& section, const std::string& claim, Ok ok) const {
-    for (const std::string& id : cert_.contacts)
-      for (const Vec3& g : geometry_.at(id).generators)
+  void every_generator(const std::string& section, const std::string& kind, const std::string& claim, Ok ok) const {
+    for (const std::string& id : cert_.contacts) {
+      const PointGeometry& geometry = geometry_.at(id);
+      if (geometry.disk_boundary)
+        refuted(section + ": \"" + id + "\" is a disk's boundary, which has no finite set of generators: a \"" + kind +
+                "\" witness cannot be verified for it (only pure_only, for mu = 0 and the center at the COF)");
+      for (const Vec3& g : geometry.generators)
         if (!ok(g)) refuted(section + ": the generator " + str(g) + " of \"" + id + "\" " + claim);
+    }
   }
 
+  // Every force of every contact of the set passes through the COF. A disk's boundary:
+  // exactly when mu = 0 (normal forces, through the center) and the center is the COF.
   void pure_only(const std::string& section) const {
-    every_generator(section, "has a nonzero moment (not pure_only)", [](const Vec3& g) { return sgn(g[2]) == 0; });
+    for (const std::string& id : cert_.contacts) {
+      const PointGeometry& geometry = geometry_.at(id);
+      if (geometry.disk_boundary) {
+        if (geometry.pure_disk) continue;
+        const Vec2 center = {Q(case_.center.x - case_.cof.x), Q(case_.center.y - case_.cof.y)};
+        refuted(section + ": the disk's boundary \"" + id + "\" has forces with nonzero moment (not pure_only): " +
+                (sgn(case_.mu) != 0 ? "mu = " + str(case_.mu) + " is not 0"
+                                    : "the center " + str(center) + " (slider frame) is not the COF"));
+      }
+      for (const Vec3& g : geometry.generators)
+        if (sgn(g[2]) != 0)
+          refuted(section + ": the generator " + str(g) + " of \"" + id + "\" has a nonzero moment (not pure_only)");
+    }
   }
 
   void controllability(const PointWitness& w) const {
@@ -556,7 +582,7 @@ class PointVerifier {
     } else {  // one_line
       if (is_zero(w.line)) refuted(s + ": line: the vector u is zero");
       const Vec3 u = w.line;
-      every_generator(s, "is not parallel to u = " + str(u), [&](const Vec3& g) { return is_zero(cross(u, g)); });
+      every_generator(s, w.kind, "is not parallel to u = " + str(u), [&](const Vec3& g) { return is_zero(cross(u, g)); });
     }
   }
 
@@ -599,7 +625,7 @@ class PointVerifier {
       pure_only(s);
     } else {  // one_sense
       const bool ccw = w.sense == "ccw";
-      every_generator(s, ccw ? "has a negative moment (not one_sense ccw)" : "has a positive moment (not one_sense cw)",
+      every_generator(s, w.kind, ccw ? "has a negative moment (not one_sense ccw)" : "has a positive moment (not one_sense cw)",
                       [&](const Vec3& g) { return ccw ? sgn(g[2]) >= 0 : sgn(g[2]) <= 0; });
     }
   }
@@ -699,7 +725,10 @@ void print_halfspaces(const Case& c) {
 void print_generators(const Case& c) {
   for (const CaseContact& k : c.contacts) {
     if (k.is_line()) continue;
-    for (const Vec3& g : point_geometry(c, k).generators)
+    const PointGeometry geometry = point_geometry(c, k);
+    if (geometry.disk_boundary)
+      std::cout << "no_generators " << k.id << " (a disk's boundary" << (geometry.pure_disk ? ", pure only" : "") << ")\n";
+    for (const Vec3& g : geometry.generators)
       std::cout << "generator " << k.id << " " << str(g[0]) << " " << str(g[1]) << " " << str(g[2]) << "\n";
   }
 }

@@ -1157,3 +1157,342 @@ BOOST_AUTO_TEST_CASE(ClockwiseAndNonconvexSliders) {
   expect_code(check(mutate(notch, F("notch", "2/3", "1/6", "0", "-1"), F("notch", "3/2", "1", "0", "-1")), l.string()), 3,
               "(3/2, 1) is not where the pusher may touch (edge 2 (7/6, 1/6)-(1/6, 1/6))");
 }
+
+// ---------------------------------------------------------------- disk sliders
+//
+// docs/certificates.md, "Disk sliders". The bundled disks have center (0,0) and radius 5:
+// disk.json (mu 0, COF at the center: Theorem 3's exception, {rim} boundary and {east}
+// the point (5,0)), disk_offset.json (mu 0, COF (1,0): slider-frame center c = (-1,0)),
+// disk_friction.json (mu 1/10, COF at the center).
+//
+// disk_offset: at (-1,5) (case (0,5)) the force is along c - at = (0,-5), W = (0,-1,1)
+// for the force (0,-1); at (-1,-5), (0,1) gives (0,1,-1). At (2,4) (case (3,4)),
+// c - at = (-3,-4), the force (-3/5,-4/5) has moment 2(-4/5) - 4(-3/5) = 4/5; at (-4,-4)
+// (case (-3,-4)), c - at = (3,4), (3/5,4/5) has moment -4/5. Both pairs rotate.
+// disk_friction: FC(c - at) at (5,0) is cone((-5,1/2), (-5,-1/2)); the force
+// (-2560/257,-160/257) (slope 1/16 < 1/10) at (5,0) has W = (-2560/257,-160/257,-800/257);
+// its line of action meets the circle again at (-1275/257,-160/257)
+// (1275^2 + 160^2 = 25 * 257^2), where FC((1275,160)/257) holds the opposite force
+// (2560,160)/257, moment 160(2560 - 1275)/257^2 = 800/257. The second pair is the first
+// turned by 90 degrees.
+
+namespace {
+
+// pushcert certify's fingerprints (its "case_fingerprint"), which equal SHA-256 of the
+// canonical texts of CanonicalTextOfADisk (confirmed with Python's hashlib).
+const std::string kDiskFingerprint = "e1bbbc44185a903aa3f834874dcef5885d4e9e555c180ae95771a6277c64b70f";
+const std::string kDiskOffsetFingerprint = "d8d940a899809f5736ec8d85c5b9bf064a0e5952abdec14eb3ce476bb82dbfc8";
+const std::string kDiskFrictionFingerprint = "2c8fc78e52f5466c6233643897119cbe3c88d7d45e08614f21ca0db5fc14da79";
+
+const std::string kOffUp = F("rim", "-1", "5", "0", "-1"), kOffUpBack = F("rim", "-1", "-5", "0", "1");
+const std::string kOffDiag = F("rim", "2", "4", "-3/5", "-4/5"), kOffDiagBack = F("rim", "-4", "-4", "3/5", "4/5");
+std::string offset_cert() {
+  return point_cert(bundled("disk_offset"), R"(["rim"])", "true", "true", force_pair(kOffUp, kOffDiag),
+                    opposite(pair_of(kOffUp, kOffUpBack), pair_of(kOffDiag, kOffDiagBack)));
+}
+
+const std::string kFrE = F("rim", "5", "0", "-2560/257", "-160/257");
+const std::string kFrEBack = F("rim", "-1275/257", "-160/257", "2560/257", "160/257");
+const std::string kFrN = F("rim", "0", "5", "160/257", "-2560/257");
+const std::string kFrNBack = F("rim", "160/257", "-1275/257", "-160/257", "2560/257");
+std::string friction_cert() {
+  return point_cert(bundled("disk_friction"), R"(["rim"])", "true", "true", force_pair(kFrE, kFrN),
+                    opposite(pair_of(kFrE, kFrEBack), pair_of(kFrN, kFrNBack)));
+}
+
+std::string disk_cert(const std::string& contacts, const std::string& controllability = kPureOnly,
+                      const std::string& stlc = kPureOnly) {
+  return point_cert(bundled("disk"), contacts, "false", "false", controllability, stlc);
+}
+
+// A disk case in the scratch folder: slider fields, mu and contacts.
+fs::path disk_case(const std::string& name, const std::string& slider, const std::string& mu, const std::string& contacts) {
+  return write_file(name + ".json", R"({"name": ")" + name + R"(", "slider": )" + slider + R"(, "mu": ")" + mu +
+                                        R"(", "contacts": )" + contacts + "}");
+}
+const std::string kDisk5 = R"({"circle": {"center": [0, 0], "radius": 5}})";
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(CanonicalTextOfADisk) {
+  Run r = checker("--canonical " + bundled("disk"));
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(r.out ==
+             "pushcert-case-v1\n"
+             "name 6469736b\n"
+             "mu 0\n"
+             "circle 0 0 5\n"
+             "cof default\n"
+             "support default\n"
+             "contact 72696d boundary\n"
+             "contact 65617374 point 5 0\n");
+  r = checker("--canonical " + bundled("disk_offset"));
+  BOOST_TEST(r.out ==
+             "pushcert-case-v1\n"
+             "name 6469736b5f6f6666736574\n"
+             "mu 0\n"
+             "circle 0 0 5\n"
+             "cof 1 0\n"
+             "support default\n"
+             "contact 72696d boundary\n");
+  BOOST_TEST(fingerprint_of(bundled("disk")) == kDiskFingerprint);
+  BOOST_TEST(fingerprint_of(bundled("disk_offset")) == kDiskOffsetFingerprint);
+  BOOST_TEST(fingerprint_of(bundled("disk_friction")) == kDiskFrictionFingerprint);
+  // The same fingerprints as pushcert's (two independent canonicalizations).
+  for (const char* name : {"disk", "disk_offset", "disk_friction"}) {
+    const Run theirs = run_binary(PUSHCERT_BINARY, "certify " + bundled(name) + " --json");
+    BOOST_REQUIRE_MESSAGE(theirs.code == 0, theirs.err);
+    const pushcert::JsonNode doc = pushcert::parse_json_document(theirs.out);
+    BOOST_TEST(doc.find("case_fingerprint")->text == fingerprint_of(bundled(name)), name);
+  }
+  // Values as given, in lowest terms; a given normal; a COF given at the center is not
+  // the default.
+  const fs::path p = disk_case("disk_values", R"({"circle": {"center": ["2/2", "0.0"], "radius": "10/2"},
+                                                 "center_of_friction": [1, 0]})",
+                               "0.10", R"([{"id": "n", "type": "point", "at": [4, "4.0"], "normal": ["-6", -8]},
+                                           {"id": "b", "type": "boundary"}])");
+  r = checker("--canonical " + p.string());
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(r.out ==
+             "pushcert-case-v1\n"
+             "name 6469736b5f76616c756573\n"
+             "mu 1/10\n"
+             "circle 1 0 5\n"
+             "cof 1 0\n"
+             "support default\n"
+             "contact 6e point 4 4 normal -6 -8\n"
+             "contact 62 boundary\n");
+  // --generators: the point's two (one ray for mu = 0), none for the boundary.
+  r = checker("--generators " + bundled("disk"));
+  BOOST_TEST(r.out == "no_generators rim (a disk's boundary, pure only)\ngenerator east -5 0 0\ngenerator east -5 0 0\n");
+  r = checker("--generators " + bundled("disk_offset"));
+  BOOST_TEST(r.out == "no_generators rim (a disk's boundary)\n");
+  // No line contacts, no half-spaces.
+  r = checker("--halfspaces " + bundled("disk_friction"));
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(r.out.empty());
+}
+
+BOOST_AUTO_TEST_CASE(InvalidDiskCasesAreMalformed) {
+  const std::string rim = R"([{"id": "rim", "type": "boundary"}])";
+  auto read = [](const fs::path& p) { return checker("--canonical " + p.string()); };
+  auto slider = [&](const std::string& s) { return read(disk_case("bad_disk", s, "0", rim)); };
+  auto contacts = [&](const std::string& c) { return read(disk_case("bad_disk", kDisk5, "1/2", c)); };
+  expect_code(slider(R"({"circle": {"center": [0, 0], "radius": 5}, "vertices": [[0, 0], [1, 0], [0, 1]]})"), 2,
+              "slider: give exactly one of \"vertices\" or \"circle\"");
+  expect_code(slider(R"({"center_of_friction": [0, 0]})"), 2, "slider: give exactly one of \"vertices\" or \"circle\"");
+  expect_code(slider(R"({"circle": {"center": [0, 0], "radius": 5}, "support": {"points": [[0, 0]]}})"), 2,
+              "slider.support: a disk slider has no \"support\"");
+  expect_code(slider(R"({"circle": {"center": [0, 0], "radius": 0}})"), 2, "slider.circle.radius: the radius must be positive");
+  expect_code(slider(R"({"circle": {"center": [0, 0], "radius": "-5"}})"), 2, "slider.circle.radius: the radius must be positive");
+  expect_code(slider(R"({"circle": {"center": [0, 0]}})"), 2, "slider.circle.radius: required field is missing");
+  expect_code(slider(R"({"circle": {"radius": 5}})"), 2, "slider.circle.center: required field is missing");
+  expect_code(slider(R"({"circle": {"center": [0, 0], "radius": 5, "centre": [0, 0]}})"), 2, "slider.circle.centre: unknown field");
+  expect_code(slider(R"({"circle": [0, 0, 5]})"), 2, "slider.circle: expected an object");
+  expect_code(slider(R"({"circle": {"center": [0, 0], "radius": "x"}})"), 2, "slider.circle.radius: 'x' is not an exact rational");
+  // The COF strictly inside: on the circle (3,4) and just outside are refused, just inside is fine.
+  expect_code(slider(R"({"circle": {"center": [0, 0], "radius": 5}, "center_of_friction": [3, 4]})"), 2,
+              "slider.center_of_friction: the center of friction (3, 4) is not strictly inside the disk");
+  expect_code(slider(R"({"circle": {"center": [0, 0], "radius": 5}, "center_of_friction": ["3", "4001/1000"]})"), 2,
+              "not strictly inside the disk");
+  BOOST_TEST(slider(R"({"circle": {"center": [0, 0], "radius": 5}, "center_of_friction": ["3", "3999/1000"]})").code == 0);
+  // Contacts: no line contacts, no edges; points exactly on the circle, normals towards the center.
+  expect_code(contacts(R"([{"id": "l", "type": "line", "edge": 0}])"), 2,
+              "contacts[0].type: a disk slider has no straight edges (no line contacts)");
+  expect_code(contacts(R"([{"id": "l", "type": "line", "from": [5, 0], "to": [0, 5]}])"), 2, "no line contacts");
+  expect_code(contacts(R"([{"id": "e", "type": "point", "edge": 0}])"), 2, "contacts[0].edge: a disk slider has no edges");
+  expect_code(contacts(R"([{"id": "c", "type": "corner"}])"), 2, "contacts[0].type: expected \"point\" or \"boundary\"");
+  expect_code(contacts(R"([{"id": "p", "type": "point", "at": ["5001/1000", 0]}])"), 2,
+              "contacts[0].at: the point (5001/1000, 0) is not on the circle (|at - center|^2 = 25010001/1000000, r^2 = 25)");
+  expect_code(contacts(R"([{"id": "p", "type": "point", "at": [0, 0]}])"), 2, "contacts[0].at: the point (0, 0) is not on the circle");
+  expect_code(contacts(R"([{"id": "p", "type": "point", "at": [3, 4], "normal": [3, 4]}])"), 2,
+              "contacts[0].normal: the normal (3, 4) is not a positive multiple of center - at = (-3, -4)");
+  expect_code(contacts(R"([{"id": "p", "type": "point", "at": [3, 4], "normal": [-3, "-4001/1000"]}])"), 2,
+              "contacts[0].normal: the normal (-3, -4001/1000) is not a positive multiple");
+  expect_code(contacts(R"([{"id": "p", "type": "point", "at": [3, 4], "normal": [0, 0]}])"), 2, "not a positive multiple");
+  expect_code(contacts(R"([{"id": "p", "type": "point", "at": [3, 4], "side": 1}])"), 2, "contacts[0].side: unknown field");
+  expect_code(contacts(R"([{"id": "b", "type": "boundary", "at": [3, 4]}])"), 2, "contacts[0].at: unknown field");
+  BOOST_TEST(contacts(R"([{"id": "p", "type": "point", "at": [-3, 4], "normal": ["3/7", "-4/7"]}])").code == 0);
+  // The checker refuses a certificate of another set of a malformed disk case, too.
+  const fs::path bad = disk_case("disk", kDisk5, "0", R"([{"id": "rim", "type": "boundary"}, {"id": "p", "type": "point", "at": [5, 1]}])");
+  expect_code(check(disk_cert(R"(["rim"])"), bad.string()), 2, "contacts[1].at: the point (5, 1) is not on the circle");
+}
+
+BOOST_AUTO_TEST_CASE(DiskCertificatesAreEstablished) {
+  // pushcert certify's certificates (the "certificate" objects of its --json point sets).
+  int certificates = 0;
+  for (const char* name : {"disk", "disk_offset", "disk_friction"}) {
+    const Run theirs = run_binary(PUSHCERT_BINARY, "certify " + bundled(name) + " --json");
+    BOOST_REQUIRE_MESSAGE(theirs.code == 0, theirs.err);
+    const pushcert::JsonNode doc = pushcert::parse_json_document(theirs.out);
+    const std::string text = theirs.out;
+    const int sets = static_cast<int>(doc.find("point_sets")->items.size());
+    certificates += sets;
+    // Each certificate object's text, from its key to the matching brace (no string of
+    // a certificate holds a brace).
+    std::size_t from = 0;
+    int found = 0;
+    while ((from = text.find("\"certificate\": {", from)) != std::string::npos) {
+      const std::size_t open = text.find('{', from);
+      std::size_t i = open;
+      int depth = 0;
+      do {
+        if (text[i] == '{') ++depth;
+        if (text[i] == '}') --depth;
+        ++i;
+      } while (depth > 0 && i < text.size());
+      const std::string cert = text.substr(open, i - open);
+      const Run r = check(cert, bundled(name));
+      BOOST_TEST(r.code == 0, name << ": " << r.err << "\n" << cert);
+      ++found;
+      from = i;
+    }
+    BOOST_TEST(found == sets, name);
+  }
+  BOOST_TEST(certificates == 5);
+
+  // The same certificates written out here.
+  Run r = check(disk_cert(R"(["rim"])"), bundled("disk"));
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(r.out == "pushcert-check: all 2 claims established for disk {rim} (point contacts)\n");
+  r = check(disk_cert(R"(["rim", "east"])"), bundled("disk"));
+  BOOST_TEST(r.code == 0, r.err);
+  r = check(offset_cert(), bundled("disk_offset"));
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(r.out == "pushcert-check: all 2 claims established for disk_offset {rim} (point contacts)\n");
+  r = check(friction_cert(), bundled("disk_friction"));
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(r.out == "pushcert-check: all 2 claims established for disk_friction {rim} (point contacts)\n");
+  // The friction cone is closed: its edge (-5,1/2) at (5,0) (moment 5/2) is a force of the rim.
+  r = check(mutate(friction_cert(), "\"f1\": " + kFrE, "\"f1\": " + F("rim", "5", "0", "-5", "1/2")), bundled("disk_friction"));
+  BOOST_TEST(r.code == 0, r.err);
+  // {east} alone, point contacts only: the generator rules apply (its two generators are
+  // (-5,0,0)): one_line and one_sense hold as well as pure_only.
+  for (const char* sense : {"ccw", "cw"}) {
+    r = check(disk_cert(R"(["east"])", R"({"kind": "one_line", "line": [["1", "0", "0"]]})",
+                        R"({"kind": "one_sense", "sense": ")" + std::string(sense) + R"("})"),
+              bundled("disk"));
+    BOOST_TEST(r.code == 0, sense << ": " << r.err);
+  }
+  // A COF given at the center is the center: pure_only holds.
+  const fs::path given = disk_case("disk_given", R"({"circle": {"center": [1, 2], "radius": 5}, "center_of_friction": [1, 2]})", "0",
+                                   R"([{"id": "rim", "type": "boundary"}])");
+  r = check(point_cert(given, R"(["rim"])", "false", "false", kPureOnly, kPureOnly), given.string());
+  BOOST_TEST(r.code == 0, r.err);
+  // A point contact with a given normal, and with an offset COF: the disk of radius 5
+  // about (1,0), COF (2,0), mu 1/2, the point (4,4) (slider frame (2,4), normal
+  // (-6,-8) ~ c - at = (-3,-4)): FC = cone((-10,-5), (-2,-11)); the force (-3,-4) has
+  // moment 2(-4) - 4(-3) = 4, (-2,-11) has 2(-11) - 4(-2) = -14.
+  const fs::path normal = disk_case("disk_normal", R"({"circle": {"center": [1, 0], "radius": 5}, "center_of_friction": [2, 0]})",
+                                    "1/2", R"([{"id": "n", "type": "point", "at": [4, 4], "normal": [-6, -8]}])");
+  const std::string normal_cert = point_cert(normal, R"(["n"])", "true", "null",
+                                             force_pair(F("n", "2", "4", "-3", "-4"), F("n", "2", "4", "-2", "-11")), kUndetermined);
+  r = check(normal_cert, normal.string());
+  BOOST_TEST(r.code == 0, r.err);
+  expect_code(check(mutate(normal_cert, F("n", "2", "4", "-2", "-11"), F("n", "2", "4", "-1", "-11")), normal.string()), 3,
+              "refuted: controllability: f2: the force (-1, -11) at (2, 4) is outside the cones there: the point (2, 4) allows "
+              "cone((-10, -5), (-2, -11)) (contact \"n\")");
+  expect_code(check(mutate(normal_cert, F("n", "2", "4", "-2", "-11"), F("n", "-3", "0", "1", "0")), normal.string()), 3,
+              "refuted: controllability: f2: (-3, 0) is not where the pusher may touch (the point (2, 4))");
+}
+
+BOOST_AUTO_TEST_CASE(DiskCertificateMutantsAreRefuted) {
+  const std::string off = offset_cert(), fr = friction_cert();
+  const std::string off_case = bundled("disk_offset"), fr_case = bundled("disk_friction"), disk = bundled("disk");
+  // A force nudged out of the friction cone, and a frictionless force off the normal.
+  expect_code(check(mutate(fr, "\"f1\": " + kFrE, "\"f1\": " + F("rim", "5", "0", "-5", "501/1000")), fr_case), 3,
+              "refuted: controllability: f1: the force (-5, 501/1000) at (5, 0) is outside the cones there: the circle "
+              "|at - (0, 0)|^2 = 25 allows cone((-5, 1/2), (-5, -1/2)) at (5, 0) (contact \"rim\")");
+  expect_code(check(mutate(off, "\"f1\": " + kOffUp, "\"f1\": " + F("rim", "-1", "5", "1/1000", "-1")), off_case), 3,
+              "refuted: controllability: f1: the force (1/1000, -1) at (-1, 5) is outside the cones there: the circle "
+              "|at - (-1, 0)|^2 = 25 allows cone((0, -5), (0, -5)) at (-1, 5)");
+  // The pusher pulls: the force away from the center.
+  expect_code(check(mutate(off, "\"f1\": " + kOffUp, "\"f1\": " + F("rim", "-1", "5", "0", "1")), off_case), 3,
+              "f1: the force (0, 1) at (-1, 5) is outside the cones there");
+  // at off the circle by 1/1000; at in the case frame ((0,5) is the slider frame's (-1,5)).
+  expect_code(check(mutate(off, "\"f1\": " + kOffUp, "\"f1\": " + F("rim", "-1", "5001/1000", "0", "-1")), off_case), 3,
+              "refuted: controllability: f1: (-1, 5001/1000) is not where the pusher may touch (the circle |at - (-1, 0)|^2 = 25)");
+  expect_code(check(mutate(off, "\"f1\": " + kOffUp, "\"f1\": " + F("rim", "0", "5", "0", "-1")), off_case), 3,
+              "refuted: controllability: f1: (0, 5) is not where the pusher may touch");
+  expect_code(check(mutate(fr, kFrEBack, F("rim", "-1275/257", "-161/257", "2560/257", "160/257")), fr_case), 3,
+              "refuted: stlc: pairs[0].minus: (-1275/257, -161/257) is not where the pusher may touch");
+  // A minus force nudged within its cone: no longer opposite (moment
+  // (-1275 * 161 + 160 * 2560) / 257^2).
+  expect_code(check(mutate(fr, kFrEBack, F("rim", "-1275/257", "-160/257", "2560/257", "161/257")), fr_case), 3,
+              "refuted: stlc: pairs[0]: W_minus = (2560/257, 161/257, 204325/66049) is not a negative multiple of W_plus = "
+              "(-2560/257, -160/257, -800/257)");
+  // Flipped claims.
+  expect_code(check(mutate(off, R"("controllable": true)", R"("controllable": false)"), off_case), 3,
+              "refuted: claims: stlc true with controllable false");
+  expect_code(check(mutate(off, R"("stlc": true)", R"("stlc": false)"), off_case), 3,
+              "refuted: stlc: a \"opposite_force_pairs\" witness proves the opposite of the claim stlc = false");
+  expect_code(check(mutate(disk_cert(R"(["rim"])"), R"("controllable": false)", R"("controllable": true)"), disk), 3,
+              "refuted: controllability: a \"pure_only\" witness proves the opposite of the claim controllable = true");
+  // pure_only claimed where it fails: the COF off the center, friction.
+  expect_code(check(point_cert(off_case, R"(["rim"])", "false", "false", kPureOnly, kPureOnly), off_case), 3,
+              "refuted: controllability: the disk's boundary \"rim\" has forces with nonzero moment (not pure_only): the "
+              "center (-1, 0) (slider frame) is not the COF");
+  expect_code(check(point_cert(off_case, R"(["rim"])", "true", "false", force_pair(kOffUp, kOffDiag), kPureOnly), off_case), 3,
+              "refuted: stlc: the disk's boundary \"rim\" has forces with nonzero moment (not pure_only): the center (-1, 0)");
+  expect_code(check(point_cert(fr_case, R"(["rim"])", "false", "false", kPureOnly, kPureOnly), fr_case), 3,
+              "refuted: controllability: the disk's boundary \"rim\" has forces with nonzero moment (not pure_only): mu = "
+              "1/10 is not 0");
+  // The frictionless disk about its center: no two pure forces make it controllable.
+  expect_code(check(point_cert(disk, R"(["rim"])", "true", "false",
+                               force_pair(F("rim", "5", "0", "-1", "0"), F("rim", "0", "5", "0", "-1")), kPureOnly),
+                    disk),
+              3, "refuted: controllability: both wrenches have moment 0 (pure forces)");
+  // Other negative kinds cannot be verified for a disk's boundary, even where they hold
+  // (the frictionless disk about its center turns neither way).
+  const std::string unverifiable = "\"rim\" is a disk's boundary, which has no finite set of generators";
+  expect_code(check(disk_cert(R"(["rim"])", R"({"kind": "one_line", "line": [["1", "0", "0"]]})"), disk), 3,
+              "refuted: controllability: " + unverifiable + ": a \"one_line\" witness cannot be verified for it");
+  expect_code(check(disk_cert(R"(["rim"])", kPureOnly, R"({"kind": "one_sense", "sense": "ccw"})"), disk), 3,
+              "refuted: stlc: " + unverifiable + ": a \"one_sense\" witness cannot be verified for it");
+  expect_code(check(disk_cert(R"(["rim", "east"])", kPureOnly, R"({"kind": "one_sense", "sense": "cw"})"), disk), 3,
+              "refuted: stlc: " + unverifiable);
+  expect_code(check(point_cert(fr_case, R"(["rim"])", "true", "false", force_pair(kFrE, kFrN), R"({"kind": "one_sense", "sense": "cw"})"),
+                    fr_case),
+              3, "refuted: stlc: " + unverifiable);
+  // The point (5,0) of the disk has one piece: a force elsewhere on the circle is not its.
+  expect_code(check(point_cert(disk, R"(["east"])", "true", "null",
+                               force_pair(F("east", "5", "0", "-1", "0"), F("east", "0", "5", "0", "-1")), kUndetermined),
+                    disk),
+              3, "refuted: controllability: f2: (0, 5) is not where the pusher may touch (the point (5, 0)) (contact \"east\")");
+  // A force of a contact outside the set.
+  expect_code(check(point_cert(disk, R"(["east"])", "true", "false",
+                               force_pair(F("rim", "5", "0", "-1", "0"), F("rim", "0", "5", "0", "-1")), kPureOnly),
+                    disk),
+              3, "refuted: controllability: f1: contact \"rim\" is not in the certificate's set");
+  // A line certificate for a disk.
+  const std::string line_cert = header("disk", kDiskFingerprint, R"(["rim"])", false, false) +
+                                R"("controllability": {"kind": "translations_only", "reason": "empty", "bounds": []},
+                                   "stlc": {"kind": "one_sense", "normals": [["0", "0", "1"]], "bounds": []}})";
+  expect_code(check(line_cert, disk), 3, "refuted: contacts[0]: \"rim\" is a point contact");
+}
+
+BOOST_AUTO_TEST_CASE(ADiskCertificateForTheWrongCaseIsReportedFirst) {
+  const std::string off = offset_cert();
+  // Against another disk, and with another disk's fingerprint.
+  expect_code(check(off, bundled("disk")), 4, "wrong case: the certificate's case_fingerprint " + kDiskOffsetFingerprint);
+  expect_code(check(off, bundled("disk_friction")), 4, "wrong case");
+  expect_code(check(mutate(off, kDiskOffsetFingerprint, kDiskFingerprint), bundled("disk_offset")), 4,
+              "wrong case: the certificate's case_fingerprint " + kDiskFingerprint + " is not " + kDiskOffsetFingerprint);
+  // A fingerprint with one digit changed; wrong case wins over a refuted body.
+  const std::string flipped_digit = mutate(off, kDiskOffsetFingerprint, "e" + kDiskOffsetFingerprint.substr(1));
+  expect_code(check(flipped_digit, bundled("disk_offset")), 4, "wrong case");
+  expect_code(check(mutate(flipped_digit, R"("stlc": true)", R"("stlc": false)"), bundled("disk_offset")), 4, "wrong case");
+  // The radius, the center or the COF changed in the case: another fingerprint.
+  const std::string text = slurp(bundled("disk_offset"));
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {R"("radius": 5)", R"("radius": "5.001")"},
+           {R"("center": [0, 0])", R"("center": ["1/1000", 0])"},
+           {R"("center_of_friction": [1, 0])", R"("center_of_friction": ["1001/1000", 0])"}}) {
+    const fs::path changed = write_file("disk_offset_changed.json", mutate(text, from, to));
+    BOOST_TEST(checker("--canonical " + changed.string()).code == 0, to);
+    expect_code(check(off, changed.string()), 4, "wrong case");
+  }
+  // The COF dropped (the default center): the canonical "cof default" is not "cof 1 0".
+  const fs::path centered = write_file("disk_offset_centered.json", mutate(text, R"(, "center_of_friction": [1, 0])", ""));
+  expect_code(check(off, centered.string()), 4, "wrong case");
+}

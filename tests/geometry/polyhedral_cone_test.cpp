@@ -105,3 +105,45 @@ BOOST_AUTO_TEST_CASE(ConesContainingALineAreRejected) {
       PolyhedralCone::FromGenerators({V(1, 0, 0), V(-1, 0, 0), V(0, 1, 0), V(0, -1, 0), V(0, 0, 1)}),
       std::invalid_argument);
 }
+
+namespace {
+
+// The same computation in exact arithmetic only, as the reference for the filter.
+std::vector<Vec3> exact_crosses(const std::vector<Vec3>& a) {
+  std::vector<Vec3> out;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = i + 1; j < a.size(); ++j) {
+      const Vec3 u = cross(a[i], a[j]);
+      if (is_zero(u)) continue;
+      for (const Vec3& c : {u, -u}) {
+        bool ok = true;
+        for (const Vec3& k : a) ok = ok && sign(dot(k, c)) >= 0;
+        if (ok) out.push_back(primitive(c));
+      }
+    }
+  std::sort(out.begin(), out.end(), lex_less);
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(TheFilteredPredicateAgreesWithExactArithmeticNearDegeneracies) {
+  // Huge coordinates with exact dependencies plus tiny perturbations: the double
+  // evaluation cannot decide these signs and must fall back to the exact one.
+  std::mt19937 rng(17);
+  std::uniform_int_distribution<int> small(-3, 3);
+  const Rational big = Rational(CGAL::Gmpz("1000000000000000000000000000000"));  // 1e30
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<Vec3> a;
+    const Vec3 p{big * Rational(small(rng)) + Rational(1), big, Rational(small(rng))};
+    const Vec3 q{big, big * Rational(small(rng)) - Rational(1), Rational(1)};
+    a.push_back(p);
+    a.push_back(q);
+    a.push_back(p + q);                                      // exactly coplanar with p, q
+    a.push_back(p + q + Vec3{Rational(0), Rational(0), Rational(small(rng), 1000)});  // nearly
+    a.push_back({Rational(small(rng), 7), Rational(1, 3), Rational(-1)});
+    a.push_back({Rational(small(rng)), Rational(small(rng)), Rational(1, 1000000007)});
+    BOOST_TEST((pairwise_feasible_crosses(a) == exact_crosses(a)));
+  }
+}
