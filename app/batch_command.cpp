@@ -1,6 +1,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -8,6 +9,7 @@
 
 #include "analysis/controllability.h"
 #include "analysis/point_contact.h"
+#include "analysis/robustness.h"
 #include "analysis/stable_analysis.h"
 #include "app/checker_process.h"
 #include "app/commands.h"
@@ -63,6 +65,7 @@ std::optional<IndexRow> load_summary(const fs::path& file, const std::string& fi
     row.part = str("part");
     row.report_link = str("report");
     row.minimal_stlc = str("minimal_stlc");
+    row.margins = str("margins");
     row.controllable = flag("controllable");
     row.stlc = flag("stlc");
     row.all_checked = flag("all_checked");
@@ -130,13 +133,23 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
     row.controllable = all.controllable;
     row.stlc = all.stlc;
   }
-  if (!minimal.stlc.empty()) row.minimal_stlc = joined_ids(c, minimal.stlc.front());
+  if (!minimal.stlc.empty()) {
+    const std::vector<std::size_t>& best = minimal.stlc.front();
+    row.minimal_stlc = joined_ids(c, best);
+    const FrictionMargin f = friction_margin(c, best, DesignProperty::kStlc, 10);
+    const CofMargin e = cof_margin(c, best, DesignProperty::kStlc, 10);
+    char text[160];
+    std::snprintf(text, sizeof text, "delta %.4g (mu %.4g), epsilon %.4g", to_double(f.delta), to_double(c.mu),
+                  to_double(e.radius));
+    row.margins = text;
+  }
   write_file_atomically((dir / "report.html").string(),
                         part_report_html(c, stable, verdicts, checks, minimal, point_verdicts, point_checks));
   nlohmann::ordered_json summary{{"format", kSummaryFormat},     {"part", part},
                                  {"case_fingerprint", c.fingerprint}, {"report", row.report_link},
                                  {"line_contacts", row.line_contacts}, {"controllable", row.controllable},
                                  {"stlc", row.stlc},                 {"minimal_stlc", row.minimal_stlc},
+                                 {"margins", row.margins},
                                  {"all_checked", row.all_checked}};
   // Written last: its presence marks the part as done.
   write_file_atomically((dir / "summary.json").string(), format_json(summary) + "\n");

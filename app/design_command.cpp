@@ -21,19 +21,21 @@ const char* kDesignUsage =
     "that make the slider controllable and those that make it STLC, ranked by their\n"
     "friction margin: the largest delta such that the property holds with the pushes\n"
     "Stable guarantees for every mu' in [mu - delta, mu] (Section 4.5), found by exact\n"
-    "bisection to mu/2^K (default K = 12). The margin for a displaced center of friction\n"
-    "is not computed yet.\n";
+    "bisection to mu/2^K (default K = 12); and their COF margin: the largest distance the\n"
+    "center of friction may move with the property still guaranteed (a sound lower bound).\n";
 
 struct Ranked {
   std::vector<std::size_t> set;
   FrictionMargin margin;
+  CofMargin cof;
 };
 
 std::vector<Ranked> rank(const Case& c, const std::vector<std::vector<std::size_t>>& sets, DesignProperty p, int bits) {
   std::vector<Ranked> out;
-  for (const auto& s : sets) out.push_back({s, friction_margin(c, s, p, bits)});
+  for (const auto& s : sets) out.push_back({s, friction_margin(c, s, p, bits), cof_margin(c, s, p, bits)});
   std::stable_sort(out.begin(), out.end(), [](const Ranked& a, const Ranked& b) {
     if (a.margin.delta != b.margin.delta) return a.margin.delta > b.margin.delta;
+    if (a.cof.radius != b.cof.radius) return a.cof.radius > b.cof.radius;
     return a.set.size() < b.set.size();
   });
   return out;
@@ -47,7 +49,8 @@ nlohmann::ordered_json ranked_json(const Case& c, const std::vector<Ranked>& r) 
     out.push_back({{"contacts", ids},
                    {"friction_margin", exact_json(x.margin.delta)},
                    {"friction_margin_fails_by", exact_json(x.margin.upper)},
-                   {"cof_margin", nullptr}});
+                   {"cof_margin", exact_json(x.cof.radius)},
+                   {"cof_margin_fails_by", exact_json(x.cof.upper)}});
   }
   return out;
 }
@@ -109,7 +112,7 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
                                {"mu", exact_json(c->mu)},
                                {"controllable", ranked_json(*c, ctrl)},
                                {"stlc", ranked_json(*c, stlc)},
-                               {"cof_margin", "not computed: COF uncertainty is not propagated through Stable yet"}};
+                               {"cof_limit", exact_json(cof_square_limit(*c))}};
     doc["bits"] = bits;
     out << format_json(doc) << "\n";
     return kExitOk;
@@ -120,13 +123,15 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
       std::string ids;
       for (std::size_t i : x.set) ids += (ids.empty() ? "" : ", ") + c->contacts[i].id;
       out << "  {" << ids << "}  holds for mu' in [" << to_string(c->mu - x.margin.delta) << ", " << to_string(c->mu)
-          << "] (friction margin " << to_string(x.margin.delta) << " ~ " << to_double(x.margin.delta) << ")\n";
+          << "] (friction margin " << to_string(x.margin.delta) << " ~ " << to_double(x.margin.delta)
+          << "), COF margin " << to_string(x.cof.radius) << " ~ " << to_double(x.cof.radius) << "\n";
     }
   };
   out << "case " << c->name << " (mu " << to_string(c->mu) << "), margins to mu/2^" << bits << "\n";
   show("minimal controllable sets", ctrl);
   show("minimal STLC sets", stlc);
-  out << "COF margin: not computed (COF uncertainty is not propagated through Stable yet)\n";
+  out << "COF margin: the property holds for every COF within that distance of the nominal one (a sound lower\n"
+         "bound: Stable's guaranteed directions over the square of that half-width, bounded polyhedrally)\n";
   return kExitOk;
 }
 

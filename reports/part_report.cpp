@@ -352,11 +352,12 @@ std::string index_html(const std::string& title, const std::vector<IndexRow>& ro
     s << "<td>" << r.line_contacts << "</td><td class=\"" << (r.controllable ? "yes" : "no") << "\">"
       << (r.controllable ? "yes" : "no") << "</td><td class=\"" << (r.stlc ? "yes" : "no") << "\">"
       << (r.stlc ? "yes" : "no") << "</td><td>" << (r.minimal_stlc.empty() ? "none" : html_escape(r.minimal_stlc))
-      << "</td><td>&mdash;</td><td>"
+      << "</td><td>" << (r.margins.empty() ? "&mdash;" : html_escape(r.margins)) << "</td><td>"
       << (r.all_checked ? "all accepted" : "REJECTED") << "</td></tr>\n";
   }
-  s << "</table>\n<p>Margins (the friction and COF uncertainty under which the minimal STLC certificate "
-       "still holds) are to come from <code>pushcert design</code>, which is not implemented yet.</p>\n"
+  s << "</table>\n<p>Margins of the minimal STLC set (<code>pushcert design</code>): STLC holds with Stable's "
+       "guaranteed pushes for every friction coefficient down to mu - delta, and for every center of friction "
+       "within epsilon of the nominal one (a sound lower bound); bisection to mu/1024 and to the hull limit/1024.</p>\n"
        "</body></html>\n";
   return s.str();
 }

@@ -45,6 +45,7 @@ struct IndexRow {
   bool controllable = false;  ///< with all line contacts together
   bool stlc = false;          ///< with all line contacts together
   std::string minimal_stlc;   ///< the smallest minimal STLC set, ids joined by ", "
+  std::string margins;        ///< its friction and COF margins, in words (empty if none)
   bool all_checked = false;   ///< every certificate accepted by pushcert-check
 };
 

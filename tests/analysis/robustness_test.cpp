@@ -59,3 +59,49 @@ BOOST_AUTO_TEST_CASE(MarginsNeedThePropertyAtTheNominalFriction) {
   BOOST_CHECK_THROW(friction_margin(c, {0}, DesignProperty::kStlc, 8), std::invalid_argument);
   BOOST_CHECK_THROW(robust_stable(c, Rational(1)), std::invalid_argument);
 }
+
+namespace {
+
+Case square_with_cof(const Vec2& cof, const std::string& contacts) {
+  return read_case(R"({"name": "sq", "slider": {"vertices": [[-1,-1],[1,-1],[1,1],[-1,1]], "center_of_friction": [")" +
+                   to_string(cof.x) + R"(", ")" + to_string(cof.y) + R"("]}, "mu": "1/2", "contacts": [)" + contacts + "]}");
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(WithoutCofUncertaintyTheRobustRegionIsStable) {
+  const Case c = square("\"1/2\"", R"({"id": "b", "type": "line", "from": ["-1/2", -1], "to": [1, -1]})");
+  BOOST_TEST((robust_stable_cof(c, Rational(0))[0].region->cone.rays() == analyze_stable(c)[0].region->cone.rays()));
+}
+
+BOOST_AUTO_TEST_CASE(TheCofRobustRegionIsStableForEveryCofInTheSquare) {
+  // Soundness, checked exactly: a twist v about the nominal COF is the twist
+  // (vx - w ey, vy + w ex, w) about a displaced COF e; it must lie in Stable computed
+  // with the COF at e, for e at the corners, the center and seeded points of the square.
+  const std::string contacts = R"({"id": "b", "type": "line", "from": ["-1/2", -1], "to": [1, -1]})";
+  const Rational eps(1, 5);
+  const Case nominal = square_with_cof({Rational(0), Rational(0)}, contacts);
+  const std::vector<Vec3> rays = robust_stable_cof(nominal, eps)[0].region->cone.rays();
+  BOOST_REQUIRE(!rays.empty());
+  std::vector<Vec2> samples = {{eps, eps}, {-eps, eps}, {-eps, -eps}, {eps, -eps}, {Rational(0), Rational(0)}};
+  std::mt19937 rng(23);
+  std::uniform_int_distribution<int> k(-20, 20);
+  for (int t = 0; t < 12; ++t) samples.push_back({eps * Rational(k(rng), 20), eps * Rational(k(rng), 20)});
+  for (const Vec2& e : samples) {
+    const Case moved = square_with_cof(e, contacts);
+    const PolyhedralCone cone = analyze_stable(moved)[0].region->cone;
+    for (const Vec3& v : rays) BOOST_TEST(cone.contains(Vec3{v.x - v.z * e.y, v.y + v.z * e.x, v.z}));
+  }
+  // It is smaller than Stable at the nominal COF.
+  const PolyhedralCone nominal_cone = analyze_stable(nominal)[0].region->cone;
+  for (const Vec3& v : rays) BOOST_TEST(nominal_cone.contains(v));
+}
+
+BOOST_AUTO_TEST_CASE(TheSquaresOpposingEdgesHaveAPositiveCofMargin) {
+  const Case c = square("\"1/2\"", R"({"id": "b", "type": "line", "edge": 0}, {"id": "t", "type": "line", "edge": 2})");
+  BOOST_TEST(to_string(cof_square_limit(c)) == "1");  // the square [-t, t]^2 stays inside for t < 1
+  const CofMargin m = cof_margin(c, {0, 1}, DesignProperty::kStlc, 10);
+  BOOST_TEST(sign(m.radius) > 0);
+  BOOST_TEST((m.upper - m.radius == cof_square_limit(c) / Rational(1024)));
+  BOOST_CHECK_THROW(robust_stable_cof(c, Rational(1)), std::invalid_argument);
+}

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "reports/json_document.h"
+#include "reports/rational_literal.h"
 
 namespace fs = std::filesystem;
 using pushcert::JsonNode;
@@ -131,6 +132,10 @@ BOOST_AUTO_TEST_CASE(DesignRanksMinimalSetsByFrictionMargin) {
   BOOST_TEST(stlc.items[0].find("contacts")->items.size() == 2u);
   // {bottom, top} stays STLC for every mu' > 0: the margin is mu (1 - 2^-8).
   BOOST_TEST(stlc.items[0].find("friction_margin")->text == "255/512");
+  // A positive COF margin below the hull limit 1, to a resolution of 1/256.
+  const pushcert::Rational cof = *pushcert::parse_rational_literal(stlc.items[0].find("cof_margin")->text, nullptr);
+  BOOST_TEST(pushcert::sign(cof) > 0);
+  BOOST_TEST((cof < pushcert::Rational(1)));
   BOOST_TEST(doc.find("controllable")->items.size() == 2u);
   BOOST_TEST(run_pushcert("design " + kSquare + " --bits 0").code == 2);
   BOOST_TEST(run_pushcert("design").code == 2);
