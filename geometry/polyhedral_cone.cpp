@@ -1,5 +1,7 @@
 #include "geometry/polyhedral_cone.h"
 
+#include <gmp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -52,12 +54,50 @@ int det_sign(const Approx& a, const Approx& b, const Approx& c, const Vec3& ea, 
   return sign(det(ea, eb, ec));
 }
 
+// The second stage: primitive integer forms below 2^41 give determinants below
+// 6 * 2^123 < 2^127, exact in 128-bit integers; larger ones go to GMP.
+using Wide = __int128;
+struct WideVec {
+  Wide x, y, z;
+  bool usable;
+};
+constexpr std::size_t kWideBits = 41;
+
+// The 128-bit form of an integer vector (a positive multiple of v when v has
+// denominators: its primitive form), if its components are small enough.
+WideVec wide(const Vec3& v) {
+  const bool integral = mpz_cmp_ui(mpq_denref(v.x.mpq()), 1) == 0 && mpz_cmp_ui(mpq_denref(v.y.mpq()), 1) == 0 &&
+                        mpz_cmp_ui(mpq_denref(v.z.mpq()), 1) == 0;
+  const Vec3 p = integral ? v : primitive(v);
+  WideVec w{0, 0, 0, true};
+  Wide* out[3] = {&w.x, &w.y, &w.z};
+  const Rational* in[3] = {&p.x, &p.y, &p.z};
+  for (int i = 0; i < 3; ++i) {
+    const mpz_srcptr num = mpq_numref(in[i]->mpq());
+    if (mpz_sizeinbase(num, 2) > kWideBits) {
+      w.usable = false;
+      return w;
+    }
+    *out[i] = mpz_get_si(num);
+  }
+  return w;
+}
+
+int wide_det_sign(const WideVec& a, const WideVec& b, const WideVec& c) {
+  const Wide d = a.x * (b.y * c.z - b.z * c.y) + a.y * (b.z * c.x - b.x * c.z) + a.z * (b.x * c.y - b.y * c.x);
+  return d > 0 ? 1 : (d < 0 ? -1 : 0);
+}
+
 }  // namespace
 
 std::vector<Vec3> pairwise_feasible_crosses(const std::vector<Vec3>& a_in) {
   const std::vector<Vec3> a = nonzero(a_in);
   std::vector<Approx> d;
-  for (const Vec3& v : a) d.push_back(approx(v));
+  std::vector<WideVec> w;
+  for (const Vec3& v : a) {
+    d.push_back(approx(v));
+    w.push_back(wide(v));
+  }
   std::vector<Vec3> out;
   for (std::size_t i = 0; i < a.size(); ++i) {
     for (std::size_t j = i + 1; j < a.size(); ++j) {
@@ -66,7 +106,8 @@ std::vector<Vec3> pairwise_feasible_crosses(const std::vector<Vec3>& a_in) {
       bool any_pos = false, any_neg = false;
       for (std::size_t k = 0; k < a.size() && !(any_pos && any_neg); ++k) {
         if (k == i || k == j) continue;
-        const int sgn = det_sign(d[k], d[i], d[j], a[k], a[i], a[j]);
+        const int sgn = (w[k].usable && w[i].usable && w[j].usable) ? wide_det_sign(w[k], w[i], w[j])
+                                                                      : det_sign(d[k], d[i], d[j], a[k], a[i], a[j]);
         any_pos |= sgn > 0;
         any_neg |= sgn < 0;
       }
@@ -117,9 +158,9 @@ int rank(const std::vector<Vec3>& vectors) {
       break;
     }
   if (!second) return 1;
-  const Vec3 n = cross(*first, *second);
+  const Approx af = approx(*first), as = approx(*second);
   for (const Vec3& v : vectors)
-    if (sign(dot(n, v)) != 0) return 3;
+    if (&v != first && &v != second && det_sign(af, as, approx(v), *first, *second, v) != 0) return 3;
   return 2;
 }
 
