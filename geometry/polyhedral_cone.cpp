@@ -215,21 +215,7 @@ PolyhedralCone PolyhedralCone::FromGenerators(const std::vector<Vec3>& generator
     return cone;
   }
   // Rank 3: facets are planes through two generators with all generators on one side.
-  std::vector<Vec3> facets;
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    for (std::size_t j = i + 1; j < g.size(); ++j) {
-      const Vec3 n = cross(g[i], g[j]);
-      if (is_zero(n)) continue;
-      bool pos = true, neg = true;
-      for (const Vec3& h : g) {
-        const int s = sign(dot(n, h));
-        if (s < 0) pos = false;
-        if (s > 0) neg = false;
-      }
-      if (pos) facets.push_back(n);
-      if (neg) facets.push_back(-n);
-    }
-  }
+  const std::vector<Vec3> facets = pairwise_feasible_crosses(g);
   if (rank(facets) < 3) throw std::invalid_argument("PolyhedralCone: generators contain a line");
   cone.SetRays(rays_of_pointed(facets));
   return cone;
@@ -246,15 +232,16 @@ void PolyhedralCone::SetRays(std::vector<Vec3> rays) {
     const Vec3 r0 = rays.front();  // lexicographically smallest
     // Half of the turn around s that a ray lies in, measured from r0: 0 for r0 itself,
     // 1 for angles in (0, pi), 2 for pi, 3 for (pi, 2pi).
+    const Approx as = approx(s), a0 = approx(r0);
     auto half = [&](const Vec3& r) {
       if (r == r0) return 0;
-      const int o = sign(det(s, r0, r));
+      const int o = det_sign(as, a0, approx(r), s, r0, r);
       return o > 0 ? 1 : (o == 0 ? 2 : 3);
     };
     std::sort(rays.begin(), rays.end(), [&](const Vec3& a, const Vec3& b) {
       const int ha = half(a), hb = half(b);
       if (ha != hb) return ha < hb;
-      return sign(det(s, a, b)) > 0;
+      return det_sign(as, approx(a), approx(b), s, a, b) > 0;
     });
     for (std::size_t i = 0; i < rays.size(); ++i)
       halfspaces_.push_back(primitive(cross(rays[i], rays[(i + 1) % rays.size()])));
