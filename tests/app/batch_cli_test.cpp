@@ -4,47 +4,22 @@
 // `pushcert batch`: a part library certified into reports, bad parts recorded, and a
 // stopped batch resumed without losing or redoing finished parts.
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+
+#include "tests/support/process.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-  int code;
-  std::string out;
-  std::string err;
-};
+using pushcert::test::Run;
+using pushcert::test::slurp;
 
-fs::path scratch() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("pushcert_batch_cli_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
+fs::path scratch() { return pushcert::test::scratch("pushcert_batch_cli"); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-Run run(const std::string& args) {
-  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-  const std::string cmd = std::string(PUSHCERT_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
+// Here stderr is a file, not a terminal: progress comes one line per part.
+Run run(const std::string& args) { return pushcert::test::run(PUSHCERT_BINARY, args, scratch()); }
 
 fs::path library() {
   const fs::path lib = scratch() / "lib";

@@ -3,13 +3,9 @@
 
 // `pushcert certify` and `pushcert steer` as a user runs them.
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+
+#include "tests/support/process.h"
 
 #include "reports/json_document.h"
 #include "reports/rational_literal.h"
@@ -19,34 +15,12 @@ using pushcert::JsonNode;
 
 namespace {
 
-struct Run {
-  int code;
-  std::string out;
-  std::string err;
-};
+using pushcert::test::Run;
+using pushcert::test::slurp;
 
-fs::path scratch() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("pushcert_certify_cli_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
+fs::path scratch() { return pushcert::test::scratch("pushcert_certify_cli"); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-Run run(const std::string& binary, const std::string& args) {
-  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-  const std::string cmd = binary + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
+Run run(const std::string& binary, const std::string& args) { return pushcert::test::run(binary, args, scratch()); }
 
 Run run_pushcert(const std::string& args) { return run(PUSHCERT_BINARY, args); }
 

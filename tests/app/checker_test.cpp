@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "reports/json_document.h"
+#include "tests/support/process.h"
 
 namespace fs = std::filesystem;
 
@@ -27,27 +28,10 @@ namespace {
 // (Python's hashlib) of the text spelled out in CanonicalTextOfTheSquare below.
 const std::string kSquareFingerprint = "dfe494f526dae55e4accd9a8734d139129001e92057513931ae90d8bfc2d590e";
 
-struct Run {
-  int code;
-  std::string out;
-  std::string err;
-};
+using pushcert::test::Run;
+using pushcert::test::slurp;
 
-fs::path scratch() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("pushcert_checker_test_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path scratch() { return pushcert::test::scratch("pushcert_checker_test"); }
 
 fs::path write_file(const std::string& name, const std::string& text) {
   const fs::path p = scratch() / name;
@@ -56,10 +40,7 @@ fs::path write_file(const std::string& name, const std::string& text) {
 }
 
 Run run_binary(const std::string& binary, const std::string& args) {
-  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-  const std::string cmd = binary + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  return pushcert::test::run(binary, args, scratch());
 }
 
 Run checker(const std::string& args) { return run_binary(PUSHCERT_CHECK_BINARY, args); }

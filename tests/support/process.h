@@ -1,0 +1,52 @@
+#pragma once
+// Shared helpers for the tests that run pushcert's executables as a user does: a
+// scratch folder per test process, files in and out, and a command with its exit code
+// and captured output.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace pushcert::test {
+
+/// A finished command: its exit code (-1 if it did not exit normally) and output.
+struct Run {
+  int code;
+  std::string out;
+  std::string err;
+};
+
+/// A fresh folder for this test process, under the system's temporary folder.
+inline std::filesystem::path scratch(const std::string& name) {
+  static const std::filesystem::path dir = [&] {
+    std::filesystem::path d = std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(d);
+    std::filesystem::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+/// The whole contents of a file (empty if it cannot be read).
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Runs `binary args` through the shell with no input, capturing stdout and stderr in
+/// files of the folder `dir`.
+inline Run run(const std::string& binary, const std::string& args, const std::filesystem::path& dir) {
+  const std::filesystem::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd = binary + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+}  // namespace pushcert::test
