@@ -162,6 +162,12 @@ PointSetVerdicts certify_point_set(const Case& c, std::vector<std::size_t> conta
     v.ccw_only = pos;
     return v;
   }
+  if (v.control_kind == PointSetVerdicts::ControlKind::kOneLine) {
+    // Opposite forces on one line map to one pair of opposite velocities at most.
+    v.stlc = false;
+    v.stlc_kind = PointSetVerdicts::StlcKind::kOneLine;
+    return v;
+  }
   // Opposite force pairs: wrenches w of one piece whose negative lies in another.
   std::vector<PointSetVerdicts::OppositePair> candidates;
   for (std::size_t i = 0; i < pieces.size(); ++i) {

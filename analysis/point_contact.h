@@ -43,11 +43,11 @@ struct PointSetVerdicts {
   Vec3 line;         ///< kOneLine: every available wrench is parallel to it
 
   /// STLC: true with two independent opposite force pairs (and, when both are pure,
-  /// forces of both moment signs); false when every force is pure or all moments
-  /// have one sign; unknown (nullopt) otherwise: then it depends on the support
-  /// distribution.
+  /// forces of both moment signs); false when every force is pure, all moments have
+  /// one sign, or all wrenches lie on one line (then the velocities do too); unknown
+  /// (nullopt) otherwise: then it depends on the support distribution.
   std::optional<bool> stlc;
-  enum class StlcKind { kOppositePairs, kPureOnly, kOneSense, kUndetermined };
+  enum class StlcKind { kOppositePairs, kPureOnly, kOneSense, kOneLine, kUndetermined };
   StlcKind stlc_kind = StlcKind::kUndetermined;
   struct OppositePair {
     ForcePush plus, minus;  ///< minus.wrench() is a negative multiple of plus.wrench()

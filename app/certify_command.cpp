@@ -192,8 +192,10 @@ std::string describe(const Case& c, const PointSetVerdicts& v) {
   else if (*v.stlc)
     s << "STLC";
   else
-    s << "not STLC (" << (v.stlc_kind == PointSetVerdicts::StlcKind::kPureOnly ? "every force passes through the COF"
-                                                                                : "rotates one way only")
+    s << "not STLC ("
+      << (v.stlc_kind == PointSetVerdicts::StlcKind::kPureOnly  ? "every force passes through the COF"
+          : v.stlc_kind == PointSetVerdicts::StlcKind::kOneLine ? "every force lies on one line of action"
+                                                                 : "rotates one way only")
       << ")";
   return s.str();
 }

@@ -132,6 +132,8 @@ ordered_json point_stlc_json(const Case& c, const PointSetVerdicts& v) {
       return {{"kind", "pure_only"}};
     case K::kOneSense:
       return {{"kind", "one_sense"}, {"sense", v.ccw_only ? "ccw" : "cw"}};
+    case K::kOneLine:
+      return {{"kind", "one_line"}, {"line", exact_json(v.line)}};
     case K::kUndetermined:
       return {{"kind", "undetermined"}};
   }

@@ -235,6 +235,10 @@ std::string point_verdict_text(const Case& c, const PointSetVerdicts& v) {
       s << "<b>Not small-time locally controllable</b>: every force has a moment of one sign, so the slider turns "
         << (v.ccw_only ? "counterclockwise" : "clockwise") << " only.";
       break;
+    case SK::kOneLine:
+      s << "<b>Not small-time locally controllable</b>: every force has the wrench direction " << show(v.line)
+        << " or its opposite, so the velocities lie on one line.";
+      break;
     case SK::kUndetermined:
       s << "STLC <b>undetermined</b>: the forces give no two independent opposite pairs and turn both ways; the "
            "answer depends on the support distribution.";

@@ -167,7 +167,7 @@ Witness witness(const Json& root, const std::string& section) {
     only_keys(w, section, {"kind", "reason", "bounds"});
     reason(w, section, {"empty", "translations_only"});
     out.bounds = bounds(w, section);
-  } else if (section == "controllability" && k == "one_line") {
+  } else if (k == "one_line") {
     only_keys(w, section, {"kind", "reason", "line", "normals", "bounds"});
     reason(w, section, {"empty", "one_direction", "one_antipodal_pair"});
     // "line": [u] (an array holding the vector); the bare vector u is accepted too.
@@ -434,7 +434,7 @@ PointWitness point_witness(const Json& root, const std::string& section) {
     out.forces.push_back(force(field(w, "f2", section), at(section, "f2")));
   } else if (k == "pure_only" || (section == "stlc" && k == "undetermined")) {
     only_keys(w, section, {"kind"});
-  } else if (section == "controllability" && k == "one_line") {
+  } else if (k == "one_line") {
     only_keys(w, section, {"kind", "line"});
     // "line": [u] (an array holding the vector); the bare vector u is accepted too, as
     // for line certificates.
@@ -623,6 +623,10 @@ class PointVerifier {
       }
     } else if (w.kind == "pure_only") {
       pure_only(s);
+    } else if (w.kind == "one_line") {  // every force on one line of wrenches: velocities on one line
+      if (is_zero(w.line)) refuted(s + ": line: the vector u is zero");
+      const Vec3 u = w.line;
+      every_generator(s, w.kind, "is not parallel to u = " + str(u), [&](const Vec3& g) { return is_zero(cross(u, g)); });
     } else {  // one_sense
       const bool ccw = w.sense == "ccw";
       every_generator(s, w.kind, ccw ? "has a negative moment (not one_sense ccw)" : "has a positive moment (not one_sense cw)",

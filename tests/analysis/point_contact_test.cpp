@@ -74,6 +74,18 @@ BOOST_AUTO_TEST_CASE(Prop5AFrictionlessPushThroughTheCofCannotRotate) {
   BOOST_TEST((w.stlc_kind == PointSetVerdicts::StlcKind::kOneSense));
 }
 
+BOOST_AUTO_TEST_CASE(FrictionlessPushesAlongOneLineAreNeitherControllableNorStlc) {
+  // (0,1) at (1/2,-1) and (0,-1) at (1/2,1): the wrenches (0,1,1/2) and (0,-1,-1/2) are
+  // opposite, so the slider can only go back and forth along one velocity line.
+  const Case c = make_case(kSquare, "0",
+                           R"({"id": "p", "type": "point", "at": ["1/2", -1]}, {"id": "q", "type": "point", "at": ["1/2", 1]})");
+  const PointSetVerdicts v = certify_point_set(c, {0, 1});
+  BOOST_TEST(!v.controllable);
+  BOOST_TEST((v.control_kind == PointSetVerdicts::ControlKind::kOneLine));
+  BOOST_TEST((v.stlc == false));
+  BOOST_TEST((v.stlc_kind == PointSetVerdicts::StlcKind::kOneLine));
+}
+
 BOOST_AUTO_TEST_CASE(Theorem2AnyEdgeAndAnyFrictionalVertexAreControllable) {
   const Case c = make_case(kSquare, "\"1/3\"",
                            R"({"id": "e", "type": "point", "edge": 2}, {"id": "v", "type": "point", "at": [1, 1], "normal": [-1, -2]})");

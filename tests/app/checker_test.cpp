@@ -948,9 +948,9 @@ BOOST_AUTO_TEST_CASE(PointClaimsAndWitnessesMustAgree) {
               "refuted: stlc: an \"undetermined\" witness establishes nothing, not the claim stlc = true");
   expect_code(check(mutate(pq_cert(), R"("stlc": null)", R"("stlc": false)"), sq), 3,
               "an \"undetermined\" witness establishes nothing, not the claim stlc = false");
-  // controllable false with stlc null is allowed (a one_line set with both senses on the
-  // line has no stlc witness): the frictionless points (1/2,-1) and (1/2,1) push along
-  // one line, wrenches (0,1,1/2) and (0,-1,-1/2).
+  // controllable false with stlc null is allowed (a certificate may leave STLC open even
+  // where a one_line stlc witness exists): the frictionless points (1/2,-1) and (1/2,1)
+  // push along one line, wrenches (0,1,1/2) and (0,-1,-1/2).
   const fs::path c = point_case("one_line", "0", "",
                                 R"([{"id": "a", "type": "point", "at": ["1/2", -1]}, {"id": "b", "type": "point", "at": ["1/2", 1]}])");
   const Run r = check(point_cert(c, R"(["a", "b"])", "false", "null", R"({"kind": "one_line", "line": [["0", "2", "1"]]})",
@@ -992,7 +992,7 @@ BOOST_AUTO_TEST_CASE(MalformedPointCertificates) {
               "stlc.why: unknown field");
   expect_code(check(point_cert(points(), R"(["p"])", "true", "null", force_pair(kP12, kPm12), R"({"kind": "one_line", "line": [["1", "2", "1"]]})"),
                     sq),
-              2, "stlc.kind: unknown witness kind \"one_line\"");
+              3, "the claim stlc = null (undetermined) takes an \"undetermined\" witness, not \"one_line\"");
   expect_code(check(point_cert(points(), R"(["p"])", "true", "null", kUndetermined, kUndetermined), sq), 2,
               "controllability.kind: unknown witness kind \"undetermined\"");
   expect_code(check(point_cert(points(), R"(["p", "q"])", "true", "false", force_pair(kP12, kPm12),
@@ -1476,4 +1476,21 @@ BOOST_AUTO_TEST_CASE(ADiskCertificateForTheWrongCaseIsReportedFirst) {
   // The COF dropped (the default center): the canonical "cof default" is not "cof 1 0".
   const fs::path centered = write_file("disk_offset_centered.json", mutate(text, R"(, "center_of_friction": [1, 0])", ""));
   expect_code(check(off, centered.string()), 4, "wrong case");
+}
+
+BOOST_AUTO_TEST_CASE(OneLineStlcIsEstablishedOnlyWhenEveryForceLiesOnTheLine) {
+  // Frictionless pushes (0,1) at (1/2,-1) and (0,-1) at (1/2,1) of the square: the
+  // wrenches (0,1,1/2) and (0,-1,-1/2) span one line through (0,2,1).
+  const fs::path c = write_file("one_line.json", R"({"name": "ol", "slider": {"vertices": [[-1,-1],[1,-1],[1,1],[-1,1]]},
+      "mu": 0, "contacts": [{"id": "p", "type": "point", "at": ["1/2", -1]}, {"id": "q", "type": "point", "at": ["1/2", 1]}]})");
+  auto cert = [&](const std::string& line) {
+    return R"({"format": "pushcert-certificate-v1", "kind": "point", "case": "ol", "case_fingerprint": ")" +
+           fingerprint_of(c.string()) + R"(", "contacts": ["p", "q"], "claims": {"controllable": false, "stlc": false},
+        "controllability": {"kind": "one_line", "line": ["0", "2", "1"]}, "stlc": {"kind": "one_line", "line": )" +
+           line + "}}";
+  };
+  BOOST_TEST(check(cert(R"(["0", "2", "1"])"), c.string()).code == 0);
+  const Run nudged = check(cert(R"(["0", "2", "1001/1000"])"), c.string());
+  BOOST_TEST(nudged.code == 3);
+  BOOST_TEST(nudged.err.find("is not parallel to u") != std::string::npos, nudged.err);
 }
