@@ -36,7 +36,7 @@ struct Approx {
 
 Approx approx(const Vec3& v) {
   Approx a{to_double(v.x), to_double(v.y), to_double(v.z), true};
-  for (const std::pair<double, const Rational*> c : {std::make_pair(a.x, &v.x), {a.y, &v.y}, {a.z, &v.z}}) {
+  for (const std::pair<double, const Rational*>& c : {std::make_pair(a.x, &v.x), {a.y, &v.y}, {a.z, &v.z}}) {
     const double m = std::abs(c.first);
     if (sign(*c.second) != 0 && !(m >= 1e-100 && m <= 1e100)) a.usable = false;
   }
@@ -56,7 +56,7 @@ int det_sign(const Approx& a, const Approx& b, const Approx& c, const Vec3& ea, 
 
 // The second stage: primitive integer forms below 2^41 give determinants below
 // 6 * 2^123 < 2^127, exact in 128-bit integers; larger ones go to GMP.
-using Wide = __int128;
+__extension__ using Wide = __int128;  // GCC and Clang; exact for the bounds above
 struct WideVec {
   Wide x, y, z;
   bool usable;
