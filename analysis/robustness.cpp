@@ -16,19 +16,11 @@ std::vector<ContactStable> robust_stable(const Case& c, const Rational& delta) {
     if (!out[i].region) continue;
     StableRegion& r = *out[i].region;
     const StableRegion low = stable(c.slider, c.contacts[i].line, c.mu - delta);
+    std::vector<StableConstraint> constraints = r.constraints;
     for (const StableConstraint& k : low.constraints)
       if (k.source == StableBand::Source::kFrictionRight || k.source == StableBand::Source::kFrictionLeft)
-        r.constraints.push_back(k);
-    std::vector<Vec3> normals;
-    for (const StableConstraint& k : r.constraints) normals.push_back(k.normal);
-    r.cone = PolyhedralCone::FromHalfspaces(normals);
-    r.irredundant = irredundant_halfspaces(normals);
-    r.extremal.clear();
-    for (const Vec3& ray : r.cone.rays()) {
-      ExtremalDirection d{ray, motion_kind(ray), std::nullopt};
-      if (d.kind != MotionKind::kTranslation) d.cor = rotation_center(ray);
-      r.extremal.push_back(d);
-    }
+        constraints.push_back(k);
+    set_constraints(&r, std::move(constraints));
   }
   return out;
 }
@@ -97,17 +89,7 @@ std::vector<ContactStable> robust_stable_cof(const Case& c, const Rational& eps)
         }
       }
     }
-    r.constraints = kept;
-    std::vector<Vec3> normals;
-    for (const StableConstraint& k : kept) normals.push_back(k.normal);
-    r.cone = PolyhedralCone::FromHalfspaces(normals);
-    r.irredundant = irredundant_halfspaces(normals);
-    r.extremal.clear();
-    for (const Vec3& ray : r.cone.rays()) {
-      ExtremalDirection x{ray, motion_kind(ray), std::nullopt};
-      if (x.kind != MotionKind::kTranslation) x.cor = rotation_center(ray);
-      r.extremal.push_back(x);
-    }
+    set_constraints(&r, std::move(kept));
   }
   return out;
 }

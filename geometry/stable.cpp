@@ -40,6 +40,20 @@ std::vector<StableConstraint> band_constraints(const StableBand& band) {
   return {{n[0], band.source, false}, {n[1], band.source, true}};
 }
 
+void set_constraints(StableRegion* region, std::vector<StableConstraint> constraints) {
+  std::vector<Vec3> normals;
+  for (const StableConstraint& c : constraints) normals.push_back(c.normal);
+  region->constraints = std::move(constraints);
+  region->cone = PolyhedralCone::FromHalfspaces(normals);
+  region->irredundant = irredundant_halfspaces(normals);
+  region->extremal.clear();
+  for (const Vec3& r : region->cone.rays()) {
+    ExtremalDirection d{r, motion_kind(r), std::nullopt};
+    if (d.kind != MotionKind::kTranslation) d.cor = rotation_center(r);
+    region->extremal.push_back(d);
+  }
+}
+
 StableRegion stable(const Slider& slider, const LineContact& contact, const Rational& mu) {
   if (sign(mu) < 0) throw std::invalid_argument("stable: mu must be >= 0");
   StableRegion region;
@@ -68,19 +82,10 @@ StableRegion stable(const Slider& slider, const LineContact& contact, const Rati
                           half * squared_length(contact.b), false});
 
   // Step 3: the intersection.
-  std::vector<Vec3> normals;
+  std::vector<StableConstraint> constraints;
   for (const StableBand& band : region.bands)
-    for (const StableConstraint& c : band_constraints(band)) {
-      region.constraints.push_back(c);
-      normals.push_back(c.normal);
-    }
-  region.cone = PolyhedralCone::FromHalfspaces(normals);
-  region.irredundant = irredundant_halfspaces(normals);
-  for (const Vec3& r : region.cone.rays()) {
-    ExtremalDirection d{r, motion_kind(r), std::nullopt};
-    if (d.kind != MotionKind::kTranslation) d.cor = rotation_center(r);
-    region.extremal.push_back(d);
-  }
+    for (const StableConstraint& c : band_constraints(band)) constraints.push_back(c);
+  set_constraints(&region, std::move(constraints));
   region.composite = composite_friction_cone(contact, mu);
   // Theorem 4's strip as a band along the contact direction t = b - a: ccw centers
   // must satisfy t . c <= min over the slider of t . x (the same band algebra).

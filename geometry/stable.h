@@ -87,6 +87,11 @@ struct StableRegion {
 /// Throws std::invalid_argument for mu < 0.
 StableRegion stable(const Slider& slider, const LineContact& contact, const Rational& mu);
 
+/// Sets a region's constraints and recomputes what follows from them: the cone, the
+/// irredundant indices and the extremal directions. Used by Stable and by the robust
+/// variants that intersect more half-spaces (analysis/robustness.h).
+void set_constraints(StableRegion* region, std::vector<StableConstraint> constraints);
+
 /// The two velocity-space half-space normals (n . v >= 0) of the band
 /// {c : low <= d . c <= high} whose ccw side is the given one (see the file comment),
 /// the low line's first.
