@@ -8,7 +8,8 @@ add_library(pushcert_reports
   output_files.cpp
   sha256.cpp
   certificate_json.cpp
-  part_report.cpp)
+  part_report.cpp
+  markup.cpp)
 target_include_directories(pushcert_reports PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pushcert>)
 target_link_libraries(pushcert_reports PUBLIC pushcert_analysis nlohmann_json::nlohmann_json)

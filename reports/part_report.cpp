@@ -6,25 +6,11 @@
 #include <sstream>
 
 #include "reports/certificate_json.h"
+#include "reports/markup.h"
 #include "reports/stable_json.h"
 #include "reports/stable_svg.h"
 
 namespace pushcert {
-
-std::string html_escape(const std::string& text) {
-  std::string out;
-  for (char ch : text) {
-    switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += ch;
-    }
-  }
-  return out;
-}
 
 namespace {
 
@@ -107,7 +93,7 @@ std::string direction_sphere_svg(const Case& c, const std::vector<ContactStable>
     s << "<rect x=\"" << num(left + 150 * (k % 4)) << "\" y=\"" << num(top + height + 40 + 18 * (k / 4))
       << "\" width=\"12\" height=\"12\" fill=\"" << color << "\" fill-opacity=\"0.6\"/><text x=\""
       << num(left + 16 + 150 * (k % 4)) << "\" y=\"" << num(top + height + 50 + 18 * (k / 4)) << "\">"
-      << html_escape(c.contacts[i].id) << "</text>\n";
+      << markup_escape(c.contacts[i].id) << "</text>\n";
   }
   // Grid: the equator (translations) and the meridians of the axis directions.
   s << "<line x1=\"" << num(left) << "\" y1=\"" << num(py(0)) << "\" x2=\"" << num(left + width) << "\" y2=\"" << num(py(0))
@@ -147,7 +133,7 @@ std::string direction_sphere_svg(const Case& c, const std::vector<ContactStable>
 namespace {
 
 std::string describe_direction(const Case& c, const SetDirection& d) {
-  std::string text = show(d.v) + " from " + html_escape(c.contacts[d.contact].id);
+  std::string text = show(d.v) + " from " + markup_escape(c.contacts[d.contact].id);
   if (sign(d.v.z) == 0) return text + " (translation)";
   const Vec2 cor = rotation_center(d.v);
   return text + " (" + (sign(d.v.z) > 0 ? "ccw" : "cw") + " about " + show(cor) + ")";
@@ -193,7 +179,7 @@ std::string verdict_text(const Case& c, const SetVerdicts& v) {
       << ": the positive span lies in a wedge and contains no great circle (Prop. 4).</p>\n";
   }
   if (!v.theorems.theorem5_contacts.empty())
-    s << "<p>Theorem 5 holds for " << html_escape(ids(c, v.theorems.theorem5_contacts))
+    s << "<p>Theorem 5 holds for " << markup_escape(ids(c, v.theorems.theorem5_contacts))
       << " (a pure force inside F).</p>\n";
   if (v.theorems.theorem7)
     s << "<p>Theorem 7 holds: the interior pure forces positively span the plane of pure forces.</p>\n";
@@ -202,7 +188,7 @@ std::string verdict_text(const Case& c, const SetVerdicts& v) {
 
 std::string describe_push(const Case& c, const ForcePush& p) {
   const Vec3 w = p.wrench();
-  return "force " + show(p.force) + " at " + show(p.at) + " by " + html_escape(c.contacts[p.contact].id) +
+  return "force " + show(p.force) + " at " + show(p.at) + " by " + markup_escape(c.contacts[p.contact].id) +
          " (moment " + to_string(w.z) + ")";
 }
 
@@ -266,9 +252,9 @@ std::string part_report_html(const Case& c, const std::vector<ContactStable>& st
                              const std::vector<CheckerResult>& point_checks) {
   std::ostringstream s;
   s << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>pushcert: "
-    << html_escape(c.name) << "</title><style>" << kStyle << "</style></head><body>\n";
-  s << "<h1>Part " << html_escape(c.name) << "</h1>\n";
-  if (!c.comment.empty()) s << "<p>" << html_escape(c.comment) << "</p>\n";
+    << markup_escape(c.name) << "</title><style>" << kStyle << "</style></head><body>\n";
+  s << "<h1>Part " << markup_escape(c.name) << "</h1>\n";
+  if (!c.comment.empty()) s << "<p>" << markup_escape(c.comment) << "</p>\n";
   s << "<p>Pusher-slider friction &mu; = " << to_string(c.mu) << "; center of friction "
     << show(c.slider.cof_case()) << " (case frame); "
     << (c.slider.circle() ? "a disk of radius " + to_string(c.slider.circle()->radius)
@@ -279,11 +265,11 @@ std::string part_report_html(const Case& c, const std::vector<ContactStable>& st
        "<th>pushcert-check</th></tr>\n";
   for (std::size_t k = 0; k < sets.size(); ++k) {
     const SetVerdicts& v = sets[k];
-    s << "<tr><td>" << html_escape(ids(c, v.contacts)) << "</td><td class=\"" << (v.controllable ? "yes" : "no") << "\">"
+    s << "<tr><td>" << markup_escape(ids(c, v.contacts)) << "</td><td class=\"" << (v.controllable ? "yes" : "no") << "\">"
       << (v.controllable ? "yes" : "no") << "</td><td class=\"" << (v.stlc ? "yes" : "no") << "\">" << (v.stlc ? "yes" : "no")
       << "</td>";
     if (k < checks.size())
-      s << "<td><a href=\"" << html_escape(checks[k].certificate_file) << "\">" << html_escape(checks[k].certificate_file)
+      s << "<td><a href=\"" << markup_escape(checks[k].certificate_file) << "\">" << markup_escape(checks[k].certificate_file)
         << "</a></td><td>" << (checks[k].exit_code == 0 ? "accepted" : "REJECTED (exit " + std::to_string(checks[k].exit_code) + ")")
         << "</td>";
     else
@@ -294,7 +280,7 @@ std::string part_report_html(const Case& c, const std::vector<ContactStable>& st
   auto list_sets = [&](const std::vector<std::vector<std::size_t>>& found) {
     if (found.empty()) return std::string("none");
     std::string out;
-    for (const auto& set : found) out += (out.empty() ? "" : ", ") + html_escape(ids(c, set));
+    for (const auto& set : found) out += (out.empty() ? "" : ", ") + markup_escape(ids(c, set));
     return out;
   };
   s << "<p>Minimal controllable sets: " << list_sets(minimal.controllable) << ".<br>Minimal STLC sets: "
@@ -307,21 +293,21 @@ std::string part_report_html(const Case& c, const std::vector<ContactStable>& st
     << stable_svg(c, stable) << "\n";
   for (std::size_t k = 0; k < sets.size(); ++k) {
     const SetVerdicts& v = sets[k];
-    s << "<h2>Contact set " << html_escape(ids(c, v.contacts)) << "</h2>\n";
+    s << "<h2>Contact set " << markup_escape(ids(c, v.contacts)) << "</h2>\n";
     s << direction_sphere_svg(c, stable, v) << "\n" << verdict_text(c, v);
     if (k < checks.size())
       s << "<p class=\"" << (checks[k].exit_code == 0 ? "checked" : "unchecked") << "\">pushcert-check "
-        << html_escape(checks[k].certificate_file) << ": " << html_escape(checks[k].message) << "</p>\n";
-    s << "<details><summary>Certificate</summary><pre>" << html_escape(format_json(certificate_json(c, stable, v)))
+        << markup_escape(checks[k].certificate_file) << ": " << markup_escape(checks[k].message) << "</p>\n";
+    s << "<details><summary>Certificate</summary><pre>" << markup_escape(format_json(certificate_json(c, stable, v)))
       << "</pre></details>\n";
   }
   for (std::size_t k = 0; k < point_sets.size(); ++k) {
     const PointSetVerdicts& v = point_sets[k];
-    s << "<h2>Point pushing: " << html_escape(ids(c, v.contacts)) << "</h2>\n" << point_verdict_text(c, v);
+    s << "<h2>Point pushing: " << markup_escape(ids(c, v.contacts)) << "</h2>\n" << point_verdict_text(c, v);
     if (k < point_checks.size())
       s << "<p class=\"" << (point_checks[k].exit_code == 0 ? "checked" : "unchecked") << "\">pushcert-check "
-        << html_escape(point_checks[k].certificate_file) << ": " << html_escape(point_checks[k].message) << "</p>\n";
-    s << "<details><summary>Certificate</summary><pre>" << html_escape(format_json(point_certificate_json(c, v)))
+        << markup_escape(point_checks[k].certificate_file) << ": " << markup_escape(point_checks[k].message) << "</p>\n";
+    s << "<details><summary>Certificate</summary><pre>" << markup_escape(format_json(point_certificate_json(c, v)))
       << "</pre></details>\n";
   }
   s << "</body></html>\n";
@@ -330,8 +316,8 @@ std::string part_report_html(const Case& c, const std::vector<ContactStable>& st
 
 std::string index_html(const std::string& title, const std::vector<IndexRow>& rows) {
   std::ostringstream s;
-  s << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << html_escape(title)
-    << "</title><style>" << kStyle << "</style></head><body>\n<h1>" << html_escape(title) << "</h1>\n";
+  s << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << markup_escape(title)
+    << "</title><style>" << kStyle << "</style></head><body>\n<h1>" << markup_escape(title) << "</h1>\n";
   std::size_t good = 0, stlc = 0;
   for (const IndexRow& r : rows) {
     good += r.error.empty();
@@ -345,18 +331,18 @@ std::string index_html(const std::string& title, const std::vector<IndexRow>& ro
   for (const IndexRow& r : rows) {
     s << "<tr><td>";
     if (r.report_link.empty())
-      s << html_escape(r.part);
+      s << markup_escape(r.part);
     else
-      s << "<a href=\"" << html_escape(r.report_link) << "\">" << html_escape(r.part) << "</a>";
+      s << "<a href=\"" << markup_escape(r.report_link) << "\">" << markup_escape(r.part) << "</a>";
     s << "</td>";
     if (!r.error.empty()) {
-      s << "<td colspan=\"6\" class=\"no\">bad input: " << html_escape(r.error) << "</td></tr>\n";
+      s << "<td colspan=\"6\" class=\"no\">bad input: " << markup_escape(r.error) << "</td></tr>\n";
       continue;
     }
     s << "<td>" << r.line_contacts << "</td><td class=\"" << (r.controllable ? "yes" : "no") << "\">"
       << (r.controllable ? "yes" : "no") << "</td><td class=\"" << (r.stlc ? "yes" : "no") << "\">"
-      << (r.stlc ? "yes" : "no") << "</td><td>" << (r.minimal_stlc.empty() ? "none" : html_escape(r.minimal_stlc))
-      << "</td><td>" << (r.margins.empty() ? "&mdash;" : html_escape(r.margins)) << "</td><td>"
+      << (r.stlc ? "yes" : "no") << "</td><td>" << (r.minimal_stlc.empty() ? "none" : markup_escape(r.minimal_stlc))
+      << "</td><td>" << (r.margins.empty() ? "&mdash;" : markup_escape(r.margins)) << "</td><td>"
       << (r.all_checked ? "all accepted" : "REJECTED") << "</td></tr>\n";
   }
   s << "</table>\n<p>Margins of the minimal STLC set (<code>pushcert design</code>): STLC holds with Stable's "

@@ -52,7 +52,4 @@ struct IndexRow {
 /// The batch index page: a table of the parts linking to their reports.
 std::string index_html(const std::string& title, const std::vector<IndexRow>& rows);
 
-/// Text escaped for HTML and XML content and attributes.
-std::string html_escape(const std::string& text);
-
 }  // namespace pushcert

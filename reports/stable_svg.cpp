@@ -8,6 +8,8 @@
 #include <string_view>
 #include <utility>
 
+#include "reports/markup.h"
+
 namespace pushcert {
 
 namespace {
@@ -69,27 +71,6 @@ std::string point_text(const Vec2& p) { return "(" + val(p.x) + ", " + val(p.y) 
 
 std::string vec3_text(const Vec3& v) {
   return "(" + val(v.x) + ", " + val(v.y) + ", " + val(v.z) + ")";
-}
-
-/// Escapes text for XML character data and attribute values. Control characters that
-/// XML 1.0 cannot carry at all are dropped rather than producing a broken document.
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char ch : s) {
-    const unsigned char u = static_cast<unsigned char>(ch);
-    switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default:
-        if (u < 0x20 && ch != '\t' && ch != '\n' && ch != '\r') break;
-        out += ch;
-    }
-  }
-  return out;
 }
 
 Rational rmin(const Rational& a, const Rational& b) { return b < a ? b : a; }
@@ -246,7 +227,7 @@ void text(std::string& out, double x, double y, const std::string& content, doub
           const char* anchor = "start", const std::string& extra = "") {
   out += "<text x=\"" + px(x) + "\" y=\"" + px(y) + "\" font-size=\"" + px(size) +
          "\" text-anchor=\"" + anchor + "\"" + (extra.empty() ? "" : " " + extra) + ">" +
-         xml_escape(content) + "</text>\n";
+         markup_escape(content) + "</text>\n";
 }
 
 /// A straight arrow in pixel space from (x1,y1) to its tip (x2,y2). A hollow head marks
@@ -881,7 +862,7 @@ std::string stable_svg(const Case& c, const std::vector<ContactStable>& results)
   out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + px(width) + "\" height=\"" +
          px(height) + "\" viewBox=\"0 0 " + px(width) + " " + px(height) +
          "\" font-family=\"sans-serif\">\n";
-  out += "<title>" + xml_escape("Stable rotation centers: " + c.name) + "</title>\n";
+  out += "<title>" + markup_escape("Stable rotation centers: " + c.name) + "</title>\n";
   out += "<rect x=\"0\" y=\"0\" width=\"" + px(width) + "\" height=\"" + px(height) +
          "\" fill=\"#ffffff\"/>\n";
   text(out, kPanelPad, 28,
