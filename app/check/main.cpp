@@ -245,12 +245,38 @@ std::string where(const std::string& section, const std::string& path) {
   return section + ": " + (path.rfind(section + ".", 0) == 0 ? path.substr(section.size() + 1) : path);
 }
 
+// The contact set of a certificate: known contacts of the case of the certificate's
+// kind (line, or point-type), each once, in case order; `geometry` of each, by id.
+template <class Geometry, class Make>
+std::map<std::string, Geometry> contact_set(const Case& c, const std::vector<std::string>& ids, bool line_set,
+                                            Make make) {
+  std::map<std::string, Geometry> out;
+  std::size_t last = 0;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const std::string& id = ids[i];
+    const std::string here = "contacts[" + std::to_string(i) + "]: ";
+    const CaseContact* k = c.find(id);
+    if (!k) refuted(here + "the case has no contact \"" + id + "\"");
+    if (line_set && !k->is_line())
+      refuted(here + "\"" + id + "\" is a point contact; the set holds line contacts only");
+    if (!line_set && k->is_line())
+      refuted(here + "\"" + id + "\" is a line contact; a point certificate's set holds point-type contacts only");
+    if (out.count(id)) refuted(here + "\"" + id + "\" is listed twice");
+    const std::size_t pos = static_cast<std::size_t>(k - c.contacts.data());
+    if (i > 0 && pos < last) refuted(here + "\"" + id + "\" is not in case order");
+    last = pos;
+    out.emplace(id, make(*k));
+  }
+  return out;
+}
+
 class Verifier {
  public:
   Verifier(const Case& c, const Certificate& cert) : case_(c), cert_(cert) {}
 
   void run() {
-    contact_set();
+    geometry_ = contact_set<LineGeometry>(case_, cert_.contacts, true,
+                                         [&](const CaseContact& k) { return line_geometry(case_, k); });
     if (!(cert_.small_time_accessible == cert_.accessible && cert_.accessible == cert_.controllable))
       refuted("claims: small_time_accessible, accessible and controllable must agree (Props. 1 and 2)");
     if (cert_.stlc && !cert_.controllable) refuted("claims: stlc true with controllable false (STLC implies controllability)");
@@ -262,23 +288,6 @@ class Verifier {
   const Case& case_;
   const Certificate& cert_;
   std::map<std::string, LineGeometry> geometry_;  // the contacts of the set
-
-  // The set: known line contacts of the case, each once, in case order.
-  void contact_set() {
-    std::size_t last = 0;
-    for (std::size_t i = 0; i < cert_.contacts.size(); ++i) {
-      const std::string& id = cert_.contacts[i];
-      const std::string where = "contacts[" + std::to_string(i) + "]: ";
-      const CaseContact* k = case_.find(id);
-      if (!k) refuted(where + "the case has no contact \"" + id + "\"");
-      if (!k->is_line()) refuted(where + "\"" + id + "\" is a point contact; the set holds line contacts only");
-      if (geometry_.count(id)) refuted(where + "\"" + id + "\" is listed twice");
-      const std::size_t pos = static_cast<std::size_t>(k - case_.contacts.data());
-      if (i > 0 && pos < last) refuted(where + "\"" + id + "\" is not in case order");
-      last = pos;
-      geometry_.emplace(id, line_geometry(case_, *k));
-    }
-  }
 
   const LineGeometry& of(const std::string& section, const std::string& path, const std::string& id) const {
     const auto it = geometry_.find(id);
@@ -494,7 +503,8 @@ class PointVerifier {
     if (case_.support_kind == Case::Support::kPoints)
       refuted("the case's support region is a set of points: a point certificate rests on Prop. 5, which assumes a "
               "bounded support distribution (a pressure density, not point loads)");
-    contact_set();
+    geometry_ = contact_set<PointGeometry>(case_, cert_.contacts, false,
+                                          [&](const CaseContact& k) { return point_geometry(case_, k); });
     if (cert_.stlc == true && !cert_.controllable)
       refuted("claims: stlc true with controllable false (STLC implies controllability)");
     controllability(cert_.controllability);
@@ -505,24 +515,6 @@ class PointVerifier {
   const Case& case_;
   const PointCertificate& cert_;
   std::map<std::string, PointGeometry> geometry_;  // the contacts of the set
-
-  // The set: known point-type contacts of the case, each once, in case order.
-  void contact_set() {
-    std::size_t last = 0;
-    for (std::size_t i = 0; i < cert_.contacts.size(); ++i) {
-      const std::string& id = cert_.contacts[i];
-      const std::string here = "contacts[" + std::to_string(i) + "]: ";
-      const CaseContact* k = case_.find(id);
-      if (!k) refuted(here + "the case has no contact \"" + id + "\"");
-      if (k->is_line())
-        refuted(here + "\"" + id + "\" is a line contact; a point certificate's set holds point-type contacts only");
-      if (geometry_.count(id)) refuted(here + "\"" + id + "\" is listed twice");
-      const std::size_t pos = static_cast<std::size_t>(k - case_.contacts.data());
-      if (i > 0 && pos < last) refuted(here + "\"" + id + "\" is not in case order");
-      last = pos;
-      geometry_.emplace(id, point_geometry(case_, *k));
-    }
-  }
 
   // The wrench (fx, fy, at x force) of a force the pusher of its contact can apply.
   Vec3 wrench(const std::string& section, const Force& f) const {
