@@ -16,26 +16,15 @@
 #include "reports/case_reader.h"
 #include "reports/json_document.h"
 #include "reports/stable_json.h"
+#include "tests/support/process.h"
 
 using namespace pushcert;
 namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<fs::path> case_files() {
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(PUSHCERT_CASES_DIR))
-    if (entry.path().extension() == ".json") files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::vector<fs::path> case_files() { return pushcert::test::json_files(PUSHCERT_CASES_DIR); }
+using pushcert::test::slurp;
 
 using Ray = std::vector<std::string>;
 

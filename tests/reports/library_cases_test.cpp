@@ -21,6 +21,7 @@
 #include "geometry/composite_friction_cone.h"
 #include "reports/case_reader.h"
 #include "reports/json_document.h"
+#include "tests/support/process.h"
 
 using namespace pushcert;
 namespace fs = std::filesystem;
@@ -29,20 +30,8 @@ namespace {
 
 const fs::path kLibrary = fs::path(PUSHCERT_CASES_DIR) / "library";
 
-std::vector<fs::path> library_files() {
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(kLibrary))
-    if (entry.is_regular_file() && entry.path().extension() == ".json") files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::vector<fs::path> library_files() { return pushcert::test::json_files(kLibrary); }
+using pushcert::test::slurp;
 
 // Index of the contact `id` in c.contacts, or c.contacts.size() if there is none.
 std::size_t index_of(const Case& c, const std::string& id) {

@@ -1,16 +1,18 @@
 #pragma once
-// Shared helpers for the tests that run pushcert's executables as a user does: a
-// scratch folder per test process, files in and out, and a command with its exit code
-// and captured output.
+// Shared helpers for tests: a scratch folder per test process, files in and out, the
+// case files of a folder, and a command run as a user runs it, with its exit code and
+// captured output.
 
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace pushcert::test {
 
@@ -38,6 +40,15 @@ inline std::string slurp(const std::filesystem::path& p) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+/// The .json files directly in `dir`, sorted by name.
+inline std::vector<std::filesystem::path> json_files(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.is_regular_file() && entry.path().extension() == ".json") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 /// Runs `binary args` through the shell with no input, capturing stdout and stderr in
