@@ -6,7 +6,8 @@ add_library(pushcert_analysis
   controllability.cpp
   steering.cpp
   robustness.cpp
-  point_contact.cpp)
+  point_contact.cpp
+  verdict_pipeline.cpp)
 target_include_directories(pushcert_analysis PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pushcert>)
 target_link_libraries(pushcert_analysis PUBLIC pushcert_geometry Eigen3::Eigen

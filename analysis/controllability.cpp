@@ -4,6 +4,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "analysis/verdict_pipeline.h"
 #include "geometry/polyhedral_cone.h"
 
 namespace pushcert {
@@ -287,33 +288,24 @@ SetProperties set_properties(const std::vector<ContactStable>& stable, const std
   return p;
 }
 
-MinimalSets minimal_sets(const Case& c, const std::vector<ContactStable>& stable, std::size_t max_line_contacts) {
-  std::vector<std::size_t> lines;
-  for (std::size_t i = 0; i < c.contacts.size(); ++i)
-    if (c.contacts[i].type == ContactSpec::Type::kLine) lines.push_back(i);
+MinimalSets minimal_sets(const Case& c, std::size_t max_line_contacts) {
+  const std::vector<std::size_t> lines = line_contact_indices(c);
   if (lines.size() > max_line_contacts)
     throw std::invalid_argument("minimal_sets: " + std::to_string(lines.size()) +
                                 " line contacts exceed the limit of " + std::to_string(max_line_contacts));
-  std::vector<std::vector<std::size_t>> subsets;
-  for (std::size_t mask = 1; mask < (std::size_t{1} << lines.size()); ++mask) {
-    std::vector<std::size_t> s;
-    for (std::size_t k = 0; k < lines.size(); ++k)
-      if (mask & (std::size_t{1} << k)) s.push_back(lines[k]);
-    subsets.push_back(s);
-  }
-  std::stable_sort(subsets.begin(), subsets.end(), [](const auto& a, const auto& b) { return a.size() < b.size(); });
+  const std::vector<std::vector<std::size_t>> subsets = nonempty_subsets(lines);
+  // Every subset's verdicts at once, by the fast exact pipeline.
+  const PipelineVerdicts verdicts = pipeline_verdicts(c, subsets);
   auto contains_found = [](const std::vector<std::vector<std::size_t>>& found, const std::vector<std::size_t>& s) {
     return std::any_of(found.begin(), found.end(), [&](const std::vector<std::size_t>& f) {
       return std::includes(s.begin(), s.end(), f.begin(), f.end());
     });
   };
   MinimalSets m;
-  for (const std::vector<std::size_t>& s : subsets) {
-    const bool need_c = !contains_found(m.controllable, s), need_s = !contains_found(m.stlc, s);
-    if (!need_c && !need_s) continue;
-    const SetProperties p = set_properties(stable, s);
-    if (need_c && p.controllable) m.controllable.push_back(s);
-    if (need_s && p.stlc) m.stlc.push_back(s);
+  for (std::size_t k = 0; k < subsets.size(); ++k) {
+    const std::vector<std::size_t>& s = subsets[k];
+    if (verdicts.sets[k].controllable && !contains_found(m.controllable, s)) m.controllable.push_back(s);
+    if (verdicts.sets[k].stlc && !contains_found(m.stlc, s)) m.stlc.push_back(s);
   }
   return m;
 }

@@ -102,14 +102,14 @@ SetProperties set_properties(const std::vector<ContactStable>& stable, const std
 /// The inclusion-minimal sets of line contacts that make the slider controllable, and
 /// those that make it STLC, smaller sets first, each set increasing. Both properties
 /// only grow when contacts are added, so a set is minimal when it contains no smaller
-/// set found before. Exhaustive over the 2^n subsets: throws std::invalid_argument
-/// for more than `max_line_contacts` line contacts.
+/// set found before. Exhaustive over the 2^n subsets, decided by the fast exact
+/// pipeline (analysis/verdict_pipeline.h): throws std::invalid_argument for more than
+/// `max_line_contacts` line contacts.
 struct MinimalSets {
   std::vector<std::vector<std::size_t>> controllable;
   std::vector<std::vector<std::size_t>> stlc;
 };
-MinimalSets minimal_sets(const Case& c, const std::vector<ContactStable>& stable,
-                         std::size_t max_line_contacts = 12);
+MinimalSets minimal_sets(const Case& c, std::size_t max_line_contacts = 12);
 
 /// Theorem 6 for the slider: the edges of its convex hull (hull order, slider frame,
 /// whole edges as contacts) whose composite friction cone has a pure force in its

@@ -8,6 +8,7 @@
 #include "analysis/controllability.h"
 #include "analysis/point_contact.h"
 #include "analysis/stable_analysis.h"
+#include "analysis/verdict_pipeline.h"
 #include "app/checker_process.h"
 #include "app/commands.h"
 #include "reports/case_reader.h"
@@ -96,18 +97,6 @@ struct Sets {
   std::vector<std::vector<std::size_t>> line, point;
 };
 
-std::vector<std::vector<std::size_t>> all_subsets(const std::vector<std::size_t>& items) {
-  std::vector<std::vector<std::size_t>> sets;
-  for (std::size_t mask = 1; mask < (std::size_t{1} << items.size()); ++mask) {
-    std::vector<std::size_t> set;
-    for (std::size_t k = 0; k < items.size(); ++k)
-      if (mask & (std::size_t{1} << k)) set.push_back(items[k]);
-    sets.push_back(set);
-  }
-  std::stable_sort(sets.begin(), sets.end(), [](const auto& a, const auto& b) { return a.size() < b.size(); });
-  return sets;
-}
-
 // Chooses the sets, or returns nullopt after printing why (bad input).
 std::optional<Sets> choose_sets(const Case& c, const Options& o, const std::string& file, std::ostream& err) {
   std::vector<std::size_t> lines, points;
@@ -166,8 +155,8 @@ std::optional<Sets> choose_sets(const Case& c, const Options& o, const std::stri
         return std::nullopt;
       }
     }
-    sets.line = all_subsets(lines);
-    if (bounded) sets.point = all_subsets(points);
+    sets.line = nonempty_subsets(lines);
+    if (bounded) sets.point = nonempty_subsets(points);
     return sets;
   }
   for (std::size_t i : lines) sets.line.push_back({i});

@@ -96,7 +96,7 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
   }
   MinimalSets minimal;
   try {
-    minimal = minimal_sets(*c, analyze_stable(*c));
+    minimal = minimal_sets(*c);
   } catch (const std::invalid_argument& e) {
     err << "pushcert: error: " << file << ": contacts: " << e.what() << "\n";
     return kExitBadInput;

@@ -8,6 +8,7 @@ add_library(pushcert_geometry
   polyhedral_cone.cpp
   composite_friction_cone.cpp
   stable.cpp
+  cone_kernel.cpp
   velocity.cpp
   wrench_pieces.cpp)
 target_include_directories(pushcert_geometry PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

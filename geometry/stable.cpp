@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "geometry/cone_kernel.h"
+
 namespace pushcert {
 
 const char* to_string(StableBand::Source s) {
@@ -28,11 +30,8 @@ std::string StableConstraint::label() const {
 
 std::array<Vec3, 2> band_halfspaces(const Vec2& d, const Rational& low, const Rational& high,
                                     bool ccw_on_high_side) {
-  // psi(v) = d.y*vx - d.x*vy; the half-space normal of "psi(v) - k*w >= 0" is
-  // (d.y, -d.x, -k), and of "k*w - psi(v) >= 0" its negation.
-  auto psi_minus = [&](const Rational& k) { return Vec3{d.y, -d.x, -k}; };
-  if (ccw_on_high_side) return {psi_minus(low), psi_minus(high)};
-  return {-psi_minus(low), -psi_minus(high)};
+  const std::array<Vec3T<Rational>, 2> n = band_halfspace_normals(BandT<Rational>{{d.x, d.y}, low, high, ccw_on_high_side});
+  return {Vec3{n[0].x, n[0].y, n[0].z}, Vec3{n[1].x, n[1].y, n[1].z}};
 }
 
 std::vector<StableConstraint> band_constraints(const StableBand& band) {
@@ -60,26 +59,30 @@ StableRegion stable(const Slider& slider, const LineContact& contact, const Rati
   region.contact = contact;
   region.mu = mu;
   region.r2 = slider.r2();
-  const FrictionEdges e = friction_edges(contact.normal, mu);
-
+  // Steps 1 and 2 (geometry/cone_kernel.h computes the bands for every number type).
   // Step 1: for a force along a friction-cone edge d, the rotation center lies in the
   // band perpendicular to d enclosing the support; centers beyond the right edge's
   // band on its low side (and beyond the left edge's band on its high side) turn
   // counterclockwise with every force strictly inside the angular limits.
-  using S = StableBand::Source;
-  region.bands.push_back({S::kFrictionRight, e.right, slider.support_min(e.right),
-                          slider.support_max(e.right), false});
-  region.bands.push_back({S::kFrictionLeft, e.left, slider.support_min(e.left),
-                          slider.support_max(e.left), true});
   // Step 2: for a force through end point p, the rotation center lies between the
   // perpendicular bisector of COF-p (p . c = |p|^2/2) and the tip line
   // (p . c = -r^2). Counterclockwise centers must lie beyond a's bisector and beyond
   // b's tip line, so that the force passes right of a and left of b.
-  const Rational half(1, 2);
-  region.bands.push_back({S::kEndpointA, contact.a, -slider.r2(),
-                          half * squared_length(contact.a), true});
-  region.bands.push_back({S::kEndpointB, contact.b, -slider.r2(),
-                          half * squared_length(contact.b), false});
+  std::vector<Vec2T<Rational>> support;
+  for (const Vec2& x : slider.support().vertices) support.push_back({x.x, x.y});
+  StableInputT<Rational> in;
+  in.support = &support;
+  in.r2 = slider.r2();
+  in.a = {contact.a.x, contact.a.y};
+  in.b = {contact.b.x, contact.b.y};
+  in.normal = {contact.normal.x, contact.normal.y};
+  in.mu = mu;
+  using S = StableBand::Source;
+  const S sources[4] = {S::kFrictionRight, S::kFrictionLeft, S::kEndpointA, S::kEndpointB};
+  const std::array<BandT<Rational>, 4> bands = stable_bands(in);
+  for (std::size_t k = 0; k < 4; ++k)
+    region.bands.push_back({sources[k], Vec2{bands[k].d.x, bands[k].d.y}, bands[k].low, bands[k].high,
+                            bands[k].ccw_on_high_side});
 
   // Step 3: the intersection.
   std::vector<StableConstraint> constraints;

@@ -217,7 +217,7 @@ BOOST_AUTO_TEST_CASE(MinimalSetsOfTheSquareAreSingleEdgesAndOpposingPairs) {
   // (three or four edges) contains one of them.
   const Case c = square_case("\"1/2\"", kEdges);
   const std::vector<ContactStable> st = analyze_stable(c);
-  const MinimalSets m = minimal_sets(c, st);
+  const MinimalSets m = minimal_sets(c);
   BOOST_TEST((m.controllable == std::vector<std::vector<std::size_t>>{{0}, {1}, {2}, {3}}));
   BOOST_TEST((m.stlc == std::vector<std::vector<std::size_t>>{{0, 2}, {1, 3}}));
   // The quick properties agree with the certified verdicts on every subset.
@@ -230,7 +230,7 @@ BOOST_AUTO_TEST_CASE(MinimalSetsOfTheSquareAreSingleEdgesAndOpposingPairs) {
     BOOST_TEST(p.controllable == v.controllable);
     BOOST_TEST(p.stlc == v.stlc);
   }
-  const MinimalSets none = minimal_sets(square_case("0", kEdges), analyze_stable(square_case("0", kEdges)));
+  const MinimalSets none = minimal_sets(square_case("0", kEdges));
   BOOST_TEST(none.controllable.empty());
   BOOST_TEST(none.stlc.empty());
 }

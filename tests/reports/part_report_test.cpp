@@ -39,7 +39,7 @@ BOOST_FIXTURE_TEST_CASE(TheReportStatesEachVerdictWithItsCheckerResult, Fixture)
   const std::vector<SetVerdicts> sets = {certify_set(c, stable, {0}), certify_set(c, stable, {0, 1})};
   const std::vector<CheckerResult> checks = {{"bottom.cert.json", 0, "all 4 claims established"},
                                              {"bottom+top.cert.json", 3, "refuted: stlc"}};
-  const std::string html = part_report_html(c, stable, sets, checks, minimal_sets(c, stable));
+  const std::string html = part_report_html(c, stable, sets, checks, minimal_sets(c));
   BOOST_TEST(html.rfind("<!DOCTYPE html>", 0) == 0u);
   BOOST_TEST(html.find("sq &lt;&amp;&gt; part") != std::string::npos);  // escaped name
   BOOST_TEST(html.find("a &quot;square&quot; &amp; more") != std::string::npos);
