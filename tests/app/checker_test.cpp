@@ -572,15 +572,20 @@ std::string nudged(const std::string& literal) {
 
 }  // namespace
 
-// pushcert certify's certificates for every contact set of every bundled case are
-// established by the checker (the two canonicalizations agree), and every rigid number
-// of every one of them, nudged by a factor 1001/1000, makes the checker refuse it.
-BOOST_AUTO_TEST_CASE(PushcertCertificatesAreEstablishedAndTheirMutantsRefuted) {
+namespace {
+
+struct MutantCounts {
   int certificates = 0, point_certificates = 0, mutants = 0;
-  for (const auto& entry : fs::directory_iterator(PUSHCERT_CASES_DIR)) {
+};
+
+// Certifies every case of `cases_dir` with `sets` and runs the checker on each
+// certificate (it must be established) and on its mutants (each must be refuted).
+MutantCounts certify_and_mutate(const fs::path& cases_dir, const std::string& sets, const std::string& tag) {
+  MutantCounts n;
+  for (const auto& entry : fs::directory_iterator(cases_dir)) {
     if (entry.path().extension() != ".json") continue;
-    const fs::path dir = scratch() / ("certify_" + entry.path().stem().string());
-    const Run certify = run_binary(PUSHCERT_BINARY, "certify " + entry.path().string() + " --sets all -o " + dir.string());
+    const fs::path dir = scratch() / ("certify_" + tag + "_" + entry.path().stem().string());
+    const Run certify = run_binary(PUSHCERT_BINARY, "certify " + entry.path().string() + " " + sets + " -o " + dir.string());
     BOOST_REQUIRE_MESSAGE(certify.code == 0, entry.path() << ": " << certify.err);
     for (const auto& cert : fs::directory_iterator(dir)) {
       const std::string name = cert.path().filename().string();
@@ -589,7 +594,7 @@ BOOST_AUTO_TEST_CASE(PushcertCertificatesAreEstablishedAndTheirMutantsRefuted) {
         const std::string text = slurp(cert.path());
         const Run r = check(text, entry.path().string());
         BOOST_TEST(r.code == 0, r.err);
-        ++certificates;
+        ++n.certificates;
         // Point certificates (docs/certificates.md, Section 3.2) have no rigid numbers
         // (forces are rays in cones, u a ray): their mutant is the controllable claim
         // flipped, which the witness (or stlc true) contradicts.
@@ -603,7 +608,7 @@ BOOST_AUTO_TEST_CASE(PushcertCertificatesAreEstablishedAndTheirMutantsRefuted) {
                                       (m[3].str() == "true" ? "false" : "true") + m.suffix().str();
           const Run f = check(flipped, entry.path().string());
           BOOST_TEST(f.code == 3, "controllable flipped: exit " << f.code << " " << f.err);
-          ++point_certificates;
+          ++n.point_certificates;
           continue;
         }
         for (const auto& [at, key] : rigid_numbers(text)) {
@@ -612,15 +617,33 @@ BOOST_AUTO_TEST_CASE(PushcertCertificatesAreEstablishedAndTheirMutantsRefuted) {
           const std::string mutant = text.substr(0, at) + nudged(literal) + text.substr(end);
           const Run m = check(mutant, entry.path().string());
           BOOST_TEST(m.code == 3, key << " '" << literal << "' at " << at << ": exit " << m.code << " " << m.err);
-          ++mutants;
+          ++n.mutants;
         }
       }
     }
   }
-  BOOST_TEST(certificates >= 15);
-  BOOST_TEST(mutants > 100);
-  BOOST_TEST_MESSAGE(certificates << " certificates (" << point_certificates << " of point contacts), " << mutants
-                                   << " mutants");
+  BOOST_TEST_MESSAGE(tag << ": " << n.certificates << " certificates (" << n.point_certificates
+                         << " of point contacts), " << n.mutants << " mutants");
+  return n;
+}
+
+}  // namespace
+
+// pushcert certify's certificates for every contact set of every bundled case are
+// established by the checker (the two canonicalizations agree), and every rigid number
+// of every one of them, nudged by a factor 1001/1000, makes the checker refuse it.
+BOOST_AUTO_TEST_CASE(PushcertCertificatesAreEstablishedAndTheirMutantsRefuted) {
+  const MutantCounts n = certify_and_mutate(PUSHCERT_CASES_DIR, "--sets all", "cases");
+  BOOST_TEST(n.certificates >= 15);
+  BOOST_TEST(n.mutants > 100);
+}
+
+// The same for the part library, with the sets batch certifies (each contact alone and
+// all together).
+BOOST_AUTO_TEST_CASE(LibraryCertificatesAreEstablishedAndTheirMutantsRefuted) {
+  const MutantCounts n = certify_and_mutate(std::string(PUSHCERT_CASES_DIR) + "/library", "", "library");
+  BOOST_TEST(n.certificates >= 100);
+  BOOST_TEST(n.mutants > 500);
 }
 
 // ---------------------------------------------------------------- point-contact sets
