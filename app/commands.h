@@ -28,4 +28,7 @@ int run_batch(const std::vector<std::string>& args, std::ostream& out, std::ostr
 /// `pushcert design CASE.json [--bits K] [--json]`.
 int run_design(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
+/// `pushcert plan SCENE.json [--json] [--svg OUT.svg] [--search astar|paper]`.
+int run_plan(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
 }  // namespace pushcert::cli

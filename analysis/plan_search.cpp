@@ -1,0 +1,269 @@
+#include "analysis/plan_search.h"
+
+#include <chrono>
+#include <climits>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+
+namespace pushcert {
+
+const char* to_string(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::kFound: return "found";
+    case PlanStatus::kNoPath: return "no_path";
+    case PlanStatus::kInvalidStart: return "invalid_start";
+    case PlanStatus::kInvalidGoal: return "invalid_goal";
+  }
+  return "?";
+}
+
+long plan_cost(const PlanCost& cost, const std::vector<PlanSegment>& segments) {
+  long total = 0;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    total += cost.a * segments[i].steps;
+    if (i == 0) continue;
+    const bool contact_change = segments[i].contact != segments[i - 1].contact;
+    if (contact_change || segments[i].direction != segments[i - 1].direction) total += cost.b;
+    if (contact_change) {
+      if (!cost.c) return -1;
+      total += *cost.c;
+    }
+  }
+  return total;
+}
+
+bool in_goal(const Scene& scene, const Pose& q) {
+  return std::hypot(q.x - scene.goal.x, q.y - scene.goal.y) <= scene.goal_position_tolerance &&
+         std::abs(wrap_angle(q.theta - scene.goal.theta)) <= scene.goal_angle_tolerance;
+}
+
+Planner::Planner(Scene scene) : scene_(std::move(scene)) {
+  stable_ = analyze_stable(scene_.slider_case);
+  shape_ = moving_shape(scene_);
+  controls_ = plan_controls(scene_, stable_, shape_);
+  collider_ = std::make_unique<PlanCollider>(scene_, shape_);
+}
+
+namespace {
+
+struct Flat {
+  int slot;  // index into Planner::controls()
+  const PlanControl* control;
+  StepDisplacement d;
+};
+
+struct Node {
+  Pose q;
+  long g;
+  int parent;
+  int control;  // index into the flat controls, -1 at the start
+  int slot;     // -1 at the start
+  std::int64_t cell;
+};
+
+// The lowest cost at which each grid cell was reached: open addressing with linear
+// probing (a dense grid of the whole configuration space costs more to allocate than
+// most searches take).
+class CellCosts {
+ public:
+  CellCosts() : keys_(1 << 14, -1), values_(1 << 14, INT32_MAX) {}
+  std::int32_t get(std::int64_t key) const { return values_[find(key)]; }
+  void set(std::int64_t key, std::int32_t v) {
+    std::size_t i = find(key);
+    if (keys_[i] < 0) {
+      if (2 * (++size_ + 1) > keys_.size()) {
+        grow();
+        i = find(key);
+      }
+      keys_[i] = key;
+    }
+    values_[i] = v;
+  }
+
+ private:
+  std::size_t find(std::int64_t key) const {
+    const std::size_t mask = keys_.size() - 1;
+    std::size_t i = static_cast<std::size_t>((static_cast<std::uint64_t>(key) * 0x9E3779B97F4A7C15ull) >> 20) & mask;
+    while (keys_[i] >= 0 && keys_[i] != key) i = (i + 1) & mask;
+    return i;
+  }
+  void grow() {
+    std::vector<std::int64_t> keys(keys_.size() * 2, -1);
+    std::vector<std::int32_t> values(keys_.size() * 2, INT32_MAX);
+    keys.swap(keys_);
+    values.swap(values_);
+    for (std::size_t j = 0; j < keys.size(); ++j)
+      if (keys[j] >= 0) {
+        const std::size_t i = find(keys[j]);
+        keys_[i] = keys[j];
+        values_[i] = values[j];
+      }
+  }
+  std::vector<std::int64_t> keys_;
+  std::vector<std::int32_t> values_;
+  std::size_t size_ = 0;
+};
+
+// The bucket queue of Section 4.2.2: one list per integral priority (grown on demand).
+class BucketQueue {
+ public:
+  explicit BucketQueue(bool fifo) : fifo_(fifo) {}
+  void push(long priority, int node) {
+    if (priority >= static_cast<long>(buckets_.size())) buckets_.resize(static_cast<std::size_t>(priority) + 64);
+    buckets_[static_cast<std::size_t>(priority)].items.push_back(node);
+    if (priority < current_) current_ = priority;
+  }
+  // The next node, or -1 when empty.
+  int pop() {
+    while (current_ < static_cast<long>(buckets_.size())) {
+      Bucket& b = buckets_[static_cast<std::size_t>(current_)];
+      if (b.head < b.items.size()) {
+        if (fifo_) return b.items[b.head++];
+        const int n = b.items.back();
+        b.items.pop_back();
+        return n;
+      }
+      ++current_;
+    }
+    return -1;
+  }
+
+ private:
+  struct Bucket {
+    std::vector<int> items;
+    std::size_t head = 0;
+  };
+  std::vector<Bucket> buckets_;
+  bool fifo_;
+  long current_ = 0;
+};
+
+}  // namespace
+
+PlanResult Planner::plan(SearchOrder order) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanResult res;
+  auto finish = [&](PlanStatus s, std::string why) {
+    res.status = s;
+    res.reason = std::move(why);
+    res.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return res;
+  };
+  const Scene& sc = scene_;
+  if (!collider_->clear(sc.start, 0)) return finish(PlanStatus::kInvalidStart, "the slider (or pusher) at the start touches an obstacle or a wall");
+  if (!collider_->clear(sc.goal, 0)) return finish(PlanStatus::kInvalidGoal, "the slider (or pusher) at the goal touches an obstacle or a wall");
+
+  const double s = sc.search.step;
+  std::vector<Flat> flat;
+  double chord = 0, turn = 0;
+  for (std::size_t k = 0; k < controls_.size(); ++k)
+    for (const PlanControl& c : controls_[k].controls) {
+      Flat f{static_cast<int>(k), &c, step_displacement(c.twist, s)};
+      chord = std::max(chord, std::hypot(f.d.dx, f.d.dy));
+      turn = std::max(turn, std::abs(f.d.dtheta));
+      flat.push_back(f);
+    }
+  // The grid of Section 4.2.3, one layer per contact.
+  const double gx = sc.search.grid[0], gy = sc.search.grid[1], gt = sc.search.grid[2] * M_PI / 180;
+  const double x0 = to_double(sc.workspace_min.x), y0 = to_double(sc.workspace_min.y);
+  const std::int64_t nx = static_cast<std::int64_t>(std::ceil((to_double(sc.workspace_max.x) - x0) / gx)) + 1;
+  const std::int64_t ny = static_cast<std::int64_t>(std::ceil((to_double(sc.workspace_max.y) - y0) / gy)) + 1;
+  const std::int64_t nt = static_cast<std::int64_t>(std::ceil(2 * M_PI / gt));
+  const std::int64_t layer = nx * ny * nt;
+  CellCosts best;
+  auto cell_of = [&](const Pose& q, int slot) -> std::int64_t {
+    const std::int64_t ix = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((q.x - x0) / gx)), 0, nx - 1);
+    const std::int64_t iy = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((q.y - y0) / gy)), 0, ny - 1);
+    double th = std::fmod(q.theta, 2 * M_PI);
+    if (th < 0) th += 2 * M_PI;
+    const std::int64_t it = std::min<std::int64_t>(static_cast<std::int64_t>(th / gt), nt - 1);
+    return slot * layer + (it * ny + iy) * nx + ix;
+  };
+  const bool astar = order == SearchOrder::kAStar;
+  const long a = sc.cost.a;
+  // A lower bound on the steps still needed: no step moves the COF farther than
+  // `chord` or turns more than `turn`, so h is admissible and consistent.
+  auto h = [&](const Pose& q) -> long {
+    if (!astar || a == 0) return 0;
+    const double dp = std::hypot(q.x - sc.goal.x, q.y - sc.goal.y) - sc.goal_position_tolerance;
+    const double da = std::abs(wrap_angle(q.theta - sc.goal.theta)) - sc.goal_angle_tolerance;
+    long steps = 0;
+    if (dp > 0 && chord > 0) steps = std::max(steps, static_cast<long>(std::ceil(dp / chord - 1e-9)));
+    if (da > 0 && turn > 0) steps = std::max(steps, static_cast<long>(std::ceil(da / turn - 1e-9)));
+    return a * steps;
+  };
+
+  std::vector<Node> nodes;
+  nodes.push_back({sc.start, 0, -1, -1, -1, -1});
+  BucketQueue open(!astar);
+  open.push(0, 0);
+  int goal_node = -1;
+  for (int id; (id = open.pop()) >= 0;) {
+    const Node n = nodes[static_cast<std::size_t>(id)];
+    if (n.cell >= 0 && n.g > best.get(n.cell)) continue;  // superseded
+    if (in_goal(sc, n.q)) {
+      goal_node = id;
+      break;
+    }
+    if (res.expanded >= sc.search.max_configurations) {
+      res.reason = "the search explored search.max_configurations (" + std::to_string(sc.search.max_configurations) +
+                   ") configurations without reaching the goal";
+      return finish(PlanStatus::kNoPath, res.reason);
+    }
+    ++res.expanded;
+    for (std::size_t k = 0; k < flat.size(); ++k) {
+      const Flat& f = flat[k];
+      long g = n.g + a;
+      if (n.control >= 0 && n.control != static_cast<int>(k)) g += sc.cost.b;
+      if (n.slot >= 0 && n.slot != f.slot) {
+        if (!sc.cost.c) continue;
+        g += *sc.cost.c;
+      }
+      if (g > sc.search.max_cost) continue;
+      const Pose q = apply(n.q, f.d);
+      const std::int64_t cell = cell_of(q, f.slot);
+      if (g >= best.get(cell)) continue;  // reached with the same or lower cost
+      const long prio = g + h(q);
+      if (prio > sc.search.max_cost) continue;
+      if (!collider_->step_free(n.q, q, f.control->twist, s)) continue;
+      best.set(cell, static_cast<std::int32_t>(g));
+      nodes.push_back({q, g, id, static_cast<int>(k), f.slot, cell});
+      open.push(prio, static_cast<int>(nodes.size() - 1));
+      ++res.generated;
+    }
+  }
+  if (goal_node < 0)
+    return finish(PlanStatus::kNoPath, "no configuration within search.max_cost (" + std::to_string(sc.search.max_cost) +
+                                           ") is left to explore: the goal is unreachable at this resolution");
+  std::vector<int> chain;
+  for (int id = goal_node; nodes[static_cast<std::size_t>(id)].parent >= 0; id = nodes[static_cast<std::size_t>(id)].parent)
+    chain.push_back(id);
+  std::reverse(chain.begin(), chain.end());
+  Plan& plan = res.plan;
+  for (int id : chain) {
+    const Node& n = nodes[static_cast<std::size_t>(id)];
+    const Node& p = nodes[static_cast<std::size_t>(n.parent)];
+    const Flat& f = flat[static_cast<std::size_t>(n.control)];
+    if (!plan.segments.empty() && p.control == n.control) {
+      PlanSegment& last = plan.segments.back();
+      ++last.steps;
+      last.length = static_cast<double>(last.steps) * s;
+      last.end = n.q;
+      continue;
+    }
+    PlanSegment seg;
+    seg.contact = f.control->contact;
+    seg.direction = f.control->direction;
+    for (int i = 0; i < 3; ++i) seg.twist[i] = f.control->twist[i];
+    seg.length = s;
+    seg.steps = 1;
+    seg.start = p.q;
+    seg.end = n.q;
+    plan.segments.push_back(seg);
+  }
+  plan.cost = nodes[static_cast<std::size_t>(goal_node)].g;
+  return finish(PlanStatus::kFound, "");
+}
+
+}  // namespace pushcert

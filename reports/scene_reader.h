@@ -1,0 +1,25 @@
+#pragma once
+// Reader for planning scene files (docs/scenes.md).
+
+#include <string>
+
+#include "analysis/plan_scene.h"
+#include "reports/case_reader.h"
+
+namespace pushcert {
+
+/// A scene file that cannot be used; `path()` is the JSON path of the offending field.
+/// Errors inside the referenced case file are reported under "case".
+class SceneError : public CaseError {
+ public:
+  using CaseError::CaseError;
+};
+
+/// Parses and validates the text of a scene; `base_dir` is the folder that a relative
+/// "case" path is resolved against. Throws SceneError naming the first bad field.
+Scene read_scene(const std::string& json_text, const std::string& base_dir);
+
+/// Reads a scene file from disk (its case path is relative to the file's folder).
+Scene read_scene_file(const std::string& file_path);
+
+}  // namespace pushcert
