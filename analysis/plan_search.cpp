@@ -182,16 +182,43 @@ PlanResult Planner::plan(SearchOrder order) const {
   };
   const bool astar = order == SearchOrder::kAStar;
   const long a = sc.cost.a;
-  // A lower bound on the steps still needed: no step moves the COF farther than
-  // `chord` or turns more than `turn`, so h is admissible and consistent.
-  auto h = [&](const Pose& q) -> long {
-    if (!astar || a == 0) return 0;
+  // The heuristic of the A* order, admissible and consistent:
+  // - steps: no step moves the COF farther than `chord` or turns more than `turn`;
+  // - a control change: holding the current control forever traces a ray or a circle;
+  //   if that cannot pass through the goal neighbourhood, at least one more change
+  //   (cost b) is needed. Along one control the test can only go from "can reach" to
+  //   "cannot" as the pose advances on the same ray or circle, and a change pays b.
+  auto reach = [&](const Pose& q, const PlanControl& c) -> bool {
+    const double* t = c.twist;
+    const double cs = std::cos(q.theta), sn = std::sin(q.theta);
+    if (t[2] == 0) {
+      if (std::abs(wrap_angle(q.theta - sc.goal.theta)) > sc.goal_angle_tolerance + 1e-9) return false;
+      const double ux = cs * t[0] - sn * t[1], uy = sn * t[0] + cs * t[1];
+      const double gx0 = sc.goal.x - q.x, gy0 = sc.goal.y - q.y;
+      const double along = std::max(0.0, (gx0 * ux + gy0 * uy) / (ux * ux + uy * uy));
+      return std::hypot(gx0 - along * ux, gy0 - along * uy) <= sc.goal_position_tolerance + 1e-6;
+    }
+    // Rotation center (-vy/w, vx/w) in the world; where the COF is when theta = goal.
+    const double bx = -t[1] / t[2], by = t[0] / t[2];
+    const double cx = q.x + cs * bx - sn * by, cy = q.y + sn * bx + cs * by;
+    const double d = wrap_angle(sc.goal.theta - q.theta);
+    const double rx = q.x - cx, ry = q.y - cy, r = std::hypot(rx, ry);
+    const double px = cx + std::cos(d) * rx - std::sin(d) * ry, py = cy + std::sin(d) * rx + std::cos(d) * ry;
+    return std::hypot(px - sc.goal.x, py - sc.goal.y) <= sc.goal_position_tolerance + r * sc.goal_angle_tolerance + 1e-6;
+  };
+  auto h = [&](const Pose& q, const PlanControl& c) -> long {
+    if (!astar) return 0;
+    long out = 0;
     const double dp = std::hypot(q.x - sc.goal.x, q.y - sc.goal.y) - sc.goal_position_tolerance;
     const double da = std::abs(wrap_angle(q.theta - sc.goal.theta)) - sc.goal_angle_tolerance;
-    long steps = 0;
-    if (dp > 0 && chord > 0) steps = std::max(steps, static_cast<long>(std::ceil(dp / chord - 1e-9)));
-    if (da > 0 && turn > 0) steps = std::max(steps, static_cast<long>(std::ceil(da / turn - 1e-9)));
-    return a * steps;
+    if (a > 0) {
+      long steps = 0;
+      if (dp > 0 && chord > 0) steps = std::max(steps, static_cast<long>(std::ceil(dp / chord - 1e-9)));
+      if (da > 0 && turn > 0) steps = std::max(steps, static_cast<long>(std::ceil(da / turn - 1e-9)));
+      out += a * steps;
+    }
+    if (sc.cost.b > 0 && (dp > 0 || da > 0) && !reach(q, c)) out += sc.cost.b;
+    return out;
   };
 
   std::vector<Node> nodes;
@@ -224,7 +251,7 @@ PlanResult Planner::plan(SearchOrder order) const {
       const Pose q = apply(n.q, f.d);
       const std::int64_t cell = cell_of(q, f.slot);
       if (g >= best.get(cell)) continue;  // reached with the same or lower cost
-      const long prio = g + h(q);
+      const long prio = g + h(q, *f.control);
       if (prio > sc.search.max_cost) continue;
       if (!collider_->step_free(n.q, q, f.control->twist, s)) continue;
       best.set(cell, static_cast<std::int32_t>(g));

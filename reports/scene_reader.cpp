@@ -204,8 +204,6 @@ Scene read_scene(const std::string& json_text, const std::string& base_dir) {
   sc.cost.b = integer(required(co, "b", "cost"), "cost.b", 0, kMaxWeight);
   const JsonNode& c = required(co, "c", "cost");
   if (c.type != Type::kNull) sc.cost.c = integer(c, "cost.c", 0, kMaxWeight);
-  if (sc.cost.a == 0 && sc.cost.b == 0)
-    throw SceneError("cost", "a and b must not both be 0 (every path would cost nothing and the search could not order them)");
 
   const JsonNode& se = required(root, "search", "");
   expect(se, Type::kObject, "search");
