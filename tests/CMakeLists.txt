@@ -47,3 +47,11 @@ add_test(NAME install_consumer_test
 # Benchmarks: built, run by hand, never timed as tests.
 add_executable(pipeline_bench bench/pipeline_bench.cpp)
 target_link_libraries(pipeline_bench PRIVATE pushcert_reports)
+# The push planner (Section 4), its scene files and the plan command.
+pushcert_test(plan_test analysis/plan_test.cpp pushcert_reports)
+pushcert_test(scene_reader_test reports/scene_reader_test.cpp pushcert_reports)
+pushcert_test(plan_cli_test app/plan_cli_test.cpp pushcert_reports)
+add_dependencies(plan_cli_test pushcert)
+add_executable(plan_bench bench/plan_bench.cpp)
+target_link_libraries(plan_bench PRIVATE pushcert_reports)
+target_compile_definitions(plan_bench PRIVATE PUSHCERT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")

@@ -1,0 +1,92 @@
+// `pushcert plan`: as a user runs it.
+#define BOOST_TEST_MODULE plan_cli
+#include <boost/test/unit_test.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/support/process.h"
+
+using namespace pushcert::test;
+
+namespace {
+
+const std::string kBin = PUSHCERT_BINARY;
+const std::string kScenes = std::string(PUSHCERT_CASES_DIR) + "/scenes/";
+
+// A bundled scene with its case path made absolute, to be edited and written elsewhere.
+nlohmann::json scene(const std::string& name) {
+  nlohmann::json j = nlohmann::json::parse(slurp(kScenes + name + ".json"));
+  j["case"] = std::string(PUSHCERT_CASES_DIR) + "/library/fig12_slider.json";
+  return j;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(plans_verifies_and_draws) {
+  const auto dir = scratch("plan_cli");
+  const std::string svg = (dir / "fig13.svg").string();
+  const Run r = run(kBin, "plan " + kScenes + "fig13.json --json --svg " + svg, dir);
+  BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  const nlohmann::json doc = nlohmann::json::parse(r.out);
+  BOOST_TEST(doc["status"] == "found");
+  BOOST_TEST(doc["verified"] == true);
+  BOOST_TEST(doc["search"] == "astar");
+  BOOST_TEST(doc["cost"].get<long>() > 0);
+  BOOST_TEST(!doc["segments"].empty());
+  for (const auto& s : doc["segments"]) {
+    BOOST_TEST(s["contact"] == "bottom");
+    BOOST_TEST(s["twist"].size() == 3u);
+    BOOST_TEST(s["direction"].size() == 3u);
+    BOOST_TEST(s["length"].get<double>() > 0);
+  }
+  const std::string drawing = slurp(svg);
+  BOOST_TEST(drawing.find("<svg") == 0u);
+  BOOST_TEST(drawing.find("fig13") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(paper_search_and_text_output) {
+  const auto dir = scratch("plan_cli");
+  const Run r = run(kBin, "plan " + kScenes + "fig17.json --search paper", dir);
+  BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  BOOST_TEST(r.out.find("paper search): found") != std::string::npos, r.out);
+  BOOST_TEST(r.out.find("verified:") != std::string::npos);
+  const Run gap = run(kBin, "plan " + kScenes + "gap.json --json", dir);
+  BOOST_TEST_REQUIRE(gap.code == 0, gap.err);
+  BOOST_TEST(nlohmann::json::parse(gap.out)["status"] == "found");
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_exits_2_naming_the_field) {
+  const auto dir = scratch("plan_cli");
+  const std::filesystem::path bad = dir / "bad.json";
+  {
+    nlohmann::json j = scene("fig13");
+    j["pusher"]["kind"] = "tank";
+    std::ofstream(bad) << j.dump();
+  }
+  const std::string svg = (dir / "never.svg").string();
+  const Run r = run(kBin, "plan " + bad.string() + " --svg " + svg, dir);
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(r.err.find("pusher.kind") != std::string::npos, r.err);
+  BOOST_TEST(!std::filesystem::exists(svg));
+  BOOST_TEST(run(kBin, "plan", dir).code == 2);
+  BOOST_TEST(run(kBin, "plan " + kScenes + "fig13.json --frobnicate", dir).code == 2);
+  BOOST_TEST(run(kBin, "plan " + kScenes + "fig13.json --search fast", dir).code == 2);
+  BOOST_TEST(run(kBin, "plan /nonexistent.json", dir).code == 2);
+}
+
+BOOST_AUTO_TEST_CASE(invalid_start_is_bad_input_with_a_value) {
+  const auto dir = scratch("plan_cli");
+  const std::filesystem::path f = dir / "start.json";
+  {
+    nlohmann::json j = scene("fig13");
+    j["start"] = {1, 6, 0};  // the slider pokes through the left wall
+    std::ofstream(f) << j.dump();
+  }
+  const Run r = run(kBin, "plan " + f.string() + " --json", dir);
+  BOOST_TEST(r.code == 2, r.err);
+  BOOST_TEST(nlohmann::json::parse(r.out)["status"] == "invalid_start");
+}
