@@ -147,7 +147,10 @@ bool PlanCollider::clear(const Pose& q, double clearance) const {
 }
 
 bool PlanCollider::disk_free(const Pose& q, double grow) const {
-  const double c = std::cos(q.theta), s = std::sin(q.theta);
+  return disk_free(q, std::cos(q.theta), std::sin(q.theta), grow);
+}
+
+bool PlanCollider::disk_free(const Pose& q, double c, double s, double grow) const {
   const double cx = q.x + c * shape_->disk_center[0] - s * shape_->disk_center[1];
   const double cy = q.y + s * shape_->disk_center[0] + c * shape_->disk_center[1];
   const double r = shape_->disk_radius + grow + 1e-7;
@@ -178,7 +181,11 @@ bool PlanCollider::sweep_free(const Pose& q, const double t[3], double s, int de
 }
 
 bool PlanCollider::step_free(const Pose& q, const Pose& end, const double t[3], double s) const {
-  if (disk_free(end, s)) return true;
+  return step_free(q, end, std::cos(end.theta), std::sin(end.theta), t, s);
+}
+
+bool PlanCollider::step_free(const Pose& q, const Pose& end, double ce, double se, const double t[3], double s) const {
+  if (disk_free(end, ce, se, s)) return true;
   if (mode_ == CollisionMode::kDisk) return false;
   return sweep_free(q, t, s);
 }

@@ -34,6 +34,8 @@ class PlanCollider final {
   /// step), lies inside the walls and away from the obstacles. Floating point with a
   /// safety margin; plans found this way are certified by the verifier.
   bool disk_free(const Pose& q, double grow) const;
+  /// The same with cos(q.theta) and sin(q.theta) given (the search computes them once).
+  bool disk_free(const Pose& q, double cos_theta, double sin_theta, double grow) const;
 
   /// Sound swept test of the motion from q along body twist t (unit, see plan_motion.h)
   /// for length s: no point of PS moves farther than the arc length, so PS along a
@@ -45,6 +47,8 @@ class PlanCollider final {
   /// The step test of the search: for the disk mode disk_free(end, s); for the exact
   /// mode the disk test first (sound and cheap), then sweep_free.
   bool step_free(const Pose& q, const Pose& end, const double t[3], double s) const;
+  /// The same with cos and sin of end.theta given.
+  bool step_free(const Pose& q, const Pose& end, double cos_end, double sin_end, const double t[3], double s) const;
 
  private:
   struct Poly {

@@ -188,9 +188,9 @@ PlanResult Planner::plan(SearchOrder order) const {
   //   if that cannot pass through the goal neighbourhood, at least one more change
   //   (cost b) is needed. Along one control the test can only go from "can reach" to
   //   "cannot" as the pose advances on the same ray or circle, and a change pays b.
-  auto reach = [&](const Pose& q, const PlanControl& c) -> bool {
+  const double cg = std::cos(sc.goal.theta), sg = std::sin(sc.goal.theta);
+  auto reach = [&](const Pose& q, double cs, double sn, const PlanControl& c) -> bool {
     const double* t = c.twist;
-    const double cs = std::cos(q.theta), sn = std::sin(q.theta);
     if (t[2] == 0) {
       if (std::abs(wrap_angle(q.theta - sc.goal.theta)) > sc.goal_angle_tolerance + 1e-9) return false;
       const double ux = cs * t[0] - sn * t[1], uy = sn * t[0] + cs * t[1];
@@ -201,12 +201,13 @@ PlanResult Planner::plan(SearchOrder order) const {
     // Rotation center (-vy/w, vx/w) in the world; where the COF is when theta = goal.
     const double bx = -t[1] / t[2], by = t[0] / t[2];
     const double cx = q.x + cs * bx - sn * by, cy = q.y + sn * bx + cs * by;
-    const double d = wrap_angle(sc.goal.theta - q.theta);
+    // cos and sin of (goal theta - theta).
+    const double cd = cg * cs + sg * sn, sd = sg * cs - cg * sn;
     const double rx = q.x - cx, ry = q.y - cy, r = std::hypot(rx, ry);
-    const double px = cx + std::cos(d) * rx - std::sin(d) * ry, py = cy + std::sin(d) * rx + std::cos(d) * ry;
+    const double px = cx + cd * rx - sd * ry, py = cy + sd * rx + cd * ry;
     return std::hypot(px - sc.goal.x, py - sc.goal.y) <= sc.goal_position_tolerance + r * sc.goal_angle_tolerance + 1e-6;
   };
-  auto h = [&](const Pose& q, const PlanControl& c) -> long {
+  auto h = [&](const Pose& q, double cs, double sn, const PlanControl& c) -> long {
     if (!astar) return 0;
     long out = 0;
     const double dp = std::hypot(q.x - sc.goal.x, q.y - sc.goal.y) - sc.goal_position_tolerance;
@@ -217,7 +218,7 @@ PlanResult Planner::plan(SearchOrder order) const {
       if (da > 0 && turn > 0) steps = std::max(steps, static_cast<long>(std::ceil(da / turn - 1e-9)));
       out += a * steps;
     }
-    if (sc.cost.b > 0 && (dp > 0 || da > 0) && !reach(q, c)) out += sc.cost.b;
+    if (sc.cost.b > 0 && (dp > 0 || da > 0) && !reach(q, cs, sn, c)) out += sc.cost.b;
     return out;
   };
 
@@ -239,6 +240,7 @@ PlanResult Planner::plan(SearchOrder order) const {
       return finish(PlanStatus::kNoPath, res.reason);
     }
     ++res.expanded;
+    const double pc = std::cos(n.q.theta), ps = std::sin(n.q.theta);
     for (std::size_t k = 0; k < flat.size(); ++k) {
       const Flat& f = flat[k];
       long g = n.g + a;
@@ -248,12 +250,13 @@ PlanResult Planner::plan(SearchOrder order) const {
         g += *sc.cost.c;
       }
       if (g > sc.search.max_cost) continue;
-      const Pose q = apply(n.q, f.d);
+      const Pose q{n.q.x + pc * f.d.dx - ps * f.d.dy, n.q.y + ps * f.d.dx + pc * f.d.dy, n.q.theta + f.d.dtheta};
       const std::int64_t cell = cell_of(q, f.slot);
       if (g >= best.get(cell)) continue;  // reached with the same or lower cost
-      const long prio = g + h(q, *f.control);
+      const double qc = std::cos(q.theta), qs = std::sin(q.theta);
+      const long prio = g + h(q, qc, qs, *f.control);
       if (prio > sc.search.max_cost) continue;
-      if (!collider_->step_free(n.q, q, f.control->twist, s)) continue;
+      if (!collider_->step_free(n.q, q, qc, qs, f.control->twist, s)) continue;
       best.set(cell, static_cast<std::int32_t>(g));
       nodes.push_back({q, g, id, static_cast<int>(k), f.slot, cell});
       open.push(prio, static_cast<int>(nodes.size() - 1));
