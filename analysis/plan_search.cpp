@@ -4,6 +4,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <stdexcept>
 
 namespace pushcert {
@@ -51,7 +52,10 @@ struct Flat {
   int slot;  // index into Planner::controls()
   const PlanControl* control;
   StepDisplacement d;
+  double cos_turn, sin_turn;  // of d.dtheta
 };
+
+double norm(double x, double y) { return std::sqrt(x * x + y * y); }
 
 struct Node {
   Pose q;
@@ -105,10 +109,10 @@ class CellCosts {
   std::size_t size_ = 0;
 };
 
-// The bucket queue of Section 4.2.2: one list per integral priority (grown on demand).
+// The bucket queue of Section 4.2.2: one FIFO list per integral priority (grown on demand).
 class BucketQueue {
  public:
-  explicit BucketQueue(bool fifo) : fifo_(fifo) {}
+  BucketQueue() = default;
   void push(long priority, int node) {
     if (priority >= static_cast<long>(buckets_.size())) buckets_.resize(static_cast<std::size_t>(priority) + 64);
     buckets_[static_cast<std::size_t>(priority)].items.push_back(node);
@@ -118,12 +122,7 @@ class BucketQueue {
   int pop() {
     while (current_ < static_cast<long>(buckets_.size())) {
       Bucket& b = buckets_[static_cast<std::size_t>(current_)];
-      if (b.head < b.items.size()) {
-        if (fifo_) return b.items[b.head++];
-        const int n = b.items.back();
-        b.items.pop_back();
-        return n;
-      }
+      if (b.head < b.items.size()) return b.items[b.head++];
       ++current_;
     }
     return -1;
@@ -135,7 +134,6 @@ class BucketQueue {
     std::size_t head = 0;
   };
   std::vector<Bucket> buckets_;
-  bool fifo_;
   long current_ = 0;
 };
 
@@ -159,7 +157,9 @@ PlanResult Planner::plan(SearchOrder order) const {
   double chord = 0, turn = 0;
   for (std::size_t k = 0; k < controls_.size(); ++k)
     for (const PlanControl& c : controls_[k].controls) {
-      Flat f{static_cast<int>(k), &c, step_displacement(c.twist, s)};
+      Flat f{static_cast<int>(k), &c, step_displacement(c.twist, s), 0, 0};
+      f.cos_turn = std::cos(f.d.dtheta);
+      f.sin_turn = std::sin(f.d.dtheta);
       chord = std::max(chord, std::hypot(f.d.dx, f.d.dy));
       turn = std::max(turn, std::abs(f.d.dtheta));
       flat.push_back(f);
@@ -196,21 +196,21 @@ PlanResult Planner::plan(SearchOrder order) const {
       const double ux = cs * t[0] - sn * t[1], uy = sn * t[0] + cs * t[1];
       const double gx0 = sc.goal.x - q.x, gy0 = sc.goal.y - q.y;
       const double along = std::max(0.0, (gx0 * ux + gy0 * uy) / (ux * ux + uy * uy));
-      return std::hypot(gx0 - along * ux, gy0 - along * uy) <= sc.goal_position_tolerance + 1e-6;
+      return norm(gx0 - along * ux, gy0 - along * uy) <= sc.goal_position_tolerance + 1e-6;
     }
     // Rotation center (-vy/w, vx/w) in the world; where the COF is when theta = goal.
     const double bx = -t[1] / t[2], by = t[0] / t[2];
     const double cx = q.x + cs * bx - sn * by, cy = q.y + sn * bx + cs * by;
     // cos and sin of (goal theta - theta).
     const double cd = cg * cs + sg * sn, sd = sg * cs - cg * sn;
-    const double rx = q.x - cx, ry = q.y - cy, r = std::hypot(rx, ry);
+    const double rx = q.x - cx, ry = q.y - cy, r = norm(rx, ry);
     const double px = cx + cd * rx - sd * ry, py = cy + sd * rx + cd * ry;
-    return std::hypot(px - sc.goal.x, py - sc.goal.y) <= sc.goal_position_tolerance + r * sc.goal_angle_tolerance + 1e-6;
+    return norm(px - sc.goal.x, py - sc.goal.y) <= sc.goal_position_tolerance + r * sc.goal_angle_tolerance + 1e-6;
   };
   auto h = [&](const Pose& q, double cs, double sn, const PlanControl& c) -> long {
     if (!astar) return 0;
     long out = 0;
-    const double dp = std::hypot(q.x - sc.goal.x, q.y - sc.goal.y) - sc.goal_position_tolerance;
+    const double dp = norm(q.x - sc.goal.x, q.y - sc.goal.y) - sc.goal_position_tolerance;
     const double da = std::abs(wrap_angle(q.theta - sc.goal.theta)) - sc.goal_angle_tolerance;
     if (a > 0) {
       long steps = 0;
@@ -222,9 +222,9 @@ PlanResult Planner::plan(SearchOrder order) const {
     return out;
   };
 
-  std::vector<Node> nodes;
+  std::deque<Node> nodes;  // chunked: growing never copies
   nodes.push_back({sc.start, 0, -1, -1, -1, -1});
-  BucketQueue open(!astar);
+  BucketQueue open;
   open.push(0, 0);
   int goal_node = -1;
   for (int id; (id = open.pop()) >= 0;) {
@@ -253,7 +253,7 @@ PlanResult Planner::plan(SearchOrder order) const {
       const Pose q{n.q.x + pc * f.d.dx - ps * f.d.dy, n.q.y + ps * f.d.dx + pc * f.d.dy, n.q.theta + f.d.dtheta};
       const std::int64_t cell = cell_of(q, f.slot);
       if (g >= best.get(cell)) continue;  // reached with the same or lower cost
-      const double qc = std::cos(q.theta), qs = std::sin(q.theta);
+      const double qc = pc * f.cos_turn - ps * f.sin_turn, qs = ps * f.cos_turn + pc * f.sin_turn;
       const long prio = g + h(q, qc, qs, *f.control);
       if (prio > sc.search.max_cost) continue;
       if (!collider_->step_free(n.q, q, qc, qs, f.control->twist, s)) continue;

@@ -4,7 +4,8 @@
 // bucket queue (4.2.2), pruning on a configuration grid per contact (4.2.3), a goal
 // neighbourhood and a limit on the configurations explored (4.2.4). Two orders:
 // the paper's (Dijkstra on the cost, first-in first-out within a cost) and A* with an
-// admissible and consistent heuristic on the pushing-step term of the cost.
+// admissible and consistent heuristic (pushing steps still needed, and whether a
+// control change is still needed), also first-in first-out within a value.
 
 #include <cstddef>
 #include <memory>
@@ -45,7 +46,7 @@ const char* to_string(PlanStatus s);
 /// Which order the search expands configurations in.
 enum class SearchOrder {
   kPaper,  ///< Section 4.1: lowest cost first, FIFO within a cost
-  kAStar,  ///< lowest cost + heuristic first, LIFO within a value
+  kAStar,  ///< lowest cost + heuristic first, FIFO within a value
 };
 
 /// The outcome of a search, as a value.

@@ -253,23 +253,30 @@ BOOST_AUTO_TEST_CASE(exact_mode_never_touches_obstacles_seeded) {
 }
 
 BOOST_AUTO_TEST_CASE(astar_matches_the_paper_search_on_contact_changes) {
-  // Section 4.3: with the cost the number of contact changes, the paper's search finds
-  // the minimum; A* finds the same cost with no more expansions.
-  // (On fig18 the paper's FIFO order loses the path to its grid pruning at a = b = 0,
-  // while A* finds cost 1; see docs/planning.md.)
-  for (const std::string name : {"fig17"}) {
-    Scene sc = scene_file(name);
-    sc.cost = PlanCost{0, 0, 1};
-    Planner p(std::move(sc));
+  // Section 4.3: with contact changes dominating the cost (a = 0, b = 1, c = 10, the
+  // costs of Figs. 17 and 18) the paper's search finds the fewest contact changes; A*
+  // finds the same cost with fewer expansions. With the cost the number of contact
+  // changes alone (a = b = 0, c = 1) the heuristic is 0 and A* is the paper's search.
+  for (const std::string name : {"fig17", "fig18"}) {
+    Planner p(scene_file(name));
     const PlanResult paper = p.plan(SearchOrder::kPaper);
     const PlanResult astar = p.plan(SearchOrder::kAStar);
     BOOST_TEST_REQUIRE(to_string(paper.status) == "found");
     BOOST_TEST_REQUIRE(to_string(astar.status) == "found");
     BOOST_TEST(paper.plan.cost == astar.plan.cost, name);
-    BOOST_TEST(astar.expanded <= paper.expanded, name);
+    BOOST_TEST(astar.expanded < paper.expanded, name);
     BOOST_TEST(verify_plan(p, paper.plan).ok);
     BOOST_TEST(verify_plan(p, astar.plan).ok);
   }
+  Scene sc = scene_file("fig17");
+  sc.cost = PlanCost{0, 0, 1};
+  Planner p(std::move(sc));
+  const PlanResult paper = p.plan(SearchOrder::kPaper);
+  const PlanResult astar = p.plan(SearchOrder::kAStar);
+  BOOST_TEST_REQUIRE(to_string(paper.status) == "found");
+  BOOST_TEST(paper.plan.cost == 1);  // one change of edge at this resolution
+  BOOST_TEST(astar.plan.cost == paper.plan.cost);
+  BOOST_TEST(astar.expanded == paper.expanded);
 }
 
 BOOST_AUTO_TEST_CASE(the_five_scenes_plan_and_verify) {
@@ -282,7 +289,9 @@ BOOST_AUTO_TEST_CASE(the_five_scenes_plan_and_verify) {
       BOOST_TEST(v.ok, name);
       BOOST_TEST(v.recomputed_cost == r.plan.cost);
     }
-    BOOST_TEST(p.plan(SearchOrder::kAStar).expanded <= p.plan(SearchOrder::kPaper).expanded, name);
+    const PlanResult paper = p.plan(SearchOrder::kPaper), astar = p.plan(SearchOrder::kAStar);
+    BOOST_TEST(astar.plan.cost == paper.plan.cost, name);
+    BOOST_TEST(astar.expanded < paper.expanded, name);
   }
 }
 
