@@ -8,7 +8,8 @@ add_library(pushcert_analysis
   robustness.cpp
   point_contact.cpp)
 # The push planner of Section 4 (plan_*.h).
-target_sources(pushcert_analysis PRIVATE plan_motion.cpp plan_collision.cpp plan_search.cpp plan_verify.cpp)
+target_sources(pushcert_analysis PRIVATE plan_motion.cpp plan_collision.cpp plan_search.cpp plan_verify.cpp
+  plan_refine.cpp)
 target_include_directories(pushcert_analysis PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pushcert>)
 target_link_libraries(pushcert_analysis PUBLIC pushcert_geometry Eigen3::Eigen

@@ -20,7 +20,7 @@ const char* kUsage =
     "                                              a push sequence between two poses (Prop. 2)\n"
     "  batch DIR -o OUT                            certificates and reports for a part library\n"
     "  design CASE.json [--bits K] [--json]        minimal contact sets ranked by friction margin\n"
-    "  plan SCENE.json [--json] [--svg OUT.svg] [--search astar|paper]\n"
+    "  plan SCENE.json [--json] [--svg OUT.svg] [--search astar|paper] [--exact-goal]\n"
     "                                              a verified stable pushing path among obstacles\n"
     "\n"
     "See docs/cli.md. Exit codes: 0 success, 1 internal or output failure, 2 bad input.\n";

@@ -2,6 +2,7 @@
 #include <memory>
 #include <optional>
 
+#include "analysis/plan_refine.h"
 #include "analysis/plan_search.h"
 #include "analysis/plan_verify.h"
 #include "app/commands.h"
@@ -16,20 +17,21 @@ namespace pushcert::cli {
 namespace {
 
 const char* kPlanUsage =
-    "usage: pushcert plan SCENE.json [--json] [--svg OUT.svg] [--search astar|paper]\n"
+    "usage: pushcert plan SCENE.json [--json] [--svg OUT.svg] [--search astar|paper] [--exact-goal]\n"
     "\n"
     "Plans a stable pushing path among obstacles (Section 4) for the scene (docs/scenes.md)\n"
     "and verifies it before printing: Stable membership of every push (exact), continuity\n"
     "to the goal neighbourhood, collision-freedom (dense samples and a sound swept check)\n"
     "and the cost. --search paper is the paper's best-first search; astar (the default)\n"
-    "adds an admissible heuristic. Exit 0 when the search ran (found or no_path), 2 for a\n"
+    "adds an admissible heuristic. --exact-goal backs up along the plan to a pose from\n"
+    "which one stable push reaches the goal itself (Section 4.5). Exit 0 when the search ran (found or no_path), 2 for a\n"
     "bad scene or an invalid start or goal, 1 if the verifier rejects the plan.\n";
 
 }  // namespace
 
 int run_plan(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   std::string scene_file, svg_file;
-  bool json = false;
+  bool json = false, exact_goal = false;
   SearchOrder order = SearchOrder::kAStar;
   for (std::size_t i = 0; i < args.size(); ++i) {
     std::string a = args[i], value;
@@ -50,6 +52,8 @@ int run_plan(const std::vector<std::string>& args, std::ostream& out, std::ostre
     }
     if (a == "--json") {
       json = true;
+    } else if (a == "--exact-goal") {
+      exact_goal = true;
     } else if (a == "--svg") {
       if (value.empty()) {
         err << "pushcert plan: --svg needs a file name\n";
@@ -89,9 +93,12 @@ int run_plan(const std::vector<std::string>& args, std::ostream& out, std::ostre
     err << "pushcert: error: " << scene_file << ": pusher: " << e.what() << "\n";
     return kExitBadInput;
   }
-  const PlanResult result = planner->plan(order);
+  PlanResult result = planner->plan(order);
+  std::optional<GoalRefinement> refinement;
+  if (exact_goal && result.status == PlanStatus::kFound) refinement = refine_to_goal(*planner, result.plan);
   std::optional<PlanVerdict> verdict;
-  if (result.status == PlanStatus::kFound) verdict = verify_plan(*planner, result.plan);
+  if (result.status == PlanStatus::kFound)
+    verdict = verify_plan(*planner, refinement && refinement->refined ? refinement->plan : result.plan);
   if (verdict && !verdict->ok) {
     err << "pushcert plan: internal error: the verifier rejects the plan:\n";
     for (const std::string& p : verdict->problems) err << "  " << p << "\n";
@@ -99,17 +106,20 @@ int run_plan(const std::vector<std::string>& args, std::ostream& out, std::ostre
   }
   if (!svg_file.empty()) {
     try {
-      write_file_atomically(svg_file, plan_svg(*planner, result));
+      PlanResult drawn = result;
+      if (refinement && refinement->refined) drawn.plan = refinement->plan;
+      write_file_atomically(svg_file, plan_svg(*planner, drawn));
     } catch (const std::exception& e) {
       err << "pushcert plan: " << e.what() << "\n";
       return kExitFailure;
     }
   }
   const PlanVerdict* v = verdict ? &*verdict : nullptr;
+  const GoalRefinement* g = refinement ? &*refinement : nullptr;
   if (json)
-    out << format_json(plan_json(*planner, result, order, v)) << "\n";
+    out << format_json(plan_json(*planner, result, order, v, g)) << "\n";
   else
-    out << plan_summary(*planner, result, order, v);
+    out << plan_summary(*planner, result, order, v, g);
   if (result.status == PlanStatus::kInvalidStart || result.status == PlanStatus::kInvalidGoal) {
     err << "pushcert plan: " << scene_file << ": " << (result.status == PlanStatus::kInvalidStart ? "start" : "goal")
         << ": " << result.reason << "\n";

@@ -21,18 +21,32 @@ const char* order_name(SearchOrder o) { return o == SearchOrder::kPaper ? "paper
 
 }  // namespace
 
-nlohmann::ordered_json plan_json(const Planner& planner, const PlanResult& r, SearchOrder order, const PlanVerdict* verdict) {
+nlohmann::ordered_json plan_json(const Planner& planner, const PlanResult& r, SearchOrder order, const PlanVerdict* verdict,
+                                 const GoalRefinement* refinement) {
   const Scene& sc = planner.scene();
   nlohmann::ordered_json doc;
   doc["scene"] = sc.name;
   doc["status"] = to_string(r.status);
   doc["search"] = order_name(order);
-  if (r.status == PlanStatus::kFound) doc["cost"] = r.plan.cost;
+  const Plan& plan = refinement && refinement->refined ? refinement->plan : r.plan;
+  if (r.status == PlanStatus::kFound) doc["cost"] = plan.cost;
   doc["expanded"] = r.expanded;
   doc["generated"] = r.generated;
   doc["time_ms"] = std::round(r.time_ms * 1000) / 1000;
   if (r.status != PlanStatus::kFound) doc["reason"] = r.reason;
   if (verdict) doc["verified"] = verdict->ok;
+  if (refinement) {
+    nlohmann::ordered_json e;
+    e["refined"] = refinement->refined;
+    if (refinement->refined) {
+      e["backed_up_steps"] = refinement->backed_up_steps;
+      e["landing_error"] = refinement->landing_error;
+      e["search_cost"] = r.plan.cost;
+    } else {
+      e["reason"] = refinement->reason;
+    }
+    doc["exact_goal"] = e;
+  }
   doc["controls"] = nlohmann::ordered_json::array();
   for (const ContactControls& cc : planner.controls())
     for (const PlanControl& c : cc.controls)
@@ -40,7 +54,7 @@ nlohmann::ordered_json plan_json(const Planner& planner, const PlanResult& r, Se
                                  {"direction", exact_json(c.direction)},
                                  {"role", c.role}});
   doc["segments"] = nlohmann::ordered_json::array();
-  for (const PlanSegment& s : r.plan.segments)
+  for (const PlanSegment& s : plan.segments)
     doc["segments"].push_back({{"contact", sc.slider_case.contacts[s.contact].id},
                                {"twist", nlohmann::ordered_json::array({s.twist[0], s.twist[1], s.twist[2]})},
                                {"direction", exact_json(s.direction)},
@@ -51,15 +65,25 @@ nlohmann::ordered_json plan_json(const Planner& planner, const PlanResult& r, Se
   return doc;
 }
 
-std::string plan_summary(const Planner& planner, const PlanResult& r, SearchOrder order, const PlanVerdict* verdict) {
+std::string plan_summary(const Planner& planner, const PlanResult& r, SearchOrder order, const PlanVerdict* verdict,
+                         const GoalRefinement* refinement) {
+  const Plan& plan = refinement && refinement->refined ? refinement->plan : r.plan;
   const Scene& sc = planner.scene();
   std::ostringstream out;
   out << "scene " << sc.name << " (" << to_string(sc.pusher.kind) << " pusher, " << to_string(sc.collision)
       << " collisions, " << order_name(order) << " search): " << to_string(r.status);
-  if (r.status == PlanStatus::kFound) out << ", cost " << r.plan.cost << ", " << r.plan.segments.size() << " pushes";
+  if (r.status == PlanStatus::kFound) out << ", cost " << plan.cost << ", " << plan.segments.size() << " pushes";
   out << "\n  expanded " << r.expanded << ", generated " << r.generated << ", " << r.time_ms << " ms\n";
   if (r.status != PlanStatus::kFound) out << "  " << r.reason << "\n";
-  for (const PlanSegment& s : r.plan.segments) {
+  if (refinement) {
+    if (refinement->refined)
+      out << "  exact goal (Section 4.5): the last " << refinement->backed_up_steps
+          << " steps replaced by one stable push landing within " << refinement->landing_error
+          << " of the goal (search cost " << r.plan.cost << ")\n";
+    else
+      out << "  exact goal (Section 4.5): not reached: " << refinement->reason << "\n";
+  }
+  for (const PlanSegment& s : plan.segments) {
     out << "  push " << sc.slider_case.contacts[s.contact].id << " along (" << to_string(s.direction.x) << ", "
         << to_string(s.direction.y) << ", " << to_string(s.direction.z) << ") for " << s.length << " (" << s.steps
         << " step" << (s.steps == 1 ? "" : "s") << ") -> (" << s.end.x << ", " << s.end.y << ", "

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/plan_refine.h"
 #include "analysis/plan_search.h"
 #include "analysis/plan_verify.h"
 
@@ -16,12 +17,14 @@ namespace pushcert {
 ///  "length", "steps", "start", "end"}]}. Poses are [x, y, theta_deg] with theta in
 /// (-180, 180]; "direction" is the exact primitive direction whose normalisation is
 /// "twist" (the verifier checks its Stable membership exactly).
+/// With a goal refinement (Section 4.5), "exact_goal": {"refined", "backed_up_steps",
+/// "landing_error"} or {"refined": false, "reason"}; the segments are then the refined plan's.
 nlohmann::ordered_json plan_json(const Planner& planner, const PlanResult& result, SearchOrder order,
-                                 const PlanVerdict* verdict);
+                                 const PlanVerdict* verdict, const GoalRefinement* refinement = nullptr);
 
 /// A few lines for people: the outcome, statistics, and one line per segment.
 std::string plan_summary(const Planner& planner, const PlanResult& result, SearchOrder order,
-                         const PlanVerdict* verdict);
+                         const PlanVerdict* verdict, const GoalRefinement* refinement = nullptr);
 
 /// Theta in degrees, wrapped to (-180, 180].
 double pose_degrees(double theta);

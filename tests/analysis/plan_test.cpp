@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/plan_refine.h"
 #include "analysis/plan_search.h"
 #include "analysis/plan_verify.h"
 #include "reports/scene_reader.h"
@@ -310,4 +311,31 @@ BOOST_AUTO_TEST_CASE(cost_function) {
   BOOST_TEST(plan_cost(PlanCost{1, 5, 10}, {s1, s2, s3}) == 6 + 5 + 5 + 10);
   BOOST_TEST(plan_cost(PlanCost{0, 1, std::nullopt}, {s1, s2}) == 1);
   BOOST_TEST(plan_cost(PlanCost{1, 1, std::nullopt}, {s2, s3}) == -1);
+}
+
+BOOST_AUTO_TEST_CASE(goal_refinement_reaches_the_goal_itself) {
+  // Section 4.5: back up along the plan to a pose from which one stable push reaches
+  // the goal exactly; possible for pushers whose usable set has interior (omni, arm),
+  // not for the car (a planar set of directions).
+  for (const std::string name : {"fig13", "fig16", "fig17", "fig18"}) {
+    Planner p(scene_file(name));
+    const PlanResult r = p.plan(SearchOrder::kAStar);
+    BOOST_TEST_REQUIRE(to_string(r.status) == "found");
+    const GoalRefinement g = refine_to_goal(p, r.plan);
+    BOOST_TEST_REQUIRE(g.refined, name);
+    BOOST_TEST(g.landing_error < 1e-9, name);
+    const PlanSegment& last = g.plan.segments.back();
+    BOOST_TEST(std::hypot(last.end.x - p.scene().goal.x, last.end.y - p.scene().goal.y) < 1e-9);
+    BOOST_TEST(p.stable()[last.contact].region->cone.contains(last.direction));
+    const PlanVerdict v = verify_plan(p, g.plan);
+    BOOST_TEST(v.ok, name);
+    for (const std::string& s : v.problems) BOOST_TEST_MESSAGE(s);
+  }
+  Planner car(scene_file("fig15"));
+  const PlanResult r = car.plan(SearchOrder::kAStar);
+  BOOST_TEST_REQUIRE(to_string(r.status) == "found");
+  const GoalRefinement g = refine_to_goal(car, r.plan);
+  BOOST_TEST(!g.refined);
+  BOOST_TEST(!g.reason.empty());
+  BOOST_TEST(g.plan.cost == r.plan.cost);
 }

@@ -2,6 +2,7 @@
 #define BOOST_TEST_MODULE plan_cli
 #include <boost/test/unit_test.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -89,4 +90,20 @@ BOOST_AUTO_TEST_CASE(invalid_start_is_bad_input_with_a_value) {
   const Run r = run(kBin, "plan " + f.string() + " --json", dir);
   BOOST_TEST(r.code == 2, r.err);
   BOOST_TEST(nlohmann::json::parse(r.out)["status"] == "invalid_start");
+}
+
+BOOST_AUTO_TEST_CASE(exact_goal_flag) {
+  const auto dir = scratch("plan_cli");
+  const Run r = run(kBin, "plan " + kScenes + "fig17.json --json --exact-goal", dir);
+  BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  const nlohmann::json doc = nlohmann::json::parse(r.out);
+  BOOST_TEST(doc["verified"] == true);
+  BOOST_TEST(doc["exact_goal"]["refined"] == true);
+  BOOST_TEST(doc["exact_goal"]["landing_error"].get<double>() < 1e-9);
+  const auto& end = doc["segments"].back()["end"];
+  BOOST_TEST(std::abs(end[0].get<double>() - 34) < 1e-9);
+  BOOST_TEST(std::abs(end[1].get<double>() - 19) < 1e-9);
+  const Run car = run(kBin, "plan " + kScenes + "fig15.json --json --exact-goal", dir);
+  BOOST_TEST_REQUIRE(car.code == 0, car.err);
+  BOOST_TEST(nlohmann::json::parse(car.out)["exact_goal"]["refined"] == false);
 }
