@@ -339,3 +339,30 @@ BOOST_AUTO_TEST_CASE(goal_refinement_reaches_the_goal_itself) {
   BOOST_TEST(!g.reason.empty());
   BOOST_TEST(g.plan.cost == r.plan.cost);
 }
+
+BOOST_AUTO_TEST_CASE(pusher_outline_moves_with_the_slider) {
+  // An omni robot's outline below the bottom edge (case frame): at the start it overlaps
+  // a small obstacle that the slider alone clears, so the start is invalid with it and
+  // valid without it; without obstacles the plan with the outline verifies (the
+  // verifier checks the outline too).
+  json j = base_scene();
+  j["goal"] = {10 + std::sqrt(5.0), 5 + 2 * std::sqrt(5.0), 0};
+  const double cx = 85.0 / 33, cy = 140.0 / 99;  // the COF in the case frame
+  // World = case - COF + start: the outline spans world x 8..11, y 2..3.5 at the start.
+  j["obstacles"] = {{{9, 2.2}, {9.6, 2.2}, {9.6, 2.8}, {9, 2.8}}};
+  BOOST_TEST(to_string(Planner(scene_of(j)).plan(SearchOrder::kAStar).status) == "found");
+  j["pusher"]["polygon"] = {{cx - 2, cy - 3}, {cx + 1, cy - 3}, {cx + 1, cy - 1.5}, {cx - 2, cy - 1.5}};
+  BOOST_TEST(to_string(Planner(scene_of(j)).plan(SearchOrder::kAStar).status) == "invalid_start");
+  j["obstacles"] = json::array();
+  Planner p(scene_of(j));
+  BOOST_TEST(p.shape().pusher.size() == 4u);
+  const PlanResult r = p.plan(SearchOrder::kAStar);
+  BOOST_TEST_REQUIRE(to_string(r.status) == "found");
+  BOOST_TEST(verify_plan(p, r.plan).ok);
+  // The outline is part of PS: it moves the fastest point, so the unit twists differ
+  // from those of the slider alone.
+  json bare = j;
+  bare["pusher"].erase("polygon");
+  Planner q(scene_of(bare));
+  BOOST_TEST(p.shape().hull_x.size() == q.shape().hull_x.size() + 4);
+}
