@@ -54,7 +54,7 @@ GoalRefinement refine_to_goal(const Planner& planner, const Plan& plan, long max
       if (k > 0) {
         PlanSegment cut = seg;
         cut.steps = k;
-        cut.length = static_cast<double>(k) * step;
+        cut.length = static_cast<double>(k) * seg.step;
         cut.end = q;
         prefix.push_back(cut);
       }
@@ -71,6 +71,7 @@ GoalRefinement refine_to_goal(const Planner& planner, const Plan& plan, long max
                                            : std::hypot(t[0], t[1]) / std::hypot(last.twist[0], last.twist[1]);
           if (!(last.length > 0)) continue;
           last.steps = static_cast<long>(std::ceil(last.length / step - 1e-9));
+          last.step = step;
           last.start = q;
           last.end = advance(q, last.twist, last.length);
           if (pose_error(last.end, sc.goal) > 1e-6) continue;

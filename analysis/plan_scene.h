@@ -68,6 +68,10 @@ struct SearchParams {
   double grid[3] = {0.25, 0.25, 2};  ///< cell size: x, y, theta (degrees)
   long max_configurations = 2000000; ///< expansions before giving up
   long max_cost = 100000;            ///< MAXCOST
+  /// Section 4.5: from configurations whose COF is within `near_goal_radius` of the
+  /// goal position, steps and grid cells are divided by `near_goal_divisor` (1: off).
+  double near_goal_radius = 0;
+  int near_goal_divisor = 1;
 };
 
 /// A validated scene. Workspace and obstacles are exact (world frame); poses are

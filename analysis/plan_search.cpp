@@ -48,12 +48,23 @@ Planner::Planner(Scene scene) : scene_(std::move(scene)) {
 
 namespace {
 
-struct Flat {
-  int slot;  // index into Planner::controls()
-  const PlanControl* control;
+struct Move {
   StepDisplacement d;
   double cos_turn, sin_turn;  // of d.dtheta
 };
+
+struct Flat {
+  int slot;  // index into Planner::controls()
+  const PlanControl* control;
+  Move move[2];  // one step of the scene's size, one fine step (near the goal)
+};
+
+Move move_of(const double t[3], double s) {
+  Move m{step_displacement(t, s), 0, 0};
+  m.cos_turn = std::cos(m.d.dtheta);
+  m.sin_turn = std::sin(m.d.dtheta);
+  return m;
+}
 
 double norm(double x, double y) { return std::sqrt(x * x + y * y); }
 
@@ -64,6 +75,7 @@ struct Node {
   int control;  // index into the flat controls, -1 at the start
   int slot;     // -1 at the start
   std::int64_t cell;
+  bool fine;    // reached by a fine step
 };
 
 // The lowest cost at which each grid cell was reached: open addressing with linear
@@ -152,33 +164,49 @@ PlanResult Planner::plan(SearchOrder order) const {
   if (!collider_->clear(sc.start, 0)) return finish(PlanStatus::kInvalidStart, "the slider (or pusher) at the start touches an obstacle or a wall");
   if (!collider_->clear(sc.goal, 0)) return finish(PlanStatus::kInvalidGoal, "the slider (or pusher) at the goal touches an obstacle or a wall");
 
-  const double s = sc.search.step;
+  const int div = std::max(1, sc.search.near_goal_divisor);
+  const double step_size[2] = {sc.search.step, sc.search.step / div};
   std::vector<Flat> flat;
-  double chord = 0, turn = 0;
+  double chord = 0, turn = 0;  // of the larger step: a fine step moves and turns less
   for (std::size_t k = 0; k < controls_.size(); ++k)
     for (const PlanControl& c : controls_[k].controls) {
-      Flat f{static_cast<int>(k), &c, step_displacement(c.twist, s), 0, 0};
-      f.cos_turn = std::cos(f.d.dtheta);
-      f.sin_turn = std::sin(f.d.dtheta);
-      chord = std::max(chord, std::hypot(f.d.dx, f.d.dy));
-      turn = std::max(turn, std::abs(f.d.dtheta));
+      Flat f{static_cast<int>(k), &c, {move_of(c.twist, step_size[0]), move_of(c.twist, step_size[1])}};
+      chord = std::max(chord, std::hypot(f.move[0].d.dx, f.move[0].d.dy));
+      turn = std::max(turn, std::abs(f.move[0].d.dtheta));
       flat.push_back(f);
     }
   // The grid of Section 4.2.3, one layer per contact.
-  const double gx = sc.search.grid[0], gy = sc.search.grid[1], gt = sc.search.grid[2] * M_PI / 180;
+  // Near the goal (4.5) a second grid with cells divided like the step, after the first.
   const double x0 = to_double(sc.workspace_min.x), y0 = to_double(sc.workspace_min.y);
-  const std::int64_t nx = static_cast<std::int64_t>(std::ceil((to_double(sc.workspace_max.x) - x0) / gx)) + 1;
-  const std::int64_t ny = static_cast<std::int64_t>(std::ceil((to_double(sc.workspace_max.y) - y0) / gy)) + 1;
-  const std::int64_t nt = static_cast<std::int64_t>(std::ceil(2 * M_PI / gt));
-  const std::int64_t layer = nx * ny * nt;
+  struct Grid {
+    double gx, gy, gt;
+    std::int64_t nx, ny, nt, offset;
+  } grids[2];
+  std::int64_t offset = 0;
+  for (int f = 0; f < 2; ++f) {
+    Grid& g = grids[f];
+    const double d = f == 0 ? 1 : div;
+    g.gx = sc.search.grid[0] / d;
+    g.gy = sc.search.grid[1] / d;
+    g.gt = sc.search.grid[2] * M_PI / 180 / d;
+    g.nx = static_cast<std::int64_t>(std::ceil((to_double(sc.workspace_max.x) - x0) / g.gx)) + 1;
+    g.ny = static_cast<std::int64_t>(std::ceil((to_double(sc.workspace_max.y) - y0) / g.gy)) + 1;
+    g.nt = static_cast<std::int64_t>(std::ceil(2 * M_PI / g.gt));
+    g.offset = offset;
+    offset += g.nx * g.ny * g.nt * static_cast<std::int64_t>(controls_.size());
+  }
   CellCosts best;
-  auto cell_of = [&](const Pose& q, int slot) -> std::int64_t {
-    const std::int64_t ix = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((q.x - x0) / gx)), 0, nx - 1);
-    const std::int64_t iy = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((q.y - y0) / gy)), 0, ny - 1);
+  auto cell_of = [&](const Pose& q, int slot, bool fine) -> std::int64_t {
+    const Grid& g = grids[fine ? 1 : 0];
+    const std::int64_t ix = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((q.x - x0) / g.gx)), 0, g.nx - 1);
+    const std::int64_t iy = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((q.y - y0) / g.gy)), 0, g.ny - 1);
     double th = std::fmod(q.theta, 2 * M_PI);
     if (th < 0) th += 2 * M_PI;
-    const std::int64_t it = std::min<std::int64_t>(static_cast<std::int64_t>(th / gt), nt - 1);
-    return slot * layer + (it * ny + iy) * nx + ix;
+    const std::int64_t it = std::min<std::int64_t>(static_cast<std::int64_t>(th / g.gt), g.nt - 1);
+    return g.offset + slot * g.nx * g.ny * g.nt + (it * g.ny + iy) * g.nx + ix;
+  };
+  auto near_goal = [&](const Pose& q) {
+    return div > 1 && norm(q.x - sc.goal.x, q.y - sc.goal.y) <= sc.search.near_goal_radius;
   };
   const bool astar = order == SearchOrder::kAStar;
   const long a = sc.cost.a;
@@ -223,7 +251,7 @@ PlanResult Planner::plan(SearchOrder order) const {
   };
 
   std::deque<Node> nodes;  // chunked: growing never copies
-  nodes.push_back({sc.start, 0, -1, -1, -1, -1});
+  nodes.push_back({sc.start, 0, -1, -1, -1, -1, false});
   BucketQueue open;
   open.push(0, 0);
   int goal_node = -1;
@@ -241,8 +269,11 @@ PlanResult Planner::plan(SearchOrder order) const {
     }
     ++res.expanded;
     const double pc = std::cos(n.q.theta), ps = std::sin(n.q.theta);
+    const bool fine = near_goal(n.q);
+    const double s = step_size[fine ? 1 : 0];
     for (std::size_t k = 0; k < flat.size(); ++k) {
       const Flat& f = flat[k];
+      const Move& m = f.move[fine ? 1 : 0];
       long g = n.g + a;
       if (n.control >= 0 && n.control != static_cast<int>(k)) g += sc.cost.b;
       if (n.slot >= 0 && n.slot != f.slot) {
@@ -250,15 +281,15 @@ PlanResult Planner::plan(SearchOrder order) const {
         g += *sc.cost.c;
       }
       if (g > sc.search.max_cost) continue;
-      const Pose q{n.q.x + pc * f.d.dx - ps * f.d.dy, n.q.y + ps * f.d.dx + pc * f.d.dy, n.q.theta + f.d.dtheta};
-      const std::int64_t cell = cell_of(q, f.slot);
+      const Pose q{n.q.x + pc * m.d.dx - ps * m.d.dy, n.q.y + ps * m.d.dx + pc * m.d.dy, n.q.theta + m.d.dtheta};
+      const std::int64_t cell = cell_of(q, f.slot, fine);
       if (g >= best.get(cell)) continue;  // reached with the same or lower cost
-      const double qc = pc * f.cos_turn - ps * f.sin_turn, qs = ps * f.cos_turn + pc * f.sin_turn;
+      const double qc = pc * m.cos_turn - ps * m.sin_turn, qs = ps * m.cos_turn + pc * m.sin_turn;
       const long prio = g + h(q, qc, qs, *f.control);
       if (prio > sc.search.max_cost) continue;
       if (!collider_->step_free(n.q, q, qc, qs, f.control->twist, s)) continue;
       best.set(cell, static_cast<std::int32_t>(g));
-      nodes.push_back({q, g, id, static_cast<int>(k), f.slot, cell});
+      nodes.push_back({q, g, id, static_cast<int>(k), f.slot, cell, fine});
       open.push(prio, static_cast<int>(nodes.size() - 1));
       ++res.generated;
     }
@@ -275,7 +306,8 @@ PlanResult Planner::plan(SearchOrder order) const {
     const Node& n = nodes[static_cast<std::size_t>(id)];
     const Node& p = nodes[static_cast<std::size_t>(n.parent)];
     const Flat& f = flat[static_cast<std::size_t>(n.control)];
-    if (!plan.segments.empty() && p.control == n.control) {
+    const double s = step_size[n.fine ? 1 : 0];
+    if (!plan.segments.empty() && p.control == n.control && plan.segments.back().step == s) {
       PlanSegment& last = plan.segments.back();
       ++last.steps;
       last.length = static_cast<double>(last.steps) * s;
@@ -288,6 +320,7 @@ PlanResult Planner::plan(SearchOrder order) const {
     for (int i = 0; i < 3; ++i) seg.twist[i] = f.control->twist[i];
     seg.length = s;
     seg.steps = 1;
+    seg.step = s;
     seg.start = p.q;
     seg.end = n.q;
     plan.segments.push_back(seg);

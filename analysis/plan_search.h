@@ -27,6 +27,7 @@ struct PlanSegment {
   double twist[3] = {0, 0, 0};  ///< unit twist (plan_motion.h)
   double length = 0;        ///< motion parameter: path length of the fastest point of PS
   long steps = 0;           ///< pushing steps charged: ceil(length / step)
+  double step = 0;          ///< the step size of those steps (the scene's, or its fine step near the goal)
   Pose start;
   Pose end;
 };

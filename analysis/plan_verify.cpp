@@ -50,7 +50,12 @@ PlanVerdict verify_plan(const Planner& planner, const Plan& plan) {
       fail(name + ": the length must be positive");
       continue;
     }
-    const long steps = static_cast<long>(std::ceil(seg.length / step - 1e-9));
+    const int div = std::max(1, sc.search.near_goal_divisor);
+    if (seg.step != step && seg.step != step / div) {
+      fail(name + ": its step size is neither search.step nor the fine step near the goal");
+      continue;
+    }
+    const long steps = static_cast<long>(std::ceil(seg.length / seg.step - 1e-9));
     if (steps != seg.steps) fail(name + ": charged " + std::to_string(seg.steps) + " steps, its length needs " + std::to_string(steps));
     if (pose_gap(seg.start, at) > 1e-9)
       fail(i == 0 ? name + ": does not start at the start pose" : name + ": does not start where segment " + std::to_string(i - 1) + " ends");

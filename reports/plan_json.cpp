@@ -60,6 +60,7 @@ nlohmann::ordered_json plan_json(const Planner& planner, const PlanResult& r, Se
                                {"direction", exact_json(s.direction)},
                                {"length", s.length},
                                {"steps", s.steps},
+                               {"step", s.step},
                                {"start", pose_array(s.start)},
                                {"end", pose_array(s.end)}});
   return doc;

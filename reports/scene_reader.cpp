@@ -207,7 +207,7 @@ Scene read_scene(const std::string& json_text, const std::string& base_dir) {
 
   const JsonNode& se = required(root, "search", "");
   expect(se, Type::kObject, "search");
-  only_keys(se, "search", {"step", "grid", "max_configurations", "max_cost"});
+  only_keys(se, "search", {"step", "grid", "max_configurations", "max_cost", "near_goal"});
   sc.search.step = to_double(positive(required(se, "step", "search"), "search.step"));
   const JsonNode& grid = required(se, "grid", "search");
   expect(grid, Type::kArray, "search.grid");
@@ -221,6 +221,14 @@ Scene read_scene(const std::string& json_text, const std::string& base_dir) {
                                         " > 100000000 over all contacts); use larger cells");
   sc.search.max_configurations = integer(required(se, "max_configurations", "search"), "search.max_configurations", 1, 100000000);
   sc.search.max_cost = integer(required(se, "max_cost", "search"), "search.max_cost", 1, 10000000);
+  if (const JsonNode* near = se.find("near_goal")) {
+    expect(*near, Type::kObject, "search.near_goal");
+    only_keys(*near, "search.near_goal", {"radius", "divisor"});
+    sc.search.near_goal_radius = to_double(positive(required(*near, "radius", "search.near_goal"), "search.near_goal.radius"));
+    sc.search.near_goal_divisor = static_cast<int>(integer(required(*near, "divisor", "search.near_goal"), "search.near_goal.divisor", 1, 64));
+    if (cells * std::pow(sc.search.near_goal_divisor, 3) > 1e12)
+      throw SceneError("search.near_goal.divisor", "the fine grid near the goal has too many cells; use a smaller divisor");
+  }
 
   const std::string mode = text(required(root, "collision", ""), "collision");
   if (mode == "disk")

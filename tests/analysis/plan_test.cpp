@@ -366,3 +366,36 @@ BOOST_AUTO_TEST_CASE(pusher_outline_moves_with_the_slider) {
   Planner q(scene_of(bare));
   BOOST_TEST(p.shape().hull_x.size() == q.shape().hull_x.size() + 4);
 }
+
+BOOST_AUTO_TEST_CASE(finer_steps_near_the_goal) {
+  // Section 4.5: a goal neighbourhood of 0.1 and 0.5 degrees, small against the step
+  // of 1: one edge only, the coarse search gives up after 60000 configurations; with
+  // steps and cells divided by 4 within 1.5 of the goal it finds a plan whose fine
+  // pushes all start within that radius, and the plan verifies.
+  json j = base_scene();
+  j["goal"] = {25, 12, -20};
+  j["goal_tolerance"] = {{"position", 0.1}, {"angle_deg", 0.5}};
+  j["search"] = {{"step", 1}, {"grid", {0.5, 0.5, 4}}, {"max_configurations", 60000}, {"max_cost", 100000}};
+  j["collision"] = "disk";
+  const PlanResult coarse = Planner(scene_of(j)).plan(SearchOrder::kAStar);
+  BOOST_TEST(to_string(coarse.status) == "no_path");
+  j["search"]["near_goal"] = {{"radius", 1.5}, {"divisor", 4}};
+  Planner p(scene_of(j));
+  const PlanResult r = p.plan(SearchOrder::kAStar);
+  BOOST_TEST_REQUIRE(to_string(r.status) == "found");
+  BOOST_TEST(verify_plan(p, r.plan).ok);
+  bool fine = false;
+  for (const PlanSegment& s : r.plan.segments) {
+    BOOST_TEST((s.step == 1.0 || s.step == 0.25));
+    if (s.step == 0.25) {
+      fine = true;
+      BOOST_TEST(std::hypot(s.start.x - 25, s.start.y - 12) <= 1.5 + 1e-9);
+    }
+  }
+  BOOST_TEST(fine);
+  // A fine segment claimed with the coarse step size is rejected.
+  Plan bad = r.plan;
+  for (PlanSegment& s : bad.segments)
+    if (s.step == 0.25) s.step = 0.5;
+  BOOST_TEST(has_problem(verify_plan(p, bad), "step size"));
+}

@@ -110,6 +110,9 @@ BOOST_AUTO_TEST_CASE(bad_fields_are_named) {
   expect_error([](json& j) { j["search"]["max_configurations"] = 0; }, "search.max_configurations", "must lie in");
   expect_error([](json& j) { j["collision"] = "fuzzy"; }, "collision", "\"exact\" or \"disk\"");
   expect_error([](json& j) { j["name"] = ""; }, "name", "empty");
+  expect_error([](json& j) { j["search"]["near_goal"] = {{"radius", 1}}; }, "search.near_goal.divisor", "missing");
+  expect_error([](json& j) { j["search"]["near_goal"] = {{"radius", 0}, {"divisor", 2}}; }, "search.near_goal.radius", "positive");
+  expect_error([](json& j) { j["search"]["near_goal"] = {{"radius", 1}, {"divisor", 100}}; }, "search.near_goal.divisor", "must lie in");
 }
 
 BOOST_AUTO_TEST_CASE(malformed_json_and_missing_files) {
