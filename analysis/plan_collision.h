@@ -18,7 +18,9 @@
 
 namespace pushcert {
 
-/// Bound on the floating-point error of a vertex position at a computed pose.
+/// Bound on the floating-point error of a vertex position at a computed pose: the
+/// positions are a few double operations on coordinates of magnitude at most 10^4 (the
+/// scene reader enforces it), so their error is below 10^-11.
 inline constexpr double kPoseSlack = 1e-9;
 
 /// Collision checks against one scene's walls and obstacles.

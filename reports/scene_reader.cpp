@@ -126,10 +126,21 @@ Scene read_scene(const std::string& json_text, const std::string& base_dir) {
   sc.workspace_max = point(required(ws, "max", "workspace"), "workspace.max");
   if (!(sc.workspace_min.x < sc.workspace_max.x) || !(sc.workspace_min.y < sc.workspace_max.y))
     throw SceneError("workspace", "min must be below max in both coordinates");
+  // Keeps the floating-point error of vertex positions far below kPoseSlack (1e-9).
+  for (const Rational& v : {sc.workspace_min.x, sc.workspace_min.y, sc.workspace_max.x, sc.workspace_max.y})
+    if (v < Rational(-10000) || v > Rational(10000))
+      throw SceneError("workspace", "coordinates must lie within [-10000, 10000]");
 
   if (const JsonNode* obs = root.find("obstacles")) {
     expect(*obs, Type::kArray, "obstacles");
-    for (std::size_t i = 0; i < obs->items.size(); ++i) sc.obstacles.push_back(polygon(obs->items[i], index("obstacles", i)));
+    for (std::size_t i = 0; i < obs->items.size(); ++i) {
+      sc.obstacles.push_back(polygon(obs->items[i], index("obstacles", i)));
+      for (std::size_t k = 0; k < sc.obstacles.back().size(); ++k) {
+        const Vec2& v = sc.obstacles.back()[k];
+        if (v.x < Rational(-10000) || v.x > Rational(10000) || v.y < Rational(-10000) || v.y > Rational(10000))
+          throw SceneError(index(index("obstacles", i), k), "coordinates must lie within [-10000, 10000]");
+      }
+    }
   }
   sc.start = pose(required(root, "start", ""), "start");
   sc.goal = pose(required(root, "goal", ""), "goal");

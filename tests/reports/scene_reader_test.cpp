@@ -83,7 +83,9 @@ BOOST_AUTO_TEST_CASE(bad_fields_are_named) {
   expect_error([](json& j) { j["case"] = "library/no_such_case.json"; }, "case", "cannot open");
   expect_error([](json& j) { j["workspace"]["max"] = {0, 25}; }, "workspace", "min must be below max");
   expect_error([](json& j) { j["workspace"]["min"] = {0}; }, "workspace.min", "expected a point");
+  expect_error([](json& j) { j["workspace"]["max"] = {1e6, 25}; }, "workspace", "within [-10000, 10000]");
   expect_error([](json& j) { j["obstacles"][0] = {{0, 0}, {1, 1}}; }, "obstacles[0]", "at least 3");
+  expect_error([](json& j) { j["obstacles"][0][1] = {20000, 0}; }, "obstacles[0][1]", "within [-10000, 10000]");
   expect_error([](json& j) { j["obstacles"][0] = {{0, 0}, {2, 2}, {2, 0}, {0, 2}}; }, "obstacles[0]", "self-intersecting");
   expect_error([](json& j) { j["start"] = {1, 2}; }, "start", "[x, y, theta_deg]");
   expect_error([](json& j) { j["goal"][2] = "abc"; }, "goal[2]", "");
