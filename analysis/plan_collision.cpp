@@ -10,7 +10,9 @@ namespace pushcert {
 namespace {
 
 // Margin on squared distances within which the double evaluation defers to the exact one.
-constexpr double kFilterMargin = 1e-8;
+// Coordinates are at most 10^4 in magnitude (scene reader), so differences are at most
+// 2 10^4 and the rounding error of a squared distance is below 10^-7.
+constexpr double kFilterMargin = 1e-6;
 
 double seg_point_d2(double ax, double ay, double bx, double by, double px, double py) {
   const double ux = bx - ax, uy = by - ay, l2 = ux * ux + uy * uy;
