@@ -28,4 +28,8 @@ int run_batch(const std::vector<std::string>& args, std::ostream& out, std::ostr
 /// `pushcert design CASE.json [--bits K] [--json]`.
 int run_design(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
+/// `pushcert probe CASE.json --contact ID (--direction vx,vy,w | --cor x,y --sense ccw|cw |
+/// --translation dx,dy) [--json]`: the support-distribution adversary.
+int run_probe(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
 }  // namespace pushcert::cli

@@ -20,6 +20,8 @@ const char* kUsage =
     "                                              a push sequence between two poses (Prop. 2)\n"
     "  batch DIR -o OUT                            certificates and reports for a part library\n"
     "  design CASE.json [--bits K] [--json]        minimal contact sets ranked by friction margin\n"
+    "  probe CASE.json --contact ID (--direction vx,vy,w | --cor x,y --sense ccw|cw | --translation dx,dy)\n"
+    "        [--json]                              the support-distribution adversary for one direction\n"
     "\n"
     "See docs/cli.md. Exit codes: 0 success, 1 internal or output failure, 2 bad input.\n";
 
@@ -44,6 +46,7 @@ int main(int argc, char** argv) {
     if (command == "steer") return run_steer(args, std::cout, std::cerr);
     if (command == "batch") return run_batch(args, std::cout, std::cerr);
     if (command == "design") return run_design(args, std::cout, std::cerr);
+    if (command == "probe") return run_probe(args, std::cout, std::cerr);
     std::cerr << "pushcert: unknown command '" << command << "'\n\n" << kUsage;
     return kExitBadInput;
   } catch (const std::exception& e) {

@@ -47,3 +47,5 @@ add_test(NAME install_consumer_test
 # Benchmarks: built, run by hand, never timed as tests.
 add_executable(pipeline_bench bench/pipeline_bench.cpp)
 target_link_libraries(pipeline_bench PRIVATE pushcert_reports)
+# The support-distribution adversary (issue 4).
+pushcert_test(adversary_test analysis/adversary_test.cpp pushcert_analysis)

@@ -1,0 +1,908 @@
+#include "analysis/adversary.h"
+
+#include <coin/IpIpoptApplication.hpp>
+#include <coin/IpTNLP.hpp>
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+#include "analysis/root_sign.h"
+#include "geometry/polygon.h"
+#include "geometry/velocity.h"
+
+namespace pushcert {
+
+// ---------------------------------------------------------------------------------------
+// Facets
+
+SlackFacets slack_facets(const CompositeFrictionCone& F) {
+  SlackFacets out;
+  for (const Vec3& n : F.cone.halfspaces()) {
+    const double a = to_double(n.x), b = to_double(n.y), c = to_double(n.z);
+    const double len = std::sqrt(a * a + b * b + c * c);
+    out.normals.push_back(n);
+    out.unit.push_back({a / len, b / len, c / len});
+  }
+  if (out.normals.empty()) throw std::invalid_argument("slack_facets: the composite friction cone is {0}");
+  return out;
+}
+
+double slack_of(const SlackFacets& facets, const Wrench& f) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Wrench& n : facets.unit) best = std::min(best, n[0] * f[0] + n[1] * f[1] + n[2] * f[2]);
+  return best;
+}
+
+// ---------------------------------------------------------------------------------------
+// The dedicated LP
+
+namespace {
+
+constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+constexpr int kMaxPivots = 5000;
+constexpr int kDegenerateBeforeBland = 50;
+
+// Inverse of the basis matrix M (columns (1, x_i, y_i)); false if singular.
+bool invert_basis(const double* x, const double* y, const std::array<std::size_t, 3>& b, double inv[3][3]) {
+  const double m[3][3] = {{1, 1, 1}, {x[b[0]], x[b[1]], x[b[2]]}, {y[b[0]], y[b[1]], y[b[2]]}};
+  const double c00 = m[1][1] * m[2][2] - m[1][2] * m[2][1];
+  const double c01 = m[1][2] * m[2][0] - m[1][0] * m[2][2];
+  const double c02 = m[1][0] * m[2][1] - m[1][1] * m[2][0];
+  const double det = m[0][0] * c00 + m[0][1] * c01 + m[0][2] * c02;
+  if (det == 0 || !std::isfinite(det)) return false;
+  const double id = 1 / det;
+  inv[0][0] = c00 * id;
+  inv[1][0] = c01 * id;
+  inv[2][0] = c02 * id;
+  inv[0][1] = (m[0][2] * m[2][1] - m[0][1] * m[2][2]) * id;
+  inv[1][1] = (m[0][0] * m[2][2] - m[0][2] * m[2][0]) * id;
+  inv[2][1] = (m[0][1] * m[2][0] - m[0][0] * m[2][1]) * id;
+  inv[0][2] = (m[0][1] * m[1][2] - m[0][2] * m[1][1]) * id;
+  inv[1][2] = (m[0][2] * m[1][0] - m[0][0] * m[1][2]) * id;
+  inv[2][2] = (m[0][0] * m[1][1] - m[0][1] * m[1][0]) * id;
+  return true;
+}
+
+}  // namespace
+
+OriginLp::OriginLp(std::vector<double> x, std::vector<double> y) : x_(std::move(x)), y_(std::move(y)) {
+  if (x_.size() != y_.size() || x_.size() < 3) throw std::invalid_argument("OriginLp: need at least 3 points");
+  // a = the farthest point; b = the point of largest angle from a on its left (up to
+  // pi), c = the point of largest clockwise angle from a on its right. The origin lies
+  // in the triangle abc when it is interior to the hull of the points.
+  std::size_t a = kNone;
+  double far = -1;
+  for (std::size_t i = 0; i < x_.size(); ++i) {
+    const double d = x_[i] * x_[i] + y_[i] * y_[i];
+    if (d > far) {
+      far = d;
+      a = i;
+    }
+  }
+  std::size_t b = kNone, c = kNone;
+  double best_b = -1, best_c = 1;
+  for (std::size_t i = 0; i < x_.size(); ++i) {
+    if (x_[i] == 0 && y_[i] == 0) continue;
+    const double cr = x_[a] * y_[i] - y_[a] * x_[i];
+    const double dt = x_[a] * x_[i] + y_[a] * y_[i];
+    const double ang = std::atan2(cr, dt);
+    if (ang > 0 && ang > best_b) {
+      best_b = ang;
+      b = i;
+    }
+    if (ang < 0 && ang < best_c) {
+      best_c = ang;
+      c = i;
+    }
+  }
+  if (b == kNone || c == kNone || best_b - best_c < M_PI)
+    throw std::invalid_argument("OriginLp: the origin is not interior to the points' convex hull");
+  initial_ = {a, b, c};
+  double inv[3][3];
+  if (!invert_basis(x_.data(), y_.data(), initial_, inv))
+    throw std::invalid_argument("OriginLp: degenerate starting triangle");
+}
+
+OriginLpResult OriginLp::solve(const double* c, const std::array<std::size_t, 3>& start) const {
+  const double* x = x_.data();
+  const double* y = y_.data();
+  const std::size_t n = x_.size();
+  OriginLpResult r;
+  std::array<std::size_t, 3> B = start;
+  int degenerate = 0;
+  bool bland = false;
+  double inv[3][3];
+  for (int it = 0; it <= kMaxPivots; ++it) {
+    if (!invert_basis(x, y, B, inv)) break;
+    const double m[3] = {inv[0][0], inv[1][0], inv[2][0]};
+    const double cb[3] = {c[B[0]], c[B[1]], c[B[2]]};
+    // lambda = inv^T c_B: lambda_r = sum_i inv[i][r] c_B[i]
+    const double l0 = inv[0][0] * cb[0] + inv[1][0] * cb[1] + inv[2][0] * cb[2];
+    const double l1 = inv[0][1] * cb[0] + inv[1][1] * cb[1] + inv[2][1] * cb[2];
+    const double l2 = inv[0][2] * cb[0] + inv[1][2] * cb[1] + inv[2][2] * cb[2];
+    r.value = m[0] * cb[0] + m[1] * cb[1] + m[2] * cb[2];
+    r.basis = B;
+    r.weights = {m[0], m[1], m[2]};
+    r.dual = {l0, l1, l2};
+    r.pivots = it;
+    const double tol = 1e-12 * (1 + std::abs(cb[0]) + std::abs(cb[1]) + std::abs(cb[2]));
+    std::size_t e = kNone;
+    if (!bland) {
+      double best = -tol;
+      for (std::size_t j = 0; j < n; ++j) {
+        const double rc = c[j] - l0 - l1 * x[j] - l2 * y[j];
+        if (rc < best) {
+          best = rc;
+          e = j;
+        }
+      }
+    } else {
+      for (std::size_t j = 0; j < n; ++j)
+        if (c[j] - l0 - l1 * x[j] - l2 * y[j] < -tol) {
+          e = j;
+          break;
+        }
+    }
+    if (e == kNone) {
+      r.optimal = true;
+      return r;
+    }
+    if (it == kMaxPivots) break;
+    const double d[3] = {inv[0][0] + inv[0][1] * x[e] + inv[0][2] * y[e],
+                         inv[1][0] + inv[1][1] * x[e] + inv[1][2] * y[e],
+                         inv[2][0] + inv[2][1] * x[e] + inv[2][2] * y[e]};
+    int leave = -1;
+    double ratio = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 3; ++i) {
+      if (d[i] <= 1e-14) continue;
+      const double q = std::max(m[i], 0.0) / d[i];
+      if (q < ratio - 1e-15 || (q <= ratio + 1e-15 && leave >= 0 && bland && B[i] < B[leave])) {
+        ratio = q;
+        leave = i;
+      }
+    }
+    if (leave < 0) break;  // cannot happen for a feasible basis (the d_i sum to 1)
+    if (ratio <= 1e-15 && ++degenerate > kDegenerateBeforeBland) bland = true;
+    B[leave] = e;
+  }
+  r.optimal = false;
+  return r;
+}
+
+// ---------------------------------------------------------------------------------------
+// The same LP by Ipopt (for the benchmark and the agreement test)
+
+namespace {
+
+class OriginLpNlp : public Ipopt::TNLP {
+ public:
+  OriginLpNlp(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& c)
+      : x_(x), y_(y), c_(c) {}
+  double value = std::numeric_limits<double>::quiet_NaN();
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac, Ipopt::Index& nnz_h,
+                    IndexStyleEnum& style) override {
+    n = static_cast<Ipopt::Index>(x_.size());
+    m = 3;
+    nnz_jac = 3 * n;
+    nnz_h = 0;
+    style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* xl, Ipopt::Number* xu, Ipopt::Index, Ipopt::Number* gl,
+                       Ipopt::Number* gu) override {
+    for (Ipopt::Index i = 0; i < n; ++i) {
+      xl[i] = 0;
+      xu[i] = 1e19;
+    }
+    gl[0] = gu[0] = 1;
+    gl[1] = gu[1] = 0;
+    gl[2] = gu[2] = 0;
+    return true;
+  }
+  bool get_starting_point(Ipopt::Index n, bool, Ipopt::Number* x, bool, Ipopt::Number*, Ipopt::Number*,
+                          Ipopt::Index, bool, Ipopt::Number*) override {
+    for (Ipopt::Index i = 0; i < n; ++i) x[i] = 1.0 / n;
+    return true;
+  }
+  bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number& f) override {
+    f = 0;
+    for (Ipopt::Index i = 0; i < n; ++i) f += c_[i] * x[i];
+    return true;
+  }
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number*, bool, Ipopt::Number* g) override {
+    for (Ipopt::Index i = 0; i < n; ++i) g[i] = c_[i];
+    return true;
+  }
+  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Number* g) override {
+    g[0] = g[1] = g[2] = 0;
+    for (Ipopt::Index i = 0; i < n; ++i) {
+      g[0] += x[i];
+      g[1] += x_[i] * x[i];
+      g[2] += y_[i] * x[i];
+    }
+    return true;
+  }
+  bool eval_jac_g(Ipopt::Index n, const Ipopt::Number*, bool, Ipopt::Index, Ipopt::Index, Ipopt::Index* rows,
+                  Ipopt::Index* cols, Ipopt::Number* values) override {
+    for (Ipopt::Index i = 0; i < n; ++i)
+      for (int r = 0; r < 3; ++r) {
+        const Ipopt::Index k = 3 * i + r;
+        if (values == nullptr) {
+          rows[k] = r;
+          cols[k] = i;
+        } else {
+          values[k] = r == 0 ? 1.0 : (r == 1 ? x_[i] : y_[i]);
+        }
+      }
+    return true;
+  }
+  bool eval_h(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Number, Ipopt::Index, const Ipopt::Number*, bool,
+              Ipopt::Index, Ipopt::Index*, Ipopt::Index*, Ipopt::Number*) override {
+    return true;  // linear: the Hessian has no entries
+  }
+  void finalize_solution(Ipopt::SolverReturn, Ipopt::Index, const Ipopt::Number*, const Ipopt::Number*,
+                         const Ipopt::Number*, Ipopt::Index, const Ipopt::Number*, const Ipopt::Number*,
+                         Ipopt::Number f, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    value = f;
+  }
+
+ private:
+  const std::vector<double>& x_;
+  const std::vector<double>& y_;
+  const std::vector<double>& c_;
+};
+
+Ipopt::SmartPtr<Ipopt::IpoptApplication> quiet_ipopt(double tol) {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetIntegerValue("print_level", 0);
+  app->Options()->SetStringValue("sb", "yes");
+  app->Options()->SetNumericValue("tol", tol);
+  app->Options()->SetIntegerValue("max_iter", 500);
+  if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("Ipopt failed to initialise");
+  return app;
+}
+
+}  // namespace
+
+double solve_origin_lp_with_ipopt(const std::vector<double>& x, const std::vector<double>& y,
+                                  const std::vector<double>& c) {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = quiet_ipopt(1e-12);
+  app->Options()->SetStringValue("jac_c_constant", "yes");
+  app->Options()->SetStringValue("jac_d_constant", "yes");
+  app->Options()->SetStringValue("hessian_constant", "yes");
+  // No relaxation of m >= 0 (Ipopt's default relaxes bounds by 1e-8, which moves the
+  // optimum by about that much).
+  app->Options()->SetNumericValue("bound_relax_factor", 0.0);
+  Ipopt::SmartPtr<OriginLpNlp> nlp = new OriginLpNlp(x, y, c);
+  app->OptimizeTNLP(nlp);
+  return nlp->value;
+}
+
+// ---------------------------------------------------------------------------------------
+// The discrete adversary
+
+DiscreteAdversary::DiscreteAdversary(SupportSample sample, SlackFacets facets)
+    : sample_(std::move(sample)), facets_(std::move(facets)), lp_(sample_.x, sample_.y) {
+  warm_.assign(facets_.unit.size(), lp_.initial_basis());
+  const std::size_t n = sample_.size();
+  c_.resize(n);
+  gx_.resize(n);
+  gy_.resize(n);
+  gm_.resize(n);
+}
+
+DiscreteAdversary::Result DiscreteAdversary::solve(double vx, double vy, double w) {
+  const std::size_t n = sample_.size();
+  const double* x = sample_.x.data();
+  const double* y = sample_.y.data();
+  for (std::size_t j = 0; j < n; ++j) {
+    const double ux = vx - w * y[j], uy = vy + w * x[j];
+    const double len = std::sqrt(ux * ux + uy * uy);
+    const double inv = len > 0 ? 1 / len : 0;  // a point at the rotation center: zero force
+    gx_[j] = ux * inv;
+    gy_[j] = uy * inv;
+    gm_[j] = x[j] * gy_[j] - y[j] * gx_[j];
+  }
+  Result out;
+  out.slack = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < facets_.unit.size(); ++k) {
+    const Wrench& u = facets_.unit[k];
+    for (std::size_t j = 0; j < n; ++j) c_[j] = u[0] * gx_[j] + u[1] * gy_[j] + u[2] * gm_[j];
+    OriginLpResult r = lp_.solve(c_.data(), warm_[k]);
+    if (!r.optimal) r = lp_.solve(c_.data(), lp_.initial_basis());
+    warm_[k] = r.basis;
+    out.pivots += r.pivots;
+    if (r.value < out.slack) {
+      out.slack = r.value;
+      out.facet = k;
+      out.lp = r;
+    }
+  }
+  return out;
+}
+
+std::vector<Vec2> DiscreteAdversary::basis_points(const OriginLpResult& lp) const {
+  return {sample_.points[lp.basis[0]], sample_.points[lp.basis[1]], sample_.points[lp.basis[2]]};
+}
+
+// ---------------------------------------------------------------------------------------
+// Exact witnesses
+
+const char* to_string(WitnessStatus s) {
+  switch (s) {
+    case WitnessStatus::kRefutes: return "refutes";
+    case WitnessStatus::kDoesNotRefute: return "does_not_refute";
+    case WitnessStatus::kNegativeWeight: return "negative_weight";
+    case WitnessStatus::kZeroWeight: return "zero_total_weight";
+    case WitnessStatus::kCofNotAtOrigin: return "cof_not_at_origin";
+    case WitnessStatus::kOutsideSupport: return "outside_support";
+    case WitnessStatus::kAtRotationCenter: return "at_rotation_center";
+    case WitnessStatus::kUndecided: return "undecided";
+  }
+  return "undecided";
+}
+
+WitnessCheck check_witness(const SupportRegion& region, const SlackFacets& facets, const Vec3& v,
+                           const std::vector<PointMass>& masses) {
+  if (is_zero(v)) throw std::invalid_argument("check_witness: zero velocity");
+  WitnessCheck out;
+  Rational total(0);
+  Vec2 moment;
+  for (std::size_t i = 0; i < masses.size(); ++i) {
+    if (sign(masses[i].weight) < 0) {
+      out.status = WitnessStatus::kNegativeWeight;
+      out.detail = "weight " + std::to_string(i) + " is negative";
+      return out;
+    }
+    total += masses[i].weight;
+    moment = moment + masses[i].weight * masses[i].at;
+  }
+  if (sign(total) <= 0) {
+    out.status = WitnessStatus::kZeroWeight;
+    out.detail = "the total weight is not positive";
+    return out;
+  }
+  if (sign(moment.x) != 0 || sign(moment.y) != 0) {
+    out.status = WitnessStatus::kCofNotAtOrigin;
+    out.detail = "the center of friction is (" + to_string(moment.x / total) + ", " + to_string(moment.y / total) +
+                 "), not the origin";
+    return out;
+  }
+  std::vector<Vec2> u;
+  std::vector<Rational> s;
+  std::vector<const PointMass*> active;
+  for (std::size_t i = 0; i < masses.size(); ++i) {
+    const PointMass& pm = masses[i];
+    if (sign(pm.weight) == 0) continue;
+    bool inside = false;
+    if (region.kind == SupportRegion::Kind::kPolygon) {
+      inside = locate_in_polygon(region.vertices, pm.at) != Location::kOutside;
+    } else {
+      inside = std::find(region.vertices.begin(), region.vertices.end(), pm.at) != region.vertices.end();
+    }
+    if (!inside) {
+      out.status = WitnessStatus::kOutsideSupport;
+      out.detail = "point " + std::to_string(i) + " (" + to_string(pm.at.x) + ", " + to_string(pm.at.y) +
+                   ") is outside the support region";
+      return out;
+    }
+    const Vec2 ui = point_velocity(v, pm.at);
+    const Rational si = squared_length(ui);
+    if (sign(si) == 0) {
+      out.status = WitnessStatus::kAtRotationCenter;
+      out.detail = "point " + std::to_string(i) + " is at the rotation center (its force is set-valued)";
+      return out;
+    }
+    u.push_back(ui);
+    s.push_back(si);
+    active.push_back(&pm);
+  }
+  bool undecided = false;
+  for (std::size_t k = 0; k < facets.normals.size(); ++k) {
+    const Vec3& n = facets.normals[k];
+    std::vector<Rational> a;
+    for (std::size_t i = 0; i < active.size(); ++i) {
+      const Vec2& p = active[i]->at;
+      a.push_back(active[i]->weight * (n.x * u[i].x + n.y * u[i].y + n.z * cross(p, u[i])));
+    }
+    const std::optional<int> sg = sign_of_root_sum(a, s);
+    if (!sg) {
+      undecided = true;
+      continue;
+    }
+    if (*sg < 0) {
+      out.status = WitnessStatus::kRefutes;
+      out.facet = k;
+      out.detail = "facet " + std::to_string(k) + " of F is violated";
+      return out;
+    }
+  }
+  out.status = undecided ? WitnessStatus::kUndecided : WitnessStatus::kDoesNotRefute;
+  out.detail = undecided ? "a facet sign was not decided within the precision cap" : "f(v) lies in F";
+  return out;
+}
+
+std::optional<std::vector<PointMass>> origin_weights(const std::vector<Vec2>& pts) {
+  std::vector<PointMass> out;
+  if (pts.size() == 1) {
+    if (sign(pts[0].x) != 0 || sign(pts[0].y) != 0) return std::nullopt;
+    out.push_back({pts[0], Rational(1)});
+    return out;
+  }
+  if (pts.size() == 2) {
+    const Vec2 &p = pts[0], &q = pts[1];
+    if (p == q || sign(cross(p, q)) != 0) return std::nullopt;
+    // m p + (1 - m) q = 0  =>  m = q / (q - p) in a coordinate where they differ
+    const Rational m = p.x != q.x ? q.x / (q.x - p.x) : q.y / (q.y - p.y);
+    if (sign(m) < 0 || m > Rational(1)) return std::nullopt;
+    const Vec2 c = m * p + (Rational(1) - m) * q;
+    if (sign(c.x) != 0 || sign(c.y) != 0) return std::nullopt;
+    if (sign(m) > 0) out.push_back({p, m});
+    if (m < Rational(1)) out.push_back({q, Rational(1) - m});
+    return out;
+  }
+  if (pts.size() == 3) {
+    const Rational d = cross(pts[1] - pts[0], pts[2] - pts[0]);
+    if (sign(d) == 0) return std::nullopt;
+    const Rational m[3] = {cross(pts[1], pts[2]) / d, cross(pts[2], pts[0]) / d, cross(pts[0], pts[1]) / d};
+    for (int i = 0; i < 3; ++i)
+      if (sign(m[i]) < 0) return std::nullopt;
+    for (int i = 0; i < 3; ++i)
+      if (sign(m[i]) > 0) out.push_back({pts[i], m[i]});
+    return out;
+  }
+  return std::nullopt;
+}
+
+// ---------------------------------------------------------------------------------------
+// Continuous search: three point masses
+
+namespace {
+
+// Hyper-dual numbers: exact first and second derivatives of a scalar function along
+// two directions (a, b), to rounding.
+struct HD {
+  double v = 0, a = 0, b = 0, ab = 0;
+};
+HD operator+(HD x, HD y) { return {x.v + y.v, x.a + y.a, x.b + y.b, x.ab + y.ab}; }
+HD operator-(HD x, HD y) { return {x.v - y.v, x.a - y.a, x.b - y.b, x.ab - y.ab}; }
+HD operator*(HD x, HD y) {
+  return {x.v * y.v, x.a * y.v + x.v * y.a, x.b * y.v + x.v * y.b, x.ab * y.v + x.a * y.b + x.b * y.a + x.v * y.ab};
+}
+HD operator*(double s, HD x) { return {s * x.v, s * x.a, s * x.b, s * x.ab}; }
+HD apply(HD x, double f, double f1, double f2) { return {f, f1 * x.a, f1 * x.b, f1 * x.ab + f2 * x.a * x.b}; }
+HD inv_sqrt(HD x) {
+  const double r = 1 / std::sqrt(x.v);
+  return apply(x, r, -0.5 * r / x.v, 0.75 * r / (x.v * x.v));
+}
+
+// h(p) = n . (u/|u|, p x u/|u|) with u = (vx - w py, vy + w px).
+template <class T>
+T facet_value(const T& px, const T& py, const Wrench& n, double vx, double vy, double w);
+
+template <>
+HD facet_value<HD>(const HD& px, const HD& py, const Wrench& n, double vx, double vy, double w) {
+  const HD ux = HD{vx, 0, 0, 0} - w * py, uy = HD{vy, 0, 0, 0} + w * px;
+  const HD il = inv_sqrt(ux * ux + uy * uy);
+  const HD ex = ux * il, ey = uy * il;
+  return n[0] * ex + n[1] * ey + n[2] * (px * ey - py * ex);
+}
+
+// Value, gradient and Hessian of h at (px, py).
+struct Local {
+  double h, gx, gy, hxx, hxy, hyy;
+};
+Local local_facet_value(double px, double py, const Wrench& n, double vx, double vy, double w) {
+  const HD xx = facet_value<HD>(HD{px, 1, 1, 0}, HD{py, 0, 0, 0}, n, vx, vy, w);
+  const HD yy = facet_value<HD>(HD{px, 0, 0, 0}, HD{py, 1, 1, 0}, n, vx, vy, w);
+  const HD xy = facet_value<HD>(HD{px, 1, 0, 0}, HD{py, 0, 1, 0}, n, vx, vy, w);
+  return {xx.v, xx.a, yy.a, xx.ab, xy.ab, yy.ab};
+}
+
+// The support's convex hull as half-planes e0*x + e1*y + e2 >= 0 (doubles).
+std::vector<std::array<double, 3>> hull_halfplanes(const SupportRegion& region) {
+  const std::vector<Vec2> hull = convex_hull(region.vertices);
+  std::vector<std::array<double, 3>> out;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Vec2& a = hull[i];
+    const Vec2& b = hull[(i + 1) % hull.size()];
+    // cross(b - a, p - a) >= 0
+    const double dx = to_double(b.x - a.x), dy = to_double(b.y - a.y);
+    out.push_back({-dy, dx, dy * to_double(a.x) - dx * to_double(a.y)});
+  }
+  return out;
+}
+
+struct Candidate {
+  std::array<double, 6> p{};
+  std::array<double, 3> m{};
+  double slack = std::numeric_limits<double>::infinity();
+  std::string source;
+};
+
+double candidate_slack(const SlackFacets& facets, const std::array<double, 6>& p, const std::array<double, 3>& m,
+                       double vx, double vy, double w, std::size_t* facet = nullptr) {
+  Wrench f{0, 0, 0};
+  for (int i = 0; i < 3; ++i) {
+    const Wrench g = unit_mass_wrench(p[2 * i], p[2 * i + 1], vx, vy, w);
+    for (int k = 0; k < 3; ++k) f[k] += m[i] * g[k];
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < facets.unit.size(); ++k) {
+    const Wrench& n = facets.unit[k];
+    const double s = n[0] * f[0] + n[1] * f[1] + n[2] * f[2];
+    if (s < best) {
+      best = s;
+      if (facet) *facet = k;
+    }
+  }
+  return best;
+}
+
+// Barycentric weights of the origin in the triangle of p (doubles); false if degenerate.
+bool barycentric(const double* p, double* m) {
+  const double d = (p[2] - p[0]) * (p[5] - p[1]) - (p[3] - p[1]) * (p[4] - p[0]);
+  if (std::abs(d) < 1e-300) return false;
+  m[0] = (p[2] * p[5] - p[3] * p[4]) / d;
+  m[1] = (p[4] * p[1] - p[5] * p[0]) / d;
+  m[2] = (p[0] * p[3] - p[1] * p[2]) / d;
+  return true;
+}
+
+struct GlobalData {
+  const SlackFacets* facets;
+  const std::vector<std::array<double, 3>>* hull;
+  double vx, vy, w;
+};
+
+double global_objective(unsigned, const double* z, double*, void* data) {
+  const GlobalData& g = *static_cast<const GlobalData*>(data);
+  std::array<double, 6> p;
+  std::copy(z, z + 6, p.begin());
+  std::array<double, 3> m;
+  if (!barycentric(p.data(), m.data())) return 1e3;
+  return candidate_slack(*g.facets, p, m, g.vx, g.vy, g.w);
+}
+
+// Constraints c(z) <= 0: -weights and the hull half-planes of each point.
+void global_constraints(unsigned count, double* result, unsigned, const double* z, double*, void* data) {
+  const GlobalData& g = *static_cast<const GlobalData*>(data);
+  double m[3] = {-1, -1, -1};
+  barycentric(z, m);
+  unsigned k = 0;
+  for (int i = 0; i < 3; ++i) result[k++] = -m[i];
+  for (int i = 0; i < 3; ++i)
+    for (const auto& h : *g.hull) result[k++] = -(h[0] * z[2 * i] + h[1] * z[2 * i + 1] + h[2]);
+  (void)count;
+}
+
+Candidate global_search(const SupportRegion& region, const SlackFacets& facets, double vx, double vy, double w,
+                        const Candidate& start, const ProbeOptions& options) {
+  const std::vector<std::array<double, 3>> hull = hull_halfplanes(region);
+  GlobalData data{&facets, &hull, vx, vy, w};
+  double xlo = 1e300, xhi = -1e300, ylo = 1e300, yhi = -1e300;
+  for (const Vec2& p : region.vertices) {
+    xlo = std::min(xlo, to_double(p.x));
+    xhi = std::max(xhi, to_double(p.x));
+    ylo = std::min(ylo, to_double(p.y));
+    yhi = std::max(yhi, to_double(p.y));
+  }
+  nlopt::srand(options.seed);
+  nlopt::opt opt(nlopt::GN_ISRES, 6);
+  opt.set_lower_bounds({xlo, ylo, xlo, ylo, xlo, ylo});
+  opt.set_upper_bounds({xhi, yhi, xhi, yhi, xhi, yhi});
+  opt.set_min_objective(global_objective, &data);
+  opt.add_inequality_mconstraint(global_constraints, &data, std::vector<double>(3 + 3 * hull.size(), 1e-12));
+  opt.set_maxeval(options.global_evaluations);
+  std::vector<double> z(start.p.begin(), start.p.end());
+  double value = 0;
+  try {
+    opt.optimize(z, value);
+  } catch (const std::exception&) {
+    // NLopt reports roundoff-limited and forced stops as exceptions; z is the best
+    // point it kept, and it is re-checked below like any candidate.
+  }
+  Candidate c;
+  std::copy(z.begin(), z.end(), c.p.begin());
+  if (!barycentric(c.p.data(), c.m.data())) return start;
+  for (double mi : c.m)
+    if (mi < -1e-12) return start;
+  c.slack = candidate_slack(facets, c.p, c.m, vx, vy, w);
+  c.source = "global";
+  return c;
+}
+
+// Ipopt: minimise sum_i m_i h(p_i) over (p_1, p_2, p_3, m_1, m_2, m_3) subject to
+// sum m = 1, sum m p = 0, m >= 0 and each p in the support's convex hull; exact
+// gradient and Hessian (hyper-dual numbers).
+class RefineNlp : public Ipopt::TNLP {
+ public:
+  RefineNlp(const Candidate& start, const Wrench& n, const std::vector<std::array<double, 3>>& hull, double vx,
+            double vy, double w)
+      : start_(start), n_(n), hull_(hull), vx_(vx), vy_(vy), w_(w) {
+    best_ = start;
+  }
+  Candidate best_;
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac, Ipopt::Index& nnz_h,
+                    IndexStyleEnum& style) override {
+    n = 9;
+    m = 3 + 3 * static_cast<Ipopt::Index>(hull_.size());
+    nnz_jac = 3 + 6 + 6 + 3 * 2 * static_cast<Ipopt::Index>(hull_.size());
+    nnz_h = 3 * 3 + 3 * 2;  // per point: xx, xy, yy; and (m_i, x_i), (m_i, y_i)
+    style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Ipopt::Index, Ipopt::Number* xl, Ipopt::Number* xu, Ipopt::Index m, Ipopt::Number* gl,
+                       Ipopt::Number* gu) override {
+    for (int i = 0; i < 6; ++i) {
+      xl[i] = -1e19;
+      xu[i] = 1e19;
+    }
+    for (int i = 6; i < 9; ++i) {
+      xl[i] = 0;
+      xu[i] = 1e19;
+    }
+    gl[0] = gu[0] = 1;
+    gl[1] = gu[1] = gl[2] = gu[2] = 0;
+    for (Ipopt::Index k = 3; k < m; ++k) {
+      gl[k] = 0;
+      gu[k] = 1e19;
+    }
+    return true;
+  }
+  bool get_starting_point(Ipopt::Index, bool, Ipopt::Number* x, bool, Ipopt::Number*, Ipopt::Number*, Ipopt::Index,
+                          bool, Ipopt::Number*) override {
+    for (int i = 0; i < 6; ++i) x[i] = start_.p[i];
+    for (int i = 0; i < 3; ++i) x[6 + i] = std::max(start_.m[i], 0.0);
+    return true;
+  }
+  bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& f) override {
+    f = 0;
+    for (int i = 0; i < 3; ++i) f += x[6 + i] * local(x, i).h;
+    return true;
+  }
+  bool eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number* g) override {
+    for (int i = 0; i < 3; ++i) {
+      const Local l = local(x, i);
+      g[2 * i] = x[6 + i] * l.gx;
+      g[2 * i + 1] = x[6 + i] * l.gy;
+      g[6 + i] = l.h;
+    }
+    return true;
+  }
+  bool eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Number* g) override {
+    g[0] = x[6] + x[7] + x[8];
+    g[1] = x[6] * x[0] + x[7] * x[2] + x[8] * x[4];
+    g[2] = x[6] * x[1] + x[7] * x[3] + x[8] * x[5];
+    Ipopt::Index k = 3;
+    for (int i = 0; i < 3; ++i)
+      for (const auto& h : hull_) g[k++] = h[0] * x[2 * i] + h[1] * x[2 * i + 1] + h[2];
+    return true;
+  }
+  bool eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index, Ipopt::Index* rows,
+                  Ipopt::Index* cols, Ipopt::Number* values) override {
+    Ipopt::Index k = 0;
+    auto put = [&](Ipopt::Index r, Ipopt::Index c, double v) {
+      if (values == nullptr) {
+        rows[k] = r;
+        cols[k] = c;
+      } else {
+        values[k] = v;
+      }
+      ++k;
+    };
+    for (int i = 0; i < 3; ++i) put(0, 6 + i, 1);
+    for (int i = 0; i < 3; ++i) {
+      put(1, 6 + i, x ? x[2 * i] : 0);
+      put(1, 2 * i, x ? x[6 + i] : 0);
+    }
+    for (int i = 0; i < 3; ++i) {
+      put(2, 6 + i, x ? x[2 * i + 1] : 0);
+      put(2, 2 * i + 1, x ? x[6 + i] : 0);
+    }
+    Ipopt::Index r = 3;
+    for (int i = 0; i < 3; ++i)
+      for (const auto& h : hull_) {
+        put(r, 2 * i, h[0]);
+        put(r, 2 * i + 1, h[1]);
+        ++r;
+      }
+    return true;
+  }
+  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number sigma, Ipopt::Index,
+              const Ipopt::Number* lambda, bool, Ipopt::Index, Ipopt::Index* rows, Ipopt::Index* cols,
+              Ipopt::Number* values) override {
+    // Lower triangle. Objective: m_i * Hess h(p_i) and d2/(dm_i dp_i) = grad h(p_i);
+    // constraints 1, 2: d2/(dm_i dx_i) = lambda1, d2/(dm_i dy_i) = lambda2.
+    Ipopt::Index k = 0;
+    for (int i = 0; i < 3; ++i) {
+      const Ipopt::Index xi = 2 * i, yi = 2 * i + 1, mi = 6 + i;
+      if (values == nullptr) {
+        rows[k] = xi, cols[k] = xi, ++k;
+        rows[k] = yi, cols[k] = xi, ++k;
+        rows[k] = yi, cols[k] = yi, ++k;
+        rows[k] = mi, cols[k] = xi, ++k;
+        rows[k] = mi, cols[k] = yi, ++k;
+      } else {
+        const Local l = local(x, i);
+        values[k++] = sigma * x[mi] * l.hxx;
+        values[k++] = sigma * x[mi] * l.hxy;
+        values[k++] = sigma * x[mi] * l.hyy;
+        values[k++] = sigma * l.gx + lambda[1];
+        values[k++] = sigma * l.gy + lambda[2];
+      }
+    }
+    return true;
+  }
+  void finalize_solution(Ipopt::SolverReturn, Ipopt::Index, const Ipopt::Number* x, const Ipopt::Number*,
+                         const Ipopt::Number*, Ipopt::Index, const Ipopt::Number*, const Ipopt::Number*,
+                         Ipopt::Number, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    Candidate c;
+    for (int i = 0; i < 6; ++i) c.p[i] = x[i];
+    for (int i = 0; i < 3; ++i) c.m[i] = std::max(x[6 + i], 0.0);
+    c.source = "refined";
+    c.slack = std::numeric_limits<double>::infinity();
+    best_ = c;
+  }
+
+ private:
+  Local local(const Ipopt::Number* x, int i) const {
+    return local_facet_value(x[2 * i], x[2 * i + 1], n_, vx_, vy_, w_);
+  }
+  Candidate start_;
+  Wrench n_;
+  const std::vector<std::array<double, 3>>& hull_;
+  double vx_, vy_, w_;
+};
+
+Candidate refine(const SupportRegion& region, const SlackFacets& facets, double vx, double vy, double w,
+                 const Candidate& start) {
+  std::size_t facet = 0;
+  candidate_slack(facets, start.p, start.m, vx, vy, w, &facet);
+  const std::vector<std::array<double, 3>> hull = hull_halfplanes(region);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = quiet_ipopt(1e-12);
+  Ipopt::SmartPtr<RefineNlp> nlp = new RefineNlp(start, facets.unit[facet], hull, vx, vy, w);
+  app->OptimizeTNLP(nlp);
+  Candidate c = nlp->best_;
+  c.slack = candidate_slack(facets, c.p, c.m, vx, vy, w);
+  c.source = "refined";
+  return c;
+}
+
+// A double coordinate rounded to a multiple of 2^-bits, as an exact rational.
+Rational dyadic(double v, int bits) { return Rational(std::ldexp(std::nearbyint(std::ldexp(v, bits)), -bits)); }
+
+// Exact distributions near a double candidate: rounded points with exact origin
+// weights, scaled towards the COF (which keeps the weights and moves points inward),
+// and two-point forms for a collapsed third weight.
+std::vector<std::vector<PointMass>> rationalise(const Candidate& c) {
+  std::vector<std::vector<PointMass>> out;
+  for (int bits : {40, 24}) {
+    std::vector<Vec2> pts;
+    for (int i = 0; i < 3; ++i) pts.push_back({dyadic(c.p[2 * i], bits), dyadic(c.p[2 * i + 1], bits)});
+    for (const Rational& shrink : {Rational(1), Rational(1) - Rational(1) / Rational(1 << 20),
+                                   Rational(1) - Rational(1) / Rational(1 << 10)}) {
+      std::vector<Vec2> scaled;
+      for (const Vec2& p : pts) scaled.push_back(shrink * p);
+      if (auto m = origin_weights(scaled)) out.push_back(*m);
+    }
+    // Two points: keep the two heaviest; put the lighter one exactly on the opposite
+    // ray of the heavier at a rounded distance ratio.
+    int order[3] = {0, 1, 2};
+    std::sort(order, order + 3, [&](int a, int b) { return c.m[a] > c.m[b]; });
+    const int h = order[0], l = order[1];
+    const double hx = c.p[2 * h], hy = c.p[2 * h + 1], lx = c.p[2 * l], ly = c.p[2 * l + 1];
+    const double hn = std::hypot(hx, hy), ln = std::hypot(lx, ly);
+    if (hn > 0 && ln > 0) {
+      const Rational t = dyadic(ln / hn, bits);
+      if (sign(t) > 0)
+        for (const Rational& shrink : {Rational(1), Rational(1) - Rational(1) / Rational(1 << 20)}) {
+          const Vec2 ph = shrink * pts[h];
+          if (auto m = origin_weights({ph, -t * ph})) out.push_back(*m);
+        }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+ProbeResult probe(DiscreteAdversary& discrete, const SupportRegion& region, const Vec3& v,
+                  const ProbeOptions& options) {
+  if (is_zero(v)) throw std::invalid_argument("probe: zero velocity direction");
+  const double vx = to_double(v.x), vy = to_double(v.y), w = to_double(v.z);
+  const SlackFacets& facets = discrete.facets();
+  ProbeResult out;
+  out.sample_size = discrete.sample().size();
+  const DiscreteAdversary::Result d = discrete.solve(vx, vy, w);
+  out.discrete_bound = d.slack;
+  out.slack = d.slack;
+  out.source = "discrete";
+
+  // The discrete vertex: exact sample points, exact weights.
+  bool have_admissible = false;
+  auto consider = [&](const std::vector<PointMass>& masses, const std::string& source) {
+    const WitnessCheck chk = check_witness(region, facets, v, masses);
+    if (chk.status == WitnessStatus::kRefutes) {
+      out.refuted = true;
+      out.witness = masses;
+      out.facet = chk.facet;
+      out.source = source;
+      return true;
+    }
+    if (!have_admissible && (chk.status == WitnessStatus::kDoesNotRefute || chk.status == WitnessStatus::kUndecided)) {
+      have_admissible = true;
+      out.witness = masses;
+      out.source = source;
+    }
+    return false;
+  };
+  Candidate lp;
+  {
+    std::vector<Vec2> pts = discrete.basis_points(d.lp);
+    for (int i = 0; i < 3; ++i) {
+      lp.p[2 * i] = to_double(pts[i].x);
+      lp.p[2 * i + 1] = to_double(pts[i].y);
+      lp.m[i] = d.lp.weights[i];
+    }
+    lp.slack = d.slack;
+    lp.source = "discrete";
+    // Drop (near-)zero-weight basis points: they may block the exact solve.
+    std::vector<std::vector<Vec2>> tries = {pts};
+    for (int i = 0; i < 3; ++i) tries.push_back({pts[(i + 1) % 3], pts[(i + 2) % 3]});
+    for (const auto& t : tries)
+      if (auto m = origin_weights(t)) {
+        if (consider(*m, "discrete")) {
+          out.slack = slack_of(facets, pusher_wrench(*m, v));
+          return out;
+        }
+      }
+  }
+  if (region.kind != SupportRegion::Kind::kPolygon) return out;  // legs: the LP is the whole problem
+
+  std::vector<Candidate> candidates;
+  if (options.global_evaluations > 0) candidates.push_back(global_search(region, facets, vx, vy, w, lp, options));
+  if (options.refine) {
+    std::vector<Candidate> refined;
+    refined.push_back(refine(region, facets, vx, vy, w, lp));
+    for (const Candidate& c : candidates) refined.push_back(refine(region, facets, vx, vy, w, c));
+    candidates.insert(candidates.end(), refined.begin(), refined.end());
+  }
+  std::sort(candidates.begin(), candidates.end(),
+            [](const Candidate& a, const Candidate& b) { return a.slack < b.slack; });
+  for (const Candidate& c : candidates) {
+    if (!std::isfinite(c.slack)) continue;
+    for (const std::vector<PointMass>& m : rationalise(c)) {
+      const WitnessCheck chk = check_witness(region, facets, v, m);
+      // The slack of the exact distribution (the raw candidate may violate its
+      // constraints by the solver's tolerance).
+      const double exact_slack = slack_of(facets, pusher_wrench(m, v));
+      if (chk.status == WitnessStatus::kRefutes) {
+        out.refuted = true;
+        out.witness = m;
+        out.facet = chk.facet;
+        out.source = c.source;
+        out.slack = exact_slack;
+        return out;
+      }
+      if ((chk.status == WitnessStatus::kDoesNotRefute || chk.status == WitnessStatus::kUndecided) &&
+          exact_slack < out.slack) {
+        out.slack = exact_slack;
+        out.witness = m;
+        out.source = c.source;
+      }
+    }
+  }
+  return out;
+}
+
+ProbeResult probe(const Slider& slider, const CompositeFrictionCone& F, const Vec3& v, const ProbeOptions& options) {
+  DiscreteAdversary discrete(sample_support(slider.support(), options.samples), slack_facets(F));
+  return probe(discrete, slider.support(), v, options);
+}
+
+}  // namespace pushcert

@@ -1,0 +1,62 @@
+#pragma once
+// Support friction distributions and the pusher wrench they demand (Section 3.1).
+//
+// Slider frame throughout: origin at the nominal center of friction (COF). A support
+// point x with weight m (pressure times support friction coefficient) moving with
+// u = (vx - w*y, vy + w*x) under the twist v feels the friction force -m*u/|u|;
+// quasistatically the pusher must supply its negative, so a distribution of point
+// masses demands the wrench
+//   f(v) = sum_i m_i * (u_i/|u_i|, x_i cross u_i/|u_i|)      (moment about the COF).
+// A point exactly at the rotation center (u_i = 0) can carry any force in the disk of
+// radius m_i: the wrench is then set-valued. The double-precision helpers here give
+// such a point the zero force (one admissible choice); the exact adversary check
+// (analysis/adversary.h) refuses witnesses with a point at the rotation center.
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "geometry/exact.h"
+#include "geometry/slider.h"
+
+namespace pushcert {
+
+/// A point mass of support friction: position (slider frame) and weight >= 0.
+struct PointMass {
+  Vec2 at;
+  Rational weight;
+};
+
+/// The center of friction sum m_i x_i / sum m_i of point masses, exact.
+/// Precondition: positive total weight (throws std::invalid_argument otherwise).
+Vec2 center_of_friction(const std::vector<PointMass>& masses);
+
+/// A wrench (fx, fy, m) in doubles (for optimizers and drawing only).
+using Wrench = std::array<double, 3>;
+
+/// The pusher wrench demanded by a unit mass at (px, py) under the twist (vx, vy, w):
+/// (u/|u|, p cross u/|u|). Zero when the point is at the rotation center (see the file
+/// comment).
+Wrench unit_mass_wrench(double px, double py, double vx, double vy, double w);
+
+/// f(v) of point masses, in doubles (the weights are used as given, not normalised).
+Wrench pusher_wrench(const std::vector<PointMass>& masses, const Vec3& v);
+
+/// A finite sample of a support region: exact points and their double coordinates.
+/// For a polygon region: its vertices, points spaced along its edges and the points
+/// of a regular grid that lie inside or on the polygon (decided exactly). For a
+/// point-set region (legs): exactly its points, so the discrete adversary over this
+/// sample is the exact adversary over all distributions on the legs.
+struct SupportSample {
+  std::vector<Vec2> points;
+  std::vector<double> x;
+  std::vector<double> y;
+  std::size_t size() const { return points.size(); }
+};
+
+/// About `target` sample points of `region` (slider frame); at least the vertices.
+/// Grid coordinates are rational (dyadic fractions of the bounding box), so every
+/// sample point is exact. Deterministic.
+SupportSample sample_support(const SupportRegion& region, std::size_t target);
+
+}  // namespace pushcert

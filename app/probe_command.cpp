@@ -1,0 +1,239 @@
+// pushcert probe: the support-distribution adversary for one (contact, direction).
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include "analysis/adversary.h"
+#include "analysis/stable_analysis.h"
+#include "app/adversary_cli.h"
+#include "app/commands.h"
+#include "geometry/velocity.h"
+#include "reports/case_reader.h"
+#include "reports/stable_json.h"
+
+namespace pushcert::cli {
+
+namespace {
+
+const char* kProbeUsage =
+    "usage: pushcert probe CASE.json --contact ID\n"
+    "         (--direction vx,vy,w | --cor x,y --sense ccw|cw | --translation dx,dy)\n"
+    "         [--json] [--samples N] [--evaluations N] [--seed N]\n"
+    "\n"
+    "Searches the support friction distributions (support inside the support region,\n"
+    "center of friction fixed) for one that makes sticking impossible for this pushing\n"
+    "direction (docs/adversary.md). Verdict 'refuted' comes with an exactly verified\n"
+    "witness; 'not_refuted' means the search found none (it is not a proof).\n"
+    "Numbers are exact rationals in the slider frame: '-3', '1/2', '0.25'.\n"
+    "  --direction vx,vy,w     a twist (vx, vy, w)\n"
+    "  --cor x,y --sense S     rotation about the center (x, y), S = ccw or cw\n"
+    "  --translation dx,dy     a translation\n"
+    "  --samples N             support sample size of the discrete LP (default 4000)\n"
+    "  --evaluations N         NLopt global search budget (default 20000; 0: none)\n"
+    "  --seed N                seed of the global search (default 1)\n"
+    "  --json                  print JSON (docs/cli.md)\n";
+
+struct Options {
+  std::string case_file;
+  std::string contact;
+  std::optional<std::string> direction, cor, sense, translation;
+  bool json = false;
+  ProbeOptions probe;
+};
+
+std::optional<long> parse_count(const std::string& text, long lo, long hi) {
+  try {
+    std::size_t used = 0;
+    const long v = std::stol(text, &used);
+    if (used != text.size() || v < lo || v > hi) return std::nullopt;
+    return v;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::optional<Options> parse(const std::vector<std::string>& args, std::ostream& err) {
+  Options o;
+  std::optional<std::string> contact;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const FlagArg fa = split_flag(args[i]);
+    auto value = [&]() -> std::optional<std::string> {
+      if (fa.inline_value) return fa.inline_value;
+      if (i + 1 >= args.size()) {
+        err << "pushcert probe: " << fa.flag << " needs a value\n";
+        return std::nullopt;
+      }
+      return args[++i];
+    };
+    auto count = [&](long lo, long hi) -> std::optional<long> {
+      const std::optional<std::string> v = value();
+      if (!v) return std::nullopt;
+      const std::optional<long> n = parse_count(*v, lo, hi);
+      if (!n) err << "pushcert probe: " << fa.flag << ": '" << *v << "' is not an integer in [" << lo << ", " << hi
+                  << "]\n";
+      return n;
+    };
+    if (fa.flag == "--json" && !fa.inline_value) {
+      o.json = true;
+    } else if (fa.flag == "--contact") {
+      if (!(contact = value())) return std::nullopt;
+    } else if (fa.flag == "--direction") {
+      if (!(o.direction = value())) return std::nullopt;
+    } else if (fa.flag == "--cor") {
+      if (!(o.cor = value())) return std::nullopt;
+    } else if (fa.flag == "--sense") {
+      if (!(o.sense = value())) return std::nullopt;
+    } else if (fa.flag == "--translation") {
+      if (!(o.translation = value())) return std::nullopt;
+    } else if (fa.flag == "--samples") {
+      const auto n = count(3, 10000000);
+      if (!n) return std::nullopt;
+      o.probe.samples = static_cast<std::size_t>(*n);
+    } else if (fa.flag == "--evaluations") {
+      const auto n = count(0, 100000000);
+      if (!n) return std::nullopt;
+      o.probe.global_evaluations = static_cast<int>(*n);
+    } else if (fa.flag == "--seed") {
+      const auto n = count(0, 4294967295L);
+      if (!n) return std::nullopt;
+      o.probe.seed = static_cast<unsigned>(*n);
+    } else if (args[i].size() > 1 && args[i][0] == '-') {
+      err << "pushcert probe: unknown option '" << args[i] << "'\n";
+      return std::nullopt;
+    } else if (o.case_file.empty()) {
+      o.case_file = args[i];
+    } else {
+      err << "pushcert probe: one case file only (got '" << o.case_file << "' and '" << args[i] << "')\n";
+      return std::nullopt;
+    }
+  }
+  if (o.case_file.empty()) {
+    err << "pushcert probe: no case file given\n";
+    return std::nullopt;
+  }
+  if (!contact) {
+    err << "pushcert probe: --contact ID is required\n";
+    return std::nullopt;
+  }
+  o.contact = *contact;
+  const int given = (o.direction ? 1 : 0) + (o.cor ? 1 : 0) + (o.translation ? 1 : 0);
+  if (given != 1) {
+    err << "pushcert probe: give exactly one of --direction, --cor (with --sense), --translation\n";
+    return std::nullopt;
+  }
+  if (o.cor && !o.sense) {
+    err << "pushcert probe: --cor needs --sense ccw|cw\n";
+    return std::nullopt;
+  }
+  if (o.sense && !o.cor) {
+    err << "pushcert probe: --sense goes with --cor\n";
+    return std::nullopt;
+  }
+  if (o.sense && *o.sense != "ccw" && *o.sense != "cw") {
+    err << "pushcert probe: --sense: '" << *o.sense << "' is not ccw or cw\n";
+    return std::nullopt;
+  }
+  return o;
+}
+
+// The direction from the options, or nullopt after a message.
+std::optional<Vec3> direction_of(const Options& o, std::ostream& err) {
+  std::string why;
+  if (o.direction) {
+    const auto v = parse_rational_list(*o.direction, 3, &why);
+    if (!v) {
+      err << "pushcert probe: --direction: " << why << "\n";
+      return std::nullopt;
+    }
+    const Vec3 d{(*v)[0], (*v)[1], (*v)[2]};
+    if (is_zero(d)) {
+      err << "pushcert probe: --direction: the zero twist is not a direction\n";
+      return std::nullopt;
+    }
+    return d;
+  }
+  if (o.translation) {
+    const auto v = parse_rational_list(*o.translation, 2, &why);
+    if (!v) {
+      err << "pushcert probe: --translation: " << why << "\n";
+      return std::nullopt;
+    }
+    if (sign((*v)[0]) == 0 && sign((*v)[1]) == 0) {
+      err << "pushcert probe: --translation: the zero vector is not a direction\n";
+      return std::nullopt;
+    }
+    return Vec3{(*v)[0], (*v)[1], Rational(0)};
+  }
+  const auto c = parse_rational_list(*o.cor, 2, &why);
+  if (!c) {
+    err << "pushcert probe: --cor: " << why << "\n";
+    return std::nullopt;
+  }
+  return rotation_about(Vec2{(*c)[0], (*c)[1]}, Rational(*o.sense == "ccw" ? 1 : -1));
+}
+
+}  // namespace
+
+int run_probe(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  for (const std::string& a : args)
+    if (a == "--help" || a == "-h") {
+      out << kProbeUsage;
+      return kExitOk;
+    }
+  std::optional<Options> o = parse(args, err);
+  if (!o) {
+    err << "\n" << kProbeUsage;
+    return kExitBadInput;
+  }
+  const std::optional<Vec3> v = direction_of(*o, err);
+  if (!v) return kExitBadInput;
+  std::optional<Case> loaded;
+  try {
+    loaded = read_case_file(o->case_file);
+  } catch (const CaseError& e) {
+    err << "pushcert: error: " << o->case_file << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const Case& c = *loaded;
+  const std::optional<std::size_t> index = find_line_contact(c, o->contact, "probe", err);
+  if (!index) return kExitBadInput;
+  const std::vector<ContactStable> stable = analyze_stable(c);
+  const StableRegion& region = *stable[*index].region;
+  const ProbeResult r = probe(c.slider, region.composite, *v, o->probe);
+  const bool in_stable = region.cone.contains(*v);
+
+  nlohmann::ordered_json doc;
+  doc["verdict"] = r.refuted ? "refuted" : "not_refuted";
+  doc["slack"] = r.slack;
+  nlohmann::ordered_json pts = nlohmann::ordered_json::array(), ws = nlohmann::ordered_json::array();
+  for (const PointMass& pm : r.witness) {
+    pts.push_back(exact_json(pm.at));
+    ws.push_back(exact_json(pm.weight));
+  }
+  doc["witness"] = {{"points", pts}, {"weights", ws}};
+  doc["discrete_bound"] = r.discrete_bound;
+  doc["contact"] = o->contact;
+  doc["direction"] = exact_json(*v);
+  doc["in_stable"] = in_stable;
+  if (r.facet) doc["violated_facet"] = exact_json(region.composite.cone.halfspaces()[*r.facet]);
+  doc["witness_source"] = r.source;
+  doc["samples"] = r.sample_size;
+  if (o->json) {
+    out << format_json(doc) << "\n";
+    return kExitOk;
+  }
+  std::ostringstream s;
+  s << c.name << ", contact " << o->contact << ", direction (" << to_string(v->x) << ", " << to_string(v->y) << ", "
+    << to_string(v->z) << ")" << (in_stable ? " [in Stable's region]" : " [outside Stable's region]") << "\n";
+  s << "verdict: " << (r.refuted ? "refuted" : "not_refuted") << "\n";
+  s << "slack: " << r.slack << " (discrete bound over " << r.sample_size << " support samples: " << r.discrete_bound
+    << ")\n";
+  s << (r.refuted ? "witness (exactly verified, COF at the origin):\n" : "best distribution found:\n");
+  for (const PointMass& pm : r.witness)
+    s << "  weight " << to_string(pm.weight) << " at (" << to_string(pm.at.x) << ", " << to_string(pm.at.y) << ")\n";
+  if (!r.refuted) s << "not_refuted is the outcome of a search, not a proof (docs/adversary.md)\n";
+  out << s.str();
+  return kExitOk;
+}
+
+}  // namespace pushcert::cli

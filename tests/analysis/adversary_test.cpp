@@ -1,0 +1,185 @@
+#define BOOST_TEST_MODULE adversary
+#include <boost/test/unit_test.hpp>
+
+// The support-distribution adversary: known answers derived by hand, the dedicated LP
+// against brute force and against Ipopt, the exact sign of root sums, and negative
+// controls for the exact witness check.
+
+#include <cmath>
+#include <random>
+
+#include "analysis/adversary.h"
+#include "analysis/root_sign.h"
+#include "analysis/support_distribution.h"
+#include "geometry/stable.h"
+
+using namespace pushcert;
+
+namespace {
+
+Rational q(long n, long d = 1) { return Rational(n) / Rational(d); }
+
+// The 2x2 square, COF at its centre, whole bottom edge, mu = 1/2.
+struct Square {
+  Slider slider{{{q(-1), q(-1)}, {q(1), q(-1)}, {q(1), q(1)}, {q(-1), q(1)}}, std::nullopt, std::nullopt};
+  LineContact contact = make_line_contact({q(-1), q(-1)}, {q(1), q(-1)}, {q(0), q(1)});
+  StableRegion region = stable(slider, contact, q(1, 2));
+  SlackFacets facets = slack_facets(region.composite);
+};
+
+ProbeOptions quick() {
+  ProbeOptions o;
+  o.samples = 1500;
+  o.global_evaluations = 3000;
+  return o;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(RootSumSignsAreExact) {
+  // 1/sqrt(2) - 1/sqrt(3) > 0; 1/sqrt(3) - 1/sqrt(2) < 0.
+  BOOST_TEST(*sign_of_root_sum({q(1), q(-1)}, {q(2), q(3)}) == 1);
+  BOOST_TEST(*sign_of_root_sum({q(-1), q(1)}, {q(2), q(3)}) == -1);
+  // Exactly zero with nonzero terms: 1/sqrt(2) - 2/sqrt(8) and 3/sqrt(5) - 1/sqrt(5/9).
+  BOOST_TEST(*sign_of_root_sum({q(1), q(-2)}, {q(2), q(8)}) == 0);
+  BOOST_TEST(*sign_of_root_sum({q(3), q(-1)}, {q(5), q(5, 9)}) == 0);
+  // A tiny nonzero value: 1/sqrt(10^12) - 1/sqrt(10^12 + 1) > 0 needs more than doubles.
+  const Rational big = Rational(1000000) * Rational(1000000);
+  BOOST_TEST(*sign_of_root_sum({q(1), q(-1)}, {big, big + 1}) == 1);
+  BOOST_TEST(*sign_of_root_sum({q(1), q(1), q(-1), q(-1)}, {q(2), q(3), q(5), big}) == 1);
+  BOOST_CHECK_THROW(sign_of_root_sum({q(1)}, {q(0)}), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(TranslationsDemandTheSameForceFromEveryDistribution) {
+  // Under a translation every point moves alike, so f = (d/|d|, 0) for every
+  // distribution with its COF at the origin (the moment is (sum m p) x d = 0).
+  // (1, 1) lies outside the friction cone (+-1/2, 1): refuted, with slack
+  // n . f = (-2, 1, 0)/sqrt(5) . (1, 1, 0)/sqrt(2) = -1/sqrt(10) at the facet of the
+  // left friction edge.
+  Square s;
+  const ProbeResult r = probe(s.slider, s.region.composite, {q(1), q(1), q(0)}, quick());
+  BOOST_TEST(r.refuted);
+  BOOST_TEST(std::abs(r.slack + 1 / std::sqrt(10.0)) < 1e-12);
+  BOOST_TEST(std::abs(r.discrete_bound + 1 / std::sqrt(10.0)) < 1e-12);
+  BOOST_TEST((s.region.composite.cone.halfspaces()[*r.facet] == Vec3{q(-2), q(1), q(0)}));
+  BOOST_TEST((check_witness(s.slider.support(), s.facets, {q(1), q(1), q(0)}, r.witness).status ==
+              WitnessStatus::kRefutes));
+  // (0, 1): f = (0, 1, 0), slack min_k n_k . (0,1,0) / |n_k| for any distribution; the
+  // closest facets are the friction edges (+-2, 1, 0): 1/sqrt(5).
+  const ProbeResult up = probe(s.slider, s.region.composite, {q(0), q(1), q(0)}, quick());
+  BOOST_TEST(!up.refuted);
+  BOOST_TEST(std::abs(up.discrete_bound - 1 / std::sqrt(5.0)) < 1e-12);
+  BOOST_TEST(std::abs(up.slack - 1 / std::sqrt(5.0)) < 1e-12);
+  // The friction-edge translation (1, 2) is on F's boundary for every distribution:
+  // slack exactly 0, which the exact check recognises (not refuted, not undecided).
+  const ProbeResult edge = probe(s.slider, s.region.composite, {q(1), q(2), q(0)}, quick());
+  BOOST_TEST(!edge.refuted);
+  BOOST_TEST((check_witness(s.slider.support(), s.facets, {q(1), q(2), q(0)}, edge.witness).status ==
+              WitnessStatus::kDoesNotRefute));
+}
+
+BOOST_AUTO_TEST_CASE(LegsHaveTwoExtremeDistributions) {
+  // Legs at (+-1/2, +-1/2): weights with COF at the origin are (t, 1/2 - t, t, 1/2 - t)
+  // around the square, so the wrench is linear in t and the worst distribution is one
+  // of the two diagonals with weight 1/2 each. The discrete LP over the legs is exact.
+  const std::vector<Vec2> legs = {{q(-1, 2), q(-1, 2)}, {q(1, 2), q(-1, 2)}, {q(1, 2), q(1, 2)}, {q(-1, 2), q(1, 2)}};
+  const Slider slider({{q(-1), q(-1)}, {q(1), q(-1)}, {q(1), q(1)}, {q(-1), q(1)}}, std::nullopt,
+                      SupportRegion{SupportRegion::Kind::kPoints, legs});
+  const LineContact contact = make_line_contact({q(-1), q(-1)}, {q(1), q(-1)}, {q(0), q(1)});
+  const StableRegion region = stable(slider, contact, q(1, 2));
+  const SlackFacets facets = slack_facets(region.composite);
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> coord(-12, 12);
+  for (int trial = 0; trial < 200; ++trial) {
+    Vec3 v{q(coord(rng), 4), q(coord(rng), 4), q(coord(rng), 4)};
+    if (is_zero(v)) continue;
+    const double d1 = slack_of(facets, pusher_wrench({{legs[0], q(1, 2)}, {legs[2], q(1, 2)}}, v));
+    const double d2 = slack_of(facets, pusher_wrench({{legs[1], q(1, 2)}, {legs[3], q(1, 2)}}, v));
+    const ProbeResult r = probe(slider, region.composite, v, quick());
+    BOOST_TEST(std::abs(r.discrete_bound - std::min(d1, d2)) < 1e-12);
+    if (std::min(d1, d2) < -1e-9) BOOST_TEST(r.refuted);
+    if (std::min(d1, d2) > 1e-9) BOOST_TEST(!r.refuted);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(DedicatedLpMatchesBruteForceAndIpopt) {
+  // min c.m s.t. sum m (1, x, y) = (1, 0, 0), m >= 0: by brute force over all
+  // triangles and collinear pairs containing the origin (the LP's vertices).
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 8 + trial % 10;
+    std::vector<double> x, y, c;
+    for (int i = 0; i < n; ++i) {
+      x.push_back(u(rng));
+      y.push_back(u(rng));
+      c.push_back(u(rng));
+    }
+    std::unique_ptr<OriginLp> lp;
+    try {
+      lp = std::make_unique<OriginLp>(x, y);
+    } catch (const std::invalid_argument&) {
+      continue;  // the origin is outside these points' hull
+    }
+    double brute = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j)
+        for (int k = j + 1; k < n; ++k) {
+          const double d = (x[j] - x[i]) * (y[k] - y[i]) - (y[j] - y[i]) * (x[k] - x[i]);
+          if (d == 0) continue;
+          const double a = (x[j] * y[k] - y[j] * x[k]) / d, b = (x[k] * y[i] - y[k] * x[i]) / d,
+                       e = (x[i] * y[j] - y[i] * x[j]) / d;
+          if (a < 0 || b < 0 || e < 0) continue;
+          brute = std::min(brute, a * c[i] + b * c[j] + e * c[k]);
+        }
+    const OriginLpResult r = lp->solve(c.data(), lp->initial_basis());
+    BOOST_TEST(r.optimal);
+    BOOST_TEST(std::abs(r.value - brute) < 1e-12);
+    if (trial % 6 == 0) BOOST_TEST(std::abs(solve_origin_lp_with_ipopt(x, y, c) - brute) < 1e-9);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(WitnessCheckRejectsFakes) {
+  Square s;
+  const Vec3 v{q(1), q(1), q(0)};  // refuted by every admissible distribution
+  const SupportRegion& region = s.slider.support();
+  // A genuine witness: two opposite corners with weight 1/2.
+  BOOST_TEST((check_witness(region, s.facets, v, {{{q(-1), q(-1)}, q(1, 2)}, {{q(1), q(1)}, q(1, 2)}}).status ==
+              WitnessStatus::kRefutes));
+  // COF off the origin.
+  BOOST_TEST((check_witness(region, s.facets, v, {{{q(-1), q(-1)}, q(1, 2)}, {{q(1), q(0)}, q(1, 2)}}).status ==
+              WitnessStatus::kCofNotAtOrigin));
+  // A point outside the support square (COF still at the origin).
+  BOOST_TEST((check_witness(region, s.facets, v, {{{q(-2), q(0)}, q(1, 2)}, {{q(2), q(0)}, q(1, 2)}}).status ==
+              WitnessStatus::kOutsideSupport));
+  // A negative weight.
+  BOOST_TEST((check_witness(region, s.facets, v,
+                            {{{q(1, 2), q(0)}, q(2)}, {{q(1), q(0)}, q(-1)}}).status == WitnessStatus::kNegativeWeight));
+  // A weighted point at the rotation center (-3, 0) of (0, 3, 1): its force is set-valued.
+  BOOST_TEST((check_witness(region, s.facets, {q(0), q(3), q(1)},
+                            {{{q(0), q(0)}, q(1)}}).status == WitnessStatus::kDoesNotRefute));
+  BOOST_TEST((check_witness(region, s.facets, {q(0), q(0), q(1)}, {{{q(0), q(0)}, q(1)}}).status ==
+              WitnessStatus::kAtRotationCenter));
+  // origin_weights: exact barycentric weights, refused when the origin is outside.
+  const auto w = origin_weights({{q(-1), q(-1)}, {q(1), q(-1)}, {q(0), q(1)}});
+  BOOST_REQUIRE(w);
+  BOOST_TEST(((*w)[0].weight == q(1, 4) && (*w)[1].weight == q(1, 4) && (*w)[2].weight == q(1, 2)));
+  BOOST_TEST(!origin_weights({{q(1), q(-1)}, {q(2), q(-1)}, {q(1), q(1)}}));
+  BOOST_TEST(!origin_weights({{q(1), q(0)}, {q(2), q(0)}}));
+}
+
+BOOST_AUTO_TEST_CASE(StableOnTheSquareIsNotRefutedAndTightTurnsAre) {
+  // Stable's rays (-1,2,0), (1,2,0), (0,3,1), (0,3,-1) are not refuted. The
+  // ccw rotation about (-3/2, 0), inside the step-1 friction band, is: the
+  // distribution on the two far corners of the square pulls the force outside F.
+  Square s;
+  for (const ExtremalDirection& e : s.region.extremal) {
+    const ProbeResult r = probe(s.slider, s.region.composite, e.v, quick());
+    BOOST_TEST(!r.refuted);
+  }
+  const Vec3 tight{q(0), q(3), q(2)};
+  const ProbeResult r = probe(s.slider, s.region.composite, tight, quick());
+  BOOST_TEST(r.refuted);
+  BOOST_TEST(r.slack < 0);
+  BOOST_TEST((check_witness(s.slider.support(), s.facets, tight, r.witness).status == WitnessStatus::kRefutes));
+}
