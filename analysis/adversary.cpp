@@ -862,6 +862,36 @@ ProbeResult probe(DiscreteAdversary& discrete, const SupportRegion& region, cons
         }
       }
   }
+  if (!have_admissible) {
+    // The double LP vertex is not exactly admissible (its triangle misses the origin
+    // by a rounding error, typically with the origin on an edge). Keep two of its points
+    // and try third points from the sample whose exact triangle contains the origin,
+    // the lowest double slack first.
+    const std::vector<Vec2> pts = discrete.basis_points(d.lp);
+    const SupportSample& sample = discrete.sample();
+    std::vector<std::pair<double, std::vector<Vec2>>> repairs;
+    for (int drop = 0; drop < 3; ++drop) {
+      const Vec2& p1 = pts[(drop + 1) % 3];
+      const Vec2& p2 = pts[(drop + 2) % 3];
+      const double x1 = to_double(p1.x), y1 = to_double(p1.y), x2 = to_double(p2.x), y2 = to_double(p2.y);
+      for (std::size_t j = 0; j < sample.size(); ++j) {
+        const double tri[6] = {x1, y1, x2, y2, sample.x[j], sample.y[j]};
+        double m[3];
+        if (!barycentric(tri, m) || m[0] < -1e-9 || m[1] < -1e-9 || m[2] < -1e-9) continue;
+        std::array<double, 6> pp;
+        std::copy(tri, tri + 6, pp.begin());
+        repairs.push_back({candidate_slack(facets, pp, {m[0], m[1], m[2]}, vx, vy, w), {p1, p2, sample.points[j]}});
+      }
+    }
+    std::sort(repairs.begin(), repairs.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (std::size_t k = 0; k < repairs.size() && k < 64 && !have_admissible; ++k)
+      if (auto m = origin_weights(repairs[k].second))
+        if (consider(*m, "discrete")) {
+          out.slack = slack_of(facets, pusher_wrench(*m, v));
+          return out;
+        }
+  }
   if (region.kind != SupportRegion::Kind::kPolygon) return out;  // legs: the LP is the whole problem
 
   std::vector<Candidate> candidates;

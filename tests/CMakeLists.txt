@@ -49,3 +49,4 @@ add_executable(pipeline_bench bench/pipeline_bench.cpp)
 target_link_libraries(pipeline_bench PRIVATE pushcert_reports)
 # The support-distribution adversary (issue 4).
 pushcert_test(adversary_test analysis/adversary_test.cpp pushcert_analysis)
+pushcert_test(adversary_campaign_test analysis/adversary_campaign_test.cpp pushcert_analysis)
