@@ -50,3 +50,5 @@ target_link_libraries(pipeline_bench PRIVATE pushcert_reports)
 # The support-distribution adversary (issue 4).
 pushcert_test(adversary_test analysis/adversary_test.cpp pushcert_analysis)
 pushcert_test(adversary_campaign_test analysis/adversary_campaign_test.cpp pushcert_analysis)
+pushcert_test(adversary_cli_test app/adversary_cli_test.cpp pushcert_reports)
+add_dependencies(adversary_cli_test pushcert)

@@ -1,0 +1,109 @@
+#define BOOST_TEST_MODULE adversary_cli
+#include <boost/test/unit_test.hpp>
+
+// The adversary commands run as a user runs them: output formats, the two flag
+// spellings, exact witnesses in the output, and bad input (exit code 2, a message
+// naming the flag or field, no output written).
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "reports/rational_literal.h"
+#include "tests/support/process.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using pushcert::test::Run;
+
+fs::path scratch() { return pushcert::test::scratch("pushcert_adversary_cli_test"); }
+Run run(const std::string& args) { return pushcert::test::run(PUSHCERT_BINARY, args, scratch()); }
+const std::string kSquare = std::string(PUSHCERT_CASES_DIR) + "/square.json";
+
+pushcert::Rational exact(const nlohmann::json& s) {
+  std::string why;
+  const auto q = pushcert::parse_rational_literal(s.get<std::string>(), &why);
+  BOOST_REQUIRE_MESSAGE(q, why);
+  return *q;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(ProbeRefutesATranslationOutsideTheFrictionCone) {
+  const Run r = run("probe " + kSquare + " --contact bottom --translation 1,1 --json --evaluations 500");
+  BOOST_TEST(r.code == 0, r.err);
+  const nlohmann::json doc = nlohmann::json::parse(r.out);
+  BOOST_TEST(doc["verdict"] == "refuted");
+  BOOST_TEST(doc["slack"].get<double>() < 0);
+  // The witness is exact: weights >= 0 summing to 1, COF exactly at the origin, points
+  // in the square.
+  pushcert::Rational total(0), mx(0), my(0);
+  const auto& pts = doc["witness"]["points"];
+  const auto& ws = doc["witness"]["weights"];
+  BOOST_REQUIRE(pts.size() == ws.size());
+  BOOST_REQUIRE(!pts.empty());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const pushcert::Rational w = exact(ws[i]), x = exact(pts[i][0]), y = exact(pts[i][1]);
+    BOOST_TEST(pushcert::sign(w) >= 0);
+    BOOST_TEST((x >= pushcert::Rational(-1) && x <= pushcert::Rational(1)));
+    BOOST_TEST((y >= pushcert::Rational(-1) && y <= pushcert::Rational(1)));
+    total += w;
+    mx += w * x;
+    my += w * y;
+  }
+  BOOST_TEST((total == pushcert::Rational(1)));
+  BOOST_TEST(pushcert::sign(mx) == 0);
+  BOOST_TEST(pushcert::sign(my) == 0);
+}
+
+BOOST_AUTO_TEST_CASE(ProbeAcceptsBothFlagSpellingsAndNegativeRationals) {
+  const Run a = run("probe " + kSquare + " --contact bottom --cor=-3,0 --sense ccw --json --evaluations 500");
+  const Run b = run("probe " + kSquare + " --contact=bottom --cor -3,0 --sense=ccw --json --evaluations=500");
+  BOOST_TEST(a.code == 0, a.err);
+  BOOST_TEST(a.out == b.out);
+  const nlohmann::json doc = nlohmann::json::parse(a.out);
+  BOOST_TEST(doc["verdict"] == "not_refuted");  // Stable's apex (-3, 0)
+  BOOST_TEST(doc["in_stable"] == true);
+  BOOST_TEST((doc["direction"] == nlohmann::json::array({"0", "3", "1"})));
+  const Run c = run("probe " + kSquare + " --contact bottom --cor=-3/2,1/2 --sense cw --evaluations 500");
+  BOOST_TEST(c.code == 0, c.err);
+  BOOST_TEST(c.out.find("verdict: ") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(ProbeBadInputExitsTwoWithAMessage) {
+  struct Bad {
+    std::string args;
+    std::string message;
+  };
+  const std::vector<Bad> bad = {
+      {"probe " + kSquare + " --contact nowhere --translation 0,1", "no contact with id 'nowhere'"},
+      {"probe " + kSquare + " --translation 0,1", "--contact ID is required"},
+      {"probe " + kSquare + " --contact bottom", "give exactly one of"},
+      {"probe " + kSquare + " --contact bottom --translation 0,1 --direction 1,0,0", "give exactly one of"},
+      {"probe " + kSquare + " --contact bottom --cor=-3,x --sense ccw", "--cor: component 2 ('x')"},
+      {"probe " + kSquare + " --contact bottom --cor 1,2", "--cor needs --sense"},
+      {"probe " + kSquare + " --contact bottom --cor 1,2 --sense up", "--sense: 'up' is not ccw or cw"},
+      {"probe " + kSquare + " --contact bottom --direction 0,0,0", "the zero twist is not a direction"},
+      {"probe " + kSquare + " --contact bottom --direction 1,2", "expected 3 comma-separated numbers"},
+      {"probe " + kSquare + " --contact bottom --translation 0,1 --samples many", "--samples: 'many'"},
+      {"probe " + kSquare + " --contact bottom --translation 0,1 --frobnicate", "unknown option '--frobnicate'"},
+      {"probe " + kSquare + " --contact bottom --translation", "--translation needs a value"},
+      {"probe /nonexistent/case.json --contact bottom --translation 0,1", "/nonexistent/case.json"},
+  };
+  for (const Bad& b : bad) {
+    const Run r = run(b.args);
+    BOOST_TEST(r.code == 2, b.args);
+    BOOST_TEST(r.err.find(b.message) != std::string::npos, b.args << " -> " << r.err);
+    BOOST_TEST(r.out.empty(), b.args);
+  }
+  // A point contact is not probed (Stable and the adversary are for line contacts).
+  const fs::path point = scratch() / "point.json";
+  std::ofstream(point) << R"({"name": "p", "slider": {"vertices": [[-1,-1],[1,-1],[1,1],[-1,1]]}, "mu": "1/2",
+    "contacts": [{"id": "tip", "type": "point", "at": [0, -1], "normal": [0, 1]}]})";
+  const Run r = run("probe " + point.string() + " --contact tip --translation 0,1");
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(r.err.find("is not a line contact") != std::string::npos, r.err);
+}
