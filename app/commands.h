@@ -32,4 +32,7 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
 /// --translation dx,dy) [--json]`: the support-distribution adversary.
 int run_probe(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
+/// `pushcert map CASE.json --contact ID -o DIR`: the conservatism map of Stable.
+int run_map(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
 }  // namespace pushcert::cli

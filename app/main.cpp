@@ -22,6 +22,7 @@ const char* kUsage =
     "  design CASE.json [--bits K] [--json]        minimal contact sets ranked by friction margin\n"
     "  probe CASE.json --contact ID (--direction vx,vy,w | --cor x,y --sense ccw|cw | --translation dx,dy)\n"
     "        [--json]                              the support-distribution adversary for one direction\n"
+    "  map CASE.json --contact ID -o DIR           conservatism map of Stable (SVG heat map, numbers)\n"
     "\n"
     "See docs/cli.md. Exit codes: 0 success, 1 internal or output failure, 2 bad input.\n";
 
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
     if (command == "batch") return run_batch(args, std::cout, std::cerr);
     if (command == "design") return run_design(args, std::cout, std::cerr);
     if (command == "probe") return run_probe(args, std::cout, std::cerr);
+    if (command == "map") return run_map(args, std::cout, std::cerr);
     std::cerr << "pushcert: unknown command '" << command << "'\n\n" << kUsage;
     return kExitBadInput;
   } catch (const std::exception& e) {

@@ -107,3 +107,44 @@ BOOST_AUTO_TEST_CASE(ProbeBadInputExitsTwoWithAMessage) {
   BOOST_TEST(r.code == 2);
   BOOST_TEST(r.err.find("is not a line contact") != std::string::npos, r.err);
 }
+
+BOOST_AUTO_TEST_CASE(MapWritesTheHeatMapAndItsNumbers) {
+  const fs::path dir = scratch() / "map_square";
+  const Run r = run("map " + kSquare + " --contact bottom -o " + dir.string() +
+                    " --grid 24 --samples 600 --translations 36");
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(r.out.find("Stable directions refuted: 0") != std::string::npos, r.out);
+  const nlohmann::json doc = nlohmann::json::parse(pushcert::test::slurp(dir / "map.json"));
+  BOOST_TEST(doc["directions"].get<int>() == 2 * 24 * 24 + 36);
+  BOOST_TEST(doc["stable_directions_refuted"].get<int>() == 0);
+  BOOST_TEST(doc["in_stable"].get<int>() > 0);
+  BOOST_TEST(doc["refuted"].get<int>() > 0);
+  const double share = doc["share_found_by_stable"].get<double>();
+  BOOST_TEST((share > 0 && share < 1));  // Stable is conservative: it misses some
+  BOOST_TEST(doc["ccw_rows"].size() == 24u);
+  // The translations along the friction-cone edges' inside are in Stable; (1,1)-like
+  // ones outside it are refuted.
+  BOOST_TEST(doc["translations"]["in_stable"].get<int>() > 0);
+  BOOST_TEST(doc["translations"]["refuted"].get<int>() > 0);
+  const std::string svg = pushcert::test::slurp(dir / "map.svg");
+  BOOST_TEST(svg.find("<svg") == 0u);
+  BOOST_TEST(svg.find("Stable directions refuted: 0") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(MapBadInputWritesNothing) {
+  const fs::path dir = scratch() / "map_bad";
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"map " + kSquare + " --contact bottom", "-o DIR is required"},
+      {"map " + kSquare + " -o " + dir.string(), "--contact ID is required"},
+      {"map " + kSquare + " --contact nope -o " + dir.string(), "no contact with id 'nope'"},
+      {"map " + kSquare + " --contact bottom -o " + dir.string() + " --grid 0", "--grid: '0'"},
+      {"map " + kSquare + " --contact bottom -o " + dir.string() + " --window=-3,-3,0", "the side must be positive"},
+      {"map " + kSquare + " --contact bottom -o " + dir.string() + " --window=-3,-3", "expected 3"},
+  };
+  for (const auto& [args, message] : bad) {
+    const Run r = run(args);
+    BOOST_TEST(r.code == 2, args);
+    BOOST_TEST(r.err.find(message) != std::string::npos, args << " -> " << r.err);
+  }
+  BOOST_TEST(!fs::exists(dir));
+}

@@ -1,0 +1,138 @@
+#include "analysis/conservatism_map.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+
+#include "analysis/adversary.h"
+#include "geometry/velocity.h"
+
+namespace pushcert {
+
+namespace {
+
+// Slack above this is "clearly positive" in doubles: far beyond the rounding error of
+// the LP (about 1e-15 per unit slack). Everything below is decided exactly.
+constexpr double kClearlyPositive = 1e-9;
+
+Rational dyadic(double v, int bits) { return Rational(std::ldexp(std::nearbyint(std::ldexp(v, bits)), -bits)); }
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+}  // namespace
+
+ConservatismMap conservatism_map(const Slider& slider, const StableRegion& region, const MapOptions& options) {
+  if (options.grid < 1) throw std::invalid_argument("conservatism_map: grid must be at least 1");
+  if (sign(options.side) < 0) throw std::invalid_argument("conservatism_map: negative window side");
+  ConservatismMap map;
+  map.grid = options.grid;
+  if (sign(options.side) > 0) {
+    map.xmin = options.xmin;
+    map.ymin = options.ymin;
+    map.side = options.side;
+  } else {
+    // The slider, the COF and Stable's extremal rotation centers that are not far
+    // (within six slider radii), doubled around their middle.
+    std::vector<Vec2> vs = slider.vertices();
+    vs.push_back(Vec2{});
+    Rational radius2(0);
+    for (const Vec2& p : slider.vertices()) radius2 = std::max(radius2, squared_length(p));
+    for (const ExtremalDirection& d : region.extremal)
+      if (d.cor && squared_length(*d.cor) <= Rational(36) * radius2) vs.push_back(*d.cor);
+    Rational xlo = vs[0].x, xhi = vs[0].x, ylo = vs[0].y, yhi = vs[0].y;
+    for (const Vec2& p : vs) {
+      xlo = std::min(xlo, p.x);
+      xhi = std::max(xhi, p.x);
+      ylo = std::min(ylo, p.y);
+      yhi = std::max(yhi, p.y);
+    }
+    map.side = Rational(2) * std::max(xhi - xlo, yhi - ylo);
+    map.xmin = (xlo + xhi) / Rational(2) - map.side / Rational(2);
+    map.ymin = (ylo + yhi) / Rational(2) - map.side / Rational(2);
+  }
+  const int n = map.grid;
+  const SlackFacets facets = slack_facets(region.composite);
+  const DiscreteAdversary prototype(sample_support(slider.support(), options.samples), facets);
+  map.samples = prototype.sample().size();
+
+  // The directions, exact.
+  map.ccw.resize(static_cast<std::size_t>(n) * n);
+  map.cw.resize(map.ccw.size());
+  for (int i = 0; i < n; ++i) {
+    const Rational cy = map.ymin + map.side * Rational(2 * i + 1) / Rational(2 * n);
+    for (int j = 0; j < n; ++j) {
+      const Rational cx = map.xmin + map.side * Rational(2 * j + 1) / Rational(2 * n);
+      map.ccw[static_cast<std::size_t>(i) * n + j].v = rotation_about({cx, cy}, Rational(1));
+      map.cw[static_cast<std::size_t>(i) * n + j].v = rotation_about({cx, cy}, Rational(-1));
+    }
+  }
+  for (int k = 0; k < options.translations; ++k) {
+    const double t = 2 * M_PI * k / options.translations;
+    MapCell c;
+    c.v = Vec3{dyadic(std::cos(t), 30), dyadic(std::sin(t), 30), Rational(0)};
+    map.translations.push_back(c);
+  }
+
+  // The double LPs: rows split over the workers, each with its own warm-started copy.
+  const auto t0 = Clock::now();
+  std::vector<MapCell*> all;
+  for (MapCell& c : map.ccw) all.push_back(&c);
+  for (MapCell& c : map.cw) all.push_back(&c);
+  for (MapCell& c : map.translations) all.push_back(&c);
+  std::vector<std::array<double, 3>> dv(all.size());
+  for (std::size_t k = 0; k < all.size(); ++k) dv[k] = {to_double(all[k]->v.x), to_double(all[k]->v.y), to_double(all[k]->v.z)};
+  const int threads = std::max(1, options.threads);
+  // The copies are made and destroyed on this thread: their exact sample points share
+  // reference-counted storage, which the workers must not touch. solve() uses doubles only.
+  std::vector<DiscreteAdversary> copies(static_cast<std::size_t>(threads), prototype);
+  std::vector<std::thread> workers;
+  const std::size_t chunk = (all.size() + threads - 1) / threads;
+  for (int t = 0; t < threads; ++t) {
+    workers.emplace_back([&, t] {
+      DiscreteAdversary& adversary = copies[static_cast<std::size_t>(t)];
+      const std::size_t lo = t * chunk, hi = std::min(all.size(), lo + chunk);
+      for (std::size_t k = lo; k < hi; ++k) all[k]->slack = adversary.solve(dv[k][0], dv[k][1], dv[k][2]).slack;
+    });
+  }
+  for (std::thread& w : workers) w.join();
+  map.seconds_lp = seconds_since(t0);
+
+  // The exact classification (single thread: the exact number type is not shared
+  // across threads).
+  const auto t1 = Clock::now();
+  DiscreteAdversary adversary = prototype;
+  ProbeOptions lp_only;
+  lp_only.global_evaluations = 0;
+  lp_only.refine = false;
+  const Vec2 t = region.contact.b - region.contact.a;
+  const Rational strip_lo = slider.slider_min(t), strip_hi = slider.slider_max(t);
+  for (MapCell* c : all) {
+    c->in_stable = region.cone.contains(c->v);
+    if (c->slack <= kClearlyPositive) {
+      const ProbeResult r = probe(adversary, slider.support(), c->v, lp_only);
+      c->refuted = r.refuted;
+      if (r.refuted && c->in_stable) map.stable_refuted.push_back({c->v, r.witness, r.slack});
+    }
+    ++map.directions;
+    if (c->in_stable) ++map.stable;
+    if (c->refuted) {
+      ++map.refuted;
+      continue;
+    }
+    ++map.guaranteed;
+    if (c->in_stable) {
+      ++map.guaranteed_in_stable;
+    } else if (sign(c->v.z) != 0) {
+      const Rational tc = dot(t, rotation_center(c->v));
+      if ((sign(c->v.z) > 0 && tc < strip_lo) || (sign(c->v.z) < 0 && strip_hi < tc))
+        ++map.guaranteed_missed_outside_strip;
+    }
+  }
+  map.seconds_exact = seconds_since(t1);
+  return map;
+}
+
+}  // namespace pushcert

@@ -1,0 +1,238 @@
+// pushcert map: the conservatism map of Stable for one line contact.
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+#include "analysis/conservatism_map.h"
+#include "analysis/stable_analysis.h"
+#include "app/adversary_cli.h"
+#include "app/commands.h"
+#include "reports/case_reader.h"
+#include "reports/map_svg.h"
+#include "reports/output_files.h"
+#include "reports/stable_json.h"
+
+namespace pushcert::cli {
+
+namespace {
+
+const char* kMapUsage =
+    "usage: pushcert map CASE.json --contact ID -o DIR\n"
+    "         [--grid N] [--samples N] [--translations N] [--window xmin,ymin,side] [--threads N]\n"
+    "\n"
+    "Classifies a grid of rotation centers (both senses) and a fan of translations with\n"
+    "the support-distribution adversary: inside Stable's region, not refuted but missed by\n"
+    "Stable, or refuted with an exact witness (docs/adversary.md). Writes DIR/map.svg (heat\n"
+    "map) and DIR/map.json (numbers, class rows, refuted Stable directions with witnesses).\n"
+    "  --grid N           centers per side (default 200)\n"
+    "  --samples N        support samples of the LP (default 4000)\n"
+    "  --translations N   translation directions (default 360)\n"
+    "  --window x,y,s     the square [x, x+s] x [y, y+s] (default: 3 times the slider)\n"
+    "  --threads N        worker threads for the LPs (default 2)\n";
+
+struct Options {
+  std::string case_file, contact, out_dir;
+  MapOptions map;
+};
+
+std::optional<long> count_value(const std::string& text, long lo, long hi) {
+  try {
+    std::size_t used = 0;
+    const long v = std::stol(text, &used);
+    if (used != text.size() || v < lo || v > hi) return std::nullopt;
+    return v;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::optional<Options> parse(const std::vector<std::string>& args, std::ostream& err) {
+  Options o;
+  std::optional<std::string> contact, out_dir;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const FlagArg fa = split_flag(args[i]);
+    auto value = [&]() -> std::optional<std::string> {
+      if (fa.inline_value) return fa.inline_value;
+      if (i + 1 >= args.size()) {
+        err << "pushcert map: " << fa.flag << " needs a value\n";
+        return std::nullopt;
+      }
+      return args[++i];
+    };
+    auto count = [&](long lo, long hi) -> std::optional<long> {
+      const std::optional<std::string> v = value();
+      if (!v) return std::nullopt;
+      const std::optional<long> n = count_value(*v, lo, hi);
+      if (!n) err << "pushcert map: " << fa.flag << ": '" << *v << "' is not an integer in [" << lo << ", " << hi
+                  << "]\n";
+      return n;
+    };
+    if (fa.flag == "--contact") {
+      if (!(contact = value())) return std::nullopt;
+    } else if (fa.flag == "-o" || fa.flag == "--output") {
+      if (!(out_dir = value())) return std::nullopt;
+    } else if (fa.flag == "--grid") {
+      const auto n = count(1, 2000);
+      if (!n) return std::nullopt;
+      o.map.grid = static_cast<int>(*n);
+    } else if (fa.flag == "--samples") {
+      const auto n = count(3, 1000000);
+      if (!n) return std::nullopt;
+      o.map.samples = static_cast<std::size_t>(*n);
+    } else if (fa.flag == "--translations") {
+      const auto n = count(0, 100000);
+      if (!n) return std::nullopt;
+      o.map.translations = static_cast<int>(*n);
+    } else if (fa.flag == "--threads") {
+      const auto n = count(1, 64);
+      if (!n) return std::nullopt;
+      o.map.threads = static_cast<int>(*n);
+    } else if (fa.flag == "--window") {
+      const std::optional<std::string> v = value();
+      if (!v) return std::nullopt;
+      std::string why;
+      const auto w = parse_rational_list(*v, 3, &why);
+      if (!w) {
+        err << "pushcert map: --window: " << why << "\n";
+        return std::nullopt;
+      }
+      if (sign((*w)[2]) <= 0) {
+        err << "pushcert map: --window: the side must be positive\n";
+        return std::nullopt;
+      }
+      o.map.xmin = (*w)[0];
+      o.map.ymin = (*w)[1];
+      o.map.side = (*w)[2];
+    } else if (args[i].size() > 1 && args[i][0] == '-') {
+      err << "pushcert map: unknown option '" << args[i] << "'\n";
+      return std::nullopt;
+    } else if (o.case_file.empty()) {
+      o.case_file = args[i];
+    } else {
+      err << "pushcert map: one case file only\n";
+      return std::nullopt;
+    }
+  }
+  if (o.case_file.empty()) {
+    err << "pushcert map: no case file given\n";
+    return std::nullopt;
+  }
+  if (!contact) {
+    err << "pushcert map: --contact ID is required\n";
+    return std::nullopt;
+  }
+  if (!out_dir) {
+    err << "pushcert map: -o DIR is required\n";
+    return std::nullopt;
+  }
+  o.contact = *contact;
+  o.out_dir = *out_dir;
+  return o;
+}
+
+nlohmann::ordered_json class_rows(const ConservatismMap& map, const std::vector<MapCell>& cells) {
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (int i = map.grid - 1; i >= 0; --i) {  // top row first, as drawn
+    std::string row;
+    for (int j = 0; j < map.grid; ++j) {
+      const MapCell& c = cells[static_cast<std::size_t>(i) * map.grid + j];
+      row += c.refuted ? (c.in_stable ? 'X' : 'R') : (c.in_stable ? 'S' : 'G');
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace
+
+int run_map(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  for (const std::string& a : args)
+    if (a == "--help" || a == "-h") {
+      out << kMapUsage;
+      return kExitOk;
+    }
+  std::optional<Options> o = parse(args, err);
+  if (!o) {
+    err << "\n" << kMapUsage;
+    return kExitBadInput;
+  }
+  std::optional<Case> loaded;
+  try {
+    loaded = read_case_file(o->case_file);
+  } catch (const CaseError& e) {
+    err << "pushcert: error: " << o->case_file << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const Case& c = *loaded;
+  const std::optional<std::size_t> index = find_line_contact(c, o->contact, "map", err);
+  if (!index) return kExitBadInput;
+  const std::vector<ContactStable> stable = analyze_stable(c);
+  const StableRegion& region = *stable[*index].region;
+  if (region.composite.cone.halfspaces().empty()) {
+    err << "pushcert map: error: contact '" << o->contact << "' has no composite friction cone to map against\n";
+    return kExitBadInput;
+  }
+  const ConservatismMap map = conservatism_map(c.slider, region, o->map);
+
+  nlohmann::ordered_json doc;
+  doc["case"] = c.name;
+  doc["contact"] = o->contact;
+  doc["window"] = {exact_json(map.xmin), exact_json(map.ymin), exact_json(map.side)};
+  doc["grid"] = map.grid;
+  doc["samples"] = map.samples;
+  doc["directions"] = map.directions;
+  doc["in_stable"] = map.stable;
+  doc["refuted"] = map.refuted;
+  doc["not_refuted"] = map.guaranteed;
+  doc["not_refuted_in_stable"] = map.guaranteed_in_stable;
+  doc["share_found_by_stable"] = map.share_found_by_stable();
+  doc["not_refuted_missed_outside_theorem4_strip"] = map.guaranteed_missed_outside_strip;
+  doc["stable_directions_refuted"] = map.stable_refuted.size();
+  nlohmann::ordered_json findings = nlohmann::ordered_json::array();
+  for (const StableRefutation& f : map.stable_refuted) {
+    nlohmann::ordered_json pts = nlohmann::ordered_json::array(), ws = nlohmann::ordered_json::array();
+    for (const PointMass& pm : f.witness) {
+      pts.push_back(exact_json(pm.at));
+      ws.push_back(exact_json(pm.weight));
+    }
+    findings.push_back({{"direction", exact_json(f.v)}, {"slack", f.slack},
+                        {"witness", {{"points", pts}, {"weights", ws}}}});
+  }
+  doc["stable_refutations"] = findings;
+  std::size_t tr_stable = 0, tr_refuted = 0;
+  for (const MapCell& t : map.translations) {
+    tr_stable += t.in_stable;
+    tr_refuted += t.refuted;
+  }
+  doc["translations"] = {{"count", map.translations.size()}, {"in_stable", tr_stable}, {"refuted", tr_refuted}};
+  doc["seconds"] = {{"lp", map.seconds_lp}, {"exact", map.seconds_exact}};
+  doc["legend"] = "rows top (largest y) first; S in Stable, G not refuted but missed by Stable, R refuted, "
+                  "X in Stable and refuted";
+  doc["ccw_rows"] = class_rows(map, map.ccw);
+  doc["cw_rows"] = class_rows(map, map.cw);
+  const std::string json = format_json(doc) + "\n";
+  const std::string svg = map_svg(c, o->contact, region, map);
+  const std::filesystem::path dir(o->out_dir);
+  try {
+    write_file_atomically((dir / "map.json").string(), json);
+    write_file_atomically((dir / "map.svg").string(), svg);
+  } catch (const std::runtime_error& e) {
+    err << "pushcert: error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  out << c.name << ", contact " << o->contact << ": " << map.directions << " directions (" << map.grid << " x "
+      << map.grid << " centers per sense, " << map.translations.size() << " translations), " << map.samples
+      << " support samples\n";
+  out << "  in Stable " << map.stable << ", refuted " << map.refuted << " (exact witnesses), not refuted "
+      << map.guaranteed << "\n";
+  out << "  share of the not-refuted set that Stable finds: " << map.share_found_by_stable() << "\n";
+  out << "  Stable directions refuted: " << map.stable_refuted.size() << "\n";
+  for (const StableRefutation& f : map.stable_refuted)
+    out << "    FINDING: (" << to_string(f.v.x) << ", " << to_string(f.v.y) << ", " << to_string(f.v.z)
+        << ") slack " << f.slack << " (witness in map.json)\n";
+  out << "  time: LPs " << map.seconds_lp << " s, exact classification " << map.seconds_exact << " s\n";
+  out << "  wrote " << (dir / "map.svg").string() << " and " << (dir / "map.json").string() << "\n";
+  return kExitOk;
+}
+
+}  // namespace pushcert::cli
