@@ -17,3 +17,8 @@ target_sources(pushcert_analysis PRIVATE support_distribution.cpp root_sign.cpp 
 target_link_libraries(pushcert_analysis PUBLIC mpfr)
 find_package(Threads REQUIRED)
 target_link_libraries(pushcert_analysis PUBLIC Threads::Threads)
+# The adversary's double inner loops (square roots, min reductions) vectorise with these;
+# that file holds doubles-only kernels that decide nothing (analysis/adversary_kernels.h).
+target_sources(pushcert_analysis PRIVATE adversary_kernels.cpp)
+set_source_files_properties(adversary_kernels.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-math-errno;-fno-trapping-math;-fno-rounding-math;-fopenmp-simd")

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "analysis/adversary_kernels.h"
 #include "analysis/root_sign.h"
 #include "geometry/polygon.h"
 #include "geometry/velocity.h"
@@ -107,19 +108,47 @@ OriginLp::OriginLp(std::vector<double> x, std::vector<double> y) : x_(std::move(
     throw std::invalid_argument("OriginLp: degenerate starting triangle");
 }
 
-OriginLpResult OriginLp::solve(const double* c, const std::array<std::size_t, 3>& start) const {
-  const double* x = x_.data();
-  const double* y = y_.data();
-  const std::size_t n = x_.size();
+namespace {
+
+// Costs given as an array.
+struct ArrayCosts {
+  const double* c;
+  double at(std::size_t j) const { return c[j]; }
+  // One pricing pass: r_j = c_j - l0 - l1 x_j - l2 y_j into r, returns min_j r_j.
+  double price(const double* x, const double* y, std::size_t n, double l0, double l1, double l2, double* r) const {
+    return kernels::price_costs(c, x, y, n, l0, l1, l2, r);
+  }
+};
+
+// Costs c_j = n . g_j of unit-mass wrenches g_j = (gx_j, gy_j, gm_j), fused into the pass.
+struct WrenchCosts {
+  const double *gx, *gy, *gm;
+  double n0, n1, n2;
+  double at(std::size_t j) const { return n0 * gx[j] + n1 * gy[j] + n2 * gm[j]; }
+  double price(const double* x, const double* y, std::size_t n, double l0, double l1, double l2, double* r) const {
+    return kernels::price_wrenches(gx, gy, gm, n0, n1, n2, x, y, n, l0, l1, l2, r);
+  }
+};
+
+// The revised simplex on the 3x3 basis. `cutoff`: stop as soon as the LP value is
+// proven >= cutoff (the weak-duality bound value + min_j r_j, valid because the
+// weights sum to 1); the result then has optimal = false and value = that bound.
+template <class Costs>
+OriginLpResult simplex(const double* x, const double* y, std::size_t n, const Costs& costs,
+                       const std::array<std::size_t, 3>& start, double cutoff, double* r_buf, bool* cut) {
   OriginLpResult r;
+  *cut = false;
   std::array<std::size_t, 3> B = start;
   int degenerate = 0;
   bool bland = false;
   double inv[3][3];
+  constexpr std::size_t kCandidates = 48;
+  std::size_t cand[kCandidates];
+  std::size_t ncand = 0;
   for (int it = 0; it <= kMaxPivots; ++it) {
     if (!invert_basis(x, y, B, inv)) break;
     const double m[3] = {inv[0][0], inv[1][0], inv[2][0]};
-    const double cb[3] = {c[B[0]], c[B[1]], c[B[2]]};
+    const double cb[3] = {costs.at(B[0]), costs.at(B[1]), costs.at(B[2])};
     // lambda = inv^T c_B: lambda_r = sum_i inv[i][r] c_B[i]
     const double l0 = inv[0][0] * cb[0] + inv[1][0] * cb[1] + inv[2][0] * cb[2];
     const double l1 = inv[0][1] * cb[0] + inv[1][1] * cb[1] + inv[2][1] * cb[2];
@@ -131,36 +160,65 @@ OriginLpResult OriginLp::solve(const double* c, const std::array<std::size_t, 3>
     r.pivots = it;
     const double tol = 1e-12 * (1 + std::abs(cb[0]) + std::abs(cb[1]) + std::abs(cb[2]));
     std::size_t e = kNone;
-    if (!bland) {
+    if (ncand > 0 && !bland) {
+      // Partial pricing: the candidates of the last full pass first.
       double best = -tol;
-      for (std::size_t j = 0; j < n; ++j) {
-        const double rc = c[j] - l0 - l1 * x[j] - l2 * y[j];
+      for (std::size_t k = 0; k < ncand; ++k) {
+        const std::size_t j = cand[k];
+        const double rc = costs.at(j) - l0 - l1 * x[j] - l2 * y[j];
         if (rc < best) {
           best = rc;
           e = j;
         }
       }
+      if (e == kNone) ncand = 0;  // exhausted: a full pass decides
+    }
+    if (e == kNone) {
+    const double mn = costs.price(x, y, n, l0, l1, l2, r_buf);
+    if (mn >= -tol) {
+      // Optimal for the basis; trusted only if the basis is (numerically) feasible.
+      r.optimal = std::min({m[0], m[1], m[2]}) >= -1e-9;
+      return r;
+    }
+    if (r.value + mn >= cutoff && std::min({m[0], m[1], m[2]}) >= -1e-9) {
+      r.value = r.value + mn;
+      *cut = true;
+      return r;
+    }
+    if (it == kMaxPivots) break;
+    if (!bland) {
+      // The entering point (the most negative) and the candidates for the next pivots:
+      // points with a reduced cost below a third of the minimum.
+      const double keep = mn / 3;
+      ncand = 0;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (r_buf[j] >= keep) continue;
+        if (r_buf[j] == mn && e == kNone) e = j;
+        if (ncand < kCandidates) cand[ncand++] = j;
+      }
     } else {
       for (std::size_t j = 0; j < n; ++j)
-        if (c[j] - l0 - l1 * x[j] - l2 * y[j] < -tol) {
+        if (r_buf[j] < -tol) {
           e = j;
           break;
         }
     }
-    if (e == kNone) {
-      r.optimal = true;
-      return r;
     }
-    if (it == kMaxPivots) break;
+    if (e == kNone) break;
     const double d[3] = {inv[0][0] + inv[0][1] * x[e] + inv[0][2] * y[e],
                          inv[1][0] + inv[1][1] * x[e] + inv[1][2] * y[e],
                          inv[2][0] + inv[2][1] * x[e] + inv[2][2] * y[e]};
+    // Ratio test with a pivot tolerance: a row whose entry d_i is tiny would give a
+    // nearly singular basis (the entering point almost on the line of the other two);
+    // it is skipped, at the price of a weight below zero by at most ratio * 1e-9.
+    const double dmax = std::max({std::abs(d[0]), std::abs(d[1]), std::abs(d[2])});
     int leave = -1;
     double ratio = std::numeric_limits<double>::infinity();
     for (int i = 0; i < 3; ++i) {
-      if (d[i] <= 1e-14) continue;
+      if (d[i] <= 1e-9 * dmax) continue;
       const double q = std::max(m[i], 0.0) / d[i];
-      if (q < ratio - 1e-15 || (q <= ratio + 1e-15 && leave >= 0 && bland && B[i] < B[leave])) {
+      if (q < ratio - 1e-15 || (q <= ratio + 1e-15 && leave >= 0 &&
+                                (bland ? B[i] < B[leave] : d[i] > d[leave]))) {
         ratio = q;
         leave = i;
       }
@@ -171,6 +229,22 @@ OriginLpResult OriginLp::solve(const double* c, const std::array<std::size_t, 3>
   }
   r.optimal = false;
   return r;
+}
+
+}  // namespace
+
+OriginLpResult OriginLp::solve(const double* c, const std::array<std::size_t, 3>& start) const {
+  buffer_.resize(x_.size());
+  bool cut = false;
+  return simplex(x_.data(), y_.data(), x_.size(), ArrayCosts{c}, start,
+                 std::numeric_limits<double>::infinity(), buffer_.data(), &cut);
+}
+
+OriginLpResult OriginLp::solve_wrenches(const double* gx, const double* gy, const double* gm, const Wrench& n,
+                                        const std::array<std::size_t, 3>& start, double cutoff, bool* cut) const {
+  buffer_.resize(x_.size());
+  return simplex(x_.data(), y_.data(), x_.size(), WrenchCosts{gx, gy, gm, n[0], n[1], n[2]}, start, cutoff,
+                 buffer_.data(), cut);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -270,7 +344,9 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> quiet_ipopt(double tol) {
 
 double solve_origin_lp_with_ipopt(const std::vector<double>& x, const std::vector<double>& y,
                                   const std::vector<double>& c) {
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = quiet_ipopt(1e-12);
+  // The barrier leaves an objective error of about (number of variables) * mu; a tight
+  // tolerance keeps it below 1e-10 for the sample sizes used.
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = quiet_ipopt(1e-15);
   app->Options()->SetStringValue("jac_c_constant", "yes");
   app->Options()->SetStringValue("jac_d_constant", "yes");
   app->Options()->SetStringValue("hessian_constant", "yes");
@@ -289,7 +365,6 @@ DiscreteAdversary::DiscreteAdversary(SupportSample sample, SlackFacets facets)
     : sample_(std::move(sample)), facets_(std::move(facets)), lp_(sample_.x, sample_.y) {
   warm_.assign(facets_.unit.size(), lp_.initial_basis());
   const std::size_t n = sample_.size();
-  c_.resize(n);
   gx_.resize(n);
   gy_.resize(n);
   gm_.resize(n);
@@ -299,29 +374,27 @@ DiscreteAdversary::Result DiscreteAdversary::solve(double vx, double vy, double 
   const std::size_t n = sample_.size();
   const double* x = sample_.x.data();
   const double* y = sample_.y.data();
-  for (std::size_t j = 0; j < n; ++j) {
-    const double ux = vx - w * y[j], uy = vy + w * x[j];
-    const double len = std::sqrt(ux * ux + uy * uy);
-    const double inv = len > 0 ? 1 / len : 0;  // a point at the rotation center: zero force
-    gx_[j] = ux * inv;
-    gy_[j] = uy * inv;
-    gm_[j] = x[j] * gy_[j] - y[j] * gx_[j];
-  }
+  kernels::unit_wrenches(x, y, n, vx, vy, w, gx_.data(), gy_.data(), gm_.data());
   Result out;
   out.slack = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < facets_.unit.size(); ++k) {
-    const Wrench& u = facets_.unit[k];
-    for (std::size_t j = 0; j < n; ++j) c_[j] = u[0] * gx_[j] + u[1] * gy_[j] + u[2] * gm_[j];
-    OriginLpResult r = lp_.solve(c_.data(), warm_[k]);
-    if (!r.optimal) r = lp_.solve(c_.data(), lp_.initial_basis());
+  // The facet that was smallest last time first: its value is then a cutoff that lets
+  // the other facets stop after one pricing pass (their LP value is proven larger).
+  const std::size_t nf = facets_.unit.size();
+  for (std::size_t step = 0; step < nf; ++step) {
+    const std::size_t k = (last_facet_ + step) % nf;
+    bool cut = false;
+    OriginLpResult r = lp_.solve_wrenches(gx_.data(), gy_.data(), gm_.data(), facets_.unit[k], warm_[k], out.slack, &cut);
+    if (!cut && !r.optimal)
+      r = lp_.solve_wrenches(gx_.data(), gy_.data(), gm_.data(), facets_.unit[k], lp_.initial_basis(), out.slack, &cut);
     warm_[k] = r.basis;
     out.pivots += r.pivots;
-    if (r.value < out.slack) {
+    if (!cut && r.value < out.slack) {
       out.slack = r.value;
       out.facet = k;
       out.lp = r;
     }
   }
+  last_facet_ = out.facet;
   return out;
 }
 
@@ -811,14 +884,13 @@ std::vector<std::vector<PointMass>> rationalise(const Candidate& c) {
 
 }  // namespace
 
-ProbeResult probe(DiscreteAdversary& discrete, const SupportRegion& region, const Vec3& v,
-                  const ProbeOptions& options) {
-  if (is_zero(v)) throw std::invalid_argument("probe: zero velocity direction");
+ProbeResult verify_discrete(const DiscreteAdversary& discrete, const SupportRegion& region, const Vec3& v,
+                            const DiscreteAdversary::Result& d) {
+  if (is_zero(v)) throw std::invalid_argument("verify_discrete: zero velocity direction");
   const double vx = to_double(v.x), vy = to_double(v.y), w = to_double(v.z);
   const SlackFacets& facets = discrete.facets();
   ProbeResult out;
   out.sample_size = discrete.sample().size();
-  const DiscreteAdversary::Result d = discrete.solve(vx, vy, w);
   out.discrete_bound = d.slack;
   out.slack = d.slack;
   out.source = "discrete";
@@ -841,16 +913,8 @@ ProbeResult probe(DiscreteAdversary& discrete, const SupportRegion& region, cons
     }
     return false;
   };
-  Candidate lp;
   {
     std::vector<Vec2> pts = discrete.basis_points(d.lp);
-    for (int i = 0; i < 3; ++i) {
-      lp.p[2 * i] = to_double(pts[i].x);
-      lp.p[2 * i + 1] = to_double(pts[i].y);
-      lp.m[i] = d.lp.weights[i];
-    }
-    lp.slack = d.slack;
-    lp.source = "discrete";
     // Drop (near-)zero-weight basis points: they may block the exact solve.
     std::vector<std::vector<Vec2>> tries = {pts};
     for (int i = 0; i < 3; ++i) tries.push_back({pts[(i + 1) % 3], pts[(i + 2) % 3]});
@@ -891,6 +955,28 @@ ProbeResult probe(DiscreteAdversary& discrete, const SupportRegion& region, cons
           out.slack = slack_of(facets, pusher_wrench(*m, v));
           return out;
         }
+  }
+  return out;
+}
+
+ProbeResult probe(DiscreteAdversary& discrete, const SupportRegion& region, const Vec3& v,
+                  const ProbeOptions& options) {
+  if (is_zero(v)) throw std::invalid_argument("probe: zero velocity direction");
+  const double vx = to_double(v.x), vy = to_double(v.y), w = to_double(v.z);
+  const SlackFacets& facets = discrete.facets();
+  const DiscreteAdversary::Result d = discrete.solve(vx, vy, w);
+  ProbeResult out = verify_discrete(discrete, region, v, d);
+  if (out.refuted) return out;
+  Candidate lp;
+  {
+    std::vector<Vec2> pts = discrete.basis_points(d.lp);
+    for (int i = 0; i < 3; ++i) {
+      lp.p[2 * i] = to_double(pts[i].x);
+      lp.p[2 * i + 1] = to_double(pts[i].y);
+      lp.m[i] = d.lp.weights[i];
+    }
+    lp.slack = d.slack;
+    lp.source = "discrete";
   }
   if (region.kind != SupportRegion::Kind::kPolygon) return out;  // legs: the LP is the whole problem
 

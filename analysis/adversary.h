@@ -74,10 +74,16 @@ class OriginLp {
   const std::array<std::size_t, 3>& initial_basis() const { return initial_; }
   /// Solves for the costs c (size() values) from `start` (a feasible basis).
   OriginLpResult solve(const double* c, const std::array<std::size_t, 3>& start) const;
+  /// The same with the costs c_j = n . (gx_j, gy_j, gm_j) computed inside the pricing
+  /// pass. Stops early, with *cut = true and `value` a lower bound >= cutoff, once the LP
+  /// value is proven to be at least `cutoff` (the minimum over facets is elsewhere).
+  OriginLpResult solve_wrenches(const double* gx, const double* gy, const double* gm, const Wrench& n,
+                                const std::array<std::size_t, 3>& start, double cutoff, bool* cut) const;
 
  private:
   std::vector<double> x_, y_;
   std::array<std::size_t, 3> initial_{};
+  mutable std::vector<double> buffer_;  // reduced costs of the last pricing pass
 };
 
 /// The same LP solved by Ipopt (interior point, generic sparse LP), for comparison in
@@ -110,7 +116,8 @@ class DiscreteAdversary {
   SlackFacets facets_;
   OriginLp lp_;
   std::vector<std::array<std::size_t, 3>> warm_;
-  std::vector<double> c_, gx_, gy_, gm_;
+  std::vector<double> gx_, gy_, gm_;
+  std::size_t last_facet_ = 0;
 };
 
 /// Why an exact witness check failed, or that it passed.
@@ -167,6 +174,12 @@ struct ProbeResult {
   std::string source;          ///< "discrete", "global" or "refined": where the witness came from
   std::size_t sample_size = 0;
 };
+
+/// The exact layer only, on a discrete result already computed for `v` (by
+/// discrete.solve): the LP vertex (or a repaired neighbour) is checked exactly. Used by
+/// the map, which solves its LPs in parallel first.
+ProbeResult verify_discrete(const DiscreteAdversary& discrete, const SupportRegion& region, const Vec3& v,
+                            const DiscreteAdversary::Result& d);
 
 /// Runs the discrete, continuous and exact layers for `v` against the contact with
 /// composite friction cone F, support region of `slider`. Precondition: v nonzero.

@@ -88,13 +88,17 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
   // The copies are made and destroyed on this thread: their exact sample points share
   // reference-counted storage, which the workers must not touch. solve() uses doubles only.
   std::vector<DiscreteAdversary> copies(static_cast<std::size_t>(threads), prototype);
+  std::vector<DiscreteAdversary::Result> results(all.size());
   std::vector<std::thread> workers;
   const std::size_t chunk = (all.size() + threads - 1) / threads;
   for (int t = 0; t < threads; ++t) {
     workers.emplace_back([&, t] {
       DiscreteAdversary& adversary = copies[static_cast<std::size_t>(t)];
       const std::size_t lo = t * chunk, hi = std::min(all.size(), lo + chunk);
-      for (std::size_t k = lo; k < hi; ++k) all[k]->slack = adversary.solve(dv[k][0], dv[k][1], dv[k][2]).slack;
+      for (std::size_t k = lo; k < hi; ++k) {
+        results[k] = adversary.solve(dv[k][0], dv[k][1], dv[k][2]);
+        all[k]->slack = results[k].slack;
+      }
     });
   }
   for (std::thread& w : workers) w.join();
@@ -103,16 +107,13 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
   // The exact classification (single thread: the exact number type is not shared
   // across threads).
   const auto t1 = Clock::now();
-  DiscreteAdversary adversary = prototype;
-  ProbeOptions lp_only;
-  lp_only.global_evaluations = 0;
-  lp_only.refine = false;
   const Vec2 t = region.contact.b - region.contact.a;
   const Rational strip_lo = slider.slider_min(t), strip_hi = slider.slider_max(t);
-  for (MapCell* c : all) {
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    MapCell* c = all[k];
     c->in_stable = region.cone.contains(c->v);
     if (c->slack <= kClearlyPositive) {
-      const ProbeResult r = probe(adversary, slider.support(), c->v, lp_only);
+      const ProbeResult r = verify_discrete(prototype, slider.support(), c->v, results[k]);
       c->refuted = r.refuted;
       if (r.refuted && c->in_stable) map.stable_refuted.push_back({c->v, r.witness, r.slack});
     }

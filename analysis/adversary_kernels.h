@@ -1,0 +1,24 @@
+#pragma once
+// The adversary's double-precision inner loops, in their own translation unit so they
+// can be compiled for vectorisation (no errno or trapping semantics for sqrt and
+// division, no dynamic rounding modes: these loops are doubles only and never decide
+// anything; see analysis/CMakeLists.txt). Internal to analysis/adversary.cpp.
+
+#include <cstddef>
+
+namespace pushcert::kernels {
+
+/// Unit-mass pusher wrenches g_j = (u_j/|u_j|, p_j x u_j/|u_j|) of the points (x_j, y_j)
+/// under the twist (vx, vy, w); a point at the rotation center gets 0.
+void unit_wrenches(const double* x, const double* y, std::size_t n, double vx, double vy, double w, double* gx,
+                   double* gy, double* gm);
+
+/// r_j = c_j - l0 - l1 x_j - l2 y_j into r; returns min_j r_j.
+double price_costs(const double* c, const double* x, const double* y, std::size_t n, double l0, double l1,
+                   double l2, double* r);
+
+/// The same with c_j = n0 gx_j + n1 gy_j + n2 gm_j.
+double price_wrenches(const double* gx, const double* gy, const double* gm, double n0, double n1, double n2,
+                      const double* x, const double* y, std::size_t n, double l0, double l1, double l2, double* r);
+
+}  // namespace pushcert::kernels
