@@ -11,4 +11,4 @@ add_executable(pushcert-check check/main.cpp check/case.cpp check/json.cpp check
 target_link_libraries(pushcert-check PRIVATE gmpxx gmp)
 set_target_properties(pushcert-check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # The support-distribution adversary commands (issue 4).
-target_sources(pushcert PRIVATE adversary_cli.cpp probe_command.cpp map_command.cpp)
+target_sources(pushcert PRIVATE adversary_cli.cpp probe_command.cpp map_command.cpp audit_command.cpp)

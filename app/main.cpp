@@ -23,6 +23,8 @@ const char* kUsage =
     "  probe CASE.json --contact ID (--direction vx,vy,w | --cor x,y --sense ccw|cw | --translation dx,dy)\n"
     "        [--json]                              the support-distribution adversary for one direction\n"
     "  map CASE.json --contact ID -o DIR           conservatism map of Stable (SVG heat map, numbers)\n"
+    "  audit CASE.json --contact ID --claim CLAIM.json [--json]\n"
+    "                                              search a claimed region for counterexamples\n"
     "\n"
     "See docs/cli.md. Exit codes: 0 success, 1 internal or output failure, 2 bad input.\n";
 
@@ -49,6 +51,7 @@ int main(int argc, char** argv) {
     if (command == "design") return run_design(args, std::cout, std::cerr);
     if (command == "probe") return run_probe(args, std::cout, std::cerr);
     if (command == "map") return run_map(args, std::cout, std::cerr);
+    if (command == "audit") return run_audit(args, std::cout, std::cerr);
     std::cerr << "pushcert: unknown command '" << command << "'\n\n" << kUsage;
     return kExitBadInput;
   } catch (const std::exception& e) {

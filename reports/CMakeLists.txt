@@ -14,4 +14,4 @@ target_include_directories(pushcert_reports PUBLIC $<BUILD_INTERFACE:${PROJECT_S
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pushcert>)
 target_link_libraries(pushcert_reports PUBLIC pushcert_analysis nlohmann_json::nlohmann_json)
 # The adversary's conservatism map figure (issue 4).
-target_sources(pushcert_reports PRIVATE map_svg.cpp)
+target_sources(pushcert_reports PRIVATE map_svg.cpp claim_reader.cpp)

@@ -307,6 +307,10 @@ ContactSpec read_circle_point_contact(const JsonNode& c, const std::string& path
 
 }  // namespace
 
+Rational read_exact_number(const JsonNode& n, const std::string& path) { return read_number(n, path); }
+
+Vec2 read_exact_point(const JsonNode& n, const std::string& path) { return read_point(n, path); }
+
 Case read_case(const std::string& json_text) {
   JsonNode root;
   try {

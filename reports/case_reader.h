@@ -5,6 +5,7 @@
 #include <string>
 
 #include "analysis/case.h"
+#include "reports/json_document.h"
 
 namespace pushcert {
 
@@ -20,6 +21,13 @@ class CaseError : public std::runtime_error {
   std::string path_;
   std::string reason_;
 };
+
+/// The case format's exact number reader, for other readers of the same conventions
+/// (claim files): a JSON number or a number in a string ("1/3"), exactly. Throws
+/// CaseError naming `path`.
+Rational read_exact_number(const JsonNode& n, const std::string& path);
+/// A point [x, y] of exact numbers. Throws CaseError naming `path` (or its element).
+Vec2 read_exact_point(const JsonNode& n, const std::string& path);
 
 /// Parses and validates the text of a case file. Numbers are read as exact rationals.
 /// Throws CaseError naming the first offending field.

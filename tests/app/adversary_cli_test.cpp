@@ -148,3 +148,72 @@ BOOST_AUTO_TEST_CASE(MapBadInputWritesNothing) {
   }
   BOOST_TEST(!fs::exists(dir));
 }
+
+namespace {
+
+fs::path write_claim(const std::string& name, const std::string& text) {
+  const fs::path p = scratch() / (name + ".json");
+  std::ofstream(p) << text;
+  return p;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(AuditFindsNothingInStableAndRefutesAnEnlargedClaim) {
+  // Stable's own half-spaces for the square's bottom edge (docs/stable.md).
+  const fs::path own = write_claim("own", R"({"halfspaces": [["-2","1","-3"],["-2","1","3"],["2","1","3"],["2","1","-3"]]})");
+  const Run a = run("audit " + kSquare + " --contact bottom --claim " + own.string() + " --json");
+  BOOST_TEST(a.code == 0, a.err);
+  const nlohmann::json da = nlohmann::json::parse(a.out);
+  BOOST_TEST(da["refuted"].get<int>() == 0);
+  BOOST_TEST(da["searched"].get<int>() == 4 + 4 * 8 + 32);
+  // The same wedges with apexes at (+-1, 0) instead of (+-3, 0): the tight turns about
+  // (-1, 0) are refuted (the two far corners make the force leave F).
+  const fs::path big = write_claim("big", R"({"halfspaces": [["-2","1","-1"],["-2","1","1"],["2","1","1"],["2","1","-1"]]})");
+  const Run b = run("audit " + kSquare + " --contact bottom --claim=" + big.string() + " --json");
+  BOOST_TEST(b.code == 0, b.err);
+  const nlohmann::json db = nlohmann::json::parse(b.out);
+  BOOST_TEST(db["refuted"].get<int>() > 0);
+  bool apex = false;
+  for (const auto& f : db["findings"]) {
+    BOOST_TEST(f["slack"].get<double>() < 0);
+    BOOST_TEST(f["in_stable"] == false);
+    BOOST_TEST(!f["witness"]["points"].empty());
+    if (f["direction"] == nlohmann::json::array({"0", "1", "1"})) apex = true;
+  }
+  BOOST_TEST(apex);
+  // Rotation-center polygons and translations: the translation (1, 1) is refuted.
+  const fs::path cor = write_claim("cor", R"({"rotation_centers": {"ccw": [[-6,-1],[-4,0],[-6,1]]},
+                                             "translations": [[0,1],["1","1"]]})");
+  const Run c = run("audit " + kSquare + " --contact bottom --claim " + cor.string());
+  BOOST_TEST(c.code == 0, c.err);
+  BOOST_TEST(c.out.find("1 refuted") != std::string::npos, c.out);
+  BOOST_TEST(c.out.find("refuted translation (1, 1, 0)") != std::string::npos, c.out);
+}
+
+BOOST_AUTO_TEST_CASE(AuditBadClaimsExitTwoNamingTheField) {
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {R"({"halfspaces": [[1,0,0],[0,1,"x"]]})", "halfspaces[1][2]"},
+      {R"({"halfspaces": [[1,0]]})", "halfspaces[0]: expected a half-space [A, B, C]"},
+      {R"({"halfspaces": [[0,0,0]]})", "halfspaces[0]: the zero normal"},
+      {R"({"halfspaces": [[1,0,0]]})", "contains a line"},
+      {R"({"halfspace": [[1,0,0]]})", "halfspace: unknown field"},
+      {R"({"rotation_centers": {"ccw": [[0,0],[1,0]]}})", "rotation_centers.ccw: not a simple polygon"},
+      {R"({"rotation_centers": {"up": []}})", "rotation_centers.up: unknown field"},
+      {R"({"translations": [[0,0]]})", "translations[0]: the zero vector"},
+      {R"({})", "a claim needs"},
+      {R"({"halfspaces": [[1,0,0]], "translations": [[0,1]]})", "not both"},
+      {R"({"halfspaces": )", "pushcert: error"},
+  };
+  int k = 0;
+  for (const auto& [text, message] : bad) {
+    const fs::path p = write_claim("bad" + std::to_string(k++), text);
+    const Run r = run("audit " + kSquare + " --contact bottom --claim " + p.string());
+    BOOST_TEST(r.code == 2, text);
+    BOOST_TEST(r.err.find(message) != std::string::npos, text << " -> " << r.err);
+    BOOST_TEST(r.out.empty(), text);
+  }
+  const Run missing = run("audit " + kSquare + " --contact bottom");
+  BOOST_TEST(missing.code == 2);
+  BOOST_TEST(missing.err.find("--claim CLAIM.json is required") != std::string::npos);
+}

@@ -1,0 +1,203 @@
+// pushcert audit: search a claimed region of pushing directions for counterexamples.
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include "analysis/audit.h"
+#include "analysis/stable_analysis.h"
+#include "app/adversary_cli.h"
+#include "app/commands.h"
+#include "reports/case_reader.h"
+#include "reports/claim_reader.h"
+#include "reports/stable_json.h"
+
+namespace pushcert::cli {
+
+namespace {
+
+const char* kAuditUsage =
+    "usage: pushcert audit CASE.json --contact ID --claim CLAIM.json [--json]\n"
+    "         [--samples N] [--boundary N] [--interior N] [--seed N]\n"
+    "\n"
+    "Searches a claimed set of pushing directions (half-spaces, or rotation-center polygons\n"
+    "per sense plus translations; docs/cli.md) for directions that some support distribution\n"
+    "refutes (docs/adversary.md): its extreme rays or vertices, its boundary, its interior.\n"
+    "Refuted directions come with exactly verified witnesses. No refutation is not a proof.\n"
+    "  --samples N    support sample size of the LP (default 4000)\n"
+    "  --boundary N   directions per boundary face (default 8)\n"
+    "  --interior N   random interior directions (default 32)\n"
+    "  --seed N       seed (default 1)\n"
+    "  --json         print JSON\n";
+
+std::optional<long> count_value(const std::string& text, long lo, long hi) {
+  try {
+    std::size_t used = 0;
+    const long v = std::stol(text, &used);
+    if (used != text.size() || v < lo || v > hi) return std::nullopt;
+    return v;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+struct Options {
+  std::string case_file, contact, claim;
+  bool json = false;
+  AuditOptions audit;
+};
+
+std::optional<Options> parse(const std::vector<std::string>& args, std::ostream& err) {
+  Options o;
+  std::optional<std::string> contact, claim;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const FlagArg fa = split_flag(args[i]);
+    auto value = [&]() -> std::optional<std::string> {
+      if (fa.inline_value) return fa.inline_value;
+      if (i + 1 >= args.size()) {
+        err << "pushcert audit: " << fa.flag << " needs a value\n";
+        return std::nullopt;
+      }
+      return args[++i];
+    };
+    auto count = [&](long lo, long hi) -> std::optional<long> {
+      const std::optional<std::string> v = value();
+      if (!v) return std::nullopt;
+      const std::optional<long> n = count_value(*v, lo, hi);
+      if (!n) err << "pushcert audit: " << fa.flag << ": '" << *v << "' is not an integer in [" << lo << ", " << hi
+                  << "]\n";
+      return n;
+    };
+    if (fa.flag == "--json" && !fa.inline_value) {
+      o.json = true;
+    } else if (fa.flag == "--contact") {
+      if (!(contact = value())) return std::nullopt;
+    } else if (fa.flag == "--claim") {
+      if (!(claim = value())) return std::nullopt;
+    } else if (fa.flag == "--samples") {
+      const auto n = count(3, 1000000);
+      if (!n) return std::nullopt;
+      o.audit.samples = static_cast<std::size_t>(*n);
+    } else if (fa.flag == "--boundary") {
+      const auto n = count(0, 10000);
+      if (!n) return std::nullopt;
+      o.audit.boundary_per_face = static_cast<int>(*n);
+    } else if (fa.flag == "--interior") {
+      const auto n = count(0, 1000000);
+      if (!n) return std::nullopt;
+      o.audit.interior = static_cast<int>(*n);
+    } else if (fa.flag == "--seed") {
+      const auto n = count(0, 4294967295L);
+      if (!n) return std::nullopt;
+      o.audit.seed = static_cast<unsigned>(*n);
+    } else if (args[i].size() > 1 && args[i][0] == '-') {
+      err << "pushcert audit: unknown option '" << args[i] << "'\n";
+      return std::nullopt;
+    } else if (o.case_file.empty()) {
+      o.case_file = args[i];
+    } else {
+      err << "pushcert audit: one case file only\n";
+      return std::nullopt;
+    }
+  }
+  if (o.case_file.empty()) {
+    err << "pushcert audit: no case file given\n";
+    return std::nullopt;
+  }
+  if (!contact) {
+    err << "pushcert audit: --contact ID is required\n";
+    return std::nullopt;
+  }
+  if (!claim) {
+    err << "pushcert audit: --claim CLAIM.json is required\n";
+    return std::nullopt;
+  }
+  o.contact = *contact;
+  o.claim = *claim;
+  return o;
+}
+
+}  // namespace
+
+int run_audit(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  for (const std::string& a : args)
+    if (a == "--help" || a == "-h") {
+      out << kAuditUsage;
+      return kExitOk;
+    }
+  std::optional<Options> o = parse(args, err);
+  if (!o) {
+    err << "\n" << kAuditUsage;
+    return kExitBadInput;
+  }
+  std::optional<Case> loaded;
+  try {
+    loaded = read_case_file(o->case_file);
+  } catch (const CaseError& e) {
+    err << "pushcert: error: " << o->case_file << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  std::optional<ClaimedRegion> claim;
+  try {
+    claim = read_claim_file(o->claim);
+  } catch (const CaseError& e) {
+    err << "pushcert: error: " << o->claim << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const Case& c = *loaded;
+  const std::optional<std::size_t> index = find_line_contact(c, o->contact, "audit", err);
+  if (!index) return kExitBadInput;
+  const std::vector<ContactStable> stable = analyze_stable(c);
+  const StableRegion& region = *stable[*index].region;
+  AuditResult r;
+  try {
+    r = audit_claim(c.slider, region.composite, *claim, o->audit);
+  } catch (const std::invalid_argument& e) {
+    err << "pushcert: error: " << o->claim << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  nlohmann::ordered_json findings = nlohmann::ordered_json::array();
+  for (const AuditFinding& f : r.refuted) {
+    nlohmann::ordered_json pts = nlohmann::ordered_json::array(), ws = nlohmann::ordered_json::array();
+    for (const PointMass& pm : f.result.witness) {
+      pts.push_back(exact_json(pm.at));
+      ws.push_back(exact_json(pm.weight));
+    }
+    nlohmann::ordered_json item;
+    item["direction"] = exact_json(primitive(f.v));
+    item["where"] = f.where;
+    item["in_stable"] = region.cone.contains(f.v);
+    item["slack"] = f.result.slack;
+    item["witness"] = {{"points", pts}, {"weights", ws}};
+    findings.push_back(item);
+  }
+  nlohmann::ordered_json doc;
+  doc["refuted"] = r.refuted.size();
+  doc["searched"] = r.searched;
+  doc["vertices_and_rays"] = r.extreme;
+  doc["boundary"] = r.boundary;
+  doc["interior"] = r.interior;
+  if (r.refuted.size() < r.searched) doc["smallest_slack_not_refuted"] = r.smallest_slack;
+  doc["contact"] = o->contact;
+  doc["findings"] = findings;
+  if (o->json) {
+    out << format_json(doc) << "\n";
+    return kExitOk;
+  }
+  std::ostringstream s;
+  s << c.name << ", contact " << o->contact << ", claim " << o->claim << "\n";
+  s << "searched " << r.searched << " directions (" << r.extreme << " vertices or extreme rays, " << r.boundary
+    << " on the boundary, " << r.interior << " interior): " << r.refuted.size() << " refuted\n";
+  for (const AuditFinding& f : r.refuted) {
+    const Vec3 p = primitive(f.v);
+    s << "  refuted " << f.where << " (" << to_string(p.x) << ", " << to_string(p.y) << ", " << to_string(p.z)
+      << "), slack " << f.result.slack << ", witness:";
+    for (const PointMass& pm : f.result.witness)
+      s << " " << to_string(pm.weight) << "@(" << to_string(pm.at.x) << ", " << to_string(pm.at.y) << ")";
+    s << "\n";
+  }
+  if (r.refuted.empty()) s << "no refutation found; this is the outcome of a search, not a proof\n";
+  out << s.str();
+  return kExitOk;
+}
+
+}  // namespace pushcert::cli
