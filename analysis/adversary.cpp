@@ -368,9 +368,41 @@ DiscreteAdversary::DiscreteAdversary(SupportSample sample, SlackFacets facets)
   gx_.resize(n);
   gy_.resize(n);
   gm_.resize(n);
+  if (n > kWorkingSetThreshold) {
+    // The coarse working set: every stride-th point and the points extreme in eight
+    // directions (so that its hull, like the sample's, contains the origin).
+    const std::size_t stride = n / kCoarseSize;
+    in_ws_.assign(n, 0);
+    auto add = [&](std::size_t j) {
+      if (in_ws_[j]) return;
+      in_ws_[j] = 1;
+      ws_idx_.push_back(j);
+      ws_x_.push_back(sample_.x[j]);
+      ws_y_.push_back(sample_.y[j]);
+    };
+    for (int dir = 0; dir < 8; ++dir) {
+      const double a = dir * M_PI / 4, cx = std::cos(a), cy = std::sin(a);
+      std::size_t best = 0;
+      for (std::size_t j = 0; j < n; ++j)
+        if (cx * sample_.x[j] + cy * sample_.y[j] > cx * sample_.x[best] + cy * sample_.y[best]) best = j;
+      add(best);
+    }
+    for (std::size_t j = 0; j < n; j += stride) add(j);
+    for (std::size_t j : lp_.initial_basis()) add(j);
+    coarse_size_ = ws_idx_.size();
+    try {
+      const OriginLp coarse(ws_x_, ws_y_);
+      ws_initial_ = coarse.initial_basis();
+      ws_warm_.assign(facets_.unit.size(), ws_initial_);
+      use_ws_ = true;
+    } catch (const std::invalid_argument&) {
+      use_ws_ = false;  // the coarse hull misses the origin: price the whole sample
+    }
+  }
 }
 
 DiscreteAdversary::Result DiscreteAdversary::solve(double vx, double vy, double w) {
+  if (use_ws_) return solve_working_set(vx, vy, w);
   const std::size_t n = sample_.size();
   const double* x = sample_.x.data();
   const double* y = sample_.y.data();
@@ -396,6 +428,188 @@ DiscreteAdversary::Result DiscreteAdversary::solve(double vx, double vy, double 
   }
   last_facet_ = out.facet;
   return out;
+}
+
+namespace {
+
+// The value, weights and duals of a basis, without pricing (optimal stays false).
+template <class Costs>
+OriginLpResult basis_only(const double* x, const double* y, const Costs& costs, const std::array<std::size_t, 3>& B) {
+  OriginLpResult r;
+  r.basis = B;
+  double inv[3][3];
+  if (!invert_basis(x, y, B, inv)) {
+    r.value = std::numeric_limits<double>::infinity();
+    r.weights = {-1, -1, -1};
+    return r;
+  }
+  const double cb[3] = {costs.at(B[0]), costs.at(B[1]), costs.at(B[2])};
+  r.weights = {inv[0][0], inv[1][0], inv[2][0]};
+  r.value = inv[0][0] * cb[0] + inv[1][0] * cb[1] + inv[2][0] * cb[2];
+  r.dual = {r.value, inv[0][1] * cb[0] + inv[1][1] * cb[1] + inv[2][1] * cb[2],
+            inv[0][2] * cb[0] + inv[1][2] * cb[1] + inv[2][2] * cb[2]};
+  return r;
+}
+
+}  // namespace
+
+// Column generation over a working set: the LPs are solved over the working set (the
+// coarse points and the points added so far), then one fused pass over the whole sample
+// prices all facets with their duals. A facet is settled when no sample point has a
+// negative reduced cost (its working-set optimum is then the optimum over the whole
+// sample) or when its weak-duality bound (value + min reduced cost) shows it cannot be
+// the smallest; otherwise its most negative points join the working set and it is
+// solved again.
+DiscreteAdversary::Result DiscreteAdversary::solve_working_set(double vx, double vy, double w) {
+  const std::size_t nf = facets_.unit.size();
+  const std::size_t n = sample_.size();
+  if (ws_idx_.size() > coarse_size_ + kWorkingSetExtra) prune_working_set();
+  auto refresh = [&](std::size_t from) {
+    const std::size_t m = ws_idx_.size();
+    ws_gx_.resize(m);
+    ws_gy_.resize(m);
+    ws_gm_.resize(m);
+    kernels::unit_wrenches(ws_x_.data() + from, ws_y_.data() + from, m - from, vx, vy, w, ws_gx_.data() + from,
+                           ws_gy_.data() + from, ws_gm_.data() + from);
+  };
+  refresh(0);
+  Result out;
+  out.slack = std::numeric_limits<double>::infinity();
+  std::vector<OriginLpResult> res(nf);
+  std::vector<char> active(nf, 1), settled(nf, 0);
+  // Round 0 solves only the facet that was smallest last time; the others are priced
+  // over the whole sample with their warm bases' duals first, and most of them are
+  // then dropped by weak duality without a single pivot.
+  std::vector<char> solve_now(nf, 0);
+  solve_now[last_facet_ < nf ? last_facet_ : 0] = 1;
+  std::vector<double> buf;
+  for (int round = 0; round < 64; ++round) {
+    buf.resize(ws_idx_.size());
+    for (std::size_t k = 0; k < nf; ++k) {
+      if (!active[k]) continue;
+      bool cut = false;
+      const WrenchCosts costs{ws_gx_.data(), ws_gy_.data(), ws_gm_.data(), facets_.unit[k][0], facets_.unit[k][1],
+                              facets_.unit[k][2]};
+      if (round > 0) solve_now[k] = 1;
+      if (!solve_now[k]) {
+        res[k] = basis_only(ws_x_.data(), ws_y_.data(), costs, ws_warm_[k]);
+        continue;
+      }
+      res[k] = simplex(ws_x_.data(), ws_y_.data(), ws_idx_.size(), costs, ws_warm_[k],
+                       std::numeric_limits<double>::infinity(), buf.data(), &cut);
+      if (!res[k].optimal)
+        res[k] = simplex(ws_x_.data(), ws_y_.data(), ws_idx_.size(), costs, ws_initial_,
+                         std::numeric_limits<double>::infinity(), buf.data(), &cut);
+      ws_warm_[k] = res[k].basis;
+      out.pivots += res[k].pivots;
+    }
+    // One fused pass over the whole sample for (up to) four active facets at a time.
+    std::vector<std::size_t> act;
+    for (std::size_t k = 0; k < nf; ++k)
+      if (active[k]) act.push_back(k);
+    std::vector<double> mn(nf, 0.0);
+    if (act.size() == 1) {
+      const std::size_t k = act[0];
+      mn[k] = kernels::price_one_facet(sample_.x.data(), sample_.y.data(), n, vx, vy, w, facets_.unit[k].data(),
+                                       res[k].dual.data());
+      ++out.full_passes;
+    }
+    for (std::size_t b = 0; b < act.size() && act.size() > 1; b += 4) {
+      double nrm[4][3], dual[4][3], m4[4];
+      for (int q = 0; q < 4; ++q) {
+        const std::size_t k = act[std::min(b + q, act.size() - 1)];
+        for (int t = 0; t < 3; ++t) {
+          nrm[q][t] = facets_.unit[k][t];
+          dual[q][t] = res[k].dual[t];
+        }
+      }
+      kernels::price_four_facets(sample_.x.data(), sample_.y.data(), n, vx, vy, w, nrm, dual, m4);
+      ++out.full_passes;
+      for (int q = 0; q < 4 && b + q < act.size(); ++q) mn[act[b + q]] = m4[q];
+    }
+    bool more = false;
+    for (std::size_t k : act) {
+      const double tol = 1e-11 * (1 + std::abs(res[k].value));
+      // No negative reduced cost over the whole sample and a feasible basis: optimal.
+      if (mn[k] >= -tol && std::min({res[k].weights[0], res[k].weights[1], res[k].weights[2]}) >= -1e-9) {
+        res[k].optimal = true;
+        active[k] = 0;
+        settled[k] = 1;
+        if (res[k].value < out.slack) {
+          out.slack = res[k].value;
+          out.facet = k;
+          out.lp = res[k];
+        }
+      }
+    }
+    for (std::size_t k : act) {
+      if (!active[k]) continue;
+      if (res[k].value + mn[k] >= out.slack) {
+        active[k] = 0;  // cannot be the smallest
+        continue;
+      }
+      more = true;
+    }
+    if (!more) break;
+    // The most negative points of each active facet join the working set.
+    const std::size_t before = ws_idx_.size();
+    for (std::size_t k = 0; k < nf; ++k) {
+      if (!active[k]) continue;
+      const double keep = mn[k] / 3;
+      ++out.full_passes;
+      full_r_.resize(n);
+      kernels::reduced_costs(sample_.x.data(), sample_.y.data(), n, vx, vy, w, facets_.unit[k].data(),
+                             res[k].dual.data(), full_r_.data());
+      std::vector<std::pair<double, std::size_t>> found;
+      for (std::size_t j = 0; j < n; ++j)
+        if (full_r_[j] < keep && !in_ws_[j]) found.push_back({full_r_[j], j});
+      std::sort(found.begin(), found.end());
+      if (found.size() > kAddPerRound) found.resize(kAddPerRound);
+      for (const auto& f : found) {
+        in_ws_[f.second] = 1;
+        ws_idx_.push_back(f.second);
+        ws_x_.push_back(sample_.x[f.second]);
+        ws_y_.push_back(sample_.y[f.second]);
+      }
+    }
+    if (ws_idx_.size() == before) break;  // nothing left to add (rounding): keep what we have
+    refresh(before);
+  }
+  // Facets left unsettled (round limit or rounding) keep their working-set value, an
+  // upper bound of their LP value over the sample.
+  for (std::size_t k = 0; k < nf; ++k)
+    if (!settled[k] && active[k] && res[k].value < out.slack) {
+      out.slack = res[k].value;
+      out.facet = k;
+      out.lp = res[k];
+    }
+  last_facet_ = out.facet;
+  for (std::size_t& b : out.lp.basis) b = ws_idx_[b];  // global sample indices
+  return out;
+}
+
+void DiscreteAdversary::prune_working_set() {
+  // Keep the coarse points and the current bases; remap the bases.
+  std::vector<std::size_t> keep(ws_idx_.begin(), ws_idx_.begin() + static_cast<long>(coarse_size_));
+  for (std::size_t j = coarse_size_; j < ws_idx_.size(); ++j) in_ws_[ws_idx_[j]] = 0;
+  std::vector<std::array<std::size_t, 3>> global(ws_warm_.size());
+  for (std::size_t k = 0; k < ws_warm_.size(); ++k)
+    for (int i = 0; i < 3; ++i) global[k][i] = ws_idx_[ws_warm_[k][i]];
+  ws_idx_ = keep;
+  ws_x_.resize(coarse_size_);
+  ws_y_.resize(coarse_size_);
+  for (auto& g : global)
+    for (std::size_t j : g)
+      if (!in_ws_[j]) {
+        in_ws_[j] = 1;
+        ws_idx_.push_back(j);
+        ws_x_.push_back(sample_.x[j]);
+        ws_y_.push_back(sample_.y[j]);
+      }
+  for (std::size_t k = 0; k < ws_warm_.size(); ++k)
+    for (int i = 0; i < 3; ++i)
+      ws_warm_[k][i] = static_cast<std::size_t>(
+          std::find(ws_idx_.begin(), ws_idx_.end(), global[k][i]) - ws_idx_.begin());
 }
 
 std::vector<Vec2> DiscreteAdversary::basis_points(const OriginLpResult& lp) const {

@@ -92,7 +92,11 @@ double solve_origin_lp_with_ipopt(const std::vector<double>& x, const std::vecto
                                   const std::vector<double>& c);
 
 /// The discrete adversary over a fixed sample: per direction, one LP per facet of F,
-/// warm-started from the previous direction's bases.
+/// warm-started from the previous direction's bases. Large samples are priced by column
+/// generation: the LPs run over a working set (a coarse subsample plus the points that
+/// priced out negative), and one fused pass over the whole sample settles each facet
+/// (its optimum over the working set is optimal over the sample when no point has a
+/// negative reduced cost) or adds its most negative points and repeats.
 class DiscreteAdversary {
  public:
   DiscreteAdversary(SupportSample sample, SlackFacets facets);
@@ -101,6 +105,7 @@ class DiscreteAdversary {
     std::size_t facet = 0;      ///< the facet attaining it
     OriginLpResult lp;          ///< that facet's LP
     int pivots = 0;             ///< over all facets
+    int full_passes = 0;        ///< passes over the whole sample (fused pricing and point collection)
   };
   /// Solves all facets' LPs for the direction (vx, vy, w) (doubles; the direction is
   /// a starting point for the exact check, never a decision).
@@ -112,12 +117,28 @@ class DiscreteAdversary {
   std::vector<Vec2> basis_points(const OriginLpResult& lp) const;
 
  private:
+  Result solve_working_set(double vx, double vy, double w);
+  void prune_working_set();
+  // Samples above this size are priced by column generation over a working set.
+  static constexpr std::size_t kWorkingSetThreshold = 3000;
+  static constexpr std::size_t kCoarseSize = 400;
+  static constexpr std::size_t kWorkingSetExtra = 1200;
+  static constexpr std::size_t kAddPerRound = 24;
   SupportSample sample_;
   SlackFacets facets_;
   OriginLp lp_;
   std::vector<std::array<std::size_t, 3>> warm_;
   std::vector<double> gx_, gy_, gm_;
   std::size_t last_facet_ = 0;
+  // The working set (column generation): global indices, coordinates, wrenches.
+  bool use_ws_ = false;
+  std::size_t coarse_size_ = 0;
+  std::vector<char> in_ws_;
+  std::vector<std::size_t> ws_idx_;
+  std::vector<double> ws_x_, ws_y_, ws_gx_, ws_gy_, ws_gm_;
+  std::array<std::size_t, 3> ws_initial_{};
+  std::vector<std::array<std::size_t, 3>> ws_warm_;
+  std::vector<double> full_r_;  // reduced costs of one facet over the whole sample
 };
 
 /// Why an exact witness check failed, or that it passed.

@@ -22,3 +22,28 @@ double price_wrenches(const double* gx, const double* gy, const double* gm, doub
                       const double* x, const double* y, std::size_t n, double l0, double l1, double l2, double* r);
 
 }  // namespace pushcert::kernels
+
+namespace pushcert::kernels {
+
+/// One pricing pass for four facets at once over all points, the wrenches computed on
+/// the fly: mn[k] = min_j (nrm[k] . g_j - dual[k][0] - dual[k][1] x_j - dual[k][2] y_j).
+void price_four_facets(const double* x, const double* y, std::size_t n, double vx, double vy, double w,
+                       const double nrm[4][3], const double dual[4][3], double mn[4]);
+
+}  // namespace pushcert::kernels
+
+namespace pushcert::kernels {
+
+/// The reduced costs of one facet over all points, wrenches on the fly, into r.
+void reduced_costs(const double* x, const double* y, std::size_t n, double vx, double vy, double w,
+                   const double nrm[3], const double dual[3], double* r);
+
+}  // namespace pushcert::kernels
+
+namespace pushcert::kernels {
+
+/// min_j of the reduced costs of one facet over all points, wrenches on the fly.
+double price_one_facet(const double* x, const double* y, std::size_t n, double vx, double vy, double w,
+                       const double nrm[3], const double dual[3]);
+
+}  // namespace pushcert::kernels

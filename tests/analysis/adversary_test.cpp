@@ -183,3 +183,45 @@ BOOST_AUTO_TEST_CASE(StableOnTheSquareIsNotRefutedAndTightTurnsAre) {
   BOOST_TEST(r.slack < 0);
   BOOST_TEST((check_witness(s.slider.support(), s.facets, tight, r.witness).status == WitnessStatus::kRefutes));
 }
+
+BOOST_AUTO_TEST_CASE(ColumnGenerationMatchesTheFullLp) {
+  // Above 3000 samples the discrete adversary prices by column generation over a
+  // working set; it must reach the same optimum as the full LP per facet.
+  const Slider slider({{q(0), q(0)}, {q(4), q(0)}, {q(4), q(2)}, {q(0), q(2)}}, Vec2{q(1), q(1)}, std::nullopt);
+  const LineContact contact =
+      make_line_contact(slider.to_slider_frame({q(0), q(0)}), slider.to_slider_frame({q(4), q(0)}), {q(0), q(1)});
+  const StableRegion region = stable(slider, contact, q(1));
+  const SlackFacets facets = slack_facets(region.composite);
+  const SupportSample sample = sample_support(slider.support(), 6000);
+  BOOST_REQUIRE(sample.size() > 3000);
+  DiscreteAdversary adversary(sample, facets);
+  const OriginLp full(sample.x, sample.y);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-8, 8);
+  std::vector<double> c(sample.size());
+  for (int trial = 0; trial < 150; ++trial) {
+    // Neighbouring directions most of the time (as in a map), a jump now and then.
+    const double cx = trial % 10 == 0 ? u(rng) : 0.3 * trial - 20, cy = u(rng) / 4, w = trial % 3 ? 1 : -1;
+    const double vx = w * cy, vy = -w * cx;
+    double best = std::numeric_limits<double>::infinity();
+    for (const Wrench& n : facets.unit) {
+      for (std::size_t j = 0; j < sample.size(); ++j) {
+        const Wrench g = unit_mass_wrench(sample.x[j], sample.y[j], vx, vy, w);
+        c[j] = n[0] * g[0] + n[1] * g[1] + n[2] * g[2];
+      }
+      const OriginLpResult r = full.solve(c.data(), full.initial_basis());
+      BOOST_TEST(r.optimal);
+      best = std::min(best, r.value);
+    }
+    const DiscreteAdversary::Result d = adversary.solve(vx, vy, w);
+    BOOST_TEST(std::abs(d.slack - best) < 1e-10, "trial " << trial << ": " << d.slack << " vs " << best);
+    // The reported vertex reproduces the value.
+    double value = 0;
+    for (int i = 0; i < 3; ++i) {
+      const Wrench g = unit_mass_wrench(sample.x[d.lp.basis[i]], sample.y[d.lp.basis[i]], vx, vy, w);
+      const Wrench& n = facets.unit[d.facet];
+      value += d.lp.weights[i] * (n[0] * g[0] + n[1] * g[1] + n[2] * g[2]);
+    }
+    BOOST_TEST(std::abs(value - d.slack) < 1e-10);
+  }
+}

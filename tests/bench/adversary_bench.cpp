@@ -90,16 +90,20 @@ int main(int argc, char** argv) {
   // Pivots per direction, warm-started along the rows (one thread, the ccw half).
   {
     DiscreteAdversary adversary(sample, slack_facets(region.composite));
-    long pivots = 0;
+    long pivots = 0, passes = 0;
     const auto tp = Clock::now();
     for (int i = 0; i < grid; ++i)
       for (int j = 0; j < grid; ++j) {
         const double cx = to_double(map.xmin) + to_double(map.side) * (j + 0.5) / grid;
         const double cy = to_double(map.ymin) + to_double(map.side) * (i + 0.5) / grid;
-        pivots += adversary.solve(cy, -cx, 1).pivots;
+        const DiscreteAdversary::Result r = adversary.solve(cy, -cx, 1);
+        pivots += r.pivots;
+        passes += r.full_passes;
       }
-    std::printf("one thread, ccw half: %.3f s, %.2f pivots per direction over %zu facets\n", since(tp),
-                static_cast<double>(pivots) / (grid * grid), region.composite.cone.halfspaces().size());
+    std::printf("one thread, ccw half: %.3f s, %.2f pivots and %.2f passes over the whole sample per direction "
+                "(%zu facets)\n",
+                since(tp), static_cast<double>(pivots) / (grid * grid), static_cast<double>(passes) / (grid * grid),
+                region.composite.cone.halfspaces().size());
   }
 
   // 3. The dedicated LP against Ipopt on the same LPs.
