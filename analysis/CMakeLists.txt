@@ -13,7 +13,7 @@ target_link_libraries(pushcert_analysis PUBLIC pushcert_geometry Eigen3::Eigen
   NLopt::nlopt PkgConfig::IPOPT)
 # The support-distribution adversary (issue 4): distributions, exact root-sum signs (MPFR).
 target_sources(pushcert_analysis PRIVATE support_distribution.cpp root_sign.cpp adversary.cpp
-  conservatism_map.cpp audit.cpp)
+  conservatism_map.cpp audit.cpp quasistatic.cpp)
 target_link_libraries(pushcert_analysis PUBLIC mpfr)
 find_package(Threads REQUIRED)
 target_link_libraries(pushcert_analysis PUBLIC Threads::Threads)
