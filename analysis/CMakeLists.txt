@@ -15,3 +15,14 @@ target_include_directories(pushcert_analysis PUBLIC $<BUILD_INTERFACE:${PROJECT_
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pushcert>)
 target_link_libraries(pushcert_analysis PUBLIC pushcert_geometry Eigen3::Eigen
   NLopt::nlopt PkgConfig::IPOPT)
+# The support-distribution adversary (issue 4): distributions, exact root-sum signs (MPFR).
+target_sources(pushcert_analysis PRIVATE support_distribution.cpp root_sign.cpp adversary.cpp
+  conservatism_map.cpp audit.cpp quasistatic.cpp)
+target_link_libraries(pushcert_analysis PUBLIC mpfr)
+find_package(Threads REQUIRED)
+target_link_libraries(pushcert_analysis PUBLIC Threads::Threads)
+# The adversary's double inner loops (square roots, min reductions) vectorise with these;
+# that file holds doubles-only kernels that decide nothing (analysis/adversary_kernels.h).
+target_sources(pushcert_analysis PRIVATE adversary_kernels.cpp)
+set_source_files_properties(adversary_kernels.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-math-errno;-fno-trapping-math;-fno-rounding-math;-fopenmp-simd")

@@ -30,5 +30,15 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
 
 /// `pushcert plan SCENE.json [--json] [--svg OUT.svg] [--search astar|paper]`.
 int run_plan(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+/// `pushcert probe CASE.json --contact ID (--direction vx,vy,w | --cor x,y --sense ccw|cw |
+/// --translation dx,dy) [--json]`: the support-distribution adversary.
+int run_probe(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+/// `pushcert map CASE.json --contact ID -o DIR`: the conservatism map of Stable.
+int run_map(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+/// `pushcert audit CASE.json --contact ID --claim CLAIM.json [--json]`: a claimed region
+/// searched for counterexamples.
+int run_audit(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 }  // namespace pushcert::cli

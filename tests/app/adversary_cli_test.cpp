@@ -1,0 +1,219 @@
+#define BOOST_TEST_MODULE adversary_cli
+#include <boost/test/unit_test.hpp>
+
+// The adversary commands run as a user runs them: output formats, the two flag
+// spellings, exact witnesses in the output, and bad input (exit code 2, a message
+// naming the flag or field, no output written).
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "reports/rational_literal.h"
+#include "tests/support/process.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using pushcert::test::Run;
+
+fs::path scratch() { return pushcert::test::scratch("pushcert_adversary_cli_test"); }
+Run run(const std::string& args) { return pushcert::test::run(PUSHCERT_BINARY, args, scratch()); }
+const std::string kSquare = std::string(PUSHCERT_CASES_DIR) + "/square.json";
+
+pushcert::Rational exact(const nlohmann::json& s) {
+  std::string why;
+  const auto q = pushcert::parse_rational_literal(s.get<std::string>(), &why);
+  BOOST_REQUIRE_MESSAGE(q, why);
+  return *q;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(ProbeRefutesATranslationOutsideTheFrictionCone) {
+  const Run r = run("probe " + kSquare + " --contact bottom --translation 1,1 --json --evaluations 500");
+  BOOST_TEST(r.code == 0, r.err);
+  const nlohmann::json doc = nlohmann::json::parse(r.out);
+  BOOST_TEST(doc["verdict"] == "refuted");
+  BOOST_TEST(doc["slack"].get<double>() < 0);
+  // The witness is exact: weights >= 0 summing to 1, COF exactly at the origin, points
+  // in the square.
+  pushcert::Rational total(0), mx(0), my(0);
+  const auto& pts = doc["witness"]["points"];
+  const auto& ws = doc["witness"]["weights"];
+  BOOST_REQUIRE(pts.size() == ws.size());
+  BOOST_REQUIRE(!pts.empty());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const pushcert::Rational w = exact(ws[i]), x = exact(pts[i][0]), y = exact(pts[i][1]);
+    BOOST_TEST(pushcert::sign(w) >= 0);
+    BOOST_TEST((x >= pushcert::Rational(-1) && x <= pushcert::Rational(1)));
+    BOOST_TEST((y >= pushcert::Rational(-1) && y <= pushcert::Rational(1)));
+    total += w;
+    mx += w * x;
+    my += w * y;
+  }
+  BOOST_TEST((total == pushcert::Rational(1)));
+  BOOST_TEST(pushcert::sign(mx) == 0);
+  BOOST_TEST(pushcert::sign(my) == 0);
+}
+
+BOOST_AUTO_TEST_CASE(ProbeAcceptsBothFlagSpellingsAndNegativeRationals) {
+  const Run a = run("probe " + kSquare + " --contact bottom --cor=-3,0 --sense ccw --json --evaluations 500");
+  const Run b = run("probe " + kSquare + " --contact=bottom --cor -3,0 --sense=ccw --json --evaluations=500");
+  BOOST_TEST(a.code == 0, a.err);
+  BOOST_TEST(a.out == b.out);
+  const nlohmann::json doc = nlohmann::json::parse(a.out);
+  BOOST_TEST(doc["verdict"] == "not_refuted");  // Stable's apex (-3, 0)
+  BOOST_TEST(doc["in_stable"] == true);
+  BOOST_TEST((doc["direction"] == nlohmann::json::array({"0", "3", "1"})));
+  const Run c = run("probe " + kSquare + " --contact bottom --cor=-3/2,1/2 --sense cw --evaluations 500");
+  BOOST_TEST(c.code == 0, c.err);
+  BOOST_TEST(c.out.find("verdict: ") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(ProbeBadInputExitsTwoWithAMessage) {
+  struct Bad {
+    std::string args;
+    std::string message;
+  };
+  const std::vector<Bad> bad = {
+      {"probe " + kSquare + " --contact nowhere --translation 0,1", "no contact with id 'nowhere'"},
+      {"probe " + kSquare + " --translation 0,1", "--contact ID is required"},
+      {"probe " + kSquare + " --contact bottom", "give exactly one of"},
+      {"probe " + kSquare + " --contact bottom --translation 0,1 --direction 1,0,0", "give exactly one of"},
+      {"probe " + kSquare + " --contact bottom --cor=-3,x --sense ccw", "--cor: component 2 ('x')"},
+      {"probe " + kSquare + " --contact bottom --cor 1,2", "--cor needs --sense"},
+      {"probe " + kSquare + " --contact bottom --cor 1,2 --sense up", "--sense: 'up' is not ccw or cw"},
+      {"probe " + kSquare + " --contact bottom --direction 0,0,0", "the zero twist is not a direction"},
+      {"probe " + kSquare + " --contact bottom --direction 1,2", "expected 3 comma-separated numbers"},
+      {"probe " + kSquare + " --contact bottom --translation 0,1 --samples many", "--samples: 'many'"},
+      {"probe " + kSquare + " --contact bottom --translation 0,1 --frobnicate", "unknown option '--frobnicate'"},
+      {"probe " + kSquare + " --contact bottom --translation", "--translation needs a value"},
+      {"probe /nonexistent/case.json --contact bottom --translation 0,1", "/nonexistent/case.json"},
+  };
+  for (const Bad& b : bad) {
+    const Run r = run(b.args);
+    BOOST_TEST(r.code == 2, b.args);
+    BOOST_TEST(r.err.find(b.message) != std::string::npos, b.args << " -> " << r.err);
+    BOOST_TEST(r.out.empty(), b.args);
+  }
+  // A point contact is not probed (Stable and the adversary are for line contacts).
+  const fs::path point = scratch() / "point.json";
+  std::ofstream(point) << R"({"name": "p", "slider": {"vertices": [[-1,-1],[1,-1],[1,1],[-1,1]]}, "mu": "1/2",
+    "contacts": [{"id": "tip", "type": "point", "at": [0, -1], "normal": [0, 1]}]})";
+  const Run r = run("probe " + point.string() + " --contact tip --translation 0,1");
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(r.err.find("is not a line contact") != std::string::npos, r.err);
+}
+
+BOOST_AUTO_TEST_CASE(MapWritesTheHeatMapAndItsNumbers) {
+  const fs::path dir = scratch() / "map_square";
+  const Run r = run("map " + kSquare + " --contact bottom -o " + dir.string() +
+                    " --grid 24 --samples 600 --translations 36");
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(r.out.find("Stable directions refuted: 0") != std::string::npos, r.out);
+  const nlohmann::json doc = nlohmann::json::parse(pushcert::test::slurp(dir / "map.json"));
+  BOOST_TEST(doc["directions"].get<int>() == 2 * 24 * 24 + 36);
+  BOOST_TEST(doc["stable_directions_refuted"].get<int>() == 0);
+  BOOST_TEST(doc["in_stable"].get<int>() > 0);
+  BOOST_TEST(doc["refuted"].get<int>() > 0);
+  const double share = doc["share_found_by_stable"].get<double>();
+  BOOST_TEST((share > 0 && share < 1));  // Stable is conservative: it misses some
+  BOOST_TEST(doc["ccw_rows"].size() == 24u);
+  // The translations along the friction-cone edges' inside are in Stable; (1,1)-like
+  // ones outside it are refuted.
+  BOOST_TEST(doc["translations"]["in_stable"].get<int>() > 0);
+  BOOST_TEST(doc["translations"]["refuted"].get<int>() > 0);
+  const std::string svg = pushcert::test::slurp(dir / "map.svg");
+  BOOST_TEST(svg.find("<svg") == 0u);
+  BOOST_TEST(svg.find("Stable directions refuted: 0") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(MapBadInputWritesNothing) {
+  const fs::path dir = scratch() / "map_bad";
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"map " + kSquare + " --contact bottom", "-o DIR is required"},
+      {"map " + kSquare + " -o " + dir.string(), "--contact ID is required"},
+      {"map " + kSquare + " --contact nope -o " + dir.string(), "no contact with id 'nope'"},
+      {"map " + kSquare + " --contact bottom -o " + dir.string() + " --grid 0", "--grid: '0'"},
+      {"map " + kSquare + " --contact bottom -o " + dir.string() + " --window=-3,-3,0", "the side must be positive"},
+      {"map " + kSquare + " --contact bottom -o " + dir.string() + " --window=-3,-3", "expected 3"},
+  };
+  for (const auto& [args, message] : bad) {
+    const Run r = run(args);
+    BOOST_TEST(r.code == 2, args);
+    BOOST_TEST(r.err.find(message) != std::string::npos, args << " -> " << r.err);
+  }
+  BOOST_TEST(!fs::exists(dir));
+}
+
+namespace {
+
+fs::path write_claim(const std::string& name, const std::string& text) {
+  const fs::path p = scratch() / (name + ".json");
+  std::ofstream(p) << text;
+  return p;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(AuditFindsNothingInStableAndRefutesAnEnlargedClaim) {
+  // Stable's own half-spaces for the square's bottom edge (docs/stable.md).
+  const fs::path own = write_claim("own", R"({"halfspaces": [["-2","1","-3"],["-2","1","3"],["2","1","3"],["2","1","-3"]]})");
+  const Run a = run("audit " + kSquare + " --contact bottom --claim " + own.string() + " --json");
+  BOOST_TEST(a.code == 0, a.err);
+  const nlohmann::json da = nlohmann::json::parse(a.out);
+  BOOST_TEST(da["refuted"].get<int>() == 0);
+  BOOST_TEST(da["searched"].get<int>() == 4 + 4 * 8 + 32);
+  // The same wedges with apexes at (+-1, 0) instead of (+-3, 0): the tight turns about
+  // (-1, 0) are refuted (the two far corners make the force leave F).
+  const fs::path big = write_claim("big", R"({"halfspaces": [["-2","1","-1"],["-2","1","1"],["2","1","1"],["2","1","-1"]]})");
+  const Run b = run("audit " + kSquare + " --contact bottom --claim=" + big.string() + " --json");
+  BOOST_TEST(b.code == 0, b.err);
+  const nlohmann::json db = nlohmann::json::parse(b.out);
+  BOOST_TEST(db["refuted"].get<int>() > 0);
+  bool apex = false;
+  for (const auto& f : db["findings"]) {
+    BOOST_TEST(f["slack"].get<double>() < 0);
+    BOOST_TEST(f["in_stable"] == false);
+    BOOST_TEST(!f["witness"]["points"].empty());
+    if (f["direction"] == nlohmann::json::array({"0", "1", "1"})) apex = true;
+  }
+  BOOST_TEST(apex);
+  // Rotation-center polygons and translations: the translation (1, 1) is refuted.
+  const fs::path cor = write_claim("cor", R"({"rotation_centers": {"ccw": [[-6,-1],[-4,0],[-6,1]]},
+                                             "translations": [[0,1],["1","1"]]})");
+  const Run c = run("audit " + kSquare + " --contact bottom --claim " + cor.string());
+  BOOST_TEST(c.code == 0, c.err);
+  BOOST_TEST(c.out.find("1 refuted") != std::string::npos, c.out);
+  BOOST_TEST(c.out.find("refuted translation (1, 1, 0)") != std::string::npos, c.out);
+}
+
+BOOST_AUTO_TEST_CASE(AuditBadClaimsExitTwoNamingTheField) {
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {R"({"halfspaces": [[1,0,0],[0,1,"x"]]})", "halfspaces[1][2]"},
+      {R"({"halfspaces": [[1,0]]})", "halfspaces[0]: expected a half-space [A, B, C]"},
+      {R"({"halfspaces": [[0,0,0]]})", "halfspaces[0]: the zero normal"},
+      {R"({"halfspaces": [[1,0,0]]})", "contains a line"},
+      {R"({"halfspace": [[1,0,0]]})", "halfspace: unknown field"},
+      {R"({"rotation_centers": {"ccw": [[0,0],[1,0]]}})", "rotation_centers.ccw: not a simple polygon"},
+      {R"({"rotation_centers": {"up": []}})", "rotation_centers.up: unknown field"},
+      {R"({"translations": [[0,0]]})", "translations[0]: the zero vector"},
+      {R"({})", "a claim needs"},
+      {R"({"halfspaces": [[1,0,0]], "translations": [[0,1]]})", "not both"},
+      {R"({"halfspaces": )", "pushcert: error"},
+  };
+  int k = 0;
+  for (const auto& [text, message] : bad) {
+    const fs::path p = write_claim("bad" + std::to_string(k++), text);
+    const Run r = run("audit " + kSquare + " --contact bottom --claim " + p.string());
+    BOOST_TEST(r.code == 2, text);
+    BOOST_TEST(r.err.find(message) != std::string::npos, text << " -> " << r.err);
+    BOOST_TEST(r.out.empty(), text);
+  }
+  const Run missing = run("audit " + kSquare + " --contact bottom");
+  BOOST_TEST(missing.code == 2);
+  BOOST_TEST(missing.err.find("--claim CLAIM.json is required") != std::string::npos);
+}
