@@ -4,7 +4,9 @@
 # browser), configures and builds pushcert in build/, and runs the main job:
 # `pushcert batch` over the part library cases/library, writing certificates and
 # reports to out/library/ (open out/library/index.html), and `pushcert stable` over
-# the cases in cases/, writing out/stable/<case>.json and .svg.
+# the cases in cases/, writing out/stable/<case>.json and .svg, and `pushcert plan` on
+# the scenes of cases/scenes/ (the paper's five experiments), each plan verified,
+# writing out/scenes/<scene>.json and .svg.
 set -eu
 cd "$(dirname "$0")/.."
 
@@ -27,3 +29,9 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j2
 build/pushcert batch cases/library -o out/library
 build/pushcert stable cases/*.json -o out/stable
+mkdir -p out/scenes
+for scene in cases/scenes/*.json; do
+  name=$(basename "$scene" .json)
+  build/pushcert plan "$scene" --json --svg "out/scenes/$name.svg" > "out/scenes/$name.json"
+  echo "planned $scene: out/scenes/$name.svg"
+done
