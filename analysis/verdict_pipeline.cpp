@@ -132,6 +132,49 @@ std::vector<bool> used_contacts(const Case& c, const std::vector<std::vector<std
 
 SetProperties properties(const SpanFacts& f) { return {f.rotation_pair, f.spans_rotating_plane}; }
 
+// Both verdicts only grow with the set: the positive span of a superset contains the
+// subset's, so a set containing a controllable (STLC) set is controllable (STLC).
+// Sets whose two verdicts both follow from sets already decided are not recomputed.
+class KnownSets {
+ public:
+  // The verdicts implied for `set` (sorted) by the sets recorded so far.
+  SetProperties implied(const std::vector<std::size_t>& set) const {
+    return {contains_one(controllable_, set), contains_one(stlc_, set)};
+  }
+  void record(const std::vector<std::size_t>& set, const SetProperties& p, const SetProperties& known) {
+    if (p.controllable && !known.controllable) controllable_.push_back(set);
+    if (p.stlc && !known.stlc) stlc_.push_back(set);
+  }
+
+ private:
+  static bool contains_one(const std::vector<std::vector<std::size_t>>& found, const std::vector<std::size_t>& set) {
+    for (const std::vector<std::size_t>& f : found)
+      if (std::includes(set.begin(), set.end(), f.begin(), f.end())) return true;
+    return false;
+  }
+  std::vector<std::vector<std::size_t>> controllable_, stlc_;
+};
+
+// Runs `decide` on each set unless monotonicity already settles it.
+template <class Decide>
+void decide_sets(const std::vector<std::vector<std::size_t>>& sets, PipelineVerdicts* out, Decide&& decide) {
+  KnownSets known;
+  std::vector<std::size_t> sorted;
+  for (const std::vector<std::size_t>& s : sets) {
+    sorted = s;
+    std::sort(sorted.begin(), sorted.end());
+    const SetProperties implied = known.implied(sorted);
+    if (implied.controllable && implied.stlc) {
+      out->sets.push_back(implied);
+      ++out->sets_inferred;
+      continue;
+    }
+    const SetProperties p = decide(s);
+    known.record(sorted, p, implied);
+    out->sets.push_back(p);
+  }
+}
+
 // One arithmetic throughout (kRational or kDouble): every sign is decided.
 template <class T>
 PipelineVerdicts run_plain(const Case& c, const std::vector<std::vector<std::size_t>>& sets) {
@@ -149,10 +192,10 @@ PipelineVerdicts run_plain(const Case& c, const std::vector<std::vector<std::siz
   std::vector<Vec3T<T>> g;
   std::vector<std::pair<std::size_t, std::size_t>> index;
   std::vector<GeneratorPlanes> planes;
-  for (const std::vector<std::size_t>& s : sets) {
+  decide_sets(sets, &out, [&](const std::vector<std::size_t>& s) {
     set_generators(s, rays, &g, &index, &planes);
-    out.sets.push_back(properties(span_facts(g, nullptr, &planes)));
-  }
+    return properties(span_facts(g, nullptr, &planes));
+  });
   return out;
 }
 
@@ -181,14 +224,14 @@ class FilteredRun {
   PipelineVerdicts run(const std::vector<std::vector<std::size_t>>& sets) {
     std::vector<Vec3T<Bounded>> g;
     std::vector<GeneratorPlanes> planes;
-    for (const std::vector<std::size_t>& s : sets) {
+    decide_sets(sets, &out_, [&](const std::vector<std::size_t>& s) {
       SetGenerators exact(this);
       set_generators(s, rays_, &g, &exact.index, &planes);
       const SpanFacts f = span_facts(g, &exact, &planes);
       if (!f.decided) throw std::logic_error("pipeline_verdicts: undecided with exact refinement");
       out_.sets_exact += exact.asked;
-      out_.sets.push_back(properties(f));
-    }
+      return properties(f);
+    });
     return std::move(out_);
   }
 

@@ -27,6 +27,9 @@ struct PipelineVerdicts {
   std::size_t contacts = 0;        ///< line contacts whose Stable cone was computed
   std::size_t contacts_exact = 0;  ///< ... of which the filter could not decide (kFiltered)
   std::size_t sets_exact = 0;      ///< sets with a sign the filter could not decide (kFiltered)
+  /// Sets both of whose verdicts followed from an earlier set of the request that
+  /// they contain (the verdicts only grow with the set), without computation.
+  std::size_t sets_inferred = 0;
 };
 
 /// Controllability and STLC of each set (indices of line contacts of `c`; throws

@@ -105,12 +105,13 @@ int main(int argc, char** argv) {
   time_run(rational, rational_parts);
 
   std::size_t stlc = 0, controllable = 0, exact_mismatch = 0, double_wrong = 0, contacts = 0, contacts_exact = 0,
-              sets_exact = 0, rational_sets = 0;
+              sets_exact = 0, rational_sets = 0, inferred = 0;
   for (std::size_t p = 0; p < cases.size(); ++p) {
     const PipelineVerdicts &f = runs[0].out[p], &d = runs[1].out[p];
     contacts += f.contacts;
     contacts_exact += f.contacts_exact;
     sets_exact += f.sets_exact;
+    inferred += f.sets_inferred;
     for (std::size_t s = 0; s < f.sets.size(); ++s) {
       stlc += f.sets[s].stlc;
       controllable += f.sets[s].controllable;
@@ -133,6 +134,7 @@ int main(int argc, char** argv) {
   std::printf("filtered parts/s: %.0f (goal >= 1000)\n", parts / runs[0].seconds);
   std::printf("filter fell back to GMP for %zu of %zu contacts and %zu of %zu sets\n", contacts_exact, contacts,
               sets_exact, set_count);
+  std::printf("sets settled by a decided subset (the verdicts only grow): %zu of %zu\n", inferred, set_count);
   std::printf("verdicts: %zu controllable, %zu STLC; filtered vs rational mismatches: %zu of %zu sets; plain double "
               "wrong: %zu\n",
               controllable, stlc, exact_mismatch, rational_sets, double_wrong);
