@@ -1028,7 +1028,7 @@ BOOST_AUTO_TEST_CASE(MalformedPointCertificates) {
   expect_code(check(mutate(good, R"({"plus": )" + kEUp, R"({"plus": )" + kEUp + R"(, "also": 1)"), sq), 2,
               "stlc.pairs[0].also: unknown field");
   // A point certificate keeps the top-level fields of the format; "kind" is "line" or "point".
-  expect_code(check(mutate(good, R"("kind": "point")", R"("kind": "points")"), sq), 2, "kind: expected \"line\" or \"point\"");
+  expect_code(check(mutate(good, R"("kind": "point")", R"("kind": "points")"), sq), 2, "kind: expected \"line\", \"point\" or \"refutation\"");
   expect_code(check(mutate(good, R"("kind": "point")", R"("kind": 1)"), sq), 2, "kind: expected a string");
   expect_code(check(mutate(good, R"("kind": "point", )", R"("kind": "point", "note": "", )"), sq), 2, "note: unknown field");
   expect_code(check(mutate(good, R"(["q", "e"])", "[]"), sq), 2, "contacts: the contact set must not be empty");
@@ -1516,4 +1516,78 @@ BOOST_AUTO_TEST_CASE(OneLineStlcIsEstablishedOnlyWhenEveryForceLiesOnTheLine) {
   const Run nudged = check(cert(R"(["0", "2", "1001/1000"])"), c.string());
   BOOST_TEST(nudged.code == 3);
   BOOST_TEST(nudged.err.find("is not parallel to u") != std::string::npos, nudged.err);
+}
+
+// ---------------------------------------------------------------- adversary refutations
+//
+// docs/certificates.md, "Refutations": pushcert probe --json on a refuted direction is
+// established by the checker; every way of breaking it is refused.
+
+namespace {
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  BOOST_REQUIRE_MESSAGE(at != std::string::npos, "'" << from << "' not in the refutation");
+  return text.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(ProbeRefutationsAreEstablished) {
+  // Two-point and three-point witnesses, convex and non-convex support.
+  const std::vector<std::pair<std::string, std::string>> probes = {
+      {"square", "--contact bottom --translation 1,1"},
+      {"square", "--contact bottom --cor=-3/2,0 --sense ccw"},
+      {"offset_cof", "--contact bottom --cor 1,2 --sense cw"},
+      {"l_shape", "--contact bottom --cor=-1,3 --sense ccw"}};
+  for (const auto& [name, args] : probes) {
+    BOOST_TEST_CONTEXT(name << " " << args) {
+      const Run p = run_binary(PUSHCERT_BINARY, "probe " + bundled(name) + " " + args + " --json");
+      BOOST_TEST_REQUIRE(p.code == 0, p.err);
+      BOOST_TEST_REQUIRE(p.out.find("\"verdict\": \"refuted\"") != std::string::npos);
+      const Run r = check(p.out, bundled(name));
+      BOOST_TEST(r.code == 0, r.err);
+      BOOST_TEST(r.out.find("refutation established") != std::string::npos);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(BrokenRefutationsAreRefused) {
+  // The square pushed along (1, 1) at its bottom edge: half the weight at (1, -1), half at
+  // (-1, 1) demand the pure force (1, 1)/sqrt 2, outside F (facet (-2, 1, 0)).
+  const Run p = run_binary(PUSHCERT_BINARY, "probe " + bundled("square") + " --contact bottom --translation 1,1 --json");
+  BOOST_TEST_REQUIRE(p.code == 0, p.err);
+  const std::string ok = p.out;
+  BOOST_TEST_REQUIRE(ok.find("[\"1\", \"-1\"]") != std::string::npos);
+  BOOST_TEST_REQUIRE(ok.find("[\"-2\", \"1\", \"0\"]") != std::string::npos);
+  struct Mutant {
+    const char* what;
+    std::string text;
+    int code;
+  };
+  const std::vector<Mutant> mutants = {
+      {"weights shifted: COF off the origin", replaced(ok, "[\"1/2\", \"1/2\"]", "[\"1/3\", \"2/3\"]"), 3},
+      {"weights not summing to 1", replaced(ok, "[\"1/2\", \"1/2\"]", "[\"1/4\", \"1/4\"]"), 3},
+      {"negative weight", replaced(ok, "[\"1/2\", \"1/2\"]", "[\"3/2\", \"-1/2\"]"), 3},
+      {"a point nudged", replaced(ok, "[\"1\", \"-1\"]", "[\"1\", \"-1001/1000\"]"), 3},
+      {"points outside the support", replaced(replaced(ok, "[\"1\", \"-1\"]", "[\"2\", \"-2\"]"), "[\"-1\", \"1\"]",
+                                              "[\"-2\", \"2\"]"),
+       3},
+      {"facet flipped: not a half-space of F", replaced(ok, "[\"-2\", \"1\", \"0\"]", "[\"2\", \"-1\", \"0\"]"), 3},
+      {"facet zeroed", replaced(ok, "[\"-2\", \"1\", \"0\"]", "[\"0\", \"0\", \"0\"]"), 2},
+      {"in_stable flipped", replaced(ok, "\"in_stable\": false", "\"in_stable\": true"), 3},
+      {"a direction the witness does not break (pushing straight, in Stable)",
+       replaced(replaced(ok, "\"direction\": [\"1\", \"1\", \"0\"]", "\"direction\": [\"0\", \"1\", \"0\"]"),
+                "\"in_stable\": false", "\"in_stable\": true"),
+       3},
+      {"another contact", replaced(ok, "\"contact\": \"bottom\"", "\"contact\": \"top\""), 3},
+      {"not a refutation", replaced(ok, "\"verdict\": \"refuted\"", "\"verdict\": \"not_refuted\""), 2},
+      {"unknown field", replaced(ok, "\"samples\"", "\"sample_count\""), 2},
+  };
+  for (const Mutant& m : mutants) {
+    const Run r = check(m.text, bundled("square"));
+    BOOST_TEST(r.code == m.code, m.what << ": exit " << r.code << " " << r.err);
+  }
+  const Run other = check(ok, bundled("offset_cof"));
+  BOOST_TEST(other.code == 4, "the fingerprint of another case: exit " << other.code << " " << other.err);
 }
