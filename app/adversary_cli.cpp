@@ -1,6 +1,13 @@
 #include "app/adversary_cli.h"
 
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "app/checker_process.h"
 #include "reports/rational_literal.h"
+#include "reports/stable_json.h"
 
 namespace pushcert::cli {
 
@@ -52,6 +59,49 @@ std::optional<std::size_t> find_line_contact(const Case& c, const std::string& i
   }
   err << "pushcert " << command << ": error: --contact: no contact with id '" << id << "' (the case has: " << known
       << ")\n";
+  return std::nullopt;
+}
+
+nlohmann::ordered_json refutation_document(const Case& c, const std::string& contact, const Vec3& v,
+                                           const ProbeResult& r, bool in_stable, const CompositeFrictionCone& F) {
+  nlohmann::ordered_json doc;
+  doc["format"] = "pushcert-certificate-v1";
+  doc["kind"] = "refutation";
+  doc["case"] = c.name;
+  doc["case_fingerprint"] = c.fingerprint;
+  doc["verdict"] = r.refuted ? "refuted" : "not_refuted";
+  doc["slack"] = r.slack;
+  nlohmann::ordered_json pts = nlohmann::ordered_json::array(), ws = nlohmann::ordered_json::array();
+  for (const PointMass& pm : r.witness) {
+    pts.push_back(exact_json(pm.at));
+    ws.push_back(exact_json(pm.weight));
+  }
+  doc["witness"] = {{"points", pts}, {"weights", ws}};
+  doc["discrete_bound"] = r.discrete_bound;
+  doc["contact"] = contact;
+  doc["direction"] = exact_json(v);
+  doc["in_stable"] = in_stable;
+  if (r.facet) doc["violated_facet"] = exact_json(F.cone.halfspaces()[*r.facet]);
+  doc["witness_source"] = r.source;
+  doc["samples"] = r.sample_size;
+  return doc;
+}
+
+std::optional<std::string> check_refutation(const nlohmann::ordered_json& doc, const std::string& case_file,
+                                            std::string* verdict) {
+  const std::string text = format_json(doc) + "\n";
+  std::string path = (std::filesystem::temp_directory_path() / "pushcert-probe-XXXXXX").string();
+  const int fd = mkstemp(path.data());
+  if (fd < 0) return std::string("cannot create a temporary file");
+  const bool written = write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
+  close(fd);
+  if (!written) {
+    std::filesystem::remove(path);
+    return std::string("cannot write a temporary file");
+  }
+  const int code = run_checker(path, case_file, verdict);
+  std::filesystem::remove(path);
+  if (code != 0) return "exit " + std::to_string(code) + ": " + *verdict;
   return std::nullopt;
 }
 

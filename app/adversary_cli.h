@@ -1,6 +1,7 @@
 #pragma once
-// Shared pieces of the adversary commands (probe, map): flag values given as
-// "--flag=value" or "--flag value", exact rational lists, the line contact by id.
+// Shared pieces of the adversary commands (probe, audit, map): flag values given as
+// "--flag=value" or "--flag value", exact rational lists, the line contact by id, and
+// refutations as certificates that pushcert-check re-checks.
 
 #include <cstddef>
 #include <optional>
@@ -8,7 +9,11 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "analysis/adversary.h"
 #include "analysis/case.h"
+#include "geometry/composite_friction_cone.h"
 #include "geometry/exact.h"
 
 namespace pushcert::cli {
@@ -30,5 +35,18 @@ std::optional<std::vector<Rational>> parse_rational_list(const std::string& text
 /// a message to `err` (unknown id, or not a line contact).
 std::optional<std::size_t> find_line_contact(const Case& c, const std::string& id, const std::string& command,
                                              std::ostream& err);
+
+/// The certificate of a probe result for direction v at the line contact `contact`
+/// (docs/certificates.md, "Refutations"): the case's fingerprint, the verdict, the
+/// witness, whether Stable's region contains v, and for a refutation the violated facet
+/// of F (the contact's composite friction cone).
+nlohmann::ordered_json refutation_document(const Case& c, const std::string& contact, const Vec3& v,
+                                           const ProbeResult& r, bool in_stable, const CompositeFrictionCone& F);
+
+/// Runs pushcert-check on a refutation document (through a temporary file) against the
+/// case file. Returns nothing when the checker establishes it (its verdict line in
+/// *verdict), else its complaint.
+std::optional<std::string> check_refutation(const nlohmann::ordered_json& doc, const std::string& case_file,
+                                            std::string* verdict);
 
 }  // namespace pushcert::cli

@@ -155,19 +155,27 @@ int run_audit(const std::vector<std::string>& args, std::ostream& out, std::ostr
     err << "pushcert: error: " << o->claim << ": " << e.what() << "\n";
     return kExitBadInput;
   }
+  // Each finding is a refutation certificate, re-checked by pushcert-check before it
+  // is reported (docs/certificates.md, "Refutations").
   nlohmann::ordered_json findings = nlohmann::ordered_json::array();
   for (const AuditFinding& f : r.refuted) {
-    nlohmann::ordered_json pts = nlohmann::ordered_json::array(), ws = nlohmann::ordered_json::array();
-    for (const PointMass& pm : f.result.witness) {
-      pts.push_back(exact_json(pm.at));
-      ws.push_back(exact_json(pm.weight));
+    const Vec3 direction = primitive(f.v);
+    const nlohmann::ordered_json cert =
+        refutation_document(c, o->contact, direction, f.result, region.cone.contains(f.v), region.composite);
+    std::string verdict;
+    if (const std::optional<std::string> failure = check_refutation(cert, o->case_file, &verdict)) {
+      err << "pushcert audit: internal error: the checker does not establish the refutation of " << f.where << " ("
+          << to_string(direction.x) << ", " << to_string(direction.y) << ", " << to_string(direction.z)
+          << "): " << *failure << "\n";
+      return kExitFailure;
     }
     nlohmann::ordered_json item;
-    item["direction"] = exact_json(primitive(f.v));
+    item["direction"] = cert["direction"];
     item["where"] = f.where;
-    item["in_stable"] = region.cone.contains(f.v);
+    item["in_stable"] = cert["in_stable"];
     item["slack"] = f.result.slack;
-    item["witness"] = {{"points", pts}, {"weights", ws}};
+    item["witness"] = cert["witness"];
+    item["violated_facet"] = cert["violated_facet"];
     findings.push_back(item);
   }
   nlohmann::ordered_json doc;
@@ -179,6 +187,7 @@ int run_audit(const std::vector<std::string>& args, std::ostream& out, std::ostr
   if (r.refuted.size() < r.searched) doc["smallest_slack_not_refuted"] = r.smallest_slack;
   doc["contact"] = o->contact;
   doc["findings"] = findings;
+  doc["checked_by_pushcert_check"] = findings.size();
   if (o->json) {
     out << format_json(doc) << "\n";
     return kExitOk;
@@ -196,6 +205,7 @@ int run_audit(const std::vector<std::string>& args, std::ostream& out, std::ostr
     s << "\n";
   }
   if (r.refuted.empty()) s << "no refutation found; this is the outcome of a search, not a proof\n";
+  else s << "each refutation was re-checked by pushcert-check\n";
   out << s.str();
   return kExitOk;
 }

@@ -1,8 +1,4 @@
 // pushcert probe: the support-distribution adversary for one (contact, direction).
-#include <unistd.h>
-
-#include <cstdlib>
-#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -10,7 +6,6 @@
 #include "analysis/adversary.h"
 #include "analysis/stable_analysis.h"
 #include "app/adversary_cli.h"
-#include "app/checker_process.h"
 #include "app/commands.h"
 #include "geometry/velocity.h"
 #include "reports/case_reader.h"
@@ -177,26 +172,6 @@ std::optional<Vec3> direction_of(const Options& o, std::ostream& err) {
   return rotation_about(Vec2{(*c)[0], (*c)[1]}, Rational(*o.sense == "ccw" ? 1 : -1));
 }
 
-// Writes the refutation to a temporary file and runs pushcert-check on it. Returns the
-// checker's complaint, or nothing when it establishes the refutation (its verdict line
-// in *verdict).
-std::optional<std::string> check_refutation(const std::string& text, const std::string& case_file,
-                                            std::string* verdict) {
-  std::string path = (std::filesystem::temp_directory_path() / "pushcert-probe-XXXXXX").string();
-  const int fd = mkstemp(path.data());
-  if (fd < 0) return std::string("cannot create a temporary file");
-  const bool written = write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
-  close(fd);
-  if (!written) {
-    std::filesystem::remove(path);
-    return std::string("cannot write a temporary file");
-  }
-  const int code = run_checker(path, case_file, verdict);
-  std::filesystem::remove(path);
-  if (code != 0) return "exit " + std::to_string(code) + ": " + *verdict;
-  return std::nullopt;
-}
-
 }  // namespace
 
 int run_probe(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -227,31 +202,11 @@ int run_probe(const std::vector<std::string>& args, std::ostream& out, std::ostr
   const ProbeResult r = probe(c.slider, region.composite, *v, o->probe);
   const bool in_stable = region.cone.contains(*v);
 
-  nlohmann::ordered_json doc;
-  // A refuted result is a certificate that pushcert-check re-checks (docs/certificates.md).
-  doc["format"] = "pushcert-certificate-v1";
-  doc["kind"] = "refutation";
-  doc["case"] = c.name;
-  doc["case_fingerprint"] = c.fingerprint;
-  doc["verdict"] = r.refuted ? "refuted" : "not_refuted";
-  doc["slack"] = r.slack;
-  nlohmann::ordered_json pts = nlohmann::ordered_json::array(), ws = nlohmann::ordered_json::array();
-  for (const PointMass& pm : r.witness) {
-    pts.push_back(exact_json(pm.at));
-    ws.push_back(exact_json(pm.weight));
-  }
-  doc["witness"] = {{"points", pts}, {"weights", ws}};
-  doc["discrete_bound"] = r.discrete_bound;
-  doc["contact"] = o->contact;
-  doc["direction"] = exact_json(*v);
-  doc["in_stable"] = in_stable;
-  if (r.facet) doc["violated_facet"] = exact_json(region.composite.cone.halfspaces()[*r.facet]);
-  doc["witness_source"] = r.source;
-  doc["samples"] = r.sample_size;
+  const nlohmann::ordered_json doc = refutation_document(c, o->contact, *v, r, in_stable, region.composite);
   // Every refutation is re-checked by the independent checker before it is shown.
   std::string checked;
   if (r.refuted) {
-    const std::optional<std::string> failure = check_refutation(format_json(doc) + "\n", o->case_file, &checked);
+    const std::optional<std::string> failure = check_refutation(doc, o->case_file, &checked);
     if (failure) {
       err << "pushcert probe: internal error: the checker does not establish the refutation: " << *failure << "\n";
       return kExitFailure;

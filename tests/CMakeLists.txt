@@ -61,7 +61,7 @@ target_compile_definitions(plan_bench PRIVATE PUSHCERT_CASES_DIR="${PROJECT_SOUR
 pushcert_test(adversary_test analysis/adversary_test.cpp pushcert_analysis)
 pushcert_test(adversary_campaign_test analysis/adversary_campaign_test.cpp pushcert_analysis)
 pushcert_test(adversary_cli_test app/adversary_cli_test.cpp pushcert_reports)
-add_dependencies(adversary_cli_test pushcert)
+add_dependencies(adversary_cli_test pushcert pushcert-check)
 add_executable(adversary_bench bench/adversary_bench.cpp)
 target_link_libraries(adversary_bench PRIVATE pushcert_analysis)
 set_target_properties(adversary_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

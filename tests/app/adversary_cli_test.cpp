@@ -174,11 +174,14 @@ BOOST_AUTO_TEST_CASE(AuditFindsNothingInStableAndRefutesAnEnlargedClaim) {
   BOOST_TEST(b.code == 0, b.err);
   const nlohmann::json db = nlohmann::json::parse(b.out);
   BOOST_TEST(db["refuted"].get<int>() > 0);
+  // Every finding went through pushcert-check (docs/certificates.md, "Refutations").
+  BOOST_TEST(db["checked_by_pushcert_check"].get<int>() == db["refuted"].get<int>());
   bool apex = false;
   for (const auto& f : db["findings"]) {
     BOOST_TEST(f["slack"].get<double>() < 0);
     BOOST_TEST(f["in_stable"] == false);
     BOOST_TEST(!f["witness"]["points"].empty());
+    BOOST_TEST(f["violated_facet"].size() == 3u);
     if (f["direction"] == nlohmann::json::array({"0", "1", "1"})) apex = true;
   }
   BOOST_TEST(apex);
@@ -189,6 +192,7 @@ BOOST_AUTO_TEST_CASE(AuditFindsNothingInStableAndRefutesAnEnlargedClaim) {
   BOOST_TEST(c.code == 0, c.err);
   BOOST_TEST(c.out.find("1 refuted") != std::string::npos, c.out);
   BOOST_TEST(c.out.find("refuted translation (1, 1, 0)") != std::string::npos, c.out);
+  BOOST_TEST(c.out.find("re-checked by pushcert-check") != std::string::npos, c.out);
 }
 
 BOOST_AUTO_TEST_CASE(AuditBadClaimsExitTwoNamingTheField) {
