@@ -96,7 +96,10 @@ double solve_origin_lp_with_ipopt(const std::vector<double>& x, const std::vecto
 /// generation: the LPs run over a working set (a coarse subsample plus the points that
 /// priced out negative), and one fused pass over the whole sample settles each facet
 /// (its optimum over the working set is optimal over the sample when no point has a
-/// negative reduced cost) or adds its most negative points and repeats.
+/// negative reduced cost) or adds its most negative points and repeats. The pass skips
+/// the boxes of sample points whose reduced costs it can bound below by the
+/// optimality tolerance (a Taylor bound with a bound of the cost's curvature; see the
+/// comment before blocked_pass in adversary.cpp), so it decides as a full pass would.
 class DiscreteAdversary {
  public:
   DiscreteAdversary(SupportSample sample, SlackFacets facets);
@@ -106,6 +109,10 @@ class DiscreteAdversary {
     OriginLpResult lp;          ///< that facet's LP
     int pivots = 0;             ///< over all facets
     int full_passes = 0;        ///< passes over the whole sample (fused pricing and point collection)
+    /// Sample points whose reduced costs were evaluated in those passes; with block
+    /// bounds (see below) a pass evaluates only the blocks it cannot bound, so this
+    /// divided by the sample size is the work of the passes in whole-sample units.
+    std::size_t pass_points = 0;
   };
   /// Solves all facets' LPs for the direction (vx, vy, w) (doubles; the direction is
   /// a starting point for the exact check, never a decision).
@@ -119,6 +126,31 @@ class DiscreteAdversary {
  private:
   Result solve_working_set(double vx, double vy, double w);
   void prune_working_set();
+  // Block bounds: the sample is binned into small axis-parallel boxes. For a twist with
+  // rotation center c and a facet's dual plane, the reduced cost over a box is bounded
+  // below by its value and gradient at the box center minus a curvature term (the
+  // wrench cost is s n2 |x - c| + b . (x - c)/|x - c|, whose Hessian norm is at most
+  // |n2|/rho + 2|b|/rho^2 at distance rho from c). A box whose bound is not below the
+  // optimality tolerance needs no evaluation: a whole-sample pass evaluates only the
+  // other boxes and returns a lower bound of the minimum reduced cost (the exact
+  // minimum whenever that is negative).
+  struct Block {
+    std::size_t begin = 0, end = 0;  // range in bx_/by_
+    double px = 0, py = 0, hx = 0, hy = 0;
+  };
+  void build_blocks();
+  // Fused pass over the whole sample for the facets `act` with the duals of `res`:
+  // mn[k] = a lower bound of min_j r_kj (exact when negative below -tol[k]); the box
+  // bounds (or, for the boxes evaluated, their exact minima) are kept in bounds_, the
+  // q-th active facet's at [q * blocks_.size() + box].
+  void blocked_pass(double vx, double vy, double w, const std::vector<std::size_t>& act,
+                    const std::vector<OriginLpResult>& res, const std::vector<double>& tol, std::vector<double>& mn,
+                    Result& out);
+  std::vector<Block> blocks_;
+  std::vector<double> box_px_, box_py_, box_hx_, box_hy_, box_hr_;  // the boxes, SoA
+  std::vector<double> bx_, by_;     // the sample, ordered by box
+  std::vector<std::size_t> perm_;   // box order -> sample index
+  std::vector<double> bounds_;
   // Samples above this size are priced by column generation over a working set.
   static constexpr std::size_t kWorkingSetThreshold = 3000;
   static constexpr std::size_t kCoarseSize = 400;

@@ -122,3 +122,74 @@ double price_one_facet(const double* x, const double* y, std::size_t n, double v
 }
 
 }  // namespace pushcert::kernels
+
+namespace pushcert::kernels {
+
+PUSHCERT_CLONES
+void box_bounds_four(const double* px, const double* py, const double* hx, const double* hy, const double* hr,
+                     std::size_t nb, double vx, double vy, double w, const double nrm[4][3], const double dual[4][3],
+                     double* out) {
+  const double inf = std::numeric_limits<double>::infinity();
+  if (w == 0) {
+    // A translation: the cost n . g is affine in the point, g = (ex, ey, x ey - y ex).
+    const double len = std::sqrt(vx * vx + vy * vy);
+    for (int q = 0; q < 4; ++q) {
+      double* o = out + static_cast<std::size_t>(q) * nb;
+      if (!(len > 0)) {
+        for (std::size_t b = 0; b < nb; ++b) o[b] = -inf;
+        continue;
+      }
+      const double ex = vx / len, ey = vy / len;
+      const double n0 = nrm[q][0], n1 = nrm[q][1], n2 = nrm[q][2];
+      const double l0 = dual[q][0], l1 = dual[q][1], l2 = dual[q][2];
+      const double gx = n2 * ey - l1, gy = -n2 * ex - l2;
+#pragma omp simd
+      for (std::size_t b = 0; b < nb; ++b) {
+        const double fp = n0 * ex + n1 * ey + n2 * (px[b] * ey - py[b] * ex);
+        const double rp = fp - l0 - l1 * px[b] - l2 * py[b];
+        const double first = std::abs(gx) * hx[b] + std::abs(gy) * hy[b];
+        const double margin =
+            1e-12 * (1 + std::abs(fp) + std::abs(l0) + std::abs(l1 * px[b]) + std::abs(l2 * py[b])) + 1e-9 * first;
+        o[b] = rp - first - margin;
+      }
+    }
+    return;
+  }
+  // Rotation center c, sense s, d = x - c = rho e: g = s (-ey, ex, x . e), and
+  // n . g = s n2 rho + b . e with b = s (n1 + n2 cx, n2 cy - n0); gradient
+  // s n2 e + (b - (b . e) e) / rho, Hessian norm <= |n2| / rho + 2 |b| / rho^2.
+  const double s = w > 0 ? 1 : -1;
+  const double cx = -vy / w, cy = vx / w;
+  for (int q = 0; q < 4; ++q) {
+    double* o = out + static_cast<std::size_t>(q) * nb;
+    const double n0 = nrm[q][0], n1 = nrm[q][1], n2 = nrm[q][2];
+    const double l0 = dual[q][0], l1 = dual[q][1], l2 = dual[q][2];
+    const double bx = s * (n1 + n2 * cx), by = s * (n2 * cy - n0);
+    const double bn = std::sqrt(bx * bx + by * by), an2 = std::abs(n2);
+#pragma omp simd
+    for (std::size_t b = 0; b < nb; ++b) {
+      const double dx = px[b] - cx, dy = py[b] - cy;
+      const double rho = std::sqrt(dx * dx + dy * dy);
+      const double irho = 1 / (rho > 1e-300 ? rho : 1e-300);
+      const double ex = dx * irho, ey = dy * irho;
+      const double gxw = -s * ey, gyw = s * ex, gmw = s * (px[b] * ex + py[b] * ey);
+      const double fp = n0 * gxw + n1 * gyw + n2 * gmw;
+      const double rp = fp - l0 - l1 * px[b] - l2 * py[b];
+      const double be = bx * ex + by * ey;
+      const double gx = s * n2 * ex + (bx - be * ex) * irho - l1;
+      const double gy = s * n2 * ey + (by - be * ey) * irho - l2;
+      const double rmin = (rho - hr[b]) * (1 - 1e-12);
+      const double ir = 1 / (rmin > 1e-300 ? rmin : 1e-300);
+      const double M = an2 * ir + 2 * bn * ir * ir;
+      const double first = std::abs(gx) * hx[b] + std::abs(gy) * hy[b];
+      const double second = 0.5 * M * hr[b] * hr[b];
+      const double margin =
+          1e-12 * (1 + std::abs(fp) + std::abs(l0) + std::abs(l1 * px[b]) + std::abs(l2 * py[b])) +
+          1e-9 * (first + second);
+      const double bound = rp - first - second - margin;
+      o[b] = rmin > 0 && bound == bound ? bound : -inf;
+    }
+  }
+}
+
+}  // namespace pushcert::kernels

@@ -47,3 +47,17 @@ double price_one_facet(const double* x, const double* y, std::size_t n, double v
                        const double nrm[3], const double dual[3]);
 
 }  // namespace pushcert::kernels
+
+namespace pushcert::kernels {
+
+/// Lower bounds of four facets' reduced costs over nb axis-parallel boxes (centers px,
+/// py, half-widths hx, hy, hr = |(hx, hy)|) under the twist (vx, vy, w):
+/// out[q * nb + b] <= min over the box of nrm[q] . g(x) - dual[q] . (1, x, y), by the
+/// value and gradient at the center and a bound of the Hessian (see
+/// DiscreteAdversary::block_bound in adversary.cpp for the derivation); -inf for a box
+/// that comes too close to the rotation center.
+void box_bounds_four(const double* px, const double* py, const double* hx, const double* hy, const double* hr,
+                     std::size_t nb, double vx, double vy, double w, const double nrm[4][3], const double dual[4][3],
+                     double* out);
+
+}  // namespace pushcert::kernels

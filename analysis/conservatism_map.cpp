@@ -78,9 +78,13 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
 
   // The double LPs: rows split over the workers, each with its own warm-started copy.
   const auto t0 = Clock::now();
+  // Serpentine order (odd rows right to left), so that consecutive directions are
+  // neighbouring cells and each warm start comes from the previous cell.
   std::vector<MapCell*> all;
-  for (MapCell& c : map.ccw) all.push_back(&c);
-  for (MapCell& c : map.cw) all.push_back(&c);
+  for (std::vector<MapCell>* half : {&map.ccw, &map.cw})
+    for (int i = 0; i < n; ++i)
+      for (int jj = 0; jj < n; ++jj)
+        all.push_back(&(*half)[static_cast<std::size_t>(i) * n + (i % 2 == 0 ? jj : n - 1 - jj)]);
   for (MapCell& c : map.translations) all.push_back(&c);
   std::vector<std::array<double, 3>> dv(all.size());
   for (std::size_t k = 0; k < all.size(); ++k) dv[k] = {to_double(all[k]->v.x), to_double(all[k]->v.y), to_double(all[k]->v.z)};

@@ -225,3 +225,59 @@ BOOST_AUTO_TEST_CASE(ColumnGenerationMatchesTheFullLp) {
     BOOST_TEST(std::abs(value - d.slack) < 1e-10);
   }
 }
+
+BOOST_AUTO_TEST_CASE(BoxBoundsDecideAsAFullPass) {
+  // The passes over the whole sample skip boxes of points by a lower bound of their
+  // reduced costs (Taylor bound with the cost's curvature). The optimum must be that of
+  // the full LP for rotation centers inside the support (the curvature bound blows up
+  // near the center: those boxes are evaluated), far away (w small), translations
+  // (w = 0, affine costs) and both senses; and the bounds must actually skip work.
+  const Slider slider({{q(0), q(0)}, {q(4), q(0)}, {q(4), q(2)}, {q(0), q(2)}}, Vec2{q(1), q(1)}, std::nullopt);
+  const LineContact contact =
+      make_line_contact(slider.to_slider_frame({q(0), q(0)}), slider.to_slider_frame({q(4), q(0)}), {q(0), q(1)});
+  const StableRegion region = stable(slider, contact, q(1));
+  const SlackFacets facets = slack_facets(region.composite);
+  const SupportSample sample = sample_support(slider.support(), 5000);
+  BOOST_REQUIRE(sample.size() > 3000);
+  DiscreteAdversary adversary(sample, facets);
+  const OriginLp full(sample.x, sample.y);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> inside_x(-0.999, 2.999), inside_y(-0.999, 0.999), angle(0, 2 * M_PI);
+  std::vector<double> c(sample.size());
+  double passes = 0, points = 0;
+  for (int trial = 0; trial < 160; ++trial) {
+    double vx, vy, w;
+    const int kind = trial % 4;
+    if (kind == 0 || kind == 1) {  // rotation center inside the support
+      const double cx = inside_x(rng), cy = inside_y(rng);
+      w = kind == 0 ? 1 : -1;
+      vx = w * cy;
+      vy = -w * cx;
+    } else if (kind == 2) {  // translation
+      const double a = angle(rng);
+      vx = std::cos(a);
+      vy = std::sin(a);
+      w = 0;
+    } else {  // far rotation center
+      const double a = angle(rng);
+      vx = std::cos(a);
+      vy = std::sin(a);
+      w = trial % 8 == 3 ? 1e-3 : -1e-3;
+    }
+    double best = std::numeric_limits<double>::infinity();
+    for (const Wrench& n : facets.unit) {
+      for (std::size_t j = 0; j < sample.size(); ++j) {
+        const Wrench g = unit_mass_wrench(sample.x[j], sample.y[j], vx, vy, w);
+        c[j] = n[0] * g[0] + n[1] * g[1] + n[2] * g[2];
+      }
+      best = std::min(best, full.solve(c.data(), full.initial_basis()).value);
+    }
+    const DiscreteAdversary::Result d = adversary.solve(vx, vy, w);
+    BOOST_TEST(std::abs(d.slack - best) < 1e-9, "trial " << trial << ": " << d.slack << " vs " << best);
+    passes += d.full_passes;
+    points += static_cast<double>(d.pass_points);
+  }
+  // Negative control of the speed-up itself: the passes evaluated clearly fewer points
+  // than full passes would have.
+  BOOST_TEST(points < 0.8 * passes * static_cast<double>(sample.size()));
+}

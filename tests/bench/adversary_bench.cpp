@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <thread>
 #include <vector>
 
@@ -58,6 +59,34 @@ int main(int argc, char** argv) {
               map.seconds_exact, map.stable, map.refuted, map.stable_refuted.size());
   std::printf("  total:                        %.3f s\n", total);
 
+  // The same optimum as the plain LP over the whole sample (no working set, no box
+  // bounds), on every 23rd direction of the map.
+  {
+    const SlackFacets fa = slack_facets(region.composite);
+    const SupportSample full = sample_support(slider.support(), samples);
+    OriginLp plain(full.x, full.y);
+    std::vector<double> cost(full.size());
+    double worst = 0;
+    int checked = 0;
+    for (const std::vector<MapCell>* half : {&map.ccw, &map.cw})
+      for (std::size_t k = 0; k < half->size(); k += 23) {
+        const MapCell& cell = (*half)[k];
+        const double vx = to_double(cell.v.x), vy = to_double(cell.v.y), w = to_double(cell.v.z);
+        double best = std::numeric_limits<double>::infinity();
+        for (const Wrench& n : fa.unit) {
+          for (std::size_t s = 0; s < full.size(); ++s) {
+            const Wrench g = unit_mass_wrench(full.x[s], full.y[s], vx, vy, w);
+            cost[s] = n[0] * g[0] + n[1] * g[1] + n[2] * g[2];
+          }
+          best = std::min(best, plain.solve(cost.data(), plain.initial_basis()).value);
+        }
+        worst = std::max(worst, std::abs(best - cell.slack));
+        ++checked;
+      }
+    std::printf("  agreement with the plain LP over the whole sample on %d directions: largest difference %.3g\n",
+                checked, worst);
+  }
+
   // 2. The floor: every wrench of the map evaluated once (same threads, same layout).
   const SupportSample sample = sample_support(slider.support(), samples);
   std::vector<double> checksum(static_cast<std::size_t>(threads), 0.0);
@@ -91,19 +120,23 @@ int main(int argc, char** argv) {
   {
     DiscreteAdversary adversary(sample, slack_facets(region.composite));
     long pivots = 0, passes = 0;
+    double points = 0;
     const auto tp = Clock::now();
     for (int i = 0; i < grid; ++i)
-      for (int j = 0; j < grid; ++j) {
+      for (int jj = 0; jj < grid; ++jj) {
+        const int j = i % 2 == 0 ? jj : grid - 1 - jj;  // serpentine, as the map
+
         const double cx = to_double(map.xmin) + to_double(map.side) * (j + 0.5) / grid;
         const double cy = to_double(map.ymin) + to_double(map.side) * (i + 0.5) / grid;
         const DiscreteAdversary::Result r = adversary.solve(cy, -cx, 1);
         pivots += r.pivots;
         passes += r.full_passes;
+        points += static_cast<double>(r.pass_points);
       }
     std::printf("one thread, ccw half: %.3f s, %.2f pivots and %.2f passes over the whole sample per direction "
-                "(%zu facets)\n",
+                "(%zu facets);\n  the passes evaluated %.3f x the sample per direction (block bounds skip the rest)\n",
                 since(tp), static_cast<double>(pivots) / (grid * grid), static_cast<double>(passes) / (grid * grid),
-                region.composite.cone.halfspaces().size());
+                region.composite.cone.halfspaces().size(), points / (static_cast<double>(grid) * grid * sample.size()));
   }
 
   // 3. The dedicated LP against Ipopt on the same LPs.
