@@ -10,6 +10,7 @@
 #include <coin/IpTNLP.hpp>
 
 #include "geometry/polygon.h"
+#include "geometry/triangulation.h"
 
 namespace pushcert {
 
@@ -48,13 +49,23 @@ std::vector<PointMass> pressure_masses(const std::vector<PressureCell>& cells, i
   std::vector<PointMass> out;
   for (const PressureCell& cell : cells) {
     if (sign(cell.pressure) < 0) throw std::invalid_argument("pressure_masses: negative pressure");
+    // Triangles: a fan of the hull for a convex cell, an exact triangulation otherwise.
+    // (A simple polygon whose vertices are all hull vertices is convex; the simplicity
+    // check also rejects a self-intersecting cell whose vertices are in convex
+    // position, such as a bow tie.)
+    if (check_simple_polygon(cell.polygon).defect != PolygonDefect::kNone)
+      throw std::invalid_argument("pressure_masses: a cell is not a simple polygon of nonzero area");
+    std::vector<Triangle> triangles;
     const std::vector<Vec2> hull = convex_hull(cell.polygon);
-    if (hull.size() != cell.polygon.size() || hull.size() < 3)
-      throw std::invalid_argument("pressure_masses: a cell is not a convex polygon");
+    if (hull.size() == cell.polygon.size()) {
+      for (std::size_t t = 1; t + 1 < hull.size(); ++t) triangles.push_back({hull[0], hull[t], hull[t + 1]});
+    } else {
+      triangles = triangulate_polygon(cell.polygon);
+    }
     if (sign(cell.pressure) == 0) continue;
-    for (std::size_t t = 1; t + 1 < hull.size(); ++t) {
-      const Vec2 &A = hull[0], &B = hull[t], &C = hull[t + 1];
-      const Rational area = cross(B - A, C - A) / Rational(2);  // > 0: the hull is ccw
+    for (const Triangle& tri : triangles) {
+      const Vec2 &A = tri[0], &B = tri[1], &C = tri[2];
+      const Rational area = cross(B - A, C - A) / Rational(2);  // > 0: counterclockwise
       const Vec2 e1 = (Rational(1) / Rational(k)) * (B - A), e2 = (Rational(1) / Rational(k)) * (C - A);
       const Rational m = cell.pressure * area / Rational(k * k);
       // Small triangles: "up" (i, j), (i+1, j), (i, j+1) for i + j <= k - 1 and "down"

@@ -42,21 +42,23 @@ Wrench unit_mass_wrench(double px, double py, double vx, double vy, double w);
 /// f(v) of point masses, in doubles (the weights are used as given, not normalised).
 Wrench pusher_wrench(const std::vector<PointMass>& masses, const Vec3& v);
 
-/// A convex polygon (slider frame) with a uniform pressure (times support friction) on it.
+/// A simple polygon (slider frame) with a uniform pressure (times support friction) on it.
 struct PressureCell {
-  std::vector<Vec2> polygon;  ///< convex, either orientation
+  std::vector<Vec2> polygon;  ///< simple (convex or not), either orientation
   Rational pressure;          ///< >= 0
 };
 
 /// Point masses approximating a pressure distribution over cells by quadrature: each
-/// cell is fanned into triangles, each triangle cut into k^2 congruent triangles, and
+/// cell is cut into triangles (a fan for a convex cell, an exact ear-clipping
+/// triangulation, geometry/triangulation.h, for a non-convex one), each triangle cut into k^2 congruent triangles, and
 /// each small triangle's mass (pressure times area) put at its centroid. Exact rationals.
 /// The rule is exact for linear integrands, so the total weight and the center of
 /// friction of the masses are exactly those of the pressure distribution. For f(v) the
 /// integrand u/|u| is smooth away from the rotation center, with second derivatives of
 /// order 1/d^2 at distance d from it: the error of f(v) is O(h^2) for a rotation center
 /// outside the cells and O(h^2 log(1/h)) for one inside (h = cell diameter / k).
-/// Throws std::invalid_argument for a non-convex cell, a negative pressure or k < 1.
+/// Throws std::invalid_argument for a cell that is not a simple polygon of nonzero area,
+/// a negative pressure or k < 1.
 std::vector<PointMass> pressure_masses(const std::vector<PressureCell>& cells, int k);
 
 /// The same masses shifted so that their (exact) center of friction is the origin:

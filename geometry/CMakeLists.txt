@@ -10,7 +10,8 @@ add_library(pushcert_geometry
   stable.cpp
   cone_kernel.cpp
   velocity.cpp
-  wrench_pieces.cpp)
+  wrench_pieces.cpp
+  triangulation.cpp)
 target_include_directories(pushcert_geometry PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pushcert>)
 target_link_libraries(pushcert_geometry PUBLIC CGAL::CGAL gmp)

@@ -56,8 +56,10 @@ BOOST_AUTO_TEST_CASE(PressureQuadratureKeepsWeightAndCenterExactly) {
   const std::vector<PressureCell> cells = {{{{q(0), q(0)}, {q(1), q(0)}, {q(1), q(1)}, {q(0), q(1)}}, q(1)},
                                            {{{q(1), q(0)}, {q(2), q(0)}, {q(2), q(1)}, {q(1), q(1)}}, q(3)}};
   BOOST_TEST((center_of_friction(pressure_masses(cells, 4)) == Vec2{q(5, 4), q(1, 2)}));
-  BOOST_CHECK_THROW(pressure_masses({{{{q(0), q(0)}, {q(2), q(0)}, {q(1), q(1, 4)}, {q(1), q(2)}}, q(1)}}, 2),
-                    std::invalid_argument);  // not convex
+  // Non-convex cells are triangulated (tests/analysis/pressure_polygon_test.cpp); a
+  // self-intersecting one (a bow tie) is rejected.
+  BOOST_CHECK_THROW(pressure_masses({{{{q(0), q(0)}, {q(2), q(2)}, {q(2), q(0)}, {q(0), q(2)}}, q(1)}}, 2),
+                    std::invalid_argument);  // not simple
 }
 
 BOOST_AUTO_TEST_CASE(PressureQuadratureConverges) {
