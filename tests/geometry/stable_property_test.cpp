@@ -7,6 +7,7 @@
 
 #include "geometry/polygon.h"
 #include "geometry/stable.h"
+#include "tests/support/random_sliders.h"
 
 // Seeded property tests of Stable on random polygons, contacts and friction
 // coefficients. Each property is a statement of the paper (Section 3.3.1) or of the
@@ -16,75 +17,12 @@ using namespace pushcert;
 
 namespace {
 
-struct Instance {
-  std::vector<Vec2> polygon;  // case frame
-  Slider slider;
-  LineContact contact;  // slider frame
-  Rational mu;
-};
-
-// A random simple polygon: star-shaped about the origin, vertices at increasing
-// angles with integer coordinates (rounded), kept when simple.
-std::vector<Vec2> random_polygon(std::mt19937& rng, bool convex) {
-  std::uniform_int_distribution<int> count(3, 9);
-  std::uniform_real_distribution<double> angle_jitter(0.15, 0.85);
-  std::uniform_real_distribution<double> radius(4.0, 20.0);
-  for (;;) {
-    const int n = count(rng);
-    std::vector<Vec2> pts;
-    for (int i = 0; i < n; ++i) {
-      const double t = 2 * M_PI * (i + angle_jitter(rng)) / n;
-      const double r = radius(rng);
-      pts.push_back({Rational(static_cast<long>(std::lround(r * std::cos(t)))),
-                     Rational(static_cast<long>(std::lround(r * std::sin(t))))});
-    }
-    if (convex) pts = convex_hull(pts);
-    if (check_simple_polygon(pts).defect == PolygonDefect::kNone) return pts;
-  }
-}
-
-Instance random_instance(std::mt19937& rng) {
-  std::bernoulli_distribution coin(0.5);
-  const std::vector<Vec2> poly = random_polygon(rng, coin(rng));
-  std::optional<Vec2> cof;
-  if (coin(rng)) {
-    // A random interior point of the convex hull: a strictly positive combination of
-    // three distinct hull vertices (the hull has no collinear vertices).
-    const std::vector<Vec2> h = convex_hull(poly);
-    std::vector<std::size_t> idx(h.size());
-    for (std::size_t k = 0; k < idx.size(); ++k) idx[k] = k;
-    std::shuffle(idx.begin(), idx.end(), rng);
-    std::uniform_int_distribution<int> w(1, 10);
-    const Rational w1(w(rng)), w2(w(rng)), w3(w(rng));
-    const Rational total = w1 + w2 + w3;
-    cof = (w1 / total) * h[idx[0]] + (w2 / total) * h[idx[1]] + (w3 / total) * h[idx[2]];
-  }
-  Slider slider(poly, cof, std::nullopt);
-  const std::vector<Vec2>& hull = slider.hull();
-  std::uniform_int_distribution<std::size_t> edge(0, hull.size() - 1);
-  const std::size_t e = edge(rng);
-  const Vec2 p = hull[e], q = hull[(e + 1) % hull.size()];
-  Vec2 from = p, to = q;
-  if (coin(rng)) {  // a sub-segment [t0, t1] of the edge
-    std::uniform_int_distribution<int> t(0, 12);
-    int t0 = t(rng), t1 = t(rng);
-    if (t0 == t1) t1 = t0 == 12 ? 0 : t0 + 1;
-    from = p + Rational(t0, 12) * (q - p);
-    to = p + Rational(t1, 12) * (q - p);
-  }
-  const Rational mus[] = {Rational(0), Rational(1, 10), Rational(1, 4), Rational(1, 2),
-                          Rational(1), Rational(3, 2), Rational(7, 3)};
-  std::uniform_int_distribution<int> mu(0, 6);
-  return {poly, slider, make_line_contact(from, to, perp(q - p)), mus[mu(rng)]};
-}
-
-// A random positive combination of the region's rays.
-Vec3 random_inner(std::mt19937& rng, const std::vector<Vec3>& rays) {
-  std::uniform_int_distribution<int> w(1, 20);
-  Vec3 v;
-  for (const Vec3& r : rays) v = v + Rational(w(rng)) * r;
-  return v;
-}
+// Random instances (star-shaped integer polygons, convex or not; COF at the centroid or
+// a random interior point of the hull; a whole hull edge or a sub-segment; mu from 0 to
+// 7/3) and random interior directions: the shared generator.
+using Instance = test::RandomInstance;
+using test::random_inner;
+using test::random_instance;
 
 constexpr int kInstances = 400;
 

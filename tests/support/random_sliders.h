@@ -1,8 +1,8 @@
 #pragma once
 // Seeded random sliders and line contacts for property tests: star-shaped integer
 // polygons (convex or not), the COF at the centroid or a random interior point of the
-// hull, a whole hull edge or a sub-segment, mu from 0 to 7/3. The same construction as
-// tests/geometry/stable_property_test.cpp (which keeps its own copy).
+// hull, a whole hull edge or a sub-segment, mu from 0 to 7/3. Shared by
+// tests/geometry/stable_property_test.cpp and the adversary's tests.
 
 #include <algorithm>
 #include <cmath>
