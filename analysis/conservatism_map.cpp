@@ -4,7 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <thread>
+#include <utility>
 
 #include "analysis/adversary.h"
 #include "geometry/velocity.h"
@@ -108,19 +110,46 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
   for (std::thread& w : workers) w.join();
   map.seconds_lp = seconds_since(t0);
 
-  // The exact classification (single thread: the exact number type is not shared
-  // across threads).
+  // The exact classification, on the same worker threads: each decides its own cells
+  // (in Stable exactly; refuted only with an exactly verified witness). Shared exact
+  // objects (the sample, the region, the directions) are only read; GMP rationals are
+  // reference counted atomically once threads run (CGAL's Handle_for), and MPFR keeps
+  // its state per thread (built with TLS). The tallies are then counted on this thread
+  // in the cells' order, so the result does not depend on the split.
   const auto t1 = Clock::now();
+  std::vector<std::vector<std::pair<std::size_t, StableRefutation>>> found(static_cast<std::size_t>(threads));
+  std::vector<std::string> errors(static_cast<std::size_t>(threads));
+  workers.clear();
+  for (int t = 0; t < threads; ++t) {
+    workers.emplace_back([&, t] {
+      try {
+        for (std::size_t k = static_cast<std::size_t>(t); k < all.size(); k += static_cast<std::size_t>(threads)) {
+          MapCell* c = all[k];
+          c->in_stable = region.cone.contains(c->v);
+          if (c->slack <= kClearlyPositive) {
+            const ProbeResult r = verify_discrete(prototype, slider.support(), c->v, results[k]);
+            c->refuted = r.refuted;
+            if (r.refuted && c->in_stable)
+              found[static_cast<std::size_t>(t)].push_back({k, StableRefutation{c->v, r.witness, r.slack}});
+          }
+        }
+      } catch (const std::exception& e) {
+        errors[static_cast<std::size_t>(t)] = e.what();
+      }
+    });
+  }
+  for (std::thread& w : workers) w.join();
+  for (const std::string& e : errors)
+    if (!e.empty()) throw std::runtime_error("conservatism_map: exact classification failed: " + e);
+  std::vector<std::pair<std::size_t, StableRefutation>> merged;
+  for (auto& f : found)
+    for (auto& item : f) merged.push_back(std::move(item));
+  std::sort(merged.begin(), merged.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (auto& item : merged) map.stable_refuted.push_back(std::move(item.second));
   const Vec2 t = region.contact.b - region.contact.a;
   const Rational strip_lo = slider.slider_min(t), strip_hi = slider.slider_max(t);
   for (std::size_t k = 0; k < all.size(); ++k) {
-    MapCell* c = all[k];
-    c->in_stable = region.cone.contains(c->v);
-    if (c->slack <= kClearlyPositive) {
-      const ProbeResult r = verify_discrete(prototype, slider.support(), c->v, results[k]);
-      c->refuted = r.refuted;
-      if (r.refuted && c->in_stable) map.stable_refuted.push_back({c->v, r.witness, r.slack});
-    }
+    const MapCell* c = all[k];
     ++map.directions;
     if (c->in_stable) ++map.stable;
     if (c->refuted) {

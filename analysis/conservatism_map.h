@@ -22,7 +22,7 @@ struct MapOptions {
   int grid = 200;               ///< cells per side of the window
   std::size_t samples = 4000;   ///< support sample size of the LP
   int translations = 360;       ///< translation directions around the circle
-  int threads = 2;              ///< worker threads for the double LPs
+  int threads = 2;              ///< worker threads for the double LPs and the exact classification
   /// The window: the square [xmin, xmin + side] x [ymin, ymin + side] (slider frame).
   /// side = 0: a default square around the slider, the COF and Stable's extremal rotation
   /// centers within six slider radii, twice their extent.
