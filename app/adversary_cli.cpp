@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "app/checker_process.h"
+#include "reports/case_reader.h"
 #include "reports/rational_literal.h"
 #include "reports/stable_json.h"
 
@@ -17,6 +18,38 @@ FlagArg split_flag(const std::string& arg) {
     if (eq != std::string::npos) return {arg.substr(0, eq), arg.substr(eq + 1)};
   }
   return {arg, std::nullopt};
+}
+
+bool ArgCursor::next() {
+  if (started_) ++i_;
+  started_ = true;
+  if (i_ >= args_.size()) return false;
+  current_ = split_flag(args_[i_]);
+  return true;
+}
+
+std::optional<std::string> ArgCursor::value() {
+  if (current_.inline_value) return current_.inline_value;
+  if (i_ + 1 >= args_.size()) {
+    err_ << "pushcert " << command_ << ": " << current_.flag << " needs a value\n";
+    return std::nullopt;
+  }
+  return args_[++i_];
+}
+
+std::optional<long> ArgCursor::count(long lo, long hi) {
+  const std::optional<std::string> v = value();
+  if (!v) return std::nullopt;
+  std::optional<long> n;
+  try {
+    std::size_t used = 0;
+    const long x = std::stol(*v, &used);
+    if (used == v->size() && x >= lo && x <= hi) n = x;
+  } catch (const std::exception&) {
+  }
+  if (!n) err_ << "pushcert " << command_ << ": " << current_.flag << ": '" << *v << "' is not an integer in [" << lo
+               << ", " << hi << "]\n";
+  return n;
 }
 
 std::optional<std::vector<Rational>> parse_rational_list(const std::string& text, std::size_t count,
@@ -60,6 +93,27 @@ std::optional<std::size_t> find_line_contact(const Case& c, const std::string& i
   err << "pushcert " << command << ": error: --contact: no contact with id '" << id << "' (the case has: " << known
       << ")\n";
   return std::nullopt;
+}
+
+bool wants_help(const std::vector<std::string>& args) {
+  for (const std::string& a : args)
+    if (a == "--help" || a == "-h") return true;
+  return false;
+}
+
+std::optional<LineContactCase> load_line_contact(const std::string& case_file, const std::string& id,
+                                                 const std::string& command, std::ostream& err) {
+  std::optional<Case> c;
+  try {
+    c = read_case_file(case_file);
+  } catch (const CaseError& e) {
+    err << "pushcert: error: " << case_file << ": " << e.what() << "\n";
+    return std::nullopt;
+  }
+  const std::optional<std::size_t> index = find_line_contact(*c, id, command, err);
+  if (!index) return std::nullopt;
+  std::vector<ContactStable> stable = analyze_stable(*c);
+  return LineContactCase{std::move(*c), std::move(stable), *index};
 }
 
 nlohmann::ordered_json refutation_document(const Case& c, const std::string& contact, const Vec3& v,

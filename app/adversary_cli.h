@@ -7,12 +7,14 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "analysis/adversary.h"
 #include "analysis/case.h"
+#include "analysis/stable_analysis.h"
 #include "geometry/composite_friction_cone.h"
 #include "geometry/exact.h"
 
@@ -26,10 +28,54 @@ struct FlagArg {
 };
 FlagArg split_flag(const std::string& arg);
 
+/// Walks a command's arguments, reading "--flag=value" and "--flag value" alike; a
+/// missing value or a bad count is reported as "pushcert <command>: ..." on `err`.
+class ArgCursor {
+ public:
+  ArgCursor(const std::vector<std::string>& args, std::string command, std::ostream& err)
+      : args_(args), command_(std::move(command)), err_(err) {}
+  /// Moves to the next argument; false after the last.
+  bool next();
+  /// The argument as given, its flag part ("--cor" of "--cor=-3,1/2"), and whether it
+  /// carried its value inline.
+  const std::string& arg() const { return args_[i_]; }
+  const std::string& flag() const { return current_.flag; }
+  bool has_inline_value() const { return current_.inline_value.has_value(); }
+  /// The flag's value: inline, or the next argument (consumed).
+  std::optional<std::string> value();
+  /// The flag's value as an integer in [lo, hi].
+  std::optional<long> count(long lo, long hi);
+
+ private:
+  const std::vector<std::string>& args_;
+  std::string command_;
+  std::ostream& err_;
+  std::size_t i_ = 0;
+  bool started_ = false;
+  FlagArg current_;
+};
+
 /// Parses "a,b" (count 2) or "a,b,c" (count 3) of exact rational literals ("-3", "1/2",
 /// "0.25"). On failure returns nullopt and sets *why.
 std::optional<std::vector<Rational>> parse_rational_list(const std::string& text, std::size_t count,
                                                          std::string* why);
+
+/// Whether the arguments ask for help ("--help" or "-h" anywhere).
+bool wants_help(const std::vector<std::string>& args);
+
+/// A case read from its file, Stable for its contacts, and the line contact by id:
+/// what probe, audit and map start from.
+struct LineContactCase {
+  Case c;
+  std::vector<ContactStable> stable;
+  std::size_t index = 0;
+  const StableRegion& region() const { return *stable[index].region; }
+};
+
+/// Reads the case and finds the line contact; nullopt after printing a message to
+/// `err` (a bad case file with its JSON path, an unknown id, not a line contact).
+std::optional<LineContactCase> load_line_contact(const std::string& case_file, const std::string& id,
+                                                 const std::string& command, std::ostream& err);
 
 /// The index of the line contact with this id in the case, or nullopt after printing
 /// a message to `err` (unknown id, or not a line contact).

@@ -29,17 +29,6 @@ const char* kAuditUsage =
     "  --seed N       seed (default 1)\n"
     "  --json         print JSON\n";
 
-std::optional<long> count_value(const std::string& text, long lo, long hi) {
-  try {
-    std::size_t used = 0;
-    const long v = std::stol(text, &used);
-    if (used != text.size() || v < lo || v > hi) return std::nullopt;
-    return v;
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
-
 struct Options {
   std::string case_file, contact, claim;
   bool json = false;
@@ -49,51 +38,35 @@ struct Options {
 std::optional<Options> parse(const std::vector<std::string>& args, std::ostream& err) {
   Options o;
   std::optional<std::string> contact, claim;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const FlagArg fa = split_flag(args[i]);
-    auto value = [&]() -> std::optional<std::string> {
-      if (fa.inline_value) return fa.inline_value;
-      if (i + 1 >= args.size()) {
-        err << "pushcert audit: " << fa.flag << " needs a value\n";
-        return std::nullopt;
-      }
-      return args[++i];
-    };
-    auto count = [&](long lo, long hi) -> std::optional<long> {
-      const std::optional<std::string> v = value();
-      if (!v) return std::nullopt;
-      const std::optional<long> n = count_value(*v, lo, hi);
-      if (!n) err << "pushcert audit: " << fa.flag << ": '" << *v << "' is not an integer in [" << lo << ", " << hi
-                  << "]\n";
-      return n;
-    };
-    if (fa.flag == "--json" && !fa.inline_value) {
+  ArgCursor a(args, "audit", err);
+  while (a.next()) {
+    if (a.flag() == "--json" && !a.has_inline_value()) {
       o.json = true;
-    } else if (fa.flag == "--contact") {
-      if (!(contact = value())) return std::nullopt;
-    } else if (fa.flag == "--claim") {
-      if (!(claim = value())) return std::nullopt;
-    } else if (fa.flag == "--samples") {
-      const auto n = count(3, 1000000);
+    } else if (a.flag() == "--contact") {
+      if (!(contact = a.value())) return std::nullopt;
+    } else if (a.flag() == "--claim") {
+      if (!(claim = a.value())) return std::nullopt;
+    } else if (a.flag() == "--samples") {
+      const auto n = a.count(3, 1000000);
       if (!n) return std::nullopt;
       o.audit.samples = static_cast<std::size_t>(*n);
-    } else if (fa.flag == "--boundary") {
-      const auto n = count(0, 10000);
+    } else if (a.flag() == "--boundary") {
+      const auto n = a.count(0, 10000);
       if (!n) return std::nullopt;
       o.audit.boundary_per_face = static_cast<int>(*n);
-    } else if (fa.flag == "--interior") {
-      const auto n = count(0, 1000000);
+    } else if (a.flag() == "--interior") {
+      const auto n = a.count(0, 1000000);
       if (!n) return std::nullopt;
       o.audit.interior = static_cast<int>(*n);
-    } else if (fa.flag == "--seed") {
-      const auto n = count(0, 4294967295L);
+    } else if (a.flag() == "--seed") {
+      const auto n = a.count(0, 4294967295L);
       if (!n) return std::nullopt;
       o.audit.seed = static_cast<unsigned>(*n);
-    } else if (args[i].size() > 1 && args[i][0] == '-') {
-      err << "pushcert audit: unknown option '" << args[i] << "'\n";
+    } else if (a.arg().size() > 1 && a.arg()[0] == '-') {
+      err << "pushcert audit: unknown option '" << a.arg() << "'\n";
       return std::nullopt;
     } else if (o.case_file.empty()) {
-      o.case_file = args[i];
+      o.case_file = a.arg();
     } else {
       err << "pushcert audit: one case file only\n";
       return std::nullopt;
@@ -119,23 +92,17 @@ std::optional<Options> parse(const std::vector<std::string>& args, std::ostream&
 }  // namespace
 
 int run_audit(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  for (const std::string& a : args)
-    if (a == "--help" || a == "-h") {
-      out << kAuditUsage;
-      return kExitOk;
-    }
+  if (wants_help(args)) {
+    out << kAuditUsage;
+    return kExitOk;
+  }
   std::optional<Options> o = parse(args, err);
   if (!o) {
     err << "\n" << kAuditUsage;
     return kExitBadInput;
   }
-  std::optional<Case> loaded;
-  try {
-    loaded = read_case_file(o->case_file);
-  } catch (const CaseError& e) {
-    err << "pushcert: error: " << o->case_file << ": " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  const std::optional<LineContactCase> loaded = load_line_contact(o->case_file, o->contact, "audit", err);
+  if (!loaded) return kExitBadInput;
   std::optional<ClaimedRegion> claim;
   try {
     claim = read_claim_file(o->claim);
@@ -143,11 +110,8 @@ int run_audit(const std::vector<std::string>& args, std::ostream& out, std::ostr
     err << "pushcert: error: " << o->claim << ": " << e.what() << "\n";
     return kExitBadInput;
   }
-  const Case& c = *loaded;
-  const std::optional<std::size_t> index = find_line_contact(c, o->contact, "audit", err);
-  if (!index) return kExitBadInput;
-  const std::vector<ContactStable> stable = analyze_stable(c);
-  const StableRegion& region = *stable[*index].region;
+  const Case& c = loaded->c;
+  const StableRegion& region = loaded->region();
   AuditResult r;
   try {
     r = audit_claim(c.slider, region.composite, *claim, o->audit);

@@ -35,60 +35,33 @@ struct Options {
   MapOptions map;
 };
 
-std::optional<long> count_value(const std::string& text, long lo, long hi) {
-  try {
-    std::size_t used = 0;
-    const long v = std::stol(text, &used);
-    if (used != text.size() || v < lo || v > hi) return std::nullopt;
-    return v;
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
-
 std::optional<Options> parse(const std::vector<std::string>& args, std::ostream& err) {
   Options o;
   std::optional<std::string> contact, out_dir;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const FlagArg fa = split_flag(args[i]);
-    auto value = [&]() -> std::optional<std::string> {
-      if (fa.inline_value) return fa.inline_value;
-      if (i + 1 >= args.size()) {
-        err << "pushcert map: " << fa.flag << " needs a value\n";
-        return std::nullopt;
-      }
-      return args[++i];
-    };
-    auto count = [&](long lo, long hi) -> std::optional<long> {
-      const std::optional<std::string> v = value();
-      if (!v) return std::nullopt;
-      const std::optional<long> n = count_value(*v, lo, hi);
-      if (!n) err << "pushcert map: " << fa.flag << ": '" << *v << "' is not an integer in [" << lo << ", " << hi
-                  << "]\n";
-      return n;
-    };
-    if (fa.flag == "--contact") {
-      if (!(contact = value())) return std::nullopt;
-    } else if (fa.flag == "-o" || fa.flag == "--output") {
-      if (!(out_dir = value())) return std::nullopt;
-    } else if (fa.flag == "--grid") {
-      const auto n = count(1, 2000);
+  ArgCursor a(args, "map", err);
+  while (a.next()) {
+    if (a.flag() == "--contact") {
+      if (!(contact = a.value())) return std::nullopt;
+    } else if (a.flag() == "-o" || a.flag() == "--output") {
+      if (!(out_dir = a.value())) return std::nullopt;
+    } else if (a.flag() == "--grid") {
+      const auto n = a.count(1, 2000);
       if (!n) return std::nullopt;
       o.map.grid = static_cast<int>(*n);
-    } else if (fa.flag == "--samples") {
-      const auto n = count(3, 1000000);
+    } else if (a.flag() == "--samples") {
+      const auto n = a.count(3, 1000000);
       if (!n) return std::nullopt;
       o.map.samples = static_cast<std::size_t>(*n);
-    } else if (fa.flag == "--translations") {
-      const auto n = count(0, 100000);
+    } else if (a.flag() == "--translations") {
+      const auto n = a.count(0, 100000);
       if (!n) return std::nullopt;
       o.map.translations = static_cast<int>(*n);
-    } else if (fa.flag == "--threads") {
-      const auto n = count(1, 64);
+    } else if (a.flag() == "--threads") {
+      const auto n = a.count(1, 64);
       if (!n) return std::nullopt;
       o.map.threads = static_cast<int>(*n);
-    } else if (fa.flag == "--window") {
-      const std::optional<std::string> v = value();
+    } else if (a.flag() == "--window") {
+      const std::optional<std::string> v = a.value();
       if (!v) return std::nullopt;
       std::string why;
       const auto w = parse_rational_list(*v, 3, &why);
@@ -103,11 +76,11 @@ std::optional<Options> parse(const std::vector<std::string>& args, std::ostream&
       o.map.xmin = (*w)[0];
       o.map.ymin = (*w)[1];
       o.map.side = (*w)[2];
-    } else if (args[i].size() > 1 && args[i][0] == '-') {
-      err << "pushcert map: unknown option '" << args[i] << "'\n";
+    } else if (a.arg().size() > 1 && a.arg()[0] == '-') {
+      err << "pushcert map: unknown option '" << a.arg() << "'\n";
       return std::nullopt;
     } else if (o.case_file.empty()) {
-      o.case_file = args[i];
+      o.case_file = a.arg();
     } else {
       err << "pushcert map: one case file only\n";
       return std::nullopt;
@@ -146,28 +119,19 @@ nlohmann::ordered_json class_rows(const ConservatismMap& map, const std::vector<
 }  // namespace
 
 int run_map(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  for (const std::string& a : args)
-    if (a == "--help" || a == "-h") {
-      out << kMapUsage;
-      return kExitOk;
-    }
+  if (wants_help(args)) {
+    out << kMapUsage;
+    return kExitOk;
+  }
   std::optional<Options> o = parse(args, err);
   if (!o) {
     err << "\n" << kMapUsage;
     return kExitBadInput;
   }
-  std::optional<Case> loaded;
-  try {
-    loaded = read_case_file(o->case_file);
-  } catch (const CaseError& e) {
-    err << "pushcert: error: " << o->case_file << ": " << e.what() << "\n";
-    return kExitBadInput;
-  }
-  const Case& c = *loaded;
-  const std::optional<std::size_t> index = find_line_contact(c, o->contact, "map", err);
-  if (!index) return kExitBadInput;
-  const std::vector<ContactStable> stable = analyze_stable(c);
-  const StableRegion& region = *stable[*index].region;
+  const std::optional<LineContactCase> loaded = load_line_contact(o->case_file, o->contact, "map", err);
+  if (!loaded) return kExitBadInput;
+  const Case& c = loaded->c;
+  const StableRegion& region = loaded->region();
   if (region.composite.cone.halfspaces().empty()) {
     err << "pushcert map: error: contact '" << o->contact << "' has no composite friction cone to map against\n";
     return kExitBadInput;

@@ -41,69 +41,42 @@ struct Options {
   ProbeOptions probe;
 };
 
-std::optional<long> parse_count(const std::string& text, long lo, long hi) {
-  try {
-    std::size_t used = 0;
-    const long v = std::stol(text, &used);
-    if (used != text.size() || v < lo || v > hi) return std::nullopt;
-    return v;
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
-
 std::optional<Options> parse(const std::vector<std::string>& args, std::ostream& err) {
   Options o;
   std::optional<std::string> contact;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const FlagArg fa = split_flag(args[i]);
-    auto value = [&]() -> std::optional<std::string> {
-      if (fa.inline_value) return fa.inline_value;
-      if (i + 1 >= args.size()) {
-        err << "pushcert probe: " << fa.flag << " needs a value\n";
-        return std::nullopt;
-      }
-      return args[++i];
-    };
-    auto count = [&](long lo, long hi) -> std::optional<long> {
-      const std::optional<std::string> v = value();
-      if (!v) return std::nullopt;
-      const std::optional<long> n = parse_count(*v, lo, hi);
-      if (!n) err << "pushcert probe: " << fa.flag << ": '" << *v << "' is not an integer in [" << lo << ", " << hi
-                  << "]\n";
-      return n;
-    };
-    if (fa.flag == "--json" && !fa.inline_value) {
+  ArgCursor a(args, "probe", err);
+  while (a.next()) {
+    if (a.flag() == "--json" && !a.has_inline_value()) {
       o.json = true;
-    } else if (fa.flag == "--contact") {
-      if (!(contact = value())) return std::nullopt;
-    } else if (fa.flag == "--direction") {
-      if (!(o.direction = value())) return std::nullopt;
-    } else if (fa.flag == "--cor") {
-      if (!(o.cor = value())) return std::nullopt;
-    } else if (fa.flag == "--sense") {
-      if (!(o.sense = value())) return std::nullopt;
-    } else if (fa.flag == "--translation") {
-      if (!(o.translation = value())) return std::nullopt;
-    } else if (fa.flag == "--samples") {
-      const auto n = count(3, 10000000);
+    } else if (a.flag() == "--contact") {
+      if (!(contact = a.value())) return std::nullopt;
+    } else if (a.flag() == "--direction") {
+      if (!(o.direction = a.value())) return std::nullopt;
+    } else if (a.flag() == "--cor") {
+      if (!(o.cor = a.value())) return std::nullopt;
+    } else if (a.flag() == "--sense") {
+      if (!(o.sense = a.value())) return std::nullopt;
+    } else if (a.flag() == "--translation") {
+      if (!(o.translation = a.value())) return std::nullopt;
+    } else if (a.flag() == "--samples") {
+      const auto n = a.count(3, 10000000);
       if (!n) return std::nullopt;
       o.probe.samples = static_cast<std::size_t>(*n);
-    } else if (fa.flag == "--evaluations") {
-      const auto n = count(0, 100000000);
+    } else if (a.flag() == "--evaluations") {
+      const auto n = a.count(0, 100000000);
       if (!n) return std::nullopt;
       o.probe.global_evaluations = static_cast<int>(*n);
-    } else if (fa.flag == "--seed") {
-      const auto n = count(0, 4294967295L);
+    } else if (a.flag() == "--seed") {
+      const auto n = a.count(0, 4294967295L);
       if (!n) return std::nullopt;
       o.probe.seed = static_cast<unsigned>(*n);
-    } else if (args[i].size() > 1 && args[i][0] == '-') {
-      err << "pushcert probe: unknown option '" << args[i] << "'\n";
+    } else if (a.arg().size() > 1 && a.arg()[0] == '-') {
+      err << "pushcert probe: unknown option '" << a.arg() << "'\n";
       return std::nullopt;
     } else if (o.case_file.empty()) {
-      o.case_file = args[i];
+      o.case_file = a.arg();
     } else {
-      err << "pushcert probe: one case file only (got '" << o.case_file << "' and '" << args[i] << "')\n";
+      err << "pushcert probe: one case file only (got '" << o.case_file << "' and '" << a.arg() << "')\n";
       return std::nullopt;
     }
   }
@@ -175,11 +148,10 @@ std::optional<Vec3> direction_of(const Options& o, std::ostream& err) {
 }  // namespace
 
 int run_probe(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  for (const std::string& a : args)
-    if (a == "--help" || a == "-h") {
-      out << kProbeUsage;
-      return kExitOk;
-    }
+  if (wants_help(args)) {
+    out << kProbeUsage;
+    return kExitOk;
+  }
   std::optional<Options> o = parse(args, err);
   if (!o) {
     err << "\n" << kProbeUsage;
@@ -187,18 +159,10 @@ int run_probe(const std::vector<std::string>& args, std::ostream& out, std::ostr
   }
   const std::optional<Vec3> v = direction_of(*o, err);
   if (!v) return kExitBadInput;
-  std::optional<Case> loaded;
-  try {
-    loaded = read_case_file(o->case_file);
-  } catch (const CaseError& e) {
-    err << "pushcert: error: " << o->case_file << ": " << e.what() << "\n";
-    return kExitBadInput;
-  }
-  const Case& c = *loaded;
-  const std::optional<std::size_t> index = find_line_contact(c, o->contact, "probe", err);
-  if (!index) return kExitBadInput;
-  const std::vector<ContactStable> stable = analyze_stable(c);
-  const StableRegion& region = *stable[*index].region;
+  const std::optional<LineContactCase> loaded = load_line_contact(o->case_file, o->contact, "probe", err);
+  if (!loaded) return kExitBadInput;
+  const Case& c = loaded->c;
+  const StableRegion& region = loaded->region();
   const ProbeResult r = probe(c.slider, region.composite, *v, o->probe);
   const bool in_stable = region.cone.contains(*v);
 
