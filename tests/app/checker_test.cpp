@@ -15,6 +15,7 @@
 #include <map>
 #include <regex>
 #include <sstream>
+#include <thread>
 
 #include "reports/json_document.h"
 #include "tests/support/process.h"
@@ -578,10 +579,36 @@ struct MutantCounts {
   int certificates = 0, point_certificates = 0, mutants = 0;
 };
 
+// One checker run: a certificate text, its case, the exit code it must give.
+struct CheckJob {
+  std::string what, text, case_file;
+  int expect = 0;
+};
+
+// Runs the jobs on two worker threads (each with its own files; the checker runs are
+// independent processes), then asserts on the main thread.
+void run_checks(const std::vector<CheckJob>& jobs) {
+  std::vector<Run> results(jobs.size());
+  auto worker = [&](std::size_t first, const fs::path& dir) {
+    fs::create_directories(dir);
+    for (std::size_t k = first; k < jobs.size(); k += 2) {
+      const fs::path cert = dir / "cert.json";
+      std::ofstream(cert, std::ios::binary) << jobs[k].text;
+      results[k] = pushcert::test::run(PUSHCERT_CHECK_BINARY, cert.string() + " " + jobs[k].case_file, dir);
+    }
+  };
+  std::thread second(worker, 1, scratch() / "worker1");
+  worker(0, scratch() / "worker0");
+  second.join();
+  for (std::size_t k = 0; k < jobs.size(); ++k)
+    BOOST_TEST(results[k].code == jobs[k].expect, jobs[k].what << ": exit " << results[k].code << " " << results[k].err);
+}
+
 // Certifies every case of `cases_dir` with `sets` and runs the checker on each
 // certificate (it must be established) and on its mutants (each must be refuted).
 MutantCounts certify_and_mutate(const fs::path& cases_dir, const std::string& sets, const std::string& tag) {
   MutantCounts n;
+  std::vector<CheckJob> jobs;
   for (const auto& entry : fs::directory_iterator(cases_dir)) {
     if (entry.path().extension() != ".json") continue;
     const fs::path dir = scratch() / ("certify_" + tag + "_" + entry.path().stem().string());
@@ -590,38 +617,35 @@ MutantCounts certify_and_mutate(const fs::path& cases_dir, const std::string& se
     for (const auto& cert : fs::directory_iterator(dir)) {
       const std::string name = cert.path().filename().string();
       if (name.size() < 10 || name.substr(name.size() - 10) != ".cert.json") continue;
-      BOOST_TEST_CONTEXT(entry.path().filename().string() << " " << name) {
-        const std::string text = slurp(cert.path());
-        const Run r = check(text, entry.path().string());
-        BOOST_TEST(r.code == 0, r.err);
-        ++n.certificates;
-        // Point certificates (docs/certificates.md, Section 3.2) have no rigid numbers
-        // (forces are rays in cones, u a ray): their mutant is the controllable claim
-        // flipped, which the witness (or stlc true) contradicts.
-        const pushcert::JsonNode doc = pushcert::parse_json_document(text);
-        const pushcert::JsonNode* kind = doc.find("kind");
-        if (kind && kind->text == "point") {
-          const std::regex claim("\"controllable\"(\\s*):(\\s*)(true|false)");
-          std::smatch m;
-          BOOST_REQUIRE(std::regex_search(text, m, claim));
-          const std::string flipped = m.prefix().str() + "\"controllable\"" + m[1].str() + ":" + m[2].str() +
-                                      (m[3].str() == "true" ? "false" : "true") + m.suffix().str();
-          const Run f = check(flipped, entry.path().string());
-          BOOST_TEST(f.code == 3, "controllable flipped: exit " << f.code << " " << f.err);
-          ++n.point_certificates;
-          continue;
-        }
-        for (const auto& [at, key] : rigid_numbers(text)) {
-          const std::size_t end = text.find('"', at);
-          const std::string literal = text.substr(at, end - at);
-          const std::string mutant = text.substr(0, at) + nudged(literal) + text.substr(end);
-          const Run m = check(mutant, entry.path().string());
-          BOOST_TEST(m.code == 3, key << " '" << literal << "' at " << at << ": exit " << m.code << " " << m.err);
-          ++n.mutants;
-        }
+      const std::string where = entry.path().filename().string() + " " + name;
+      const std::string text = slurp(cert.path());
+      jobs.push_back({where, text, entry.path().string(), 0});
+      ++n.certificates;
+      // Point certificates (docs/certificates.md, Section 3.2) have no rigid numbers
+      // (forces are rays in cones, u a ray): their mutant is the controllable claim
+      // flipped, which the witness (or stlc true) contradicts.
+      const pushcert::JsonNode doc = pushcert::parse_json_document(text);
+      const pushcert::JsonNode* kind = doc.find("kind");
+      if (kind && kind->text == "point") {
+        const std::regex claim("\"controllable\"(\\s*):(\\s*)(true|false)");
+        std::smatch m;
+        BOOST_REQUIRE(std::regex_search(text, m, claim));
+        const std::string flipped = m.prefix().str() + "\"controllable\"" + m[1].str() + ":" + m[2].str() +
+                                    (m[3].str() == "true" ? "false" : "true") + m.suffix().str();
+        jobs.push_back({where + " controllable flipped", flipped, entry.path().string(), 3});
+        ++n.point_certificates;
+        continue;
+      }
+      for (const auto& [at, key] : rigid_numbers(text)) {
+        const std::size_t end = text.find('"', at);
+        const std::string literal = text.substr(at, end - at);
+        jobs.push_back({where + " " + key + " '" + literal + "' at " + std::to_string(at),
+                        text.substr(0, at) + nudged(literal) + text.substr(end), entry.path().string(), 3});
+        ++n.mutants;
       }
     }
   }
+  run_checks(jobs);
   BOOST_TEST_MESSAGE(tag << ": " << n.certificates << " certificates (" << n.point_certificates
                          << " of point contacts), " << n.mutants << " mutants");
   return n;
