@@ -789,9 +789,18 @@ const char* to_string(WitnessStatus s) {
   return "undecided";
 }
 
-WitnessCheck check_witness(const SupportRegion& region, const SlackFacets& facets, const Vec3& v,
-                           const std::vector<PointMass>& masses) {
-  if (is_zero(v)) throw std::invalid_argument("check_witness: zero velocity");
+namespace {
+
+// Inside or on the support polygon, or one of the support points: exact.
+bool in_support(const SupportRegion& region, const Vec2& p) {
+  if (region.kind == SupportRegion::Kind::kPolygon) return locate_in_polygon(region.vertices, p) != Location::kOutside;
+  return std::find(region.vertices.begin(), region.vertices.end(), p) != region.vertices.end();
+}
+
+// check_witness; verified[i] != 0 says that masses[i].at was already found in the
+// support region by in_support (so the test is not repeated). verified may be null.
+WitnessCheck check_witness_impl(const SupportRegion& region, const SlackFacets& facets, const Vec3& v,
+                                const std::vector<PointMass>& masses, const char* verified) {
   WitnessCheck out;
   Rational total(0);
   Vec2 moment;
@@ -818,15 +827,13 @@ WitnessCheck check_witness(const SupportRegion& region, const SlackFacets& facet
   std::vector<Vec2> u;
   std::vector<Rational> s;
   std::vector<const PointMass*> active;
+  u.reserve(masses.size());
+  s.reserve(masses.size());
+  active.reserve(masses.size());
   for (std::size_t i = 0; i < masses.size(); ++i) {
     const PointMass& pm = masses[i];
     if (sign(pm.weight) == 0) continue;
-    bool inside = false;
-    if (region.kind == SupportRegion::Kind::kPolygon) {
-      inside = locate_in_polygon(region.vertices, pm.at) != Location::kOutside;
-    } else {
-      inside = std::find(region.vertices.begin(), region.vertices.end(), pm.at) != region.vertices.end();
-    }
+    const bool inside = (verified != nullptr && verified[i] != 0) || in_support(region, pm.at);
     if (!inside) {
       out.status = WitnessStatus::kOutsideSupport;
       out.detail = "point " + std::to_string(i) + " (" + to_string(pm.at.x) + ", " + to_string(pm.at.y) +
@@ -844,15 +851,37 @@ WitnessCheck check_witness(const SupportRegion& region, const SlackFacets& facet
     s.push_back(si);
     active.push_back(&pm);
   }
+  // The facet value n . f = sum_i w_i (n . (u_i, p_i x u_i)) / |u_i|: first the certified
+  // double filter (analysis/root_sign.h), the exact MPFR decision only where it abstains.
+  // Both give the exact sign when they give one.
+  std::vector<Bounded> bw(active.size()), bq(3 * active.size()), bs(active.size()), ba(active.size());
+  for (std::size_t i = 0; i < active.size(); ++i) {
+    const Vec2& p = active[i]->at;
+    bw[i] = Bounded::From(active[i]->weight);
+    const Bounded ux = Bounded::From(u[i].x), uy = Bounded::From(u[i].y);
+    bq[3 * i] = ux;
+    bq[3 * i + 1] = uy;
+    bq[3 * i + 2] = Bounded::From(p.x) * uy - Bounded::From(p.y) * ux;
+    bs[i] = Bounded::From(s[i]);
+  }
   bool undecided = false;
   for (std::size_t k = 0; k < facets.normals.size(); ++k) {
     const Vec3& n = facets.normals[k];
-    std::vector<Rational> a;
-    for (std::size_t i = 0; i < active.size(); ++i) {
-      const Vec2& p = active[i]->at;
-      a.push_back(active[i]->weight * (n.x * u[i].x + n.y * u[i].y + n.z * cross(p, u[i])));
+    const Bounded bn[3] = {Bounded::From(n.x), Bounded::From(n.y), Bounded::From(n.z)};
+    for (std::size_t i = 0; i < active.size(); ++i)
+      ba[i] = bw[i] * ((bn[0] * bq[3 * i] + bn[1] * bq[3 * i + 1]) + bn[2] * bq[3 * i + 2]);
+    std::optional<int> sg;
+    const int filtered = filtered_sign_of_root_sum(ba.data(), bs.data(), active.size());
+    if (filtered != Bounded::kUncertain) {
+      sg = filtered;
+    } else {
+      std::vector<Rational> a;
+      for (std::size_t i = 0; i < active.size(); ++i) {
+        const Vec2& p = active[i]->at;
+        a.push_back(active[i]->weight * (n.x * u[i].x + n.y * u[i].y + n.z * cross(p, u[i])));
+      }
+      sg = sign_of_root_sum(a, s);
     }
-    const std::optional<int> sg = sign_of_root_sum(a, s);
     if (!sg) {
       undecided = true;
       continue;
@@ -866,6 +895,20 @@ WitnessCheck check_witness(const SupportRegion& region, const SlackFacets& facet
   }
   out.status = undecided ? WitnessStatus::kUndecided : WitnessStatus::kDoesNotRefute;
   out.detail = undecided ? "a facet sign was not decided within the precision cap" : "f(v) lies in F";
+  return out;
+}
+
+}  // namespace
+
+WitnessCheck check_witness(const SupportRegion& region, const SlackFacets& facets, const Vec3& v,
+                           const std::vector<PointMass>& masses) {
+  if (is_zero(v)) throw std::invalid_argument("check_witness: zero velocity");
+  return check_witness_impl(region, facets, v, masses, nullptr);
+}
+
+std::vector<char> sample_in_region(const SupportSample& sample, const SupportRegion& region) {
+  std::vector<char> out(sample.size());
+  for (std::size_t j = 0; j < sample.size(); ++j) out[j] = in_support(region, sample.points[j]) ? 1 : 0;
   return out;
 }
 
@@ -1255,7 +1298,7 @@ std::vector<std::vector<PointMass>> rationalise(const Candidate& c) {
 }  // namespace
 
 ProbeResult verify_discrete(const DiscreteAdversary& discrete, const SupportRegion& region, const Vec3& v,
-                            const DiscreteAdversary::Result& d) {
+                            const DiscreteAdversary::Result& d, const std::vector<char>* in_region) {
   if (is_zero(v)) throw std::invalid_argument("verify_discrete: zero velocity direction");
   const double vx = to_double(v.x), vy = to_double(v.y), w = to_double(v.z);
   const SlackFacets& facets = discrete.facets();
@@ -1267,8 +1310,19 @@ ProbeResult verify_discrete(const DiscreteAdversary& discrete, const SupportRegi
 
   // The discrete vertex: exact sample points, exact weights.
   bool have_admissible = false;
-  auto consider = [&](const std::vector<PointMass>& masses, const std::string& source) {
-    const WitnessCheck chk = check_witness(region, facets, v, masses);
+  if (in_region != nullptr && in_region->size() != discrete.sample().size())
+    throw std::invalid_argument("verify_discrete: in_region does not match the sample");
+  const std::vector<Vec2>& sample_points = discrete.sample().points;
+  // The masses come from sample points idx[0..count): those found in the region by
+  // sample_in_region are not located again.
+  auto consider = [&](const std::vector<PointMass>& masses, const std::size_t* idx, std::size_t count,
+                      const char* source) {
+    char verified[3] = {0, 0, 0};
+    if (in_region != nullptr)
+      for (std::size_t i = 0; i < masses.size() && i < 3; ++i)
+        for (std::size_t k = 0; k < count; ++k)
+          if ((*in_region)[idx[k]] != 0 && masses[i].at == sample_points[idx[k]]) verified[i] = 1;
+    const WitnessCheck chk = check_witness_impl(region, facets, v, masses, masses.size() <= 3 ? verified : nullptr);
     if (chk.status == WitnessStatus::kRefutes) {
       out.refuted = true;
       out.witness = masses;
@@ -1284,13 +1338,17 @@ ProbeResult verify_discrete(const DiscreteAdversary& discrete, const SupportRegi
     return false;
   };
   {
-    std::vector<Vec2> pts = discrete.basis_points(d.lp);
+    const std::vector<Vec2> pts = discrete.basis_points(d.lp);
     // Drop (near-)zero-weight basis points: they may block the exact solve.
     std::vector<std::vector<Vec2>> tries = {pts};
-    for (int i = 0; i < 3; ++i) tries.push_back({pts[(i + 1) % 3], pts[(i + 2) % 3]});
-    for (const auto& t : tries)
-      if (auto m = origin_weights(t)) {
-        if (consider(*m, "discrete")) {
+    std::vector<std::array<std::size_t, 3>> try_idx = {d.lp.basis};
+    for (int i = 0; i < 3; ++i) {
+      tries.push_back({pts[(i + 1) % 3], pts[(i + 2) % 3]});
+      try_idx.push_back({d.lp.basis[(i + 1) % 3], d.lp.basis[(i + 2) % 3], d.lp.basis[(i + 2) % 3]});
+    }
+    for (std::size_t t = 0; t < tries.size(); ++t)
+      if (auto m = origin_weights(tries[t])) {
+        if (consider(*m, try_idx[t].data(), tries[t].size(), "discrete")) {
           out.slack = slack_of(facets, pusher_wrench(*m, v));
           return out;
         }
@@ -1303,7 +1361,7 @@ ProbeResult verify_discrete(const DiscreteAdversary& discrete, const SupportRegi
     // the lowest double slack first.
     const std::vector<Vec2> pts = discrete.basis_points(d.lp);
     const SupportSample& sample = discrete.sample();
-    std::vector<std::pair<double, std::vector<Vec2>>> repairs;
+    std::vector<std::pair<double, std::array<std::size_t, 3>>> repairs;
     for (int drop = 0; drop < 3; ++drop) {
       const Vec2& p1 = pts[(drop + 1) % 3];
       const Vec2& p2 = pts[(drop + 2) % 3];
@@ -1314,14 +1372,16 @@ ProbeResult verify_discrete(const DiscreteAdversary& discrete, const SupportRegi
         if (!barycentric(tri, m) || m[0] < -1e-9 || m[1] < -1e-9 || m[2] < -1e-9) continue;
         std::array<double, 6> pp;
         std::copy(tri, tri + 6, pp.begin());
-        repairs.push_back({candidate_slack(facets, pp, {m[0], m[1], m[2]}, vx, vy, w), {p1, p2, sample.points[j]}});
+        repairs.push_back({candidate_slack(facets, pp, {m[0], m[1], m[2]}, vx, vy, w),
+                           {d.lp.basis[(drop + 1) % 3], d.lp.basis[(drop + 2) % 3], j}});
       }
     }
     std::sort(repairs.begin(), repairs.end(),
               [](const auto& a, const auto& b) { return a.first < b.first; });
     for (std::size_t k = 0; k < repairs.size() && k < 64 && !have_admissible; ++k)
-      if (auto m = origin_weights(repairs[k].second))
-        if (consider(*m, "discrete")) {
+      if (auto m = origin_weights({sample.points[repairs[k].second[0]], sample.points[repairs[k].second[1]],
+                                   sample.points[repairs[k].second[2]]}))
+        if (consider(*m, repairs[k].second.data(), 3, "discrete")) {
           out.slack = slack_of(facets, pusher_wrench(*m, v));
           return out;
         }

@@ -230,9 +230,16 @@ struct ProbeResult {
 
 /// The exact layer only, on a discrete result already computed for `v` (by
 /// discrete.solve): the LP vertex (or a repaired neighbour) is checked exactly. Used by
-/// the map, which solves its LPs in parallel first.
+/// the map, which solves its LPs in parallel first. `in_region`, if given, must be
+/// sample_in_region(discrete.sample(), region): sample points it marks are not located
+/// in the region again (the others are, as without it). Throws std::invalid_argument if
+/// its size differs from the sample's.
 ProbeResult verify_discrete(const DiscreteAdversary& discrete, const SupportRegion& region, const Vec3& v,
-                            const DiscreteAdversary::Result& d);
+                            const DiscreteAdversary::Result& d, const std::vector<char>* in_region = nullptr);
+
+/// For each sample point, 1 if it lies inside or on the support polygon (or is one of the
+/// support points), else 0: the exact test of check_witness, done once per sample point.
+std::vector<char> sample_in_region(const SupportSample& sample, const SupportRegion& region);
 
 /// Runs the discrete, continuous and exact layers for `v` against the contact with
 /// composite friction cone F, support region of `slider`. Precondition: v nonzero.

@@ -1,6 +1,7 @@
 #include "analysis/conservatism_map.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -9,6 +10,7 @@
 #include <utility>
 
 #include "analysis/adversary.h"
+#include "geometry/bounded.h"
 #include "geometry/velocity.h"
 
 namespace pushcert {
@@ -117,6 +119,23 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
   // its state per thread (built with TLS). The tallies are then counted on this thread
   // in the cells' order, so the result does not depend on the split.
   const auto t1 = Clock::now();
+  // Each sample point is located in the support region once, not once per cell.
+  const std::vector<char> in_region = sample_in_region(prototype.sample(), slider.support());
+  // Stable's half-spaces as Bounded doubles: membership is decided by the certified
+  // filter dot3_sign where it is certain, by the exact PolyhedralCone::contains otherwise.
+  std::vector<std::array<Bounded, 3>> stable_normals;
+  for (const Vec3& h : region.cone.halfspaces())
+    stable_normals.push_back({Bounded::From(h.x), Bounded::From(h.y), Bounded::From(h.z)});
+  auto in_stable = [&](const Vec3& v) {
+    const Bounded bv[3] = {Bounded::From(v.x), Bounded::From(v.y), Bounded::From(v.z)};
+    bool certain = true;
+    for (const auto& h : stable_normals) {
+      const int sg = dot3_sign(h.data(), bv);
+      if (sg == -1) return false;
+      if (sg == Bounded::kUncertain) certain = false;
+    }
+    return certain ? true : region.cone.contains(v);
+  };
   std::vector<std::vector<std::pair<std::size_t, StableRefutation>>> found(static_cast<std::size_t>(threads));
   std::vector<std::string> errors(static_cast<std::size_t>(threads));
   workers.clear();
@@ -125,9 +144,9 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
       try {
         for (std::size_t k = static_cast<std::size_t>(t); k < all.size(); k += static_cast<std::size_t>(threads)) {
           MapCell* c = all[k];
-          c->in_stable = region.cone.contains(c->v);
+          c->in_stable = in_stable(c->v);
           if (c->slack <= kClearlyPositive) {
-            const ProbeResult r = verify_discrete(prototype, slider.support(), c->v, results[k]);
+            const ProbeResult r = verify_discrete(prototype, slider.support(), c->v, results[k], &in_region);
             c->refuted = r.refuted;
             if (r.refuted && c->in_stable)
               found[static_cast<std::size_t>(t)].push_back({k, StableRefutation{c->v, r.witness, r.slack}});

@@ -2,6 +2,8 @@
 
 #include <mpfr.h>
 
+#include <cfloat>
+#include <cmath>
 #include <stdexcept>
 
 namespace pushcert {
@@ -100,6 +102,33 @@ std::optional<int> sign_of_root_sum(const std::vector<Rational>& a, const std::v
     if (mpfr_sgn(hi.v) < 0) return -1;
   }
   return std::nullopt;
+}
+
+int filtered_sign_of_root_sum(const Bounded* a, const Bounded* s, std::size_t n) {
+  constexpr double kTiny = 0x1p-500, kHuge = 0x1p500;
+  double sum = 0.0, abs_sum = 0.0, err = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double av = a[i].value(), ae = a[i].error(), sv = s[i].value(), se = s[i].error();
+    if (!(std::fabs(av) <= kHuge) || !(ae <= kHuge) || !(sv <= kHuge) || !(se <= kHuge)) return Bounded::kUncertain;
+    // A lower bound of s: sv - se rounded, minus its own rounding (below 2^-52 of it).
+    const double d = sv - se;
+    const double slo = d - std::fabs(d) * 0x1p-52;
+    if (!(slo >= kTiny)) return Bounded::kUncertain;
+    if (av == 0.0 && ae == 0.0) continue;  // an exactly zero numerator
+    if (av != 0.0 && std::fabs(av) < kTiny) return Bounded::kUncertain;
+    const double t = av / std::sqrt(sv);
+    const double rs = std::sqrt(slo);
+    sum += t;
+    abs_sum += std::fabs(t);
+    err += ae / rs + std::fabs(av) * se / (2.0 * slo * rs) + std::fabs(t) * 0x1p-51;
+  }
+  // Recursive summation: at most (n - 1) 2^-53 sum|t|; n 2^-52 covers it and the
+  // rounding of abs_sum. The inflation covers the rounding of err (all terms positive).
+  const double bound = (err + static_cast<double>(n) * 0x1p-52 * abs_sum) * (1.0 + 0x1p-40) + 4 * DBL_MIN;
+  if (!(bound <= kHuge)) return Bounded::kUncertain;
+  if (sum > bound) return 1;
+  if (-sum > bound) return -1;
+  return Bounded::kUncertain;
 }
 
 }  // namespace pushcert

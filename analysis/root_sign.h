@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "geometry/bounded.h"
 #include "geometry/exact.h"
 
 namespace pushcert {
@@ -20,5 +21,18 @@ namespace pushcert {
 /// std::invalid_argument otherwise).
 std::optional<int> sign_of_root_sum(const std::vector<Rational>& a, const std::vector<Rational>& s,
                                     int max_bits = 8192);
+
+/// The floating-point filter in front of sign_of_root_sum: the sign of
+/// sum_i a[i] / sqrt(s[i]) for exact reals a[i], s[i] known only as Bounded enclosures
+/// (geometry/bounded.h). Returns -1 or +1 when the double sum is farther from zero than
+/// its proven error bound, and Bounded::kUncertain otherwise, never 0 (an exactly zero
+/// sum always abstains). It also abstains when an enclosure of s[i] is not bounded away
+/// from zero or a magnitude leaves [2^-500, 2^500] (no underflow or overflow on the way).
+/// The bound, per term t = a / sqrt(s) with a in [av -+ ae], s in [sv -+ se], slo = sv - se:
+///   |t - av/sqrt(sv)| <= ae / sqrt(slo) + |av| se / (2 slo sqrt(slo))   (mean value theorem)
+/// plus 4 units (2^-51) of the computed term for the sqrt and the division, and the
+/// recursive sum of n terms adds at most (n - 1) 2^-53 sum |term|. The bound itself is
+/// computed with a few dozen positive operations and inflated by 2^-40 against their rounding.
+int filtered_sign_of_root_sum(const Bounded* a, const Bounded* s, std::size_t n);
 
 }  // namespace pushcert

@@ -68,3 +68,4 @@ set_target_properties(adversary_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJ
 pushcert_test(quasistatic_test analysis/quasistatic_test.cpp pushcert_analysis)
 pushcert_test(triangulation_test geometry/triangulation_test.cpp pushcert_geometry)
 pushcert_test(pressure_polygon_test analysis/pressure_polygon_test.cpp pushcert_analysis)
+pushcert_test(root_sign_test analysis/root_sign_test.cpp pushcert_analysis)
