@@ -824,12 +824,17 @@ WitnessCheck check_witness_impl(const SupportRegion& region, const SlackFacets& 
                  "), not the origin";
     return out;
   }
-  std::vector<Vec2> u;
-  std::vector<Rational> s;
+  // The facet value n . f = sum_i w_i (n . (u_i, p_i x u_i)) / |u_i| with u_i the velocity
+  // of point i: first the certified double filter (analysis/root_sign.h) on Bounded
+  // enclosures of w_i, u_i, p_i x u_i and |u_i|^2; the exact MPFR decision on exact
+  // rationals only where it abstains. Both give the exact sign when they give one.
+  const Bounded bvx = Bounded::From(v.x), bvy = Bounded::From(v.y), bvw = Bounded::From(v.z);
   std::vector<const PointMass*> active;
-  u.reserve(masses.size());
-  s.reserve(masses.size());
+  std::vector<Bounded> bw, bq, bs;
   active.reserve(masses.size());
+  bw.reserve(masses.size());
+  bq.reserve(3 * masses.size());
+  bs.reserve(masses.size());
   for (std::size_t i = 0; i < masses.size(); ++i) {
     const PointMass& pm = masses[i];
     if (sign(pm.weight) == 0) continue;
@@ -840,30 +845,33 @@ WitnessCheck check_witness_impl(const SupportRegion& region, const SlackFacets& 
                    ") is outside the support region";
       return out;
     }
-    const Vec2 ui = point_velocity(v, pm.at);
-    const Rational si = squared_length(ui);
-    if (sign(si) == 0) {
+    // u = (vx - w py, vy + w px) (point_velocity), enclosed.
+    const Bounded bpx = Bounded::From(pm.at.x), bpy = Bounded::From(pm.at.y);
+    const Bounded ux = bvx - bvw * bpy, uy = bvy + bvw * bpx;
+    // At the rotation center exactly when u = 0: certain if a component's sign is
+    // certainly nonzero, decided exactly otherwise.
+    auto certainly_nonzero = [](const Bounded& b) { return b.sign() == 1 || b.sign() == -1; };
+    bool moving = certainly_nonzero(ux) || certainly_nonzero(uy);
+    if (!moving) {
+      const Vec2 exact_u = point_velocity(v, pm.at);
+      moving = sign(exact_u.x) != 0 || sign(exact_u.y) != 0;
+    }
+    if (!moving) {
       out.status = WitnessStatus::kAtRotationCenter;
       out.detail = "point " + std::to_string(i) + " is at the rotation center (its force is set-valued)";
       return out;
     }
-    u.push_back(ui);
-    s.push_back(si);
     active.push_back(&pm);
+    bw.push_back(Bounded::From(pm.weight));
+    bq.push_back(ux);
+    bq.push_back(uy);
+    bq.push_back(bpx * uy - bpy * ux);
+    bs.push_back(ux * ux + uy * uy);
   }
-  // The facet value n . f = sum_i w_i (n . (u_i, p_i x u_i)) / |u_i|: first the certified
-  // double filter (analysis/root_sign.h), the exact MPFR decision only where it abstains.
-  // Both give the exact sign when they give one.
-  std::vector<Bounded> bw(active.size()), bq(3 * active.size()), bs(active.size()), ba(active.size());
-  for (std::size_t i = 0; i < active.size(); ++i) {
-    const Vec2& p = active[i]->at;
-    bw[i] = Bounded::From(active[i]->weight);
-    const Bounded ux = Bounded::From(u[i].x), uy = Bounded::From(u[i].y);
-    bq[3 * i] = ux;
-    bq[3 * i + 1] = uy;
-    bq[3 * i + 2] = Bounded::From(p.x) * uy - Bounded::From(p.y) * ux;
-    bs[i] = Bounded::From(s[i]);
-  }
+  // Exact velocities and squared speeds, made only if the filter abstains.
+  std::vector<Vec2> u;
+  std::vector<Rational> s;
+  std::vector<Bounded> ba(active.size());
   bool undecided = false;
   for (std::size_t k = 0; k < facets.normals.size(); ++k) {
     const Vec3& n = facets.normals[k];
@@ -875,6 +883,11 @@ WitnessCheck check_witness_impl(const SupportRegion& region, const SlackFacets& 
     if (filtered != Bounded::kUncertain) {
       sg = filtered;
     } else {
+      if (u.empty())
+        for (const PointMass* pm : active) {
+          u.push_back(point_velocity(v, pm->at));
+          s.push_back(squared_length(u.back()));
+        }
       std::vector<Rational> a;
       for (std::size_t i = 0; i < active.size(); ++i) {
         const Vec2& p = active[i]->at;

@@ -5,6 +5,7 @@
 // against brute force and against Ipopt, the exact sign of root sums, and negative
 // controls for the exact witness check.
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -12,6 +13,7 @@
 #include "analysis/root_sign.h"
 #include "analysis/support_distribution.h"
 #include "geometry/stable.h"
+#include "geometry/velocity.h"
 
 using namespace pushcert;
 
@@ -280,4 +282,49 @@ BOOST_AUTO_TEST_CASE(BoxBoundsDecideAsAFullPass) {
   // Negative control of the speed-up itself: the passes evaluated clearly fewer points
   // than full passes would have.
   BOOST_TEST(points < 0.8 * passes * static_cast<double>(sample.size()));
+}
+
+BOOST_AUTO_TEST_CASE(SampleLocatedOnceDecidesAsLocatingEachTime) {
+  // verify_discrete with sample_in_region (each sample point located once) gives the
+  // same verdicts, facets and witnesses as locating every witness point each time.
+  const Square sq;
+  const SupportSample sample = sample_support(sq.slider.support(), 1500);
+  const std::vector<char> in_region = sample_in_region(sample, sq.slider.support());
+  BOOST_TEST(std::count(in_region.begin(), in_region.end(), 1) == static_cast<long>(sample.size()));
+  // Negative control: a smaller square leaves part of the sample outside.
+  SupportRegion small;
+  small.vertices = {{q(-1, 2), q(-1, 2)}, {q(1, 2), q(-1, 2)}, {q(1, 2), q(1, 2)}, {q(-1, 2), q(1, 2)}};
+  const std::vector<char> in_small = sample_in_region(sample, small);
+  const long inside_small = std::count(in_small.begin(), in_small.end(), 1);
+  BOOST_TEST(inside_small > 0);
+  BOOST_TEST(inside_small < static_cast<long>(sample.size()) / 2);
+  DiscreteAdversary adversary(sample, sq.facets);
+  const std::vector<char> wrong(sample.size() + 1, 1);
+  int refuted = 0, compared = 0;
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 12; ++j)
+      for (int sense : {1, -1}) {
+        const Vec3 v = rotation_about({q(2 * j - 11, 2), q(2 * i - 11, 2)}, Rational(sense));
+        const DiscreteAdversary::Result d = adversary.solve(to_double(v.x), to_double(v.y), to_double(v.z));
+        const ProbeResult plain = verify_discrete(adversary, sq.slider.support(), v, d);
+        const ProbeResult once = verify_discrete(adversary, sq.slider.support(), v, d, &in_region);
+        ++compared;
+        BOOST_TEST(plain.refuted == once.refuted);
+        BOOST_TEST((plain.facet == once.facet));
+        BOOST_TEST(plain.witness.size() == once.witness.size());
+        for (std::size_t k = 0; k < plain.witness.size() && k < once.witness.size(); ++k) {
+          BOOST_TEST((plain.witness[k].at == once.witness[k].at));
+          BOOST_TEST((plain.witness[k].weight == once.witness[k].weight));
+        }
+        if (once.refuted) {
+          ++refuted;
+          BOOST_TEST((check_witness(sq.slider.support(), sq.facets, v, once.witness).status ==
+                      WitnessStatus::kRefutes));
+        }
+        if (i == 0 && j == 0)
+          BOOST_CHECK_THROW(verify_discrete(adversary, sq.slider.support(), v, d, &wrong), std::invalid_argument);
+      }
+  BOOST_TEST_MESSAGE("sample located once: " << compared << " directions, " << refuted << " refuted, same verdicts");
+  BOOST_TEST(refuted > 0);
+  BOOST_TEST(refuted < compared);
 }
