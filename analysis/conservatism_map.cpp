@@ -11,6 +11,7 @@
 
 #include "analysis/adversary.h"
 #include "geometry/bounded.h"
+#include "geometry/polygon.h"
 #include "geometry/velocity.h"
 
 namespace pushcert {
@@ -46,13 +47,8 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
     for (const Vec2& p : slider.vertices()) radius2 = std::max(radius2, squared_length(p));
     for (const ExtremalDirection& d : region.extremal)
       if (d.cor && squared_length(*d.cor) <= Rational(36) * radius2) vs.push_back(*d.cor);
-    Rational xlo = vs[0].x, xhi = vs[0].x, ylo = vs[0].y, yhi = vs[0].y;
-    for (const Vec2& p : vs) {
-      xlo = std::min(xlo, p.x);
-      xhi = std::max(xhi, p.x);
-      ylo = std::min(ylo, p.y);
-      yhi = std::max(yhi, p.y);
-    }
+    const BoundingBox bb = bounding_box(vs);
+    const Rational &xlo = bb.xlo, &xhi = bb.xhi, &ylo = bb.ylo, &yhi = bb.yhi;
     map.side = Rational(2) * std::max(xhi - xlo, yhi - ylo);
     map.xmin = (xlo + xhi) / Rational(2) - map.side / Rational(2);
     map.ymin = (ylo + yhi) / Rational(2) - map.side / Rational(2);

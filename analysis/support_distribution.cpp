@@ -252,13 +252,8 @@ SupportSample sample_support(const SupportRegion& region, std::size_t target) {
   const std::vector<Vec2>& vs = region.vertices;
   for (const Vec2& p : vs) chosen.insert(p);
   if (region.kind == SupportRegion::Kind::kPolygon && !vs.empty() && target > vs.size()) {
-    Rational xlo = vs[0].x, xhi = vs[0].x, ylo = vs[0].y, yhi = vs[0].y;
-    for (const Vec2& p : vs) {
-      xlo = std::min(xlo, p.x);
-      xhi = std::max(xhi, p.x);
-      ylo = std::min(ylo, p.y);
-      yhi = std::max(yhi, p.y);
-    }
+    const BoundingBox bb = bounding_box(vs);
+    const Rational &xlo = bb.xlo, &xhi = bb.xhi, &ylo = bb.ylo, &yhi = bb.yhi;
     const double area = std::abs(to_double(twice_signed_area(vs))) / 2;
     const double box = to_double((xhi - xlo) * (yhi - ylo));
     // Interior grid: about 85% of the target; edge points: the rest.

@@ -162,4 +162,16 @@ Location locate_in_convex_hull(const std::vector<Vec2>& points, const Vec2& p) {
   return on_edge ? Location::kBoundary : Location::kInside;
 }
 
+BoundingBox bounding_box(const std::vector<Vec2>& points) {
+  if (points.empty()) throw std::invalid_argument("bounding_box: no points");
+  BoundingBox b{points[0].x, points[0].x, points[0].y, points[0].y};
+  for (const Vec2& p : points) {
+    if (p.x < b.xlo) b.xlo = p.x;
+    if (b.xhi < p.x) b.xhi = p.x;
+    if (p.y < b.ylo) b.ylo = p.y;
+    if (b.yhi < p.y) b.yhi = p.y;
+  }
+  return b;
+}
+
 }  // namespace pushcert

@@ -42,6 +42,12 @@ Vec2 area_centroid(const std::vector<Vec2>& vertices);
 /// starting at the lexicographically smallest point. Exact (CGAL).
 std::vector<Vec2> convex_hull(const std::vector<Vec2>& points);
 
+/// The axis-aligned bounding box of a nonempty point set (throws for an empty one).
+struct BoundingBox {
+  Rational xlo, xhi, ylo, yhi;
+};
+BoundingBox bounding_box(const std::vector<Vec2>& points);
+
 /// Where a point lies relative to a closed region.
 enum class Location { kInside, kBoundary, kOutside };
 

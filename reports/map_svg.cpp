@@ -17,19 +17,9 @@ constexpr double kTitle = 40;
 constexpr double kLegend = 170;
 constexpr int kLevels = 6;  // shades of slack per class
 
-std::string px(double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  std::string s(buf);
-  if (s == "-0.00") s = "0.00";
-  return s;
-}
+std::string px(double v) { return svg_px(v); }
 
-std::string num(double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
+std::string num(double v) { return display_number(v); }
 
 // Colour of a class at a shade level (0 = slack near 0, kLevels - 1 = far from it).
 std::string colour(int cls, int level, bool ccw) {

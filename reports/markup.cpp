@@ -1,5 +1,7 @@
 #include "reports/markup.h"
 
+#include <cstdio>
+
 namespace pushcert {
 
 std::string markup_escape(const std::string& s) {
@@ -19,6 +21,22 @@ std::string markup_escape(const std::string& s) {
     }
   }
   return out;
+}
+
+std::string svg_px(double v) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  std::string s(buf);
+  if (s == "-0.00") s = "0.00";
+  return s;
+}
+
+std::string display_number(double v) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  std::string s(buf);
+  if (s == "-0") s = "0";
+  return s;
 }
 
 }  // namespace pushcert

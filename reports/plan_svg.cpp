@@ -17,13 +17,7 @@ constexpr double kMargin = 20;
 constexpr double kHeader = 40;
 constexpr double kLegend = 28;
 
-std::string px(double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  std::string s(buf);
-  if (s == "-0.00") s = "0.00";
-  return s;
-}
+std::string px(double v) { return svg_px(v); }
 
 struct View {
   double x0, y1, scale;

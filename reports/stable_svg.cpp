@@ -45,25 +45,11 @@ constexpr const char* kTipDash = "12 4 3 4";
 constexpr const char* kGridColor = "#ececec";
 constexpr const char* kAxisColor = "#c8c8c8";
 
-/// Pixel coordinates with two decimals: fixed precision keeps the text deterministic
-/// and small; "-0.00" is normalised so equal drawings give equal bytes.
-std::string px(double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  std::string s(buf);
-  if (s == "-0.00") s = "0.00";
-  return s;
-}
+std::string px(double v) { return svg_px(v); }
 
 /// Geometric values shown to the reader (slider-frame coordinates): four significant
 /// digits, enough to recognise a rotation center; the exact values are in the JSON.
-std::string val(double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  std::string s(buf);
-  if (s == "-0") s = "0";
-  return s;
-}
+std::string val(double v) { return display_number(v); }
 
 std::string val(const Rational& q) { return val(to_double(q)); }
 
