@@ -477,8 +477,14 @@ DiscreteAdversary::Result DiscreteAdversary::solve_working_set(double vx, double
   refresh(0);
   Result out;
   out.slack = std::numeric_limits<double>::infinity();
-  std::vector<OriginLpResult> res(nf);
-  std::vector<char> active(nf, 1), settled(nf, 0);
+  // Scratch space is kept across directions (no allocation per direction).
+  std::vector<OriginLpResult>& res = scratch_res_;
+  std::vector<char>& active = scratch_active_;
+  std::vector<char>& settled = scratch_settled_;
+  std::vector<char>& solve_now = scratch_solve_now_;
+  res.assign(nf, OriginLpResult{});
+  active.assign(nf, 1);
+  settled.assign(nf, 0);
   // Round 0: with box bounds, every facet is solved over the working set first (a few
   // cheap pivots), so that its optimal duals make the bounds tight and the pass over the
   // sample evaluates few boxes (measured: a third of the sample per direction instead
@@ -486,9 +492,13 @@ DiscreteAdversary::Result DiscreteAdversary::solve_working_set(double vx, double
   // the facet that was smallest last time is solved; the others are priced over the
   // whole sample with their warm bases' duals, and most of them are then dropped by
   // weak duality without a single pivot.
-  std::vector<char> solve_now(nf, blocks_.empty() ? 0 : 1);
+  solve_now.assign(nf, blocks_.empty() ? 0 : 1);
   solve_now[last_facet_ < nf ? last_facet_ : 0] = 1;
-  std::vector<double> buf;
+  std::vector<double>& buf = scratch_buf_;
+  std::vector<std::size_t>& act = scratch_act_;
+  std::vector<double>& mn = scratch_mn_;
+  std::vector<double>& tols = scratch_tols_;
+  std::vector<std::pair<double, std::size_t>>& found = scratch_found_;
   for (int round = 0; round < 64; ++round) {
     buf.resize(ws_idx_.size());
     for (std::size_t k = 0; k < nf; ++k) {
@@ -510,11 +520,11 @@ DiscreteAdversary::Result DiscreteAdversary::solve_working_set(double vx, double
       out.pivots += res[k].pivots;
     }
     // One fused pass over the whole sample for (up to) four active facets at a time.
-    std::vector<std::size_t> act;
+    act.clear();
     for (std::size_t k = 0; k < nf; ++k)
       if (active[k]) act.push_back(k);
-    std::vector<double> mn(nf, 0.0);
-    std::vector<double> tols(nf, 0.0);
+    mn.assign(nf, 0.0);
+    tols.assign(nf, 0.0);
     for (std::size_t k : act) tols[k] = 1e-11 * (1 + std::abs(res[k].value));
     if (!blocks_.empty()) {
       blocked_pass(vx, vy, w, act, res, tols, mn, out);
@@ -571,7 +581,7 @@ DiscreteAdversary::Result DiscreteAdversary::solve_working_set(double vx, double
       if (!active[k]) continue;
       const double keep = mn[k] / 3;
       ++out.full_passes;
-      std::vector<std::pair<double, std::size_t>> found;
+      found.clear();
       if (!blocks_.empty()) {
         // Only the boxes whose bound (from the pass above) is below `keep`.
         const std::size_t slot = static_cast<std::size_t>(std::find(act.begin(), act.end(), k) - act.begin());

@@ -27,6 +27,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "analysis/support_distribution.h"
@@ -171,6 +172,12 @@ class DiscreteAdversary {
   std::array<std::size_t, 3> ws_initial_{};
   std::vector<std::array<std::size_t, 3>> ws_warm_;
   std::vector<double> full_r_;  // reduced costs of one facet over the whole sample
+  // Scratch space of solve_working_set, kept so that a direction allocates nothing.
+  std::vector<OriginLpResult> scratch_res_;
+  std::vector<char> scratch_active_, scratch_settled_, scratch_solve_now_;
+  std::vector<double> scratch_buf_, scratch_mn_, scratch_tols_;
+  std::vector<std::size_t> scratch_act_;
+  std::vector<std::pair<double, std::size_t>> scratch_found_;
 };
 
 /// Why an exact witness check failed, or that it passed.

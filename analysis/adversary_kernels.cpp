@@ -5,8 +5,16 @@
 
 namespace pushcert::kernels {
 
-// Each kernel is built for AVX2/FMA and for the baseline; the loader picks one.
-#define PUSHCERT_CLONES __attribute__((target_clones("arch=haswell", "default")))
+// Each kernel is built for x86-64-v3 (AVX2, FMA) and for the baseline; the loader picks
+// one by the CPU's features. (Not "arch=haswell": that clone is chosen by CPU model, so
+// an AMD EPYC, which has every Haswell feature, ran the baseline clone.)
+#define PUSHCERT_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+
+const char* variant() {
+  // The resolver of target_clones("arch=x86-64-v3") makes this same test.
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("x86-64-v3") ? "x86-64-v3 (AVX2, FMA)" : "baseline (SSE2)";
+}
 
 PUSHCERT_CLONES
 void unit_wrenches(const double* x, const double* y, std::size_t n, double vx, double vy, double w, double* gx,
@@ -158,37 +166,58 @@ void box_bounds_four(const double* px, const double* py, const double* hx, const
   // Rotation center c, sense s, d = x - c = rho e: g = s (-ey, ex, x . e), and
   // n . g = s n2 rho + b . e with b = s (n1 + n2 cx, n2 cy - n0); gradient
   // s n2 e + (b - (b . e) e) / rho, Hessian norm <= |n2| / rho + 2 |b| / rho^2.
+  // The box geometry (e, 1/rho, the curvature factors) is computed once per box and
+  // shared by the four facets.
   const double s = w > 0 ? 1 : -1;
   const double cx = -vy / w, cy = vx / w;
+  double n0[4], n1[4], n2[4], l0[4], l1[4], l2[4], bx[4], by[4], bn[4], an2[4];
   for (int q = 0; q < 4; ++q) {
-    double* o = out + static_cast<std::size_t>(q) * nb;
-    const double n0 = nrm[q][0], n1 = nrm[q][1], n2 = nrm[q][2];
-    const double l0 = dual[q][0], l1 = dual[q][1], l2 = dual[q][2];
-    const double bx = s * (n1 + n2 * cx), by = s * (n2 * cy - n0);
-    const double bn = std::sqrt(bx * bx + by * by), an2 = std::abs(n2);
+    n0[q] = nrm[q][0];
+    n1[q] = nrm[q][1];
+    n2[q] = nrm[q][2];
+    l0[q] = dual[q][0];
+    l1[q] = dual[q][1];
+    l2[q] = dual[q][2];
+    bx[q] = s * (n1[q] + n2[q] * cx);
+    by[q] = s * (n2[q] * cy - n0[q]);
+    bn[q] = std::sqrt(bx[q] * bx[q] + by[q] * by[q]);
+    an2[q] = std::abs(n2[q]);
+  }
+  double* o0 = out;
+  double* o1 = out + nb;
+  double* o2 = out + 2 * nb;
+  double* o3 = out + 3 * nb;
 #pragma omp simd
-    for (std::size_t b = 0; b < nb; ++b) {
-      const double dx = px[b] - cx, dy = py[b] - cy;
-      const double rho = std::sqrt(dx * dx + dy * dy);
-      const double irho = 1 / (rho > 1e-300 ? rho : 1e-300);
-      const double ex = dx * irho, ey = dy * irho;
-      const double gxw = -s * ey, gyw = s * ex, gmw = s * (px[b] * ex + py[b] * ey);
-      const double fp = n0 * gxw + n1 * gyw + n2 * gmw;
-      const double rp = fp - l0 - l1 * px[b] - l2 * py[b];
-      const double be = bx * ex + by * ey;
-      const double gx = s * n2 * ex + (bx - be * ex) * irho - l1;
-      const double gy = s * n2 * ey + (by - be * ey) * irho - l2;
-      const double rmin = (rho - hr[b]) * (1 - 1e-12);
-      const double ir = 1 / (rmin > 1e-300 ? rmin : 1e-300);
-      const double M = an2 * ir + 2 * bn * ir * ir;
+  for (std::size_t b = 0; b < nb; ++b) {
+    const double dx = px[b] - cx, dy = py[b] - cy;
+    const double rho = std::sqrt(dx * dx + dy * dy);
+    const double irho = 1 / (rho > 1e-300 ? rho : 1e-300);
+    const double ex = dx * irho, ey = dy * irho;
+    const double gxw = -s * ey, gyw = s * ex, gmw = s * (px[b] * ex + py[b] * ey);
+    const double rmin = (rho - hr[b]) * (1 - 1e-12);
+    const double ir = 1 / (rmin > 1e-300 ? rmin : 1e-300);
+    const double hr2 = 0.5 * hr[b] * hr[b];
+    const double apx = std::abs(px[b]), apy = std::abs(py[b]);
+    double bound[4];
+    for (int q = 0; q < 4; ++q) {
+      const double fp = n0[q] * gxw + n1[q] * gyw + n2[q] * gmw;
+      const double rp = fp - l0[q] - l1[q] * px[b] - l2[q] * py[b];
+      const double be = bx[q] * ex + by[q] * ey;
+      const double gx = s * n2[q] * ex + (bx[q] - be * ex) * irho - l1[q];
+      const double gy = s * n2[q] * ey + (by[q] - be * ey) * irho - l2[q];
+      const double M = an2[q] * ir + 2 * bn[q] * ir * ir;
       const double first = std::abs(gx) * hx[b] + std::abs(gy) * hy[b];
-      const double second = 0.5 * M * hr[b] * hr[b];
-      const double margin =
-          1e-12 * (1 + std::abs(fp) + std::abs(l0) + std::abs(l1 * px[b]) + std::abs(l2 * py[b])) +
-          1e-9 * (first + second);
-      const double bound = rp - first - second - margin;
-      o[b] = rmin > 0 && bound == bound ? bound : -inf;
+      const double second = M * hr2;
+      const double margin = 1e-12 * (1 + std::abs(fp) + std::abs(l0[q]) + std::abs(l1[q]) * apx +
+                                     std::abs(l2[q]) * apy) +
+                            1e-9 * (first + second);
+      const double v = rp - first - second - margin;
+      bound[q] = rmin > 0 && v == v ? v : -inf;
     }
+    o0[b] = bound[0];
+    o1[b] = bound[1];
+    o2[b] = bound[2];
+    o3[b] = bound[3];
   }
 }
 

@@ -8,6 +8,10 @@
 
 namespace pushcert::kernels {
 
+/// The clone of these kernels the loader picks on this CPU: "x86-64-v3 (AVX2, FMA)" or
+/// "baseline (SSE2)" (for the benchmark's report).
+const char* variant();
+
 /// Unit-mass pusher wrenches g_j = (u_j/|u_j|, p_j x u_j/|u_j|) of the points (x_j, y_j)
 /// under the twist (vx, vy, w); a point at the rotation center gets 0.
 void unit_wrenches(const double* x, const double* y, std::size_t n, double vx, double vy, double w, double* gx,

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "analysis/adversary.h"
+#include "analysis/adversary_kernels.h"
 #include "analysis/root_sign.h"
 #include "analysis/support_distribution.h"
 #include "geometry/stable.h"
@@ -282,6 +283,79 @@ BOOST_AUTO_TEST_CASE(BoxBoundsDecideAsAFullPass) {
   // Negative control of the speed-up itself: the passes evaluated clearly fewer points
   // than full passes would have.
   BOOST_TEST(points < 0.8 * passes * static_cast<double>(sample.size()));
+}
+
+BOOST_AUTO_TEST_CASE(BoxBoundIsALowerBoundOfTheReducedCosts) {
+  // kernels::box_bounds_four directly: on random boxes, twists (rotation centers near
+  // and far, both senses, translations), unit facet normals and duals, the bound of a
+  // box is never above the reduced cost at any of 15 x 15 points of the box (corners
+  // and edges included). And it is not vacuous: for boxes far from the rotation center
+  // it is finite and close to the minimum.
+  std::mt19937 rng(2027);
+  std::uniform_real_distribution<double> u(-1, 1), half(0.01, 0.3), far(3, 30);
+  constexpr std::size_t nb = 64;
+  std::vector<double> px(nb), py(nb), hx(nb), hy(nb), hr(nb), out(4 * nb);
+  int finite = 0, tight = 0, checked = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    for (std::size_t b = 0; b < nb; ++b) {
+      px[b] = 2 * u(rng);
+      py[b] = u(rng);
+      hx[b] = half(rng);
+      hy[b] = half(rng);
+      hr[b] = std::hypot(hx[b], hy[b]) * (1 + 1e-12);
+    }
+    double vx, vy, w;
+    const int kind = trial % 3;
+    if (kind == 2) {
+      const double a = 3 * u(rng);
+      vx = std::cos(a);
+      vy = std::sin(a);
+      w = 0;
+    } else {
+      // Rotation center inside the boxes' area (kind 0) or far away (kind 1).
+      const double r = kind == 0 ? 1.5 : far(rng), a = 3 * u(rng);
+      const double cx = r * std::cos(a), cy = r * std::sin(a);
+      w = u(rng) < 0 ? -1 : 1;
+      vx = w * cy;
+      vy = -w * cx;
+    }
+    double nrm[4][3], dual[4][3];
+    for (int f = 0; f < 4; ++f) {
+      double n[3] = {u(rng), u(rng), u(rng)};
+      const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      for (int t = 0; t < 3; ++t) {
+        nrm[f][t] = n[t] / len;
+        dual[f][t] = u(rng);
+      }
+    }
+    kernels::box_bounds_four(px.data(), py.data(), hx.data(), hy.data(), hr.data(), nb, vx, vy, w, nrm, dual,
+                             out.data());
+    std::vector<double> gx, gy;
+    for (std::size_t b = 0; b < nb; ++b) {
+      gx.clear();
+      gy.clear();
+      for (int i = 0; i < 15; ++i)
+        for (int j = 0; j < 15; ++j) {
+          gx.push_back(px[b] + hx[b] * (2.0 * i / 14 - 1));
+          gy.push_back(py[b] + hy[b] * (2.0 * j / 14 - 1));
+        }
+      for (int f = 0; f < 4; ++f) {
+        std::vector<double> r(gx.size());
+        kernels::reduced_costs(gx.data(), gy.data(), gx.size(), vx, vy, w, nrm[f], dual[f], r.data());
+        const double mn = *std::min_element(r.begin(), r.end());
+        const double bound = out[static_cast<std::size_t>(f) * nb + b];
+        ++checked;
+        BOOST_TEST(bound <= mn, "trial " << trial << " box " << b << " facet " << f << ": " << bound << " > " << mn);
+        if (kind != 0 && std::isfinite(bound)) {
+          ++finite;
+          if (bound > mn - 0.5) ++tight;
+        }
+      }
+    }
+  }
+  BOOST_TEST(checked == 300 * 64 * 4);
+  BOOST_TEST(finite == 200 * 64 * 4);  // far centers and translations: never vacuous
+  BOOST_TEST(tight > finite * 9 / 10);
 }
 
 BOOST_AUTO_TEST_CASE(SampleLocatedOnceDecidesAsLocatingEachTime) {

@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
   const double directions = 2.0 * grid * grid;
   std::printf("map: %d x %d centers x 2 senses = %.0f directions, %zu support samples, %d threads\n", grid, grid,
               directions, map.samples, threads);
+  std::printf("  vector kernels: %s clone\n", kernels::variant());
   std::printf("  double LPs (all facets of F): %.3f s  (%.2f us per direction)\n", map.seconds_lp,
               1e6 * map.seconds_lp / directions);
   std::printf("  exact classification:         %.3f s  (in Stable %zu, refuted %zu, Stable refuted %zu)\n",
