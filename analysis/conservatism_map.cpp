@@ -145,7 +145,7 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
             const ProbeResult r = verify_discrete(prototype, slider.support(), c->v, results[k], &in_region);
             c->refuted = r.refuted;
             if (r.refuted && c->in_stable)
-              found[static_cast<std::size_t>(t)].push_back({k, StableRefutation{c->v, r.witness, r.slack}});
+              found[static_cast<std::size_t>(t)].push_back({k, StableRefutation{c->v, r}});
           }
         }
       } catch (const std::exception& e) {

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "analysis/adversary.h"
 #include "analysis/support_distribution.h"
 #include "geometry/stable.h"
 
@@ -37,11 +38,12 @@ struct MapCell {
   bool refuted = false;   ///< refuted with an exactly verified witness
 };
 
-/// A refutation of one of Stable's own directions: a research finding.
+/// A refutation of one of Stable's own directions: a research finding. `result` holds
+/// the exactly verified witness (result.witness, result.facet), as pushcert probe would
+/// report it; `pushcert map` writes it as a refutation certificate (docs/certificates.md).
 struct StableRefutation {
   Vec3 v;
-  std::vector<PointMass> witness;
-  double slack = 0;
+  ProbeResult result;
 };
 
 /// The map and its numbers.

@@ -23,7 +23,8 @@ const char* kMapUsage =
     "Classifies a grid of rotation centers (both senses) and a fan of translations with\n"
     "the support-distribution adversary: inside Stable's region, not refuted but missed by\n"
     "Stable, or refuted with an exact witness (docs/adversary.md). Writes DIR/map.svg (heat\n"
-    "map) and DIR/map.json (numbers, class rows, refuted Stable directions with witnesses).\n"
+    "map) and DIR/map.json (numbers, class rows, and any refuted Stable direction as a\n"
+    "refutation certificate, re-checked by pushcert-check).\n"
     "  --grid N           centers per side (default 200)\n"
     "  --samples N        support samples of the LP (default 4000)\n"
     "  --translations N   translation directions (default 360)\n"
@@ -152,15 +153,21 @@ int run_map(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   doc["share_found_by_stable"] = map.share_found_by_stable();
   doc["not_refuted_missed_outside_theorem4_strip"] = map.guaranteed_missed_outside_strip;
   doc["stable_directions_refuted"] = map.stable_refuted.size();
+  // A refuted Stable direction would be a research finding: each is written as a
+  // refutation certificate and re-checked by pushcert-check before anything is
+  // written (docs/certificates.md, "Refutations").
   nlohmann::ordered_json findings = nlohmann::ordered_json::array();
   for (const StableRefutation& f : map.stable_refuted) {
-    nlohmann::ordered_json pts = nlohmann::ordered_json::array(), ws = nlohmann::ordered_json::array();
-    for (const PointMass& pm : f.witness) {
-      pts.push_back(exact_json(pm.at));
-      ws.push_back(exact_json(pm.weight));
+    const Vec3 direction = primitive(f.v);
+    const nlohmann::ordered_json cert = refutation_document(c, o->contact, direction, f.result, true, region.composite);
+    std::string verdict;
+    if (const std::optional<std::string> failure = check_refutation(cert, o->case_file, &verdict)) {
+      err << "pushcert map: internal error: the checker does not establish the refutation of Stable's direction ("
+          << to_string(direction.x) << ", " << to_string(direction.y) << ", " << to_string(direction.z)
+          << "): " << *failure << "\n";
+      return kExitFailure;
     }
-    findings.push_back({{"direction", exact_json(f.v)}, {"slack", f.slack},
-                        {"witness", {{"points", pts}, {"weights", ws}}}});
+    findings.push_back(cert);
   }
   doc["stable_refutations"] = findings;
   std::size_t tr_stable = 0, tr_refuted = 0;
@@ -193,7 +200,7 @@ int run_map(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   out << "  Stable directions refuted: " << map.stable_refuted.size() << "\n";
   for (const StableRefutation& f : map.stable_refuted)
     out << "    FINDING: (" << to_string(f.v.x) << ", " << to_string(f.v.y) << ", " << to_string(f.v.z)
-        << ") slack " << f.slack << " (witness in map.json)\n";
+        << ") slack " << f.result.slack << " (refutation certificate in map.json, checked by pushcert-check)\n";
   out << "  time: LPs " << map.seconds_lp << " s, exact classification " << map.seconds_exact << " s\n";
   out << "  wrote " << (dir / "map.svg").string() << " and " << (dir / "map.json").string() << "\n";
   return kExitOk;

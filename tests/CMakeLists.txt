@@ -60,6 +60,7 @@ target_compile_definitions(plan_bench PRIVATE PUSHCERT_CASES_DIR="${PROJECT_SOUR
 # The support-distribution adversary (issue 4).
 pushcert_test(adversary_test analysis/adversary_test.cpp pushcert_analysis)
 pushcert_test(adversary_campaign_test analysis/adversary_campaign_test.cpp pushcert_analysis)
+pushcert_test(conservatism_map_test analysis/conservatism_map_test.cpp pushcert_analysis)
 pushcert_test(adversary_cli_test app/adversary_cli_test.cpp pushcert_reports)
 add_dependencies(adversary_cli_test pushcert pushcert-check)
 add_executable(adversary_bench bench/adversary_bench.cpp)
