@@ -8,6 +8,8 @@ namespace pushcert::kernels {
 // Each kernel is built for x86-64-v3 (AVX2, FMA) and for the baseline; the loader picks
 // one by the CPU's features. (Not "arch=haswell": that clone is chosen by CPU model, so
 // an AMD EPYC, which has every Haswell feature, ran the baseline clone.)
+// Other architectures get one build for their baseline.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define PUSHCERT_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
 
 const char* variant() {
@@ -15,6 +17,11 @@ const char* variant() {
   __builtin_cpu_init();
   return __builtin_cpu_supports("x86-64-v3") ? "x86-64-v3 (AVX2, FMA)" : "baseline (SSE2)";
 }
+#else
+#define PUSHCERT_CLONES
+
+const char* variant() { return "baseline (no clones on this architecture or compiler)"; }
+#endif
 
 PUSHCERT_CLONES
 void unit_wrenches(const double* x, const double* y, std::size_t n, double vx, double vy, double w, double* gx,

@@ -9,7 +9,8 @@
 namespace pushcert::kernels {
 
 /// The clone of these kernels the loader picks on this CPU: "x86-64-v3 (AVX2, FMA)" or
-/// "baseline (SSE2)" (for the benchmark's report).
+/// "baseline (SSE2)", or a baseline without clones off x86-64 GCC (for the benchmark's
+/// report).
 const char* variant();
 
 /// Unit-mass pusher wrenches g_j = (u_j/|u_j|, p_j x u_j/|u_j|) of the points (x_j, y_j)
