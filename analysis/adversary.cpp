@@ -190,13 +190,9 @@ OriginLpResult simplex(const double* x, const double* y, std::size_t n, const Co
     if (!bland) {
       // The entering point (the most negative) and the candidates for the next pivots:
       // points with a reduced cost below a third of the minimum.
-      const double keep = mn / 3;
-      ncand = 0;
-      for (std::size_t j = 0; j < n; ++j) {
-        if (r_buf[j] >= keep) continue;
-        if (r_buf[j] == mn && e == kNone) e = j;
-        if (ncand < kCandidates) cand[ncand++] = j;
-      }
+      std::size_t first_min = kNone;
+      ncand = kernels::collect_below(r_buf, n, mn / 3, mn, cand, kCandidates, &first_min);
+      if (e == kNone) e = first_min;
     } else {
       for (std::size_t j = 0; j < n; ++j)
         if (r_buf[j] < -tol) {

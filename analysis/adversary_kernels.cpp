@@ -229,3 +229,28 @@ void box_bounds_four(const double* px, const double* py, const double* hx, const
 }
 
 }  // namespace pushcert::kernels
+
+namespace pushcert::kernels {
+
+PUSHCERT_CLONES
+std::size_t collect_below(const double* r, std::size_t n, double keep, double mn, std::size_t* out,
+                          std::size_t max_out, std::size_t* first_min) {
+  constexpr std::size_t kChunk = 16;
+  std::size_t count = 0;
+  *first_min = std::numeric_limits<std::size_t>::max();
+  for (std::size_t j0 = 0; j0 < n; j0 += kChunk) {
+    const std::size_t end = j0 + kChunk < n ? j0 + kChunk : n;
+    double m = std::numeric_limits<double>::infinity();
+#pragma omp simd reduction(min : m)
+    for (std::size_t j = j0; j < end; ++j) m = r[j] < m ? r[j] : m;
+    if (!(m < keep)) continue;
+    for (std::size_t j = j0; j < end; ++j) {
+      if (!(r[j] < keep)) continue;
+      if (r[j] == mn && *first_min == std::numeric_limits<std::size_t>::max()) *first_min = j;
+      if (count < max_out) out[count++] = j;
+    }
+  }
+  return count;
+}
+
+}  // namespace pushcert::kernels

@@ -66,3 +66,14 @@ void box_bounds_four(const double* px, const double* py, const double* hx, const
                      double* out);
 
 }  // namespace pushcert::kernels
+
+namespace pushcert::kernels {
+
+/// The simplex's candidate scan over reduced costs r[0..n): the indices j with
+/// r[j] < keep, in order, at most max_out of them into out (returns how many), and in
+/// *first_min the first j with r[j] == mn (or SIZE_MAX). Chunks whose minimum is not
+/// below `keep` are skipped after a vectorised minimum.
+std::size_t collect_below(const double* r, std::size_t n, double keep, double mn, std::size_t* out,
+                          std::size_t max_out, std::size_t* first_min);
+
+}  // namespace pushcert::kernels
