@@ -154,8 +154,8 @@ class DiscreteAdversary {
   std::vector<double> bounds_;
   // Samples above this size are priced by column generation over a working set.
   static constexpr std::size_t kWorkingSetThreshold = 3000;
-  static constexpr std::size_t kCoarseSize = 400;
-  static constexpr std::size_t kWorkingSetExtra = 1200;
+  static constexpr std::size_t kCoarseSize = 200;
+  static constexpr std::size_t kWorkingSetExtra = 400;
   static constexpr std::size_t kAddPerRound = 24;
   SupportSample sample_;
   SlackFacets facets_;
