@@ -89,9 +89,23 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
   std::vector<std::array<double, 3>> dv(all.size());
   for (std::size_t k = 0; k < all.size(); ++k) dv[k] = {to_double(all[k]->v.x), to_double(all[k]->v.y), to_double(all[k]->v.z)};
   const int threads = std::max(1, options.threads);
-  // The copies are made and destroyed on this thread: their exact sample points share
-  // reference-counted storage, which the workers must not touch. solve() uses doubles only.
-  std::vector<DiscreteAdversary> copies(static_cast<std::size_t>(threads), prototype);
+  // Each worker has its own adversary whose exact sample and facets have storage of
+  // their own (unshared): the exact classification below copies and compares sample
+  // points for every cell, and shared reference counts would be contended between the
+  // threads. The copies are made and destroyed on this thread.
+  std::vector<DiscreteAdversary> copies;
+  copies.reserve(static_cast<std::size_t>(threads));
+  for (int t = 0; t < threads; ++t) {
+    if (t == 0) {
+      copies.push_back(prototype);
+      continue;
+    }
+    SupportSample own = prototype.sample();
+    for (Vec2& p : own.points) p = Vec2{unshared(p.x), unshared(p.y)};
+    SlackFacets own_facets = prototype.facets();
+    for (Vec3& n : own_facets.normals) n = Vec3{unshared(n.x), unshared(n.y), unshared(n.z)};
+    copies.emplace_back(std::move(own), std::move(own_facets));
+  }
   std::vector<DiscreteAdversary::Result> results(all.size());
   std::vector<std::thread> workers;
   const std::size_t chunk = (all.size() + threads - 1) / threads;
@@ -142,7 +156,8 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
           MapCell* c = all[k];
           c->in_stable = in_stable(c->v);
           if (c->slack <= kClearlyPositive) {
-            const ProbeResult r = verify_discrete(prototype, slider.support(), c->v, results[k], &in_region);
+            const ProbeResult r =
+                verify_discrete(copies[static_cast<std::size_t>(t)], slider.support(), c->v, results[k], &in_region);
             c->refuted = r.refuted;
             if (r.refuted && c->in_stable)
               found[static_cast<std::size_t>(t)].push_back({k, StableRefutation{c->v, r}});

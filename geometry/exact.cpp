@@ -18,6 +18,8 @@ std::string to_string(const Rational& q) {
 
 double to_double(const Rational& q) { return mpq_get_d(q.mpq()); }
 
+Rational unshared(const Rational& q) { return Rational(q.mpq()); }
+
 bool operator==(const Vec2& a, const Vec2& b) { return a.x == b.x && a.y == b.y; }
 bool operator!=(const Vec2& a, const Vec2& b) { return !(a == b); }
 Vec2 operator+(const Vec2& a, const Vec2& b) { return {a.x + b.x, a.y + b.y}; }

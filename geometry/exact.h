@@ -23,6 +23,9 @@ std::string to_string(const Rational& q);
 
 /// Nearest double; for drawing and optimizer start points only.
 double to_double(const Rational& q);
+/// A copy of q with storage of its own (Rational copies share reference-counted
+/// storage; threads that each work on their own copies never touch a shared count).
+Rational unshared(const Rational& q);
 
 /// An exact planar vector or point. The frame is the caller's: say it in names.
 struct Vec2 {
