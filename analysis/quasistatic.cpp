@@ -1,10 +1,15 @@
 #include "analysis/quasistatic.h"
 
+#include <CGAL/Interval_nt.h>
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "analysis/adversary.h"
 #include "geometry/composite_friction_cone.h"
+#include "geometry/velocity.h"
 
 namespace pushcert {
 
@@ -19,91 +24,242 @@ const char* to_string(ContactMode m) {
   return "sticking";
 }
 
+const char* to_string(ModeState s) {
+  switch (s) {
+    case ModeState::kConsistent: return "consistent";
+    case ModeState::kInconsistent: return "inconsistent";
+    case ModeState::kUndecided: return "undecided";
+  }
+  return "undecided";
+}
+
 namespace {
 
-using D3 = std::array<double, 3>;
+// Interval arithmetic with outward rounding: Interval_nt<false> needs the FPU rounding
+// towards +inf, set by a Protect_FPU_rounding<true> guard around every use below.
+using IA = CGAL::Interval_nt<false>;
 
-D3 wrench_of(const std::vector<PointMass>& masses, const D3& v) {
-  D3 f{0, 0, 0};
-  for (const PointMass& pm : masses) {
-    const Wrench g = unit_mass_wrench(to_double(pm.at.x), to_double(pm.at.y), v[0], v[1], v[2]);
-    for (int k = 0; k < 3; ++k) f[k] += to_double(pm.weight) * g[k];
-  }
-  return f;
+IA hull(const IA& a, const IA& b) { return IA(std::min(a.inf(), b.inf()), std::max(a.sup(), b.sup())); }
+bool certainly_positive(const IA& a) { return a.inf() > 0; }
+bool certainly_negative(const IA& a) { return a.sup() < 0; }
+bool contains_zero(const IA& a) { return a.inf() <= 0 && a.sup() >= 0; }
+
+IA to_ia(const Rational& q) {
+  const std::pair<double, double> p = CGAL::to_interval(q);
+  return IA(p.first, p.second);
 }
 
-double det3(const D3& a, const D3& b, const D3& c) {
-  return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
-}
-
-D3 unit(const Vec3& v) {
-  const D3 d{to_double(v.x), to_double(v.y), to_double(v.z)};
-  const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-  return {d[0] / l, d[1] / l, d[2] / l};
-}
-
-// Whether f is in the wedge spanned by g1, g2 (f in their plane, up to rounding):
-// f = alpha g1 + beta g2 with alpha, beta >= -tol (least squares in the plane).
-bool in_wedge(const D3& f, const D3& g1, const D3& g2) {
-  const double a11 = g1[0] * g1[0] + g1[1] * g1[1] + g1[2] * g1[2];
-  const double a12 = g1[0] * g2[0] + g1[1] * g2[1] + g1[2] * g2[2];
-  const double a22 = g2[0] * g2[0] + g2[1] * g2[1] + g2[2] * g2[2];
-  const double b1 = f[0] * g1[0] + f[1] * g1[1] + f[2] * g1[2];
-  const double b2 = f[0] * g2[0] + f[1] * g2[1] + f[2] * g2[2];
-  const double det = a11 * a22 - a12 * a12;
-  if (std::abs(det) < 1e-300) return false;
-  const double alpha = (b1 * a22 - b2 * a12) / det, beta = (a11 * b2 - a12 * b1) / det;
-  const double nf = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
-  // residual off the plane
-  D3 r;
-  for (int k = 0; k < 3; ++k) r[k] = f[k] - alpha * g1[k] - beta * g2[k];
-  const double res = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
-  return alpha >= -1e-9 * nf && beta >= -1e-9 * nf && res <= 1e-7 * nf;
-}
-
-// The family v(theta) = cos(theta) v_p + sin(theta) dir, theta in (0, pi/2): is there a
-// theta with f(v(theta)) in the wedge (g1, g2)? Scans the plane determinant for sign
-// changes, bisects, checks the wedge.
-std::optional<D3> search_family(const std::vector<PointMass>& masses, const D3& vp, const D3& dir, const D3& g1,
-                                const D3& g2) {
-  auto twist = [&](double th) {
-    D3 v;
-    for (int k = 0; k < 3; ++k) v[k] = std::cos(th) * vp[k] + std::sin(th) * dir[k];
-    return v;
-  };
-  auto h = [&](double th) { return det3(wrench_of(masses, twist(th)), g1, g2); };
-  const int steps = 1500;
-  const double lo = 1e-6, hi = M_PI / 2;  // theta = 0 is sticking itself
-  double t0 = lo, h0 = h(t0);
-  for (int i = 1; i <= steps; ++i) {
-    const double t1 = lo + (hi - lo) * i / steps, h1 = h(t1);
-    if (h0 == 0 || (h0 < 0) != (h1 < 0)) {
-      double a = t0, b = t1, ha = h0;
-      for (int it = 0; it < 80 && ha != 0; ++it) {
-        const double m = 0.5 * (a + b), hm = h(m);
-        if ((hm < 0) == (ha < 0)) {
-          a = m;
-          ha = hm;
-        } else {
-          b = m;
-        }
+// The family v(t) = (1 - t) v_p + t d of one mode and linear functionals c_k of the
+// wrench, prepared exactly: for each weighted mass, its velocity u(t) = u0 + t (u1 - u0)
+// and the numerators N_k(t) = w c_k . (u, p x u) = N_k0 + t (N_k1 - N_k0) are affine in
+// t, so c_k . f(v(t)) = sum_i N_ik(t) / |u_i(t)|. The exact coefficients are enclosed
+// once (to_interval, outward). Each term is also bounded whatever the direction of the
+// mass's force F (|F| <= w): c . (F, p x F) = (c_x - c_z p_y) F_x + (c_y + c_z p_x) F_y,
+// so |term| <= w |(c_x - c_z p_y, c_y + c_z p_x)| =: B_k. That bound also covers every
+// force a mass at the rotation center can exert (the disk of radius w).
+class FamilyFunctionals {
+ public:
+  FamilyFunctionals(const std::vector<PointMass>& masses, const Vec3& v_p, const Vec3& d,
+                    const std::vector<Vec3>& functionals)
+      : k_(functionals.size()) {
+    if (is_zero(v_p) || is_zero(d)) throw std::invalid_argument("certify_mode_family: zero v_p or d");
+    for (const PointMass& pm : masses) {
+      if (sign(pm.weight) < 0) throw std::invalid_argument("certify_mode_family: a negative weight");
+      if (sign(pm.weight) == 0) continue;
+      const Vec2 u0 = point_velocity(v_p, pm.at), u1 = point_velocity(d, pm.at);
+      if (sign(u0.x) == 0 && sign(u0.y) == 0)
+        throw std::invalid_argument("certify_mode_family: a mass at the pusher's rotation center (set-valued force)");
+      Mass m;
+      m.constant = sign(u1.x) == 0 && sign(u1.y) == 0;
+      m.u0x = to_ia(u0.x);
+      m.u0y = to_ia(u0.y);
+      m.dux = to_ia(u1.x - u0.x);
+      m.duy = to_ia(u1.y - u0.y);
+      m.s0 = to_ia(squared_length(u0));
+      for (const Vec3& c : functionals) {
+        const auto num = [&](const Vec2& u) { return pm.weight * (c.x * u.x + c.y * u.y + c.z * cross(pm.at, u)); };
+        const Rational n0 = num(u0);
+        m.n0.push_back(to_ia(n0));
+        m.dn.push_back(to_ia(num(u1) - n0));
+        const Vec2 w{c.x - c.z * pm.at.y, c.y + c.z * pm.at.x};
+        m.b2.push_back(to_ia(pm.weight * pm.weight * squared_length(w)));
       }
-      const D3 v = twist(0.5 * (a + b));
-      if (in_wedge(wrench_of(masses, v), g1, g2)) {
-        const double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-        return D3{v[0] / l, v[1] / l, v[2] / l};
+      masses_.push_back(std::move(m));
+    }
+  }
+
+  // Encloses c_k . f for every t in [lo, hi] (0 <= lo <= hi <= 1) and every wrench the
+  // masses can demand at v(t): where a mass may be at the rotation center, its term is
+  // enclosed by [-B_k, B_k], which holds for all of its admissible forces. A mass with
+  // u1 = 0 has u(t) = (1 - t) u0: its constant term N_k0 / |u0| holds for t in [0, 1).
+  // Returns whether every mass is certainly moving on [lo, hi] (then f is continuous
+  // there and single-valued). Needs the rounding guard.
+  bool enclose(double lo, double hi, IA* out) const {
+    const IA tl(lo), th(hi);
+    bool moving = true;
+    for (std::size_t k = 0; k < k_; ++k) out[k] = IA(0);
+    for (const Mass& m : masses_) {
+      if (m.constant) {
+        const IA r = CGAL::sqrt(m.s0);
+        for (std::size_t k = 0; k < k_; ++k) out[k] += m.n0[k] / r;
+        continue;
+      }
+      const IA ux = hull(m.u0x + tl * m.dux, m.u0x + th * m.dux);
+      const IA uy = hull(m.u0y + tl * m.duy, m.u0y + th * m.duy);
+      const IA s = CGAL::square(ux) + CGAL::square(uy);
+      const bool certain = s.inf() > 0;
+      moving &= certain;
+      const IA r = certain ? CGAL::sqrt(s) : IA(1);
+      for (std::size_t k = 0; k < k_; ++k) {
+        const double b = CGAL::sqrt(m.b2[k]).sup();
+        if (!certain) {
+          out[k] += IA(-b, b);
+          continue;
+        }
+        const IA q = hull(m.n0[k] + tl * m.dn[k], m.n0[k] + th * m.dn[k]) / r;
+        out[k] += IA(std::max(q.inf(), -b), std::min(q.sup(), b));
       }
     }
-    t0 = t1;
-    h0 = h1;
+    return moving;
   }
-  return std::nullopt;
+
+ private:
+  struct Mass {
+    bool constant = false;
+    IA u0x, u0y, dux, duy, s0;
+    std::vector<IA> n0, dn, b2;
+  };
+  std::size_t k_;
+  std::vector<Mass> masses_;
+};
+
+// A power of two 2^-e close to 1 / (the largest point speed of the masses under v), so
+// that the scaled v_p and d of a family move the masses at comparable speeds: t then
+// spreads the family's directions evenly instead of crowding them near t = 0 or 1.
+// Exact (a dyadic rational); the directions of the family do not change.
+Rational speed_scale(const std::vector<PointMass>& masses, const Vec3& v) {
+  double top = 0;
+  for (const PointMass& pm : masses) {
+    if (sign(pm.weight) == 0) continue;
+    const Vec2 u = point_velocity(v, pm.at);
+    top = std::max({top, std::abs(to_double(u.x)), std::abs(to_double(u.y))});
+  }
+  if (!(top > 0) || !std::isfinite(top)) return Rational(1);
+  const double scale = std::ldexp(1.0, -std::ilogb(top));
+  return scale > 0 && std::isfinite(scale) ? Rational(scale) : Rational(1);
+}
+
+std::array<double, 3> unit_twist(const Vec3& v_p, const Vec3& d, double t) {
+  std::array<double, 3> v{};
+  const double a[3] = {to_double(v_p.x), to_double(v_p.y), to_double(v_p.z)};
+  const double b[3] = {to_double(d.x), to_double(d.y), to_double(d.z)};
+  for (int k = 0; k < 3; ++k) v[k] = (1 - t) * a[k] + t * b[k];
+  const double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (l > 0)
+    for (double& x : v) x /= l;
+  return v;
 }
 
 }  // namespace
 
+ModeVerdict certify_mode_family(ContactMode mode, const std::vector<PointMass>& masses, const Vec3& v_p,
+                                const Vec3& d, const Vec3& g1, const Vec3& g2, const CertifyOptions& options) {
+  ModeVerdict out;
+  out.mode = mode;
+  const Vec3 n = cross(g1, g2);
+  // h = f . n, alpha = det(f, g2, n) = f . (g2 x n), beta = det(g1, f, n) = f . (n x g1).
+  if (is_zero(v_p) || is_zero(d)) throw std::invalid_argument("certify_mode_family: zero v_p or d");
+  const Vec3 vp_s = speed_scale(masses, v_p) * v_p, d_s = speed_scale(masses, d) * d;
+  const FamilyFunctionals fam(masses, vp_s, d_s, {n, cross(g2, n), cross(n, g1)});
+  if (is_zero(n)) {
+    out.detail = "degenerate wedge: g1 and g2 are parallel";
+    return out;
+  }
+  std::optional<double> certified;  // a t of a certifying interval
+  bool budget = false, narrow = false, at_cor = false;  // why intervals stayed open
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    IA e[3], pa[3], pb[3], pm[3];
+    // The sign of h at the point t, if certain and f is single-valued there.
+    const auto h_sign = [&](double t, IA* p) -> int {
+      ++out.evaluations;
+      if (!fam.enclose(t, t, p)) return 0;
+      return certainly_positive(p[0]) ? 1 : certainly_negative(p[0]) ? -1 : 0;
+    };
+    struct Node {
+      double lo, hi;
+    };
+    std::vector<Node> stack = {{0.0, 1.0}};
+    while (!stack.empty()) {
+      if (out.intervals >= options.max_intervals) {
+        budget = true;
+        break;
+      }
+      const Node I = stack.back();
+      stack.pop_back();
+      ++out.intervals;
+      ++out.evaluations;
+      const bool moving = fam.enclose(I.lo, I.hi, e);
+      at_cor |= !moving;
+      // No t in I, and no force of a mass at the rotation center, puts f in the wedge.
+      if (!contains_zero(e[0]) || certainly_negative(e[1]) || certainly_negative(e[2])) continue;
+      if (moving && certainly_positive(e[1]) && certainly_positive(e[2]) && I.lo > 0 && I.hi < 1) {
+        // f is continuous on I (every |u_i| certainly positive): a certain sign change of
+        // h between the ends puts a zero of h, where f is in the open wedge, inside I.
+        const int sa = h_sign(I.lo, pa), sb = h_sign(I.hi, pb);
+        if (sa != 0 && sb != 0 && sa != sb) {
+          // Narrow the bracket (still inside I) for an informative twist.
+          double lo = I.lo, hi = I.hi;
+          for (int it = 0; it < 60; ++it) {
+            const double mid = 0.5 * lo + 0.5 * hi;
+            if (!(lo < mid && mid < hi)) break;
+            const int sm = h_sign(mid, pm);
+            if (sm == 0) break;
+            (sm == sa ? lo : hi) = mid;
+          }
+          certified = 0.5 * lo + 0.5 * hi;
+          break;
+        }
+      }
+      const double mid = 0.5 * I.lo + 0.5 * I.hi;
+      if (I.hi - I.lo <= options.min_width || !(I.lo < mid && mid < I.hi)) {
+        narrow = true;
+        continue;
+      }
+      stack.push_back({mid, I.hi});
+      stack.push_back({I.lo, mid});
+    }
+  }
+  if (certified) {
+    out.state = ModeState::kConsistent;
+    out.consistent = true;
+    out.twist = unit_twist(vp_s, d_s, *certified);
+  } else if (!budget && !narrow) {
+    out.state = ModeState::kInconsistent;
+  } else {
+    out.detail = budget ? "the interval budget was exhausted" : "intervals at the width limit stayed open";
+    if (at_cor) out.detail += " (a mass may be at the rotation center for some t)";
+  }
+  return out;
+}
+
+std::array<Enclosure, 3> enclose_wrench(const std::vector<PointMass>& masses, const Vec3& v_p, const Vec3& d,
+                                        double t_lo, double t_hi) {
+  if (!(0 <= t_lo && t_lo <= t_hi && t_hi <= 1))
+    throw std::invalid_argument("enclose_wrench: need 0 <= t_lo <= t_hi <= 1");
+  const FamilyFunctionals fam(masses, v_p, d, {Vec3{Rational(1), Rational(0), Rational(0)},
+                                               Vec3{Rational(0), Rational(1), Rational(0)},
+                                               Vec3{Rational(0), Rational(0), Rational(1)}});
+  std::array<Enclosure, 3> out;
+  CGAL::Protect_FPU_rounding<true> guard;
+  IA e[3];
+  fam.enclose(t_lo, t_hi, e);
+  for (int k = 0; k < 3; ++k) out[k] = {e[k].inf(), e[k].sup()};
+  return out;
+}
+
 Simulation simulate_line_push(const std::vector<PointMass>& masses, const LineContact& contact, const Rational& mu,
-                              const Vec3& v_p) {
+                              const Vec3& v_p, const CertifyOptions& options) {
   if (is_zero(v_p)) throw std::invalid_argument("simulate_line_push: zero pusher twist");
   const Vec2 c = center_of_friction(masses);
   if (sign(c.x) != 0 || sign(c.y) != 0)
@@ -116,46 +272,47 @@ Simulation simulate_line_push(const std::vector<PointMass>& masses, const LineCo
   Simulation sim;
 
   // Sticking, exactly.
-  ModeVerdict stick{ContactMode::kSticking};
+  ModeVerdict stick;
+  stick.mode = ContactMode::kSticking;
   const WitnessCheck chk = check_witness(region, facets, v_p, masses);
-  stick.consistent = chk.status == WitnessStatus::kDoesNotRefute;
   if (chk.status == WitnessStatus::kAtRotationCenter)
     throw std::invalid_argument("simulate_line_push: a mass at the pusher's rotation center (set-valued force)");
-  if (stick.consistent) stick.twist = unit(v_p);
+  if (chk.status == WitnessStatus::kDoesNotRefute) {
+    stick.state = ModeState::kConsistent;
+    stick.consistent = true;
+    stick.twist = unit_twist(v_p, v_p, 0);
+  } else if (chk.status == WitnessStatus::kRefutes) {
+    stick.state = ModeState::kInconsistent;
+  } else {
+    stick.detail = chk.detail;
+  }
   sim.modes.push_back(stick);
 
+  // The four other modes, certified: their exact directions and edge wrenches.
   const FrictionEdges e = friction_edges(contact.normal, mu);
-  const auto G = [](const Vec2& p, const Vec2& d) { return unit(wrench(p, d)); };
-  const D3 vp = unit(v_p);
   const Vec2 t = contact.b - contact.a;
-  const Rational tl2 = squared_length(t);
-  // Scale the family directions like v_p (unit) so theta spreads evenly.
-  const D3 right = unit(Vec3{t.x, t.y, Rational(0)});
-  const D3 left{-right[0], -right[1], -right[2]};
-  const D3 about_a = unit(Vec3{contact.a.y, -contact.a.x, Rational(1)});
-  const D3 about_b_neg = unit(Vec3{-contact.b.y, contact.b.x, Rational(-1)});
-  (void)tl2;
+  const Rational zero(0), one(1);
   struct Family {
     ContactMode mode;
-    D3 dir, g1, g2;
+    Vec3 dir, g1, g2;
   };
   const Family families[] = {
-      {ContactMode::kSlidingRight, right, G(contact.a, e.left), G(contact.b, e.left)},
-      {ContactMode::kSlidingLeft, left, G(contact.a, e.right), G(contact.b, e.right)},
-      {ContactMode::kRotatingAboutA, about_a, G(contact.a, e.right), G(contact.a, e.left)},
-      {ContactMode::kRotatingAboutB, about_b_neg, G(contact.b, e.right), G(contact.b, e.left)},
+      {ContactMode::kSlidingRight, Vec3{t.x, t.y, zero}, wrench(contact.a, e.left), wrench(contact.b, e.left)},
+      {ContactMode::kSlidingLeft, Vec3{-t.x, -t.y, zero}, wrench(contact.a, e.right), wrench(contact.b, e.right)},
+      {ContactMode::kRotatingAboutA, Vec3{contact.a.y, -contact.a.x, one}, wrench(contact.a, e.right),
+       wrench(contact.a, e.left)},
+      {ContactMode::kRotatingAboutB, Vec3{-contact.b.y, contact.b.x, -one}, wrench(contact.b, e.right),
+       wrench(contact.b, e.left)},
   };
-  for (const Family& fam : families) {
-    ModeVerdict m{fam.mode};
-    if (const std::optional<D3> v = search_family(masses, vp, fam.dir, fam.g1, fam.g2)) {
-      m.consistent = true;
-      m.twist = *v;
-    }
-    sim.modes.push_back(m);
+  for (const Family& fam : families)
+    sim.modes.push_back(certify_mode_family(fam.mode, masses, v_p, fam.dir, fam.g1, fam.g2, options));
+
+  int consistent = 0, inconsistent = 0;
+  for (const ModeVerdict& m : sim.modes) {
+    consistent += m.state == ModeState::kConsistent;
+    inconsistent += m.state == ModeState::kInconsistent;
   }
-  int count = 0;
-  for (const ModeVerdict& m : sim.modes) count += m.consistent;
-  if (count == 1)
+  if (consistent == 1 && inconsistent + 1 == static_cast<int>(sim.modes.size()))
     for (const ModeVerdict& m : sim.modes)
       if (m.consistent) sim.occurs = m.mode;
   return sim;
