@@ -241,13 +241,16 @@ BOOST_AUTO_TEST_CASE(IntervalEnclosureContainsTheWrenchOnTheInterval) {
 BOOST_AUTO_TEST_CASE(CertifiedVerdictsAgreeWithADenseDoubleScan) {
   // Seeded random sliders, contacts, distributions and pusher twists (anywhere, not only
   // in Stable). An independent double-precision scan of each mode's family (2000 values
-  // of t): where it sees h change sign with alpha and beta clearly positive, the
-  // certified verdict must not be `inconsistent`; a certified consistent mode's twist
-  // must demand a wrench close to the wedge's plane with positive coordinates.
+  // of s, log-spread over [1e-6, 1e6], each sign change of h bisected): where it finds a
+  // root of h with alpha and beta clearly positive, the certified verdict must not be
+  // `inconsistent`; a certified consistent mode's twist must demand a wrench close to
+  // the wedge's plane with positive coordinates. (Without the bisection the scan has
+  // false positives: a root of h where f swings fast, near a mass passing close to the
+  // rotation center, can have beta < 0 although both samples around it have beta > 0.)
   std::mt19937 rng(11);
   std::uniform_int_distribution<int> num(-12, 12);
   int modes = 0, scan_hits = 0, certified_consistent = 0, certified_inconsistent = 0, undecided = 0;
-  for (int i = 0; i < 60; ++i) {
+  for (int i = 0; i < 150; ++i) {
     const test::RandomInstance in = test::random_instance(rng, 1);
     const SupportSample sample = sample_support(in.slider.support(), 60);
     const std::vector<PointMass> masses = random_distribution(rng, sample);
@@ -272,6 +275,8 @@ BOOST_AUTO_TEST_CASE(CertifiedVerdictsAgreeWithADenseDoubleScan) {
       certified_consistent += m.state == ModeState::kConsistent;
       certified_inconsistent += m.state == ModeState::kInconsistent;
       undecided += m.state == ModeState::kUndecided;
+      if (m.state == ModeState::kUndecided)
+        std::cout << "cross-check: instance " << i << " " << to_string(m.mode) << " undecided: " << m.detail << "\n";
       const Vec3 n = cross(g[k][0], g[k][1]);
       const Vec3 A = cross(g[k][1], n), B = cross(n, g[k][0]);
       const auto dd = [](const Vec3& v) { return Wrench{to_double(v.x), to_double(v.y), to_double(v.z)}; };
@@ -279,16 +284,25 @@ BOOST_AUTO_TEST_CASE(CertifiedVerdictsAgreeWithADenseDoubleScan) {
       const auto nd = dd(n), Ad = dd(A), Bd = dd(B);
       const double scale = std::sqrt(dot({nd[0], nd[1], nd[2]}, nd)) * (1 + std::sqrt(dot({Ad[0], Ad[1], Ad[2]}, Ad)));
       const auto values = [&](const Wrench& f) { return std::array<double, 3>{dot(f, nd), dot(f, Ad), dot(f, Bd)}; };
-      // The scan, on v = vp + s d with s = u / (1 - u) over a log-spread grid.
+      // The scan, on v = vp + s d over a log-spread grid of s: each sign change of h is
+      // bisected (in doubles) and the wedge coordinates checked at the root.
+      const auto at = [&](double s) { return values(pusher_wrench(masses, vp + Rational(s) * dirs[k])); };
       bool hit = false;
-      std::array<double, 3> prev{};
-      for (int j = 0; j <= 2000 && !hit; ++j) {
-        const double s = std::pow(10.0, -6 + 12.0 * j / 2000);
-        const Vec3 v = vp + Rational(s) * dirs[k];
-        const std::array<double, 3> cur = values(pusher_wrench(masses, v));
-        if (j > 0 && (prev[0] < 0) != (cur[0] < 0) && prev[1] > 1e-6 * scale && cur[1] > 1e-6 * scale &&
-            prev[2] > 1e-6 * scale && cur[2] > 1e-6 * scale)
-          hit = true;
+      double s0 = 1e-6;
+      std::array<double, 3> prev = at(s0);
+      for (int j = 1; j <= 2000 && !hit; ++j) {
+        const double s1 = std::pow(10.0, -6 + 12.0 * j / 2000);
+        const std::array<double, 3> cur = at(s1);
+        if ((prev[0] < 0) != (cur[0] < 0)) {
+          double lo = s0, hi = s1;
+          for (int it = 0; it < 60; ++it) {
+            const double mid = 0.5 * (lo + hi);
+            ((at(mid)[0] < 0) == (prev[0] < 0) ? lo : hi) = mid;
+          }
+          const std::array<double, 3> root = at(0.5 * (lo + hi));
+          hit = root[1] > 1e-6 * scale && root[2] > 1e-6 * scale;
+        }
+        s0 = s1;
         prev = cur;
       }
       scan_hits += hit;
