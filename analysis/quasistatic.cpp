@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "analysis/adversary.h"
+#include "analysis/root_sign.h"
 #include "geometry/composite_friction_cone.h"
 #include "geometry/velocity.h"
 
@@ -75,10 +76,12 @@ class FamilyFunctionals {
       m.u0y = to_ia(u0.y);
       m.dux = to_ia(u1.x - u0.x);
       m.duy = to_ia(u1.y - u0.y);
-      m.s0 = to_ia(squared_length(u0));
+      m.s0_exact = squared_length(u0);
+      m.s0 = to_ia(m.s0_exact);
       for (const Vec3& c : functionals) {
         const auto num = [&](const Vec2& u) { return pm.weight * (c.x * u.x + c.y * u.y + c.z * cross(pm.at, u)); };
         const Rational n0 = num(u0);
+        m.n0_exact.push_back(n0);
         m.n0.push_back(to_ia(n0));
         m.dn.push_back(to_ia(num(u1) - n0));
         const Vec2 w{c.x - c.z * pm.at.y, c.y + c.z * pm.at.x};
@@ -123,11 +126,43 @@ class FamilyFunctionals {
     return moving;
   }
 
+  // The exact sign of c_k . f(v_p) (at t = 0), by sign_of_root_sum; nullopt past its
+  // precision cap. Needs no rounding guard (MPFR).
+  std::optional<int> exact_sign_at_zero(std::size_t k) const {
+    std::vector<Rational> a, s;
+    for (const Mass& m : masses_) {
+      a.push_back(m.n0_exact[k]);
+      s.push_back(m.s0_exact);
+    }
+    return sign_of_root_sum(a, s);
+  }
+
+  // Encloses the derivative in t of c_k . f(v(t)) over [lo, hi], where every mass
+  // certainly moves (false otherwise): per mass d/dt (N / |u|) = (N' s - N (u . u')) /
+  // (s |u|) with s = |u|^2, N' = N_k1 - N_k0 and u' = u1 - u0 constant; zero for a mass
+  // of constant direction. Needs the rounding guard.
+  bool enclose_derivative(double lo, double hi, std::size_t k, IA* out) const {
+    const IA tl(lo), th(hi);
+    *out = IA(0);
+    for (const Mass& m : masses_) {
+      if (m.constant) continue;
+      const IA ux = hull(m.u0x + tl * m.dux, m.u0x + th * m.dux);
+      const IA uy = hull(m.u0y + tl * m.duy, m.u0y + th * m.duy);
+      const IA s = CGAL::square(ux) + CGAL::square(uy);
+      if (!(s.inf() > 0)) return false;
+      const IA n = hull(m.n0[k] + tl * m.dn[k], m.n0[k] + th * m.dn[k]);
+      *out += (m.dn[k] * s - n * (ux * m.dux + uy * m.duy)) / (s * CGAL::sqrt(s));
+    }
+    return std::isfinite(out->inf()) && std::isfinite(out->sup());
+  }
+
  private:
   struct Mass {
     bool constant = false;
     IA u0x, u0y, dux, duy, s0;
     std::vector<IA> n0, dn, b2;
+    Rational s0_exact;               // |u0|^2
+    std::vector<Rational> n0_exact;  // N_k0
   };
   std::size_t k_;
   std::vector<Mass> masses_;
@@ -177,6 +212,7 @@ ModeVerdict certify_mode_family(ContactMode mode, const std::vector<PointMass>& 
   }
   std::optional<double> certified;  // a t of a certifying interval
   bool budget = false, narrow = false, at_cor = false;  // why intervals stayed open
+  std::optional<double> open_at_zero;  // the end of an open interval [0, x], kept apart
   {
     CGAL::Protect_FPU_rounding<true> guard;
     IA e[3], pa[3], pb[3], pm[3];
@@ -223,12 +259,28 @@ ModeVerdict certify_mode_family(ContactMode mode, const std::vector<PointMass>& 
       }
       const double mid = 0.5 * I.lo + 0.5 * I.hi;
       if (I.hi - I.lo <= options.min_width || !(I.lo < mid && mid < I.hi)) {
-        narrow = true;
+        if (I.lo == 0 && moving)
+          open_at_zero = I.hi;
+        else
+          narrow = true;
         continue;
       }
       stack.push_back({mid, I.hi});
       stack.push_back({I.lo, mid});
     }
+  }
+  // The end t = 0 (sticking itself) where f(v_p) lies exactly on the wedge's plane: if
+  // h(0) = 0 exactly and h' is certainly nonzero on [0, x], h is strictly monotone there,
+  // so h != 0 on (0, x]: no consistent t in it.
+  if (!certified && !budget && open_at_zero) {
+    bool resolved = false;
+    if (fam.exact_sign_at_zero(0) == std::optional<int>(0)) {
+      CGAL::Protect_FPU_rounding<true> guard;
+      IA dh;
+      ++out.evaluations;
+      resolved = fam.enclose_derivative(0.0, *open_at_zero, 0, &dh) && !contains_zero(dh);
+    }
+    if (!resolved) narrow = true;
   }
   if (certified) {
     out.state = ModeState::kConsistent;

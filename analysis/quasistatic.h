@@ -38,15 +38,19 @@
 //    is f(v(t)) in the closed wedge. A proof. Where a mass may be at the rotation
 //    center (its force set-valued: any force in the disk of its weight), its terms are
 //    enclosed by the bound |c . (F, p x F)| <= w |(c_x - c_z p_y, c_y + c_z p_x)|, valid
-//    for every admissible force, so the proof covers those t and forces too.
+//    for every admissible force, so the proof covers those t and forces too. One more
+//    way to settle an interval [0, x] at the width limit (f(v_p) on the wedge's plane,
+//    e.g. pushing along a friction edge): h(0) = 0 exactly (analysis/root_sign.h) and
+//    the enclosure of h' on [0, x] excludes 0, so h != 0 on (0, x].
 //  - consistent: an interval [ta, tb] inside (0, 1) on which every mass certainly moves
 //    (f is continuous and single-valued), h(ta) and h(tb) have certain opposite signs
 //    and alpha, beta are certainly > 0 throughout: by the intermediate value theorem
 //    some t in it has f(v(t)) in the open wedge. A proof; the reported twist (a point of
 //    the bracket, narrowed by bisection on the sign of h, in doubles) is informational.
-//  - undecided: neither within the budget (a tangency of h, f on the wedge's boundary,
-//    a consistent t only where a mass is at the rotation center, a degenerate wedge
-//    g1 || g2 when mu = 0). Nothing is claimed.
+//  - undecided: neither within the budget (a tangency of h, f on the wedge's boundary
+//    at some t in (0, 1) or at t = 0 with h' vanishing there too, a consistent t only
+//    where a mass is at the rotation center, a degenerate wedge g1 || g2 when mu = 0).
+//    Nothing is claimed.
 // A mass whose velocity under d is exactly zero (at d's rotation center, e.g. a mass at
 // the pivot a) moves along a fixed direction for all t in [0, 1): its force is that
 // constant. Rotation-with-sliding modes (the pivot slipping while the other end lifts

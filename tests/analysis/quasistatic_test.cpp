@@ -156,6 +156,16 @@ BOOST_AUTO_TEST_CASE(SimulatorKnownAnswersOnTheSquare) {
   }
   BOOST_TEST(on_path > 0);
   BOOST_TEST((tight.modes[3].state == ModeState::kInconsistent));
+  // Pushing along the right friction edge (1/2, 1) itself: f(v_p) is the pure force
+  // along it through the COF, on the boundary of F (slack exactly 0) and exactly on the
+  // sliding-left wedge's plane (h(0) = 0, alpha, beta > 0). Sticking is consistent;
+  // sliding left is not, since for t > 0 the translations turn away from (1/2, 1): h
+  // has a certain nonzero derivative near t = 0 and the mode is certified inconsistent.
+  const Simulation edge = simulate_line_push(square, bottom, q(1, 2), {q(1, 2), q(1), q(0)});
+  BOOST_TEST((edge.modes[0].state == ModeState::kConsistent));
+  BOOST_TEST((edge.modes[2].state == ModeState::kInconsistent), edge.modes[2].detail);
+  BOOST_REQUIRE(edge.occurs);
+  BOOST_TEST((*edge.occurs == ContactMode::kSticking));
 }
 
 BOOST_AUTO_TEST_CASE(WrongWedgesAndDirectionsAreNotCertified) {
