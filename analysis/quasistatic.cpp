@@ -123,6 +123,13 @@ class FamilyFunctionals {
         out[k] += IA(std::max(q.inf(), -b), std::min(q.sup(), b));
       }
     }
+    // An overflow (inf or NaN ends, e.g. from huge coordinates) claims nothing: the
+    // enclosure becomes the whole line, which decides no sign.
+    for (std::size_t k = 0; k < k_; ++k)
+      if (!std::isfinite(out[k].inf()) || !std::isfinite(out[k].sup())) {
+        out[k] = IA::largest();
+        moving = false;
+      }
     return moving;
   }
 

@@ -127,7 +127,8 @@ struct Enclosure {
 /// bound uses: each point's velocity is affine in t and enclosed exactly by its end
 /// values, |u| by interval squares and sqrt. Where a mass may be at the rotation center
 /// its term is enclosed by its disk bound (the file comment), so the enclosure also
-/// holds for all its admissible forces and is always finite. A mass with zero velocity under d counts with its constant
+/// holds for all its admissible forces and is finite (the whole line only if the
+/// arithmetic overflows). A mass with zero velocity under d counts with its constant
 /// force of t in [0, 1). Unscaled: t is the parameter of exactly this v_p and d. Throws
 /// std::invalid_argument as certify_mode_family, or for a bad interval.
 std::array<Enclosure, 3> enclose_wrench(const std::vector<PointMass>& masses, const Vec3& v_p, const Vec3& d,
