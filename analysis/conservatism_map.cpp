@@ -61,14 +61,21 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
   // The directions, exact.
   map.ccw.resize(static_cast<std::size_t>(n) * n);
   map.cw.resize(map.ccw.size());
-  for (int i = 0; i < n; ++i) {
-    const Rational cy = map.ymin + map.side * Rational(2 * i + 1) / Rational(2 * n);
-    for (int j = 0; j < n; ++j) {
-      const Rational cx = map.xmin + map.side * Rational(2 * j + 1) / Rational(2 * n);
-      map.ccw[static_cast<std::size_t>(i) * n + j].v = rotation_about({cx, cy}, Rational(1));
-      map.cw[static_cast<std::size_t>(i) * n + j].v = rotation_about({cx, cy}, Rational(-1));
-    }
+  // Cell centers: the n column and n row coordinates once; rotation_about(c, +-1) is
+  // (+-c_y, -+c_x, +-1), written out so that no cell multiplies rationals.
+  std::vector<Rational> cxs, cys, neg_cxs, neg_cys;
+  for (int j = 0; j < n; ++j) {
+    cxs.push_back(map.xmin + map.side * Rational(2 * j + 1) / Rational(2 * n));
+    cys.push_back(map.ymin + map.side * Rational(2 * j + 1) / Rational(2 * n));
+    neg_cxs.push_back(-cxs.back());
+    neg_cys.push_back(-cys.back());
   }
+  const Rational one(1), minus_one(-1);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      map.ccw[static_cast<std::size_t>(i) * n + j].v = Vec3{cys[i], neg_cxs[j], one};
+      map.cw[static_cast<std::size_t>(i) * n + j].v = Vec3{neg_cys[i], cxs[j], minus_one};
+    }
   for (int k = 0; k < options.translations; ++k) {
     const double t = 2 * M_PI * k / options.translations;
     MapCell c;
