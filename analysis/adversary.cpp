@@ -399,6 +399,17 @@ DiscreteAdversary::DiscreteAdversary(SupportSample sample, SlackFacets facets)
   }
 }
 
+void DiscreteAdversary::restart() {
+  warm_.assign(facets_.unit.size(), lp_.initial_basis());
+  last_facet_ = 0;
+  if (!use_ws_) return;
+  for (std::size_t j = coarse_size_; j < ws_idx_.size(); ++j) in_ws_[ws_idx_[j]] = 0;
+  ws_idx_.resize(coarse_size_);
+  ws_x_.resize(coarse_size_);
+  ws_y_.resize(coarse_size_);
+  ws_warm_.assign(facets_.unit.size(), ws_initial_);
+}
+
 DiscreteAdversary::Result DiscreteAdversary::solve(double vx, double vy, double w) {
   if (use_ws_) return solve_working_set(vx, vy, w);
   const std::size_t n = sample_.size();

@@ -118,6 +118,10 @@ class DiscreteAdversary {
   /// Solves all facets' LPs for the direction (vx, vy, w) (doubles; the direction is
   /// a starting point for the exact check, never a decision).
   Result solve(double vx, double vy, double w);
+  /// Forgets the warm starts and the working set's added points: the next solve() runs
+  /// as on a freshly constructed adversary, so results depend only on the directions
+  /// solved since the last restart.
+  void restart();
   const SupportSample& sample() const { return sample_; }
   const SlackFacets& facets() const { return facets_; }
   /// The three-point distribution of an LP vertex with exact sample points (weights

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -26,6 +27,20 @@ Rational dyadic(double v, int bits) { return Rational(std::ldexp(std::nearbyint(
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Waits for the workers, reporting `done` (advanced by them) to options.progress about
+// five times a second, then once more when they have finished.
+void join_reporting(std::vector<std::thread>& workers, const std::atomic<std::size_t>& done, std::size_t total,
+                    const char* phase, const MapOptions& options) {
+  if (options.progress) {
+    while (done.load(std::memory_order_relaxed) < total) {
+      options.progress(phase, done.load(std::memory_order_relaxed), total);
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+  }
+  for (std::thread& w : workers) w.join();
+  if (options.progress) options.progress(phase, total, total);
+}
 
 }  // namespace
 
@@ -115,18 +130,28 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
   }
   std::vector<DiscreteAdversary::Result> results(all.size());
   std::vector<std::thread> workers;
-  const std::size_t chunk = (all.size() + threads - 1) / threads;
+  std::atomic<std::size_t> lp_done{0};
+  // Fixed runs of consecutive directions, taken by whichever worker is free (balanced
+  // load), each from a restarted adversary: a cell's LP result depends only on its run,
+  // never on the number of threads or on which worker took the run.
+  constexpr std::size_t kRun = 512;
+  const std::size_t runs = (all.size() + kRun - 1) / kRun;
+  std::atomic<std::size_t> next_run{0};
   for (int t = 0; t < threads; ++t) {
     workers.emplace_back([&, t] {
       DiscreteAdversary& adversary = copies[static_cast<std::size_t>(t)];
-      const std::size_t lo = t * chunk, hi = std::min(all.size(), lo + chunk);
-      for (std::size_t k = lo; k < hi; ++k) {
-        results[k] = adversary.solve(dv[k][0], dv[k][1], dv[k][2]);
-        all[k]->slack = results[k].slack;
+      for (std::size_t r = next_run++; r < runs; r = next_run++) {
+        adversary.restart();
+        const std::size_t lo = r * kRun, hi = std::min(all.size(), lo + kRun);
+        for (std::size_t k = lo; k < hi; ++k) {
+          results[k] = adversary.solve(dv[k][0], dv[k][1], dv[k][2]);
+          all[k]->slack = results[k].slack;
+        }
+        lp_done.fetch_add(hi - lo, std::memory_order_relaxed);
       }
     });
   }
-  for (std::thread& w : workers) w.join();
+  join_reporting(workers, lp_done, all.size(), "lp", options);
   map.seconds_lp = seconds_since(t0);
 
   // The exact classification, on the same worker threads: each decides its own cells
@@ -155,11 +180,14 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
   };
   std::vector<std::vector<std::pair<std::size_t, StableRefutation>>> found(static_cast<std::size_t>(threads));
   std::vector<std::string> errors(static_cast<std::size_t>(threads));
+  std::atomic<std::size_t> exact_done{0};
   workers.clear();
   for (int t = 0; t < threads; ++t) {
     workers.emplace_back([&, t] {
+      std::size_t mine = 0;
       try {
         for (std::size_t k = static_cast<std::size_t>(t); k < all.size(); k += static_cast<std::size_t>(threads)) {
+          if (++mine % 256 == 0) exact_done.fetch_add(256, std::memory_order_relaxed);
           MapCell* c = all[k];
           c->in_stable = in_stable(c->v);
           if (c->slack <= kClearlyPositive) {
@@ -173,9 +201,15 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
       } catch (const std::exception& e) {
         errors[static_cast<std::size_t>(t)] = e.what();
       }
+      // This worker's share, counted whole even when it stopped early on an error.
+      const std::size_t share = all.size() > static_cast<std::size_t>(t)
+                                    ? (all.size() - static_cast<std::size_t>(t) + static_cast<std::size_t>(threads) - 1) /
+                                          static_cast<std::size_t>(threads)
+                                    : 0;
+      exact_done.fetch_add(share - mine / 256 * 256, std::memory_order_relaxed);
     });
   }
-  for (std::thread& w : workers) w.join();
+  join_reporting(workers, exact_done, all.size(), "exact", options);
   for (const std::string& e : errors)
     if (!e.empty()) throw std::runtime_error("conservatism_map: exact classification failed: " + e);
   std::vector<std::pair<std::size_t, StableRefutation>> merged;

@@ -10,6 +10,7 @@
 // refuted" cell is only the outcome of a search over the sample (docs/adversary.md).
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "analysis/adversary.h"
@@ -28,6 +29,10 @@ struct MapOptions {
   /// side = 0: a default square around the slider, the COF and Stable's extremal rotation
   /// centers within six slider radii, twice their extent.
   Rational xmin{0}, ymin{0}, side{0};
+  /// Called on the calling thread (never on a worker), about five times a second and
+  /// once at the end of each phase, with the phase ("lp", then "exact"), the directions
+  /// done and their total. Empty: no reports.
+  std::function<void(const char* phase, std::size_t done, std::size_t total)> progress;
 };
 
 /// One classified direction.

@@ -2,6 +2,9 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <string>
+
+#include <unistd.h>
 
 #include "analysis/conservatism_map.h"
 #include "analysis/stable_analysis.h"
@@ -137,6 +140,15 @@ int run_map(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     err << "pushcert map: error: contact '" << o->contact << "' has no composite friction cone to map against\n";
     return kExitBadInput;
   }
+  if (isatty(STDERR_FILENO) != 0)  // progress on a terminal only, one line redrawn
+    o->map.progress = [&err](const char* phase, std::size_t done, std::size_t total) {
+      const int width = 30;
+      const int filled = total ? static_cast<int>(width * done / total) : width;
+      err << "\r" << (std::string(phase) == "lp" ? "double LPs          " : "exact classification") << " ["
+          << std::string(static_cast<std::size_t>(filled), '#') << std::string(static_cast<std::size_t>(width - filled), '.')
+          << "] " << done << "/" << total << std::flush;
+      if (done == total) err << "\n";
+    };
   const ConservatismMap map = conservatism_map(c.slider, region, o->map);
 
   nlohmann::ordered_json doc;

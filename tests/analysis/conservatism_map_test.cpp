@@ -12,6 +12,9 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <string>
+#include <thread>
+#include <tuple>
 
 #include "analysis/adversary.h"
 #include "analysis/conservatism_map.h"
@@ -77,19 +80,23 @@ BOOST_AUTO_TEST_CASE(TalliesAddUpAndTranslationsAreAsDerivedByHand) {
     for (const MapCell& c : *half) BOOST_TEST(c.in_stable == region.cone.contains(c.v));
 }
 
-BOOST_AUTO_TEST_CASE(OneThreadAndTwoGiveTheSameMap) {
+BOOST_AUTO_TEST_CASE(OneThreadAndThreeGiveTheSameMap) {
   const OffsetRectangle r;
   const StableRegion region = stable(r.slider, r.contact, q(1));
-  const ConservatismMap one = conservatism_map(r.slider, region, small(1, 4000));
-  const ConservatismMap two = conservatism_map(r.slider, region, small(2, 4000));
-  BOOST_TEST(one.refuted == two.refuted);
-  BOOST_TEST(one.stable == two.stable);
+  // 40 x 40 centers: 3204 directions, several runs of the LPs.
+  MapOptions o1 = small(1, 4000), o3 = small(3, 4000);
+  o1.grid = o3.grid = 40;
+  const ConservatismMap one = conservatism_map(r.slider, region, o1);
+  const ConservatismMap three = conservatism_map(r.slider, region, o3);
+  BOOST_TEST(one.refuted == three.refuted);
+  BOOST_TEST(one.stable == three.stable);
   for (std::size_t k = 0; k < one.ccw.size(); ++k) {
-    BOOST_TEST(one.ccw[k].refuted == two.ccw[k].refuted);
-    BOOST_TEST(one.cw[k].refuted == two.cw[k].refuted);
-    // The threads start their warm starts at different cells: the optimum is the same.
-    BOOST_TEST(std::abs(one.ccw[k].slack - two.ccw[k].slack) < 1e-9);
-    BOOST_TEST(std::abs(one.cw[k].slack - two.cw[k].slack) < 1e-9);
+    BOOST_TEST(one.ccw[k].refuted == three.ccw[k].refuted);
+    BOOST_TEST(one.cw[k].refuted == three.cw[k].refuted);
+    // The LPs run in fixed runs of directions, each from a restarted adversary: the
+    // same numbers, to the bit, whatever the number of threads.
+    BOOST_TEST(one.ccw[k].slack == three.ccw[k].slack);
+    BOOST_TEST(one.cw[k].slack == three.cw[k].slack);
   }
   BOOST_TEST(one.stable_refuted.empty());
 }
@@ -151,6 +158,45 @@ BOOST_AUTO_TEST_CASE(ARegionTooLargeHasRefutedDirectionsWithExactWitnesses) {
   std::cout << "region for mu = 2 against F of mu = 1: " << map.stable_refuted.size() << " of its " << map.stable
             << " directions refuted with exact witnesses (true Stable: " << honest.stable << " directions, "
             << honest.stable_refuted.size() << " refuted)\n";
+}
+
+BOOST_AUTO_TEST_CASE(ProgressIsReportedOnTheCallingThreadAndEndsAtTheTotal) {
+  const OffsetRectangle r;
+  const StableRegion region = stable(r.slider, r.contact, q(1));
+  MapOptions o = small(2, 4000);
+  o.grid = 40;
+  const std::thread::id caller = std::this_thread::get_id();
+  std::vector<std::tuple<std::string, std::size_t, std::size_t>> calls;
+  bool other_thread = false;
+  o.progress = [&](const char* phase, std::size_t done, std::size_t total) {
+    other_thread |= std::this_thread::get_id() != caller;
+    calls.emplace_back(phase, done, total);
+  };
+  const ConservatismMap map = conservatism_map(r.slider, region, o);
+  BOOST_TEST(!other_thread);
+  BOOST_REQUIRE(calls.size() >= 2u);
+  // "lp" reports, then "exact" reports; each phase's counts never decrease and its last
+  // report is total / total.
+  std::string phase = "lp";
+  std::size_t last = 0;
+  bool lp_ended = false, exact_ended = false;
+  for (const auto& [p, done, total] : calls) {
+    BOOST_TEST(total == map.directions);
+    BOOST_TEST(done <= total);
+    if (p != phase) {
+      BOOST_TEST(phase == "lp");
+      BOOST_TEST(p == "exact");
+      BOOST_TEST(lp_ended);
+      phase = p;
+      last = 0;
+    }
+    BOOST_TEST(done >= last);
+    last = done;
+    if (done == total) (p == "lp" ? lp_ended : exact_ended) = true;
+  }
+  BOOST_TEST(lp_ended);
+  BOOST_TEST(exact_ended);
+  BOOST_TEST(std::get<0>(calls.back()) == "exact");
 }
 
 BOOST_AUTO_TEST_CASE(BadOptionsThrow) {
