@@ -8,8 +8,9 @@ namespace pushcert::kernels {
 // Each kernel is built for x86-64-v3 (AVX2, FMA) and for the baseline; the loader picks
 // one by the CPU's features. (Not "arch=haswell": that clone is chosen by CPU model, so
 // an AMD EPYC, which has every Haswell feature, ran the baseline clone.)
-// Other architectures get one build for their baseline.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+// Other architectures get one build for their baseline, and so does a ThreadSanitizer
+// build (its instrumented ifunc resolvers would run before the sanitizer's runtime).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_THREAD__)
 #define PUSHCERT_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
 
 const char* variant() {
