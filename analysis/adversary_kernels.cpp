@@ -24,19 +24,34 @@ const char* variant() {
 const char* variant() { return "baseline (no clones on this architecture or compiler)"; }
 #endif
 
+namespace {
+
+// The unit-mass wrench (u/|u|, p x u/|u|) of the point p = (x, y) under the twist
+// (vx, vy, w), u = (vx - w y, vy + w x). At the rotation center (u = 0): 0 * 1e150 = 0,
+// the zero force. Inlined into every kernel (and each clone) so the loops vectorise.
+[[gnu::always_inline]] inline void unit_wrench(double x, double y, double vx, double vy, double w, double& gx,
+                                               double& gy, double& gm) {
+  const double ux = vx - w * y, uy = vy + w * x;
+  const double l2 = ux * ux + uy * uy;
+  const double inv = 1 / std::sqrt(l2 > 1e-300 ? l2 : 1e-300);
+  gx = ux * inv;
+  gy = uy * inv;
+  gm = x * gy - y * gx;
+}
+
+// A facet's reduced cost n . g - l0 - l1 x - l2 y at the point (x, y) with wrench g.
+[[gnu::always_inline]] inline double reduced_cost(const double n[3], const double l[3], double gx, double gy,
+                                                  double gm, double x, double y) {
+  return n[0] * gx + n[1] * gy + n[2] * gm - l[0] - l[1] * x - l[2] * y;
+}
+
+}  // namespace
+
 PUSHCERT_CLONES
 void unit_wrenches(const double* x, const double* y, std::size_t n, double vx, double vy, double w, double* gx,
                    double* gy, double* gm) {
 #pragma omp simd
-  for (std::size_t j = 0; j < n; ++j) {
-    const double ux = vx - w * y[j], uy = vy + w * x[j];
-    const double l2 = ux * ux + uy * uy;
-    // u = 0 (the rotation center): 0 * 1e150 = 0, the zero force.
-    const double inv = 1 / std::sqrt(l2 > 1e-300 ? l2 : 1e-300);
-    gx[j] = ux * inv;
-    gy[j] = uy * inv;
-    gm[j] = x[j] * gy[j] - y[j] * gx[j];
-  }
+  for (std::size_t j = 0; j < n; ++j) unit_wrench(x[j], y[j], vx, vy, w, gx[j], gy[j], gm[j]);
 }
 
 PUSHCERT_CLONES
@@ -55,38 +70,36 @@ double price_costs(const double* c, const double* x, const double* y, std::size_
 PUSHCERT_CLONES
 double price_wrenches(const double* gx, const double* gy, const double* gm, double n0, double n1, double n2,
                       const double* x, const double* y, std::size_t n, double l0, double l1, double l2, double* r) {
+  const double nrm[3] = {n0, n1, n2}, dual[3] = {l0, l1, l2};
   double mn = std::numeric_limits<double>::infinity();
 #pragma omp simd reduction(min : mn)
   for (std::size_t j = 0; j < n; ++j) {
-    const double rc = n0 * gx[j] + n1 * gy[j] + n2 * gm[j] - l0 - l1 * x[j] - l2 * y[j];
+    const double rc = reduced_cost(nrm, dual, gx[j], gy[j], gm[j], x[j], y[j]);
     r[j] = rc;
     mn = rc < mn ? rc : mn;
   }
   return mn;
 }
 
-}  // namespace pushcert::kernels
-
-namespace pushcert::kernels {
-
 PUSHCERT_CLONES
 void price_four_facets(const double* x, const double* y, std::size_t n, double vx, double vy, double w,
-                       const double nrm[4][3], const double dual[4][3], double mn[4]) {
-  const double a0 = nrm[0][0], b0 = nrm[0][1], c0 = nrm[0][2], p0 = dual[0][0], q0 = dual[0][1], s0 = dual[0][2];
-  const double a1 = nrm[1][0], b1 = nrm[1][1], c1 = nrm[1][2], p1 = dual[1][0], q1 = dual[1][1], s1 = dual[1][2];
-  const double a2 = nrm[2][0], b2 = nrm[2][1], c2 = nrm[2][2], p2 = dual[2][0], q2 = dual[2][1], s2 = dual[2][2];
-  const double a3 = nrm[3][0], b3 = nrm[3][1], c3 = nrm[3][2], p3 = dual[3][0], q3 = dual[3][1], s3 = dual[3][2];
+                       const double nrm_in[4][3], const double dual_in[4][3], double mn[4]) {
+  // Local copies: loop invariants the compiler keeps in registers.
+  double nrm[4][3], dual[4][3];
+  for (int q = 0; q < 4; ++q)
+    for (int t = 0; t < 3; ++t) {
+      nrm[q][t] = nrm_in[q][t];
+      dual[q][t] = dual_in[q][t];
+    }
   double m0 = std::numeric_limits<double>::infinity(), m1 = m0, m2 = m0, m3 = m0;
 #pragma omp simd reduction(min : m0, m1, m2, m3)
   for (std::size_t j = 0; j < n; ++j) {
-    const double ux = vx - w * y[j], uy = vy + w * x[j];
-    const double l2 = ux * ux + uy * uy;
-    const double inv = 1 / std::sqrt(l2 > 1e-300 ? l2 : 1e-300);
-    const double gx = ux * inv, gy = uy * inv, gm = x[j] * gy - y[j] * gx;
-    const double r0 = a0 * gx + b0 * gy + c0 * gm - p0 - q0 * x[j] - s0 * y[j];
-    const double r1 = a1 * gx + b1 * gy + c1 * gm - p1 - q1 * x[j] - s1 * y[j];
-    const double r2 = a2 * gx + b2 * gy + c2 * gm - p2 - q2 * x[j] - s2 * y[j];
-    const double r3 = a3 * gx + b3 * gy + c3 * gm - p3 - q3 * x[j] - s3 * y[j];
+    double gx, gy, gm;
+    unit_wrench(x[j], y[j], vx, vy, w, gx, gy, gm);
+    const double r0 = reduced_cost(nrm[0], dual[0], gx, gy, gm, x[j], y[j]);
+    const double r1 = reduced_cost(nrm[1], dual[1], gx, gy, gm, x[j], y[j]);
+    const double r2 = reduced_cost(nrm[2], dual[2], gx, gy, gm, x[j], y[j]);
+    const double r3 = reduced_cost(nrm[3], dual[3], gx, gy, gm, x[j], y[j]);
     m0 = r0 < m0 ? r0 : m0;
     m1 = r1 < m1 ? r1 : m1;
     m2 = r2 < m2 ? r2 : m2;
@@ -98,48 +111,32 @@ void price_four_facets(const double* x, const double* y, std::size_t n, double v
   mn[3] = m3;
 }
 
-}  // namespace pushcert::kernels
-
-namespace pushcert::kernels {
-
 PUSHCERT_CLONES
 void reduced_costs(const double* x, const double* y, std::size_t n, double vx, double vy, double w,
-                   const double nrm[3], const double dual[3], double* r) {
-  const double a = nrm[0], b = nrm[1], c = nrm[2], p = dual[0], q = dual[1], s = dual[2];
+                   const double nrm_in[3], const double dual_in[3], double* r) {
+  const double nrm[3] = {nrm_in[0], nrm_in[1], nrm_in[2]}, dual[3] = {dual_in[0], dual_in[1], dual_in[2]};
 #pragma omp simd
   for (std::size_t j = 0; j < n; ++j) {
-    const double ux = vx - w * y[j], uy = vy + w * x[j];
-    const double l2 = ux * ux + uy * uy;
-    const double inv = 1 / std::sqrt(l2 > 1e-300 ? l2 : 1e-300);
-    const double gx = ux * inv, gy = uy * inv, gm = x[j] * gy - y[j] * gx;
-    r[j] = a * gx + b * gy + c * gm - p - q * x[j] - s * y[j];
+    double gx, gy, gm;
+    unit_wrench(x[j], y[j], vx, vy, w, gx, gy, gm);
+    r[j] = reduced_cost(nrm, dual, gx, gy, gm, x[j], y[j]);
   }
 }
 
-}  // namespace pushcert::kernels
-
-namespace pushcert::kernels {
-
 PUSHCERT_CLONES
 double price_one_facet(const double* x, const double* y, std::size_t n, double vx, double vy, double w,
-                       const double nrm[3], const double dual[3]) {
-  const double a = nrm[0], b = nrm[1], c = nrm[2], p = dual[0], q = dual[1], s = dual[2];
+                       const double nrm_in[3], const double dual_in[3]) {
+  const double nrm[3] = {nrm_in[0], nrm_in[1], nrm_in[2]}, dual[3] = {dual_in[0], dual_in[1], dual_in[2]};
   double mn = std::numeric_limits<double>::infinity();
 #pragma omp simd reduction(min : mn)
   for (std::size_t j = 0; j < n; ++j) {
-    const double ux = vx - w * y[j], uy = vy + w * x[j];
-    const double l2 = ux * ux + uy * uy;
-    const double inv = 1 / std::sqrt(l2 > 1e-300 ? l2 : 1e-300);
-    const double gx = ux * inv, gy = uy * inv, gm = x[j] * gy - y[j] * gx;
-    const double r = a * gx + b * gy + c * gm - p - q * x[j] - s * y[j];
+    double gx, gy, gm;
+    unit_wrench(x[j], y[j], vx, vy, w, gx, gy, gm);
+    const double r = reduced_cost(nrm, dual, gx, gy, gm, x[j], y[j]);
     mn = r < mn ? r : mn;
   }
   return mn;
 }
-
-}  // namespace pushcert::kernels
-
-namespace pushcert::kernels {
 
 PUSHCERT_CLONES
 void box_bounds_four(const double* px, const double* py, const double* hx, const double* hy, const double* hr,
@@ -228,10 +225,6 @@ void box_bounds_four(const double* px, const double* py, const double* hx, const
     o3[b] = bound[3];
   }
 }
-
-}  // namespace pushcert::kernels
-
-namespace pushcert::kernels {
 
 PUSHCERT_CLONES
 std::size_t collect_below(const double* r, std::size_t n, double keep, double mn, std::size_t* out,

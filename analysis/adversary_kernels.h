@@ -26,34 +26,18 @@ double price_costs(const double* c, const double* x, const double* y, std::size_
 double price_wrenches(const double* gx, const double* gy, const double* gm, double n0, double n1, double n2,
                       const double* x, const double* y, std::size_t n, double l0, double l1, double l2, double* r);
 
-}  // namespace pushcert::kernels
-
-namespace pushcert::kernels {
-
 /// One pricing pass for four facets at once over all points, the wrenches computed on
 /// the fly: mn[k] = min_j (nrm[k] . g_j - dual[k][0] - dual[k][1] x_j - dual[k][2] y_j).
 void price_four_facets(const double* x, const double* y, std::size_t n, double vx, double vy, double w,
                        const double nrm[4][3], const double dual[4][3], double mn[4]);
 
-}  // namespace pushcert::kernels
-
-namespace pushcert::kernels {
-
 /// The reduced costs of one facet over all points, wrenches on the fly, into r.
 void reduced_costs(const double* x, const double* y, std::size_t n, double vx, double vy, double w,
                    const double nrm[3], const double dual[3], double* r);
 
-}  // namespace pushcert::kernels
-
-namespace pushcert::kernels {
-
 /// min_j of the reduced costs of one facet over all points, wrenches on the fly.
 double price_one_facet(const double* x, const double* y, std::size_t n, double vx, double vy, double w,
                        const double nrm[3], const double dual[3]);
-
-}  // namespace pushcert::kernels
-
-namespace pushcert::kernels {
 
 /// Lower bounds of four facets' reduced costs over nb axis-parallel boxes (centers px,
 /// py, half-widths hx, hy, hr = |(hx, hy)|) under the twist (vx, vy, w):
@@ -64,10 +48,6 @@ namespace pushcert::kernels {
 void box_bounds_four(const double* px, const double* py, const double* hx, const double* hy, const double* hr,
                      std::size_t nb, double vx, double vy, double w, const double nrm[4][3], const double dual[4][3],
                      double* out);
-
-}  // namespace pushcert::kernels
-
-namespace pushcert::kernels {
 
 /// The simplex's candidate scan over reduced costs r[0..n): the indices j with
 /// r[j] < keep, in order, at most max_out of them into out (returns how many), and in
