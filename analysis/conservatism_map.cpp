@@ -4,7 +4,9 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -28,19 +30,42 @@ Rational dyadic(double v, int bits) { return Rational(std::ldexp(std::nearbyint(
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// Waits for the workers, reporting `done` (advanced by them) to options.progress about
-// five times a second, then once more when they have finished.
-void join_reporting(std::vector<std::thread>& workers, const std::atomic<std::size_t>& done, std::size_t total,
-                    const char* phase, const MapOptions& options) {
-  if (options.progress) {
-    while (done.load(std::memory_order_relaxed) < total) {
-      options.progress(phase, done.load(std::memory_order_relaxed), total);
-      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+// One phase's workers and their progress: each worker adds the directions it finished
+// and says when it has ended (whatever happened); the calling thread waits for all of
+// them, reporting to options.progress about five times a second, and once at the end.
+class Phase {
+ public:
+  Phase(const char* name, std::size_t total, int workers) : name_(name), total_(total), running_(workers) {}
+  void add(std::size_t n) { done_.fetch_add(n, std::memory_order_relaxed); }
+  void ended() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      --running_;
     }
+    ended_.notify_all();
   }
-  for (std::thread& w : workers) w.join();
-  if (options.progress) options.progress(phase, total, total);
-}
+  void wait(std::vector<std::thread>& workers, const MapOptions& options) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!ended_.wait_for(lock, std::chrono::milliseconds(200), [&] { return running_ == 0; }))
+      if (options.progress) {
+        lock.unlock();
+        options.progress(name_, std::min(done_.load(std::memory_order_relaxed), total_), total_);
+        lock.lock();
+      }
+    lock.unlock();
+    for (std::thread& w : workers) w.join();
+    workers.clear();
+    if (options.progress) options.progress(name_, total_, total_);
+  }
+
+ private:
+  const char* name_;
+  std::size_t total_;
+  std::atomic<std::size_t> done_{0};
+  std::mutex mutex_;
+  std::condition_variable ended_;
+  int running_;
+};
 
 }  // namespace
 
@@ -118,10 +143,6 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
   std::vector<DiscreteAdversary> copies;
   copies.reserve(static_cast<std::size_t>(threads));
   for (int t = 0; t < threads; ++t) {
-    if (t == 0) {
-      copies.push_back(prototype);
-      continue;
-    }
     SupportSample own = prototype.sample();
     for (Vec2& p : own.points) p = Vec2{unshared(p.x), unshared(p.y)};
     SlackFacets own_facets = prototype.facets();
@@ -130,7 +151,7 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
   }
   std::vector<DiscreteAdversary::Result> results(all.size());
   std::vector<std::thread> workers;
-  std::atomic<std::size_t> lp_done{0};
+  Phase lp("lp", all.size(), threads);
   // Fixed runs of consecutive directions, taken by whichever worker is free (balanced
   // load), each from a restarted adversary: a cell's LP result depends only on its run,
   // never on the number of threads or on which worker took the run.
@@ -147,11 +168,12 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
           results[k] = adversary.solve(dv[k][0], dv[k][1], dv[k][2]);
           all[k]->slack = results[k].slack;
         }
-        lp_done.fetch_add(hi - lo, std::memory_order_relaxed);
+        lp.add(hi - lo);
       }
+      lp.ended();
     });
   }
-  join_reporting(workers, lp_done, all.size(), "lp", options);
+  lp.wait(workers, options);
   map.seconds_lp = seconds_since(t0);
 
   // The exact classification, on the same worker threads: each decides its own cells
@@ -180,14 +202,13 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
   };
   std::vector<std::vector<std::pair<std::size_t, StableRefutation>>> found(static_cast<std::size_t>(threads));
   std::vector<std::string> errors(static_cast<std::size_t>(threads));
-  std::atomic<std::size_t> exact_done{0};
-  workers.clear();
+  Phase exact("exact", all.size(), threads);
   for (int t = 0; t < threads; ++t) {
     workers.emplace_back([&, t] {
       std::size_t mine = 0;
       try {
         for (std::size_t k = static_cast<std::size_t>(t); k < all.size(); k += static_cast<std::size_t>(threads)) {
-          if (++mine % 256 == 0) exact_done.fetch_add(256, std::memory_order_relaxed);
+          if (++mine % 256 == 0) exact.add(256);
           MapCell* c = all[k];
           c->in_stable = in_stable(c->v);
           if (c->slack <= kClearlyPositive) {
@@ -201,15 +222,11 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
       } catch (const std::exception& e) {
         errors[static_cast<std::size_t>(t)] = e.what();
       }
-      // This worker's share, counted whole even when it stopped early on an error.
-      const std::size_t share = all.size() > static_cast<std::size_t>(t)
-                                    ? (all.size() - static_cast<std::size_t>(t) + static_cast<std::size_t>(threads) - 1) /
-                                          static_cast<std::size_t>(threads)
-                                    : 0;
-      exact_done.fetch_add(share - mine / 256 * 256, std::memory_order_relaxed);
+      exact.add(mine % 256);
+      exact.ended();
     });
   }
-  join_reporting(workers, exact_done, all.size(), "exact", options);
+  exact.wait(workers, options);
   for (const std::string& e : errors)
     if (!e.empty()) throw std::runtime_error("conservatism_map: exact classification failed: " + e);
   std::vector<std::pair<std::size_t, StableRefutation>> merged;
