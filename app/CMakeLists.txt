@@ -1,6 +1,6 @@
 # The pushcert command line: parses flags, calls the library, writes files, sets exit codes.
 add_executable(pushcert main.cpp stable_command.cpp certify_command.cpp steer_command.cpp
-  batch_command.cpp design_command.cpp checker_process.cpp)
+  batch_command.cpp design_command.cpp checker_process.cpp progress_bar.cpp)
 target_sources(pushcert PRIVATE plan_command.cpp)
 target_link_libraries(pushcert PRIVATE pushcert_reports)
 # The built command line is build/pushcert (docs/cli.md, README).

@@ -52,6 +52,24 @@ std::optional<long> ArgCursor::count(long lo, long hi) {
   return n;
 }
 
+bool ArgCursor::case_file(std::string& file) {
+  if (arg().size() > 1 && arg()[0] == '-') {
+    err_ << "pushcert " << command_ << ": unknown option '" << arg() << "'\n";
+    return false;
+  }
+  if (!file.empty()) {
+    err_ << "pushcert " << command_ << ": one case file only (got '" << file << "' and '" << arg() << "')\n";
+    return false;
+  }
+  file = arg();
+  return true;
+}
+
+bool ArgCursor::required(bool given, const std::string& what) {
+  if (!given) err_ << "pushcert " << command_ << ": " << what << " is required\n";
+  return given;
+}
+
 std::optional<std::vector<Rational>> parse_rational_list(const std::string& text, std::size_t count,
                                                          std::string* why) {
   std::vector<Rational> out;

@@ -45,6 +45,13 @@ class ArgCursor {
   std::optional<std::string> value();
   /// The flag's value as an integer in [lo, hi].
   std::optional<long> count(long lo, long hi);
+  /// The current argument, which is not one of the command's flags, as its one case
+  /// file. False after a message: an unknown option (it starts with '-') or a second
+  /// case file.
+  bool case_file(std::string& file);
+  /// After the arguments: false after "pushcert <command>: <what> is required" when
+  /// `given` is false.
+  bool required(bool given, const std::string& what);
 
  private:
   const std::vector<std::string>& args_;

@@ -62,28 +62,13 @@ std::optional<Options> parse(const std::vector<std::string>& args, std::ostream&
       const auto n = a.count(0, 4294967295L);
       if (!n) return std::nullopt;
       o.audit.seed = static_cast<unsigned>(*n);
-    } else if (a.arg().size() > 1 && a.arg()[0] == '-') {
-      err << "pushcert audit: unknown option '" << a.arg() << "'\n";
-      return std::nullopt;
-    } else if (o.case_file.empty()) {
-      o.case_file = a.arg();
-    } else {
-      err << "pushcert audit: one case file only\n";
+    } else if (!a.case_file(o.case_file)) {
       return std::nullopt;
     }
   }
-  if (o.case_file.empty()) {
-    err << "pushcert audit: no case file given\n";
-    return std::nullopt;
-  }
-  if (!contact) {
-    err << "pushcert audit: --contact ID is required\n";
-    return std::nullopt;
-  }
-  if (!claim) {
-    err << "pushcert audit: --claim CLAIM.json is required\n";
-    return std::nullopt;
-  }
+  if (!a.required(!o.case_file.empty(), "a case file")) return std::nullopt;
+  if (!a.required(contact.has_value(), "--contact ID")) return std::nullopt;
+  if (!a.required(claim.has_value(), "--claim CLAIM.json")) return std::nullopt;
   o.contact = *contact;
   o.claim = *claim;
   return o;

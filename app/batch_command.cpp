@@ -13,6 +13,7 @@
 #include "analysis/stable_analysis.h"
 #include "app/checker_process.h"
 #include "app/commands.h"
+#include "app/progress_bar.h"
 #include "reports/case_reader.h"
 #include "reports/certificate_json.h"
 #include "reports/json_document.h"
@@ -161,12 +162,7 @@ void progress(std::ostream& err, bool tty, std::size_t done, std::size_t total, 
     if (done < total) err << "[" << done + 1 << "/" << total << "] " << part << "\n";
     return;
   }
-  const int width = 30;
-  const int filled = total ? static_cast<int>(width * done / total) : width;
-  err << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
-      << std::string(static_cast<std::size_t>(width - filled), '.') << "] " << done << "/" << total << " "
-      << part.substr(0, 30) << std::string(part.size() < 30 ? 30 - part.size() : 0, ' ') << std::flush;
-  if (done == total) err << "\n";
+  draw_progress_bar(err, "", done, total, part.substr(0, 30) + std::string(part.size() < 30 ? 30 - part.size() : 0, ' '));
 }
 
 }  // namespace

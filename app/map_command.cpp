@@ -10,6 +10,7 @@
 #include "analysis/stable_analysis.h"
 #include "app/adversary_cli.h"
 #include "app/commands.h"
+#include "app/progress_bar.h"
 #include "reports/case_reader.h"
 #include "reports/map_svg.h"
 #include "reports/output_files.h"
@@ -80,28 +81,13 @@ std::optional<Options> parse(const std::vector<std::string>& args, std::ostream&
       o.map.xmin = (*w)[0];
       o.map.ymin = (*w)[1];
       o.map.side = (*w)[2];
-    } else if (a.arg().size() > 1 && a.arg()[0] == '-') {
-      err << "pushcert map: unknown option '" << a.arg() << "'\n";
-      return std::nullopt;
-    } else if (o.case_file.empty()) {
-      o.case_file = a.arg();
-    } else {
-      err << "pushcert map: one case file only\n";
+    } else if (!a.case_file(o.case_file)) {
       return std::nullopt;
     }
   }
-  if (o.case_file.empty()) {
-    err << "pushcert map: no case file given\n";
-    return std::nullopt;
-  }
-  if (!contact) {
-    err << "pushcert map: --contact ID is required\n";
-    return std::nullopt;
-  }
-  if (!out_dir) {
-    err << "pushcert map: -o DIR is required\n";
-    return std::nullopt;
-  }
+  if (!a.required(!o.case_file.empty(), "a case file")) return std::nullopt;
+  if (!a.required(contact.has_value(), "--contact ID")) return std::nullopt;
+  if (!a.required(out_dir.has_value(), "-o DIR")) return std::nullopt;
   o.contact = *contact;
   o.out_dir = *out_dir;
   return o;
@@ -142,12 +128,8 @@ int run_map(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   }
   if (isatty(STDERR_FILENO) != 0)  // progress on a terminal only, one line redrawn
     o->map.progress = [&err](const char* phase, std::size_t done, std::size_t total) {
-      const int width = 30;
-      const int filled = total ? static_cast<int>(width * done / total) : width;
-      err << "\r" << (std::string(phase) == "lp" ? "double LPs          " : "exact classification") << " ["
-          << std::string(static_cast<std::size_t>(filled), '#') << std::string(static_cast<std::size_t>(width - filled), '.')
-          << "] " << done << "/" << total << std::flush;
-      if (done == total) err << "\n";
+      draw_progress_bar(err, std::string(phase) == "lp" ? "double LPs           " : "exact classification ", done,
+                        total, "");
     };
   const ConservatismMap map = conservatism_map(c.slider, region, o->map);
 

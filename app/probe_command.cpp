@@ -70,24 +70,12 @@ std::optional<Options> parse(const std::vector<std::string>& args, std::ostream&
       const auto n = a.count(0, 4294967295L);
       if (!n) return std::nullopt;
       o.probe.seed = static_cast<unsigned>(*n);
-    } else if (a.arg().size() > 1 && a.arg()[0] == '-') {
-      err << "pushcert probe: unknown option '" << a.arg() << "'\n";
-      return std::nullopt;
-    } else if (o.case_file.empty()) {
-      o.case_file = a.arg();
-    } else {
-      err << "pushcert probe: one case file only (got '" << o.case_file << "' and '" << a.arg() << "')\n";
+    } else if (!a.case_file(o.case_file)) {
       return std::nullopt;
     }
   }
-  if (o.case_file.empty()) {
-    err << "pushcert probe: no case file given\n";
-    return std::nullopt;
-  }
-  if (!contact) {
-    err << "pushcert probe: --contact ID is required\n";
-    return std::nullopt;
-  }
+  if (!a.required(!o.case_file.empty(), "a case file")) return std::nullopt;
+  if (!a.required(contact.has_value(), "--contact ID")) return std::nullopt;
   o.contact = *contact;
   const int given = (o.direction ? 1 : 0) + (o.cor ? 1 : 0) + (o.translation ? 1 : 0);
   if (given != 1) {
