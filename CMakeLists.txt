@@ -1,13 +1,16 @@
 cmake_minimum_required(VERSION 3.20)
 project(pushcert VERSION 0.1.0 LANGUAGES CXX)
 
-# Layers, in dependency order (each a library target, tests last):
-#   geometry  <- analysis <- reports <- app (the pushcert command line)
+# Layers: geometry <- analysis <- reports <- app (the command line), each folder a
+# library target, tests last. analysis/ holds what its subsystems share and one folder
+# and library per subsystem (controllability, design, adversary, planning). The order
+# between the libraries is written once, below the add_subdirectory calls, and drawn
+# in docs/architecture.md; tests/layout checks every #include against it.
 # geometry: exact predicates and constructions (CGAL, GMP rationals); no I/O.
-# analysis: mechanics and controllability built on geometry; no I/O; links the
-#           optimizers (NLopt, Ipopt).
-# reports:  readers and writers (JSON case files, JSON results, SVG figures).
-# app:      flag parsing, exit codes.
+# analysis: mechanics, controllability, the adversary and the planner; no I/O; only
+#           the adversary links the optimizers (NLopt, Ipopt).
+# reports:  readers and writers (JSON case files, JSON results, SVG figures, HTML).
+# app:      flag parsing, exit codes; app/check is the independent checker.
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -19,7 +22,6 @@ endif()
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 
 find_package(CGAL REQUIRED)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
@@ -34,10 +36,24 @@ add_subdirectory(analysis)
 add_subdirectory(reports)
 add_subdirectory(app)
 
+# Which library uses which: the one statement of the dependency order between the
+# project's libraries (the subfolders link only external packages). A library may
+# include the headers of those it reaches here, and no others.
+target_link_libraries(pushcert_analysis PUBLIC pushcert_geometry)
+target_link_libraries(pushcert_controllability PUBLIC pushcert_analysis)
+target_link_libraries(pushcert_design PUBLIC pushcert_controllability)
+target_link_libraries(pushcert_adversary PUBLIC pushcert_geometry)
+target_link_libraries(pushcert_planning PUBLIC pushcert_analysis)
+target_link_libraries(pushcert_reports PUBLIC pushcert_design pushcert_adversary pushcert_planning)
+target_link_libraries(pushcert PRIVATE pushcert_reports)
+set(PUSHCERT_LIBRARIES pushcert_geometry pushcert_analysis pushcert_controllability pushcert_design
+  pushcert_adversary pushcert_planning pushcert_reports)
+
 # Installation: headers, libraries, the two executables and a CMake package, so that
-# find_package(pushcert) gives pushcert::pushcert_geometry, _analysis and _reports.
+# find_package(pushcert) gives pushcert::pushcert_geometry, _analysis, _controllability,
+# _design, _adversary, _planning and _reports.
 include(CMakePackageConfigHelpers)
-install(TARGETS pushcert_geometry pushcert_analysis pushcert_reports EXPORT pushcertTargets
+install(TARGETS ${PUSHCERT_LIBRARIES} EXPORT pushcertTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS pushcert pushcert-check RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 foreach(layer geometry analysis reports)
@@ -50,7 +66,6 @@ file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/pushcertConfig.cmake.in CONTENT [[
 include(CMakeFindDependencyMacro)
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_dependency(CGAL)
-find_dependency(Eigen3 3.3 NO_MODULE)
 find_dependency(NLopt)
 find_dependency(nlohmann_json 3.10)
 find_dependency(PkgConfig)

@@ -1,8 +1,7 @@
 # The pushcert command line: parses flags, calls the library, writes files, sets exit codes.
 add_executable(pushcert main.cpp stable_command.cpp certify_command.cpp steer_command.cpp
-  batch_command.cpp design_command.cpp checker_process.cpp progress_bar.cpp)
-target_sources(pushcert PRIVATE plan_command.cpp)
-target_link_libraries(pushcert PRIVATE pushcert_reports)
+  batch_command.cpp design_command.cpp checker_process.cpp progress_bar.cpp plan_command.cpp
+  adversary_cli.cpp probe_command.cpp map_command.cpp audit_command.cpp)
 # The built command line is build/pushcert (docs/cli.md, README).
 set_target_properties(pushcert PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
@@ -11,5 +10,3 @@ set_target_properties(pushcert PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BIN
 add_executable(pushcert-check check/main.cpp check/case.cpp check/json.cpp check/sha256.cpp)
 target_link_libraries(pushcert-check PRIVATE gmpxx gmp)
 set_target_properties(pushcert-check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-# The support-distribution adversary commands (issue 4).
-target_sources(pushcert PRIVATE adversary_cli.cpp probe_command.cpp map_command.cpp audit_command.cpp)

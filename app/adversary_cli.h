@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/adversary.h"
+#include "analysis/adversary/probe.h"
 #include "analysis/case.h"
 #include "analysis/stable_analysis.h"
 #include "geometry/composite_friction_cone.h"

@@ -3,7 +3,7 @@
 #include <optional>
 #include <sstream>
 
-#include "analysis/audit.h"
+#include "analysis/adversary/audit.h"
 #include "analysis/stable_analysis.h"
 #include "app/adversary_cli.h"
 #include "app/commands.h"

@@ -7,9 +7,10 @@
 #include <iostream>
 #include <sstream>
 
-#include "analysis/controllability.h"
-#include "analysis/point_contact.h"
-#include "analysis/robustness.h"
+#include "analysis/controllability/controllability.h"
+#include "analysis/controllability/point_contact.h"
+#include "analysis/design/minimal_sets.h"
+#include "analysis/design/robustness.h"
 #include "analysis/stable_analysis.h"
 #include "app/checker_process.h"
 #include "app/commands.h"

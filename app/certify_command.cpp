@@ -5,10 +5,10 @@
 #include <optional>
 #include <sstream>
 
-#include "analysis/controllability.h"
-#include "analysis/point_contact.h"
+#include "analysis/controllability/controllability.h"
+#include "analysis/controllability/point_contact.h"
 #include "analysis/stable_analysis.h"
-#include "analysis/verdict_pipeline.h"
+#include "analysis/controllability/verdict_pipeline.h"
 #include "app/checker_process.h"
 #include "app/commands.h"
 #include "reports/case_reader.h"

@@ -3,8 +3,9 @@
 #include <iostream>
 #include <optional>
 
-#include "analysis/controllability.h"
-#include "analysis/robustness.h"
+#include "analysis/controllability/controllability.h"
+#include "analysis/design/minimal_sets.h"
+#include "analysis/design/robustness.h"
 #include "analysis/stable_analysis.h"
 #include "app/commands.h"
 #include "reports/case_reader.h"

@@ -6,7 +6,7 @@
 
 #include <unistd.h>
 
-#include "analysis/conservatism_map.h"
+#include "analysis/adversary/conservatism_map.h"
 #include "analysis/stable_analysis.h"
 #include "app/adversary_cli.h"
 #include "app/commands.h"

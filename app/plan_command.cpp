@@ -2,9 +2,9 @@
 #include <memory>
 #include <optional>
 
-#include "analysis/plan_refine.h"
-#include "analysis/plan_search.h"
-#include "analysis/plan_verify.h"
+#include "analysis/planning/refine.h"
+#include "analysis/planning/search.h"
+#include "analysis/planning/verify.h"
 #include "app/commands.h"
 #include "reports/output_files.h"
 #include "reports/plan_json.h"

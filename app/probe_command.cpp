@@ -3,7 +3,7 @@
 #include <optional>
 #include <sstream>
 
-#include "analysis/adversary.h"
+#include "analysis/adversary/probe.h"
 #include "analysis/stable_analysis.h"
 #include "app/adversary_cli.h"
 #include "app/commands.h"

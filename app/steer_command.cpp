@@ -5,9 +5,9 @@
 #include <optional>
 #include <sstream>
 
-#include "analysis/controllability.h"
+#include "analysis/controllability/controllability.h"
 #include "analysis/stable_analysis.h"
-#include "analysis/steering.h"
+#include "analysis/controllability/steering.h"
 #include "app/commands.h"
 #include "reports/case_reader.h"
 #include "reports/rational_literal.h"

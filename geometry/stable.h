@@ -89,7 +89,7 @@ StableRegion stable(const Slider& slider, const LineContact& contact, const Rati
 
 /// Sets a region's constraints and recomputes what follows from them: the cone, the
 /// irredundant indices and the extremal directions. Used by Stable and by the robust
-/// variants that intersect more half-spaces (analysis/robustness.h).
+/// variants that intersect more half-spaces (analysis/design/robustness.h).
 void set_constraints(StableRegion* region, std::vector<StableConstraint> constraints);
 
 /// The two velocity-space half-space normals (n . v >= 0) of the band

@@ -1,7 +1,7 @@
 #pragma once
 // Exact triangulation of simple polygons (ear clipping with exact orientation tests on
 // the Rational type). Used to integrate over non-convex polygons, e.g. uniform
-// pressure over an L-shaped support (analysis/support_distribution.h).
+// pressure over an L-shaped support (analysis/adversary/support_distribution.h).
 
 #include <array>
 #include <vector>

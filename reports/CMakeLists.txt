@@ -1,4 +1,5 @@
-# Readers and writers: case files (JSON), results (JSON), figures (SVG).
+# Readers and writers: case, scene and claim files (JSON), results (JSON), figures
+# (SVG) and reports (HTML). The mechanics come from the analysis libraries.
 add_library(pushcert_reports
   rational_literal.cpp
   json_document.cpp
@@ -9,11 +10,12 @@ add_library(pushcert_reports
   sha256.cpp
   certificate_json.cpp
   part_report.cpp
-  markup.cpp)
-# Scene files and plan renderings of the push planner.
-target_sources(pushcert_reports PRIVATE scene_reader.cpp plan_json.cpp plan_svg.cpp)
+  markup.cpp
+  scene_reader.cpp
+  plan_json.cpp
+  plan_svg.cpp
+  map_svg.cpp
+  claim_reader.cpp)
 target_include_directories(pushcert_reports PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pushcert>)
-target_link_libraries(pushcert_reports PUBLIC pushcert_analysis nlohmann_json::nlohmann_json)
-# The adversary's conservatism map figure (issue 4).
-target_sources(pushcert_reports PRIVATE map_svg.cpp claim_reader.cpp)
+target_link_libraries(pushcert_reports PUBLIC nlohmann_json::nlohmann_json)

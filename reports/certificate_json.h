@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/case.h"
-#include "analysis/controllability.h"
-#include "analysis/point_contact.h"
+#include "analysis/controllability/controllability.h"
+#include "analysis/controllability/point_contact.h"
 #include "analysis/stable_analysis.h"
 
 namespace pushcert {

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "analysis/audit.h"
+#include "analysis/adversary/audit.h"
 #include "reports/case_reader.h"
 
 namespace pushcert {

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "analysis/case.h"
-#include "analysis/conservatism_map.h"
+#include "analysis/adversary/conservatism_map.h"
 
 namespace pushcert {
 

@@ -5,8 +5,9 @@
 #include <vector>
 
 #include "analysis/case.h"
-#include "analysis/controllability.h"
-#include "analysis/point_contact.h"
+#include "analysis/controllability/controllability.h"
+#include "analysis/controllability/point_contact.h"
+#include "analysis/design/minimal_sets.h"
 #include "analysis/stable_analysis.h"
 
 namespace pushcert {

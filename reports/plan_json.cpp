@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "analysis/plan_motion.h"
+#include "analysis/planning/motion.h"
 #include "reports/stable_json.h"
 
 namespace pushcert {

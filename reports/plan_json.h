@@ -5,9 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/plan_refine.h"
-#include "analysis/plan_search.h"
-#include "analysis/plan_verify.h"
+#include "analysis/planning/refine.h"
+#include "analysis/planning/search.h"
+#include "analysis/planning/verify.h"
 
 namespace pushcert {
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "analysis/plan_motion.h"
+#include "analysis/planning/motion.h"
 #include "reports/markup.h"
 
 namespace pushcert {

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "analysis/plan_search.h"
+#include "analysis/planning/search.h"
 
 namespace pushcert {
 

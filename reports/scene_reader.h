@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "analysis/plan_scene.h"
+#include "analysis/planning/scene.h"
 #include "reports/case_reader.h"
 
 namespace pushcert {

@@ -1,4 +1,6 @@
-# Boost.Test modules, one per file, mirroring the source folders. Each is a ctest test.
+# Boost.Test modules, one per file, in folders mirroring the source folders. Each is a
+# ctest test; `library` is the lowest library the module needs (the modules that read
+# case files use the readers of pushcert_reports).
 function(pushcert_test name source library)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${library} Boost::unit_test_framework)
@@ -8,6 +10,7 @@ function(pushcert_test name source library)
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 
+# geometry/
 pushcert_test(exact_test geometry/exact_test.cpp pushcert_geometry)
 pushcert_test(polygon_test geometry/polygon_test.cpp pushcert_geometry)
 pushcert_test(polyhedral_cone_test geometry/polyhedral_cone_test.cpp pushcert_geometry)
@@ -15,57 +18,87 @@ pushcert_test(composite_friction_cone_test geometry/composite_friction_cone_test
 pushcert_test(stable_test geometry/stable_test.cpp pushcert_geometry)
 pushcert_test(stable_property_test geometry/stable_property_test.cpp pushcert_geometry)
 pushcert_test(cone_kernel_test geometry/cone_kernel_test.cpp pushcert_geometry)
-pushcert_test(control_system_test analysis/control_system_test.cpp pushcert_analysis)
-pushcert_test(controllability_test analysis/controllability_test.cpp pushcert_reports)
-pushcert_test(steering_test analysis/steering_test.cpp pushcert_analysis)
-pushcert_test(robustness_test analysis/robustness_test.cpp pushcert_reports)
-pushcert_test(point_contact_test analysis/point_contact_test.cpp pushcert_reports)
-pushcert_test(verdict_pipeline_test analysis/verdict_pipeline_test.cpp pushcert_reports)
-pushcert_test(optimizer_backends_test analysis/optimizer_backends_test.cpp pushcert_analysis)
+pushcert_test(triangulation_test geometry/triangulation_test.cpp pushcert_geometry)
+
+# analysis/controllability/
+pushcert_test(control_system_test analysis/controllability/control_system_test.cpp pushcert_controllability)
+pushcert_test(controllability_test analysis/controllability/controllability_test.cpp pushcert_reports)
+pushcert_test(steering_test analysis/controllability/steering_test.cpp pushcert_controllability)
+pushcert_test(point_contact_test analysis/controllability/point_contact_test.cpp pushcert_reports)
+pushcert_test(verdict_pipeline_test analysis/controllability/verdict_pipeline_test.cpp pushcert_reports)
+
+# analysis/design/
+pushcert_test(minimal_sets_test analysis/design/minimal_sets_test.cpp pushcert_reports)
+pushcert_test(robustness_test analysis/design/robustness_test.cpp pushcert_reports)
+
+# analysis/adversary/
+pushcert_test(optimizer_backends_test analysis/adversary/optimizer_backends_test.cpp pushcert_adversary)
+pushcert_test(root_sign_test analysis/adversary/root_sign_test.cpp pushcert_adversary)
+pushcert_test(pressure_polygon_test analysis/adversary/pressure_polygon_test.cpp pushcert_adversary)
+pushcert_test(adversary_test analysis/adversary/adversary_test.cpp pushcert_adversary)
+pushcert_test(adversary_campaign_test analysis/adversary/adversary_campaign_test.cpp pushcert_adversary)
+pushcert_test(conservatism_map_test analysis/adversary/conservatism_map_test.cpp pushcert_adversary)
+pushcert_test(quasistatic_test analysis/adversary/quasistatic_test.cpp pushcert_adversary)
+
+# analysis/planning/
+pushcert_test(plan_test analysis/planning/plan_test.cpp pushcert_reports)
+
+# reports/
 pushcert_test(rational_literal_test reports/rational_literal_test.cpp pushcert_reports)
 pushcert_test(fingerprint_test reports/fingerprint_test.cpp pushcert_reports)
 pushcert_test(case_reader_test reports/case_reader_test.cpp pushcert_reports)
 pushcert_test(bundled_cases_test reports/bundled_cases_test.cpp pushcert_reports)
+pushcert_test(library_cases_test reports/library_cases_test.cpp pushcert_reports)
 pushcert_test(part_report_test reports/part_report_test.cpp pushcert_reports)
 pushcert_test(stable_svg_test reports/stable_svg_test.cpp pushcert_reports)
+pushcert_test(scene_reader_test reports/scene_reader_test.cpp pushcert_reports)
+
+# app/: the command line and the checker, run as processes.
 pushcert_test(cli_test app/cli_test.cpp pushcert_reports)
 add_dependencies(cli_test pushcert)
 pushcert_test(checker_test app/checker_test.cpp pushcert_reports)
 target_compile_definitions(checker_test PRIVATE PUSHCERT_CHECK_BINARY="$<TARGET_FILE:pushcert-check>")
-add_dependencies(checker_test pushcert-check)
+add_dependencies(checker_test pushcert pushcert-check)
 pushcert_test(certify_cli_test app/certify_cli_test.cpp pushcert_reports)
 target_compile_definitions(certify_cli_test PRIVATE PUSHCERT_CHECK_BINARY="$<TARGET_FILE:pushcert-check>")
-add_dependencies(certify_cli_test pushcert-check pushcert)
-add_dependencies(checker_test pushcert)
-pushcert_test(library_cases_test reports/library_cases_test.cpp pushcert_reports)
+add_dependencies(certify_cli_test pushcert pushcert-check)
 pushcert_test(batch_cli_test app/batch_cli_test.cpp pushcert_reports)
 add_dependencies(batch_cli_test pushcert pushcert-check)
 pushcert_test(report_browser_test app/report_browser_test.cpp pushcert_reports)
 add_dependencies(report_browser_test pushcert pushcert-check)
+pushcert_test(plan_cli_test app/plan_cli_test.cpp pushcert_reports)
+add_dependencies(plan_cli_test pushcert)
+pushcert_test(adversary_cli_test app/adversary_cli_test.cpp pushcert_reports)
+add_dependencies(adversary_cli_test pushcert pushcert-check)
+
+# The layout: every #include of the sources resolves, respects the order between the
+# libraries written in the top-level CMakeLists.txt, and no include loop exists. The
+# libraries, their folders and their direct dependencies come from the targets
+# themselves, so the test checks the tree against what CMake links.
+set(library_graph "")
+foreach(target IN LISTS PUSHCERT_LIBRARIES ITEMS pushcert pushcert-check)
+  string(APPEND library_graph "${target}|$<TARGET_PROPERTY:${target},SOURCE_DIR>|"
+    "$<JOIN:$<TARGET_PROPERTY:${target},SOURCES>,;>|"
+    "$<JOIN:$<FILTER:$<TARGET_PROPERTY:${target},LINK_LIBRARIES>,INCLUDE,^pushcert_>,;>\n")
+endforeach()
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/library_graph.txt CONTENT "${library_graph}")
+add_executable(include_graph_test layout/include_graph_test.cpp)
+target_link_libraries(include_graph_test PRIVATE Boost::unit_test_framework)
+target_compile_definitions(include_graph_test PRIVATE BOOST_TEST_DYN_LINK
+  PUSHCERT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PUSHCERT_LIBRARY_GRAPH="${CMAKE_CURRENT_BINARY_DIR}/library_graph.txt")
+add_test(NAME include_graph_test COMMAND include_graph_test)
+
 # cmake --install and find_package(pushcert) from a program outside the tree.
 add_test(NAME install_consumer_test
   COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
           -DWORK=${PROJECT_BINARY_DIR}/install_consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
+
 # Benchmarks: built, run by hand, never timed as tests.
 add_executable(pipeline_bench bench/pipeline_bench.cpp)
 target_link_libraries(pipeline_bench PRIVATE pushcert_reports)
-# The push planner (Section 4), its scene files and the plan command.
-pushcert_test(plan_test analysis/plan_test.cpp pushcert_reports)
-pushcert_test(scene_reader_test reports/scene_reader_test.cpp pushcert_reports)
-pushcert_test(plan_cli_test app/plan_cli_test.cpp pushcert_reports)
-add_dependencies(plan_cli_test pushcert)
 add_executable(plan_bench bench/plan_bench.cpp)
 target_link_libraries(plan_bench PRIVATE pushcert_reports)
 target_compile_definitions(plan_bench PRIVATE PUSHCERT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
-# The support-distribution adversary (issue 4).
-pushcert_test(adversary_test analysis/adversary_test.cpp pushcert_analysis)
-pushcert_test(adversary_campaign_test analysis/adversary_campaign_test.cpp pushcert_analysis)
-pushcert_test(conservatism_map_test analysis/conservatism_map_test.cpp pushcert_analysis)
-pushcert_test(adversary_cli_test app/adversary_cli_test.cpp pushcert_reports)
-add_dependencies(adversary_cli_test pushcert pushcert-check)
 add_executable(adversary_bench bench/adversary_bench.cpp)
-target_link_libraries(adversary_bench PRIVATE pushcert_analysis)
-pushcert_test(quasistatic_test analysis/quasistatic_test.cpp pushcert_analysis)
-pushcert_test(triangulation_test geometry/triangulation_test.cpp pushcert_geometry)
-pushcert_test(pressure_polygon_test analysis/pressure_polygon_test.cpp pushcert_analysis)
-pushcert_test(root_sign_test analysis/root_sign_test.cpp pushcert_analysis)
+target_link_libraries(adversary_bench PRIVATE pushcert_adversary)

@@ -36,7 +36,7 @@ BOOST_AUTO_TEST_CASE(TheDefaultSetsAreEachContactAloneAndAllTogether) {
   BOOST_TEST(r.out.find("{bottom, top}: controllable, STLC") != std::string::npos);
 }
 
-BOOST_AUTO_TEST_CASE(TheJsonHasTheIssuesShapeAndIsByteIdentical) {
+BOOST_AUTO_TEST_CASE(TheJsonHasTheDocumentedShapeAndIsByteIdentical) {
   const Run a = run_pushcert("certify " + kSquare + " --json");
   const Run b = run_pushcert("certify " + kSquare + " --json");
   BOOST_TEST(a.code == 0);

@@ -153,7 +153,7 @@ BOOST_AUTO_TEST_CASE(StableJsonPrintsTheExactRegion) {
   const Run r = run("stable --json " + file.string());
   BOOST_TEST(r.code == 0);
   BOOST_TEST(r.err.empty());
-  // The issue's known answer, as exact strings in the slider frame.
+  // The known answer of docs/stable.md, as exact strings in the slider frame.
   for (const char* piece : {R"("case": "t")", R"("center_of_friction": [)", R"("kind": "ccw")",
                             R"("cor": [)", R"("-3")", R"("pure_force": "interior")", R"("empty": false)"})
     BOOST_TEST(r.out.find(piece) != std::string::npos, "missing " << piece);

@@ -1,4 +1,4 @@
-// Benchmark of the support-distribution adversary (issue 4, section 6), run by hand:
+// Benchmark of the support-distribution adversary, run by hand:
 //   build/adversary_bench [grid] [samples] [threads]
 // Prints: the time of a grid x grid rotation-center map (both senses) with the given
 // support samples per direction (the double LPs, then the exact classification), the
@@ -13,9 +13,10 @@
 #include <thread>
 #include <vector>
 
-#include "analysis/adversary.h"
-#include "analysis/adversary_kernels.h"
-#include "analysis/conservatism_map.h"
+#include "analysis/adversary/origin_lp_ipopt.h"
+#include "analysis/adversary/probe.h"
+#include "analysis/adversary/kernels.h"
+#include "analysis/adversary/conservatism_map.h"
 #include "geometry/stable.h"
 
 using namespace pushcert;

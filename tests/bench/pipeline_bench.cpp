@@ -1,7 +1,7 @@
-// Benchmark of the certification pipeline (issue 3, "Performance"): random convex
+// Benchmark of the certification pipeline (docs/performance.md): random convex
 // polygons with 8 to 32 vertices, every hull edge a line contact; per part, Stable's
 // cone for every contact and the verdicts (controllable, STLC) of every single edge,
-// every pair and the full set (analysis/verdict_pipeline.h). The same pipeline runs in
+// every pair and the full set (analysis/controllability/verdict_pipeline.h). The same pipeline runs in
 // three arithmetics over the same parts, one after the other in one process:
 //   filtered  exact: error-bounded doubles, GMP where the bound cannot decide;
 //   rational  exact: GMP rationals throughout;
@@ -21,9 +21,9 @@
 #include <random>
 #include <string>
 
-#include "analysis/controllability.h"
+#include "analysis/controllability/controllability.h"
 #include "analysis/stable_analysis.h"
-#include "analysis/verdict_pipeline.h"
+#include "analysis/controllability/verdict_pipeline.h"
 #include "geometry/polygon.h"
 #include "reports/case_reader.h"
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/plan_search.h"
-#include "analysis/plan_verify.h"
+#include "analysis/planning/search.h"
+#include "analysis/planning/verify.h"
 #include "reports/scene_reader.h"
 
 using namespace pushcert;

@@ -32,7 +32,7 @@ LineContact contact_on(const Slider& s, const Vec2& from_case, const Vec2& to_ca
 
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(TheSquarePushedOnItsWholeBottomEdgeMatchesTheIssuesKnownAnswer) {
+BOOST_AUTO_TEST_CASE(TheSquarePushedOnItsWholeBottomEdgeMatchesTheHandDerivedAnswer) {
   // mu = 1/2: translations along the friction-cone edges (-1,2) and (1,2); the apexes
   // of the step-1 wedges, ccw about (-3,0) and cw about (3,0). Step 2 cuts nothing.
   const Slider s(kSquare, std::nullopt, std::nullopt);

@@ -11,7 +11,7 @@
 #include <set>
 #include <sstream>
 
-#include "analysis/point_contact.h"
+#include "analysis/controllability/point_contact.h"
 #include "analysis/stable_analysis.h"
 #include "reports/case_reader.h"
 #include "reports/json_document.h"

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/controllability.h"
+#include "analysis/controllability/controllability.h"
 #include "analysis/stable_analysis.h"
 #include "geometry/composite_friction_cone.h"
 #include "reports/case_reader.h"

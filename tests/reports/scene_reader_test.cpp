@@ -60,7 +60,7 @@ BOOST_AUTO_TEST_CASE(reads_the_bundled_scenes) {
     BOOST_TEST(s.name == name);
     BOOST_TEST(s.slider_case.name == "fig12_slider");
   }
-  // §7 of the issue: the costs and pushers of the five experiments.
+  // The costs and pushers of the paper's five experiments (Section 4.4, Figs. 13-18).
   const Scene f13 = read_scene_file(kCases + "/scenes/fig13.json");
   BOOST_TEST((f13.cost.a == 1 && f13.cost.b == 5 && !f13.cost.c));
   BOOST_TEST(std::string(to_string(f13.pusher.kind)) == "omni");

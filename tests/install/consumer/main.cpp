@@ -1,7 +1,7 @@
 // Uses the installed library: reads a case from text, runs Stable, certifies the set.
 #include <iostream>
 
-#include "analysis/controllability.h"
+#include "analysis/controllability/controllability.h"
 #include "analysis/stable_analysis.h"
 #include "reports/case_reader.h"
 

@@ -1,0 +1,124 @@
+#define BOOST_TEST_MODULE verdict_pipeline
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "analysis/controllability/controllability.h"
+#include "analysis/stable_analysis.h"
+#include "analysis/controllability/verdict_pipeline.h"
+#include "geometry/polygon.h"
+#include "reports/case_reader.h"
+#include "tests/support/process.h"
+
+// The fast pipeline (filtered, with exact refinement) against the same kernel in
+// rationals and against the independent exact implementation (set_properties:
+// PolyhedralCone and the lineality space), on the bundled cases and on random and
+// deliberately symmetric polygons, where the filter must fall back.
+
+using namespace pushcert;
+
+namespace {
+
+std::size_t line_contacts(const Case& c) {
+  std::size_t n = 0;
+  for (const ContactSpec& s : c.contacts) n += s.type == ContactSpec::Type::kLine;
+  return n;
+}
+
+std::vector<std::vector<std::size_t>> all_subsets(const Case& c) { return nonempty_subsets(line_contact_indices(c)); }
+
+// Every arithmetic's exact answer equals set_properties'. Returns the filter's
+// fallback counts.
+PipelineVerdicts check_case(const Case& c, const std::vector<std::vector<std::size_t>>& sets) {
+  const std::vector<ContactStable> stable = analyze_stable(c);
+  const PipelineVerdicts f = pipeline_verdicts(c, sets, Arithmetic::kFiltered);
+  const PipelineVerdicts q = pipeline_verdicts(c, sets, Arithmetic::kRational);
+  BOOST_TEST_REQUIRE(f.sets.size() == sets.size());
+  BOOST_TEST_REQUIRE(q.sets.size() == sets.size());
+  for (std::size_t s = 0; s < sets.size(); ++s) {
+    const SetProperties want = set_properties(stable, sets[s]);
+    BOOST_TEST_REQUIRE(f.sets[s].controllable == want.controllable, c.name << " set " << s);
+    BOOST_TEST_REQUIRE(f.sets[s].stlc == want.stlc, c.name << " set " << s);
+    BOOST_TEST_REQUIRE(q.sets[s].controllable == want.controllable, c.name << " set " << s);
+    BOOST_TEST_REQUIRE(q.sets[s].stlc == want.stlc, c.name << " set " << s);
+  }
+  return f;
+}
+
+Case polygon_case(const std::vector<Vec2>& v, const std::string& mu) {
+  std::string vertices, contacts;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    vertices += (k ? "," : "") + std::string("[") + to_string(v[k].x) + "," + to_string(v[k].y) + "]";
+    contacts += (k ? "," : "") + std::string(R"({"id": "e)") + std::to_string(k) + R"(", "type": "line", "edge": )" +
+                std::to_string(k) + "}";
+  }
+  return read_case(R"({"name": "generated", "slider": {"vertices": [)" + vertices + R"(]}, "mu": ")" + mu +
+                   R"(", "contacts": [)" + contacts + "]}");
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(bundled_cases_agree_on_every_subset) {
+  int checked = 0;
+  for (const std::string& dir : {std::string(PUSHCERT_CASES_DIR), std::string(PUSHCERT_CASES_DIR) + "/library"}) {
+    for (const std::filesystem::path& file : test::json_files(dir)) {
+      const Case c = read_case_file(file.string());
+      if (c.slider.circle() || line_contacts(c) == 0 || line_contacts(c) > 8) continue;
+      check_case(c, all_subsets(c));
+      ++checked;
+    }
+  }
+  BOOST_TEST(checked >= 25);
+}
+
+BOOST_AUTO_TEST_CASE(symmetric_parts_need_and_get_the_exact_fallback) {
+  // A centred rectangle at mu = 1/2: Stable's rays are tight at three constraints,
+  // which no filter can certify; the rational fallback must give the same verdicts.
+  const Case rect = polygon_case({{Rational(0), Rational(0)}, {Rational(4), Rational(0)},
+                                  {Rational(4), Rational(2)}, {Rational(0), Rational(2)}}, "1/2");
+  const PipelineVerdicts f = check_case(rect, all_subsets(rect));
+  BOOST_TEST(f.contacts_exact > 0);
+  BOOST_TEST(f.sets_exact > 0);
+  // A regular-ish octagon with coordinates in {-2, -1, 1, 2}.
+  std::vector<Vec2> oct;
+  for (auto [x, y] : {std::pair{2, -1}, {2, 1}, {1, 2}, {-1, 2}, {-2, 1}, {-2, -1}, {-1, -2}, {1, -2}})
+    oct.push_back({Rational(x), Rational(y)});
+  check_case(polygon_case(oct, "1/3"), singles_pairs_and_all(polygon_case(oct, "1/3")));
+  check_case(polygon_case(oct, "0"), singles_pairs_and_all(polygon_case(oct, "0")));
+}
+
+BOOST_AUTO_TEST_CASE(random_polygons_agree, *boost::unit_test::timeout(120)) {
+  std::mt19937 rng(424242);
+  std::uniform_int_distribution<int> count(3, 14), coord(-40, 40), mu_num(0, 12);
+  int parts = 0;
+  std::size_t sets = 0;
+  while (parts < 150) {
+    std::vector<Vec2> pts;
+    for (int k = 0, n = count(rng); k < n; ++k) pts.push_back({Rational(coord(rng)), Rational(coord(rng))});
+    const std::vector<Vec2> hull = convex_hull(pts);
+    if (hull.size() < 3) continue;
+    const Case c = polygon_case(hull, to_string(Rational(mu_num(rng), 8)));
+    const std::vector<std::vector<std::size_t>> s = singles_pairs_and_all(c);
+    check_case(c, s);
+    sets += s.size();
+    ++parts;
+  }
+  BOOST_TEST(sets > 2500);
+}
+
+BOOST_AUTO_TEST_CASE(the_benchmark_sets_are_singles_pairs_and_all) {
+  std::vector<Vec2> tri{{Rational(0), Rational(0)}, {Rational(3), Rational(0)}, {Rational(0), Rational(3)}};
+  const std::vector<std::vector<std::size_t>> s = singles_pairs_and_all(polygon_case(tri, "1/2"));
+  const std::vector<std::vector<std::size_t>> want{{0}, {1}, {2}, {0, 1}, {0, 2}, {1, 2}, {0, 1, 2}};
+  BOOST_TEST((s == want));
+}
+
+BOOST_AUTO_TEST_CASE(bad_requests_are_refused) {
+  const Case rect = polygon_case({{Rational(0), Rational(0)}, {Rational(4), Rational(0)},
+                                  {Rational(4), Rational(2)}, {Rational(0), Rational(2)}}, "1/2");
+  BOOST_CHECK_THROW(pipeline_verdicts(rect, {{0, 7}}), std::invalid_argument);
+  const Case points = read_case_file(std::string(PUSHCERT_CASES_DIR) + "/disk.json");
+  BOOST_CHECK_THROW(pipeline_verdicts(points, {{0}}), std::invalid_argument);
+}

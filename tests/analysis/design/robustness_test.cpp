@@ -1,0 +1,107 @@
+#define BOOST_TEST_MODULE robustness
+#include <boost/test/unit_test.hpp>
+
+#include <random>
+
+#include "analysis/design/robustness.h"
+#include "reports/case_reader.h"
+
+using namespace pushcert;
+
+namespace {
+
+Case square(const std::string& mu, const std::string& contacts) {
+  return read_case(R"({"name": "sq", "slider": {"vertices": [[-1,-1],[1,-1],[1,1],[-1,1]]}, "mu": )" + mu +
+                   R"(, "contacts": [)" + contacts + "]}");
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(TheRobustRegionIsStableAtBothEndsOfTheFrictionInterval) {
+  // Seeded check of the endpoint argument: the robust cone lies in Stable(mu') for
+  // mu' at the ends and at sampled points between them.
+  const Case c = square("\"1/2\"", R"({"id": "b", "type": "line", "from": ["-1/4", -1], "to": [1, -1]})");
+  const Rational delta(1, 4);
+  const std::vector<ContactStable> robust = robust_stable(c, delta);
+  for (int k = 0; k <= 8; ++k) {
+    const Rational mu = c.mu - delta * Rational(k, 8);
+    const StableRegion s = stable(c.slider, c.contacts[0].line, mu);
+    for (const Vec3& ray : robust[0].region->cone.rays()) BOOST_TEST(s.cone.contains(ray));
+  }
+  // It is exactly the smaller friction coefficient's region here: Stable shrinks as
+  // mu drops, since every band line turns towards the normal.
+  BOOST_TEST((robust[0].region->cone.rays() == stable(c.slider, c.contacts[0].line, c.mu - delta).cone.rays()));
+}
+
+BOOST_AUTO_TEST_CASE(TheSquaresOpposingEdgesStayStlcForAnyFrictionAboveZero) {
+  // Pure normal forces through the COF exist at every mu' > 0 (interior of F), so
+  // {bottom, top} stays STLC down to mu' -> 0: the margin converges to mu from below.
+  const Case c = square("\"1/2\"", R"({"id": "b", "type": "line", "edge": 0}, {"id": "t", "type": "line", "edge": 2})");
+  const FrictionMargin m = friction_margin(c, {0, 1}, DesignProperty::kStlc, 12);
+  BOOST_TEST((m.upper == c.mu));
+  BOOST_TEST((m.delta == c.mu - c.mu / Rational(4096)));
+}
+
+BOOST_AUTO_TEST_CASE(AnOffCentreContactLosesItsPureForceBelowAKnownFriction) {
+  // Contact [1/4, 1] on the square's bottom edge: the pure force through the COF along
+  // the left friction edge reaches the contact's end (1/4, -1) when mu' = 1/4; below,
+  // F has no pure force and nothing is stable. With mu = 1/2 the controllability margin
+  // is 1/4: held at delta < 1/4, lost beyond.
+  const Case c = square("\"1/2\"", R"({"id": "r", "type": "line", "from": ["1/4", -1], "to": [1, -1]})");
+  const FrictionMargin m = friction_margin(c, {0}, DesignProperty::kControllable, 16);
+  BOOST_TEST((m.delta < Rational(1, 4)));
+  BOOST_TEST((m.upper >= Rational(1, 4)));
+  BOOST_TEST((m.upper - m.delta == c.mu / Rational(65536)));
+}
+
+BOOST_AUTO_TEST_CASE(MarginsNeedThePropertyAtTheNominalFriction) {
+  const Case c = square("\"1/2\"", R"({"id": "b", "type": "line", "edge": 0})");
+  BOOST_CHECK_THROW(friction_margin(c, {0}, DesignProperty::kStlc, 8), std::invalid_argument);
+  BOOST_CHECK_THROW(robust_stable(c, Rational(1)), std::invalid_argument);
+}
+
+namespace {
+
+Case square_with_cof(const Vec2& cof, const std::string& contacts) {
+  return read_case(R"({"name": "sq", "slider": {"vertices": [[-1,-1],[1,-1],[1,1],[-1,1]], "center_of_friction": [")" +
+                   to_string(cof.x) + R"(", ")" + to_string(cof.y) + R"("]}, "mu": "1/2", "contacts": [)" + contacts + "]}");
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(WithoutCofUncertaintyTheRobustRegionIsStable) {
+  const Case c = square("\"1/2\"", R"({"id": "b", "type": "line", "from": ["-1/2", -1], "to": [1, -1]})");
+  BOOST_TEST((robust_stable_cof(c, Rational(0))[0].region->cone.rays() == analyze_stable(c)[0].region->cone.rays()));
+}
+
+BOOST_AUTO_TEST_CASE(TheCofRobustRegionIsStableForEveryCofInTheSquare) {
+  // Soundness, checked exactly: a twist v about the nominal COF is the twist
+  // (vx - w ey, vy + w ex, w) about a displaced COF e; it must lie in Stable computed
+  // with the COF at e, for e at the corners, the center and seeded points of the square.
+  const std::string contacts = R"({"id": "b", "type": "line", "from": ["-1/2", -1], "to": [1, -1]})";
+  const Rational eps(1, 5);
+  const Case nominal = square_with_cof({Rational(0), Rational(0)}, contacts);
+  const std::vector<Vec3> rays = robust_stable_cof(nominal, eps)[0].region->cone.rays();
+  BOOST_REQUIRE(!rays.empty());
+  std::vector<Vec2> samples = {{eps, eps}, {-eps, eps}, {-eps, -eps}, {eps, -eps}, {Rational(0), Rational(0)}};
+  std::mt19937 rng(23);
+  std::uniform_int_distribution<int> k(-20, 20);
+  for (int t = 0; t < 12; ++t) samples.push_back({eps * Rational(k(rng), 20), eps * Rational(k(rng), 20)});
+  for (const Vec2& e : samples) {
+    const Case moved = square_with_cof(e, contacts);
+    const PolyhedralCone cone = analyze_stable(moved)[0].region->cone;
+    for (const Vec3& v : rays) BOOST_TEST(cone.contains(Vec3{v.x - v.z * e.y, v.y + v.z * e.x, v.z}));
+  }
+  // It is smaller than Stable at the nominal COF.
+  const PolyhedralCone nominal_cone = analyze_stable(nominal)[0].region->cone;
+  for (const Vec3& v : rays) BOOST_TEST(nominal_cone.contains(v));
+}
+
+BOOST_AUTO_TEST_CASE(TheSquaresOpposingEdgesHaveAPositiveCofMargin) {
+  const Case c = square("\"1/2\"", R"({"id": "b", "type": "line", "edge": 0}, {"id": "t", "type": "line", "edge": 2})");
+  BOOST_TEST(to_string(cof_square_limit(c)) == "1");  // the square [-t, t]^2 stays inside for t < 1
+  const CofMargin m = cof_margin(c, {0, 1}, DesignProperty::kStlc, 10);
+  BOOST_TEST(sign(m.radius) > 0);
+  BOOST_TEST((m.upper - m.radius == cof_square_limit(c) / Rational(1024)));
+  BOOST_CHECK_THROW(robust_stable_cof(c, Rational(1)), std::invalid_argument);
+}
