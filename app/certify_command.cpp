@@ -7,8 +7,8 @@
 
 #include "analysis/controllability/controllability.h"
 #include "analysis/controllability/point_contact.h"
-#include "analysis/stable_analysis.h"
 #include "analysis/controllability/verdict_pipeline.h"
+#include "analysis/stable_analysis.h"
 #include "app/checker_process.h"
 #include "app/commands.h"
 #include "reports/case_reader.h"

@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "analysis/controllability/controllability.h"
-#include "analysis/stable_analysis.h"
 #include "analysis/controllability/steering.h"
+#include "analysis/stable_analysis.h"
 #include "app/commands.h"
 #include "reports/case_reader.h"
 #include "reports/rational_literal.h"

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "analysis/case.h"
 #include "analysis/adversary/conservatism_map.h"
+#include "analysis/case.h"
 
 namespace pushcert {
 

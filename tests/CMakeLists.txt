@@ -20,6 +20,9 @@ pushcert_test(stable_property_test geometry/stable_property_test.cpp pushcert_ge
 pushcert_test(cone_kernel_test geometry/cone_kernel_test.cpp pushcert_geometry)
 pushcert_test(triangulation_test geometry/triangulation_test.cpp pushcert_geometry)
 
+# analysis/
+pushcert_test(pose_test analysis/pose_test.cpp pushcert_analysis)
+
 # analysis/controllability/
 pushcert_test(control_system_test analysis/controllability/control_system_test.cpp pushcert_controllability)
 pushcert_test(controllability_test analysis/controllability/controllability_test.cpp pushcert_reports)
@@ -35,7 +38,10 @@ pushcert_test(robustness_test analysis/design/robustness_test.cpp pushcert_repor
 pushcert_test(optimizer_backends_test analysis/adversary/optimizer_backends_test.cpp pushcert_adversary)
 pushcert_test(root_sign_test analysis/adversary/root_sign_test.cpp pushcert_adversary)
 pushcert_test(pressure_polygon_test analysis/adversary/pressure_polygon_test.cpp pushcert_adversary)
-pushcert_test(adversary_test analysis/adversary/adversary_test.cpp pushcert_adversary)
+pushcert_test(origin_lp_test analysis/adversary/origin_lp_test.cpp pushcert_adversary)
+pushcert_test(discrete_adversary_test analysis/adversary/discrete_adversary_test.cpp pushcert_adversary)
+pushcert_test(exact_witness_test analysis/adversary/exact_witness_test.cpp pushcert_adversary)
+pushcert_test(probe_test analysis/adversary/probe_test.cpp pushcert_adversary)
 pushcert_test(adversary_campaign_test analysis/adversary/adversary_campaign_test.cpp pushcert_adversary)
 pushcert_test(conservatism_map_test analysis/adversary/conservatism_map_test.cpp pushcert_adversary)
 pushcert_test(quasistatic_test analysis/adversary/quasistatic_test.cpp pushcert_adversary)

@@ -13,10 +13,10 @@
 #include <thread>
 #include <vector>
 
+#include "analysis/adversary/conservatism_map.h"
+#include "analysis/adversary/kernels.h"
 #include "analysis/adversary/origin_lp_ipopt.h"
 #include "analysis/adversary/probe.h"
-#include "analysis/adversary/kernels.h"
-#include "analysis/adversary/conservatism_map.h"
 #include "geometry/stable.h"
 
 using namespace pushcert;

@@ -16,8 +16,8 @@
 #include <thread>
 #include <tuple>
 
-#include "analysis/adversary/probe.h"
 #include "analysis/adversary/conservatism_map.h"
+#include "analysis/adversary/probe.h"
 #include "analysis/adversary/support_distribution.h"
 #include "geometry/stable.h"
 #include "geometry/velocity.h"

@@ -129,3 +129,17 @@ BOOST_AUTO_TEST_CASE(AbstainsWhenARadicandIsNotBoundedAwayFromZero) {
   const Bounded s2[1] = {Bounded::Exact(std::ldexp(1.0, 900))};
   BOOST_TEST(filtered_sign_of_root_sum(a, s2, 1) == Bounded::kUncertain);
 }
+
+BOOST_AUTO_TEST_CASE(RootSumSignsAreExact) {
+  // 1/sqrt(2) - 1/sqrt(3) > 0; 1/sqrt(3) - 1/sqrt(2) < 0.
+  BOOST_TEST(*sign_of_root_sum({q(1), q(-1)}, {q(2), q(3)}) == 1);
+  BOOST_TEST(*sign_of_root_sum({q(-1), q(1)}, {q(2), q(3)}) == -1);
+  // Exactly zero with nonzero terms: 1/sqrt(2) - 2/sqrt(8) and 3/sqrt(5) - 1/sqrt(5/9).
+  BOOST_TEST(*sign_of_root_sum({q(1), q(-2)}, {q(2), q(8)}) == 0);
+  BOOST_TEST(*sign_of_root_sum({q(3), q(-1)}, {q(5), q(5, 9)}) == 0);
+  // A tiny nonzero value: 1/sqrt(10^12) - 1/sqrt(10^12 + 1) > 0 needs more than doubles.
+  const Rational big = Rational(1000000) * Rational(1000000);
+  BOOST_TEST(*sign_of_root_sum({q(1), q(-1)}, {big, big + 1}) == 1);
+  BOOST_TEST(*sign_of_root_sum({q(1), q(1), q(-1), q(-1)}, {q(2), q(3), q(5), big}) == 1);
+  BOOST_CHECK_THROW(sign_of_root_sum({q(1)}, {q(0)}), std::invalid_argument);
+}

@@ -15,19 +15,6 @@ namespace {
 Vec3 V(long x, long y, long z) { return {Rational(x), Rational(y), Rational(z)}; }
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(IntegrationFollowsTheVelocityConvention) {
-  // A ccw quarter turn about the body point (-3, 0) from the origin: the COF moves
-  // around the world point (-3, 0) to (-3, 3).
-  const Pose q = integrate(Pose{0, 0, 0}, V(0, 3, 1), M_PI / 2);
-  BOOST_TEST(std::abs(q.x + 3) < 1e-12);
-  BOOST_TEST(std::abs(q.y - 3) < 1e-12);
-  BOOST_TEST(std::abs(q.theta - M_PI / 2) < 1e-12);
-  // A translation along body (1, 2) at theta = pi/2 moves along world (-2, 1).
-  const Pose t = integrate(Pose{1, 1, M_PI / 2}, V(1, 2, 0), 2);
-  BOOST_TEST(std::abs(t.x - (1 - 4)) < 1e-12);
-  BOOST_TEST(std::abs(t.y - (1 + 2)) < 1e-12);
-}
-
 BOOST_AUTO_TEST_CASE(PlansLandOnRandomGoals) {
   // Pairs from the square pushed on its bottom edge (Stable's extremal directions):
   // a rotation with a translation (Fig. 4), two rotations of opposite senses and two

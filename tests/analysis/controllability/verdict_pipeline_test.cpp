@@ -6,8 +6,8 @@
 #include <string>
 
 #include "analysis/controllability/controllability.h"
-#include "analysis/stable_analysis.h"
 #include "analysis/controllability/verdict_pipeline.h"
+#include "analysis/stable_analysis.h"
 #include "geometry/polygon.h"
 #include "reports/case_reader.h"
 #include "tests/support/process.h"
