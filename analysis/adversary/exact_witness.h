@@ -44,7 +44,7 @@ struct WitnessCheck {
 /// Checks exactly: weights >= 0 with positive total, COF exactly at the origin, every
 /// weighted point inside or on the support region (polygon) or equal to a support point
 /// (point set), no weighted point at the rotation center, then the sign of each facet
-/// value n_k . f(v). Exact throughout. Precondition: v nonzero.
+/// value n_k . f(v). Exact throughout. Throws std::invalid_argument for a zero v.
 WitnessCheck check_witness(const SupportRegion& region, const SlackFacets& facets, const Vec3& v,
                            const std::vector<PointMass>& masses);
 
