@@ -6,7 +6,6 @@
 #include <fstream>
 #include <functional>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -90,15 +89,28 @@ std::set<std::string> reach(const std::map<std::string, Library>& libs, const st
   return seen;
 }
 
-// The include lines of a file, as written.
+// The name in a line `#include "name"` (spaces allowed around `#`), or empty.
+std::string quoted_include(const std::string& line) {
+  std::size_t i = line.find_first_not_of(" \t");
+  if (i == std::string::npos || line[i] != '#') return "";
+  i = line.find_first_not_of(" \t", i + 1);
+  const std::string kInclude = "include";
+  if (i == std::string::npos || line.compare(i, kInclude.size(), kInclude) != 0) return "";
+  i = line.find_first_not_of(" \t", i + kInclude.size());
+  if (i == std::string::npos || line[i] != '"') return "";
+  const std::size_t end = line.find('"', i + 1);
+  return end == std::string::npos ? "" : line.substr(i + 1, end - i - 1);
+}
+
+// The quoted include lines of a file, as written.
 std::vector<std::string> quoted_includes(const fs::path& file) {
-  static const std::regex kInclude(R"re(^\s*#\s*include\s*"([^"]+)")re");
   std::ifstream in(file);
   std::vector<std::string> out;
   std::string line;
-  std::smatch m;
-  while (std::getline(in, line))
-    if (std::regex_search(line, m, kInclude)) out.push_back(m[1].str());
+  while (std::getline(in, line)) {
+    const std::string name = quoted_include(line);
+    if (!name.empty()) out.push_back(name);
+  }
   return out;
 }
 
@@ -206,7 +218,15 @@ const std::vector<std::string> kSourceFolders = {"geometry", "analysis", "report
 
 }  // namespace
 
-// The checks themselves, on small graphs whose answers are known.
+// The checks themselves, on small inputs whose answers are known.
+
+BOOST_AUTO_TEST_CASE(QuotedIncludesAreReadAsTheCompilerReadsThem) {
+  BOOST_TEST(quoted_include("#include \"analysis/case.h\"") == "analysis/case.h");
+  BOOST_TEST(quoted_include("  #  include   \"json.h\"  // a comment") == "json.h");
+  BOOST_TEST(quoted_include("#include <vector>").empty());
+  BOOST_TEST(quoted_include("// #include \"commented/out.h\"").empty());
+  BOOST_TEST(quoted_include("#pragma once").empty());
+}
 
 BOOST_AUTO_TEST_CASE(ALoopThroughAHeaderAndItsImplementationIsFound) {
   // a.cpp includes b.h, b.h includes a.h: the units a and b include each other, the
