@@ -14,7 +14,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "analysis/adversary/support_distribution.h"
+#include "analysis/adversary/wrench.h"
 
 namespace pushcert {
 

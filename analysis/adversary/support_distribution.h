@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "analysis/adversary/wrench.h"
 #include "geometry/exact.h"
 #include "geometry/slider.h"
 
@@ -30,9 +31,6 @@ struct PointMass {
 /// The center of friction sum m_i x_i / sum m_i of point masses, exact.
 /// Precondition: positive total weight (throws std::invalid_argument otherwise).
 Vec2 center_of_friction(const std::vector<PointMass>& masses);
-
-/// A wrench (fx, fy, m) in doubles (for optimizers and drawing only).
-using Wrench = std::array<double, 3>;
 
 /// The pusher wrench demanded by a unit mass at (px, py) under the twist (vx, vy, w):
 /// (u/|u|, p cross u/|u|). Zero when the point is at the rotation center (see the file
