@@ -21,19 +21,13 @@
 #include "analysis/adversary/support_distribution.h"
 #include "geometry/stable.h"
 #include "geometry/velocity.h"
+#include "tests/support/adversary_shapes.h"
 
 using namespace pushcert;
+using pushcert::test::OffsetRectangle;
+using pushcert::test::q;
 
 namespace {
-
-Rational q(long n, long d = 1) { return Rational(n) / Rational(d); }
-
-// The offset-COF rectangle of cases/offset_cof.json (the benchmark's shape).
-struct OffsetRectangle {
-  Slider slider{{{q(0), q(0)}, {q(4), q(0)}, {q(4), q(2)}, {q(0), q(2)}}, Vec2{q(1), q(1)}, std::nullopt};
-  LineContact contact =
-      make_line_contact(slider.to_slider_frame({q(0), q(0)}), slider.to_slider_frame({q(4), q(0)}), {q(0), q(1)});
-};
 
 // 1500 samples: the LP over the whole sample; 4000: column generation over a working
 // set with box bounds (DiscreteAdversary, above 3000 samples).

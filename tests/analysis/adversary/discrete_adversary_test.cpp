@@ -16,22 +16,35 @@
 #include "analysis/adversary/kernels.h"
 #include "geometry/contact.h"
 #include "geometry/stable.h"
+#include "tests/support/adversary_shapes.h"
 
 using namespace pushcert;
+using pushcert::test::OffsetRectangle;
+using pushcert::test::q;
 
 namespace {
 
-Rational q(long n, long d = 1) { return Rational(n) / Rational(d); }
+// The optimum over all facets of the plain LP over the whole sample (no working set,
+// no box bounds) for the twist (vx, vy, w); c is scratch space of the sample's size.
+double full_lp_slack(const OriginLp& full, const SupportSample& sample, const SlackFacets& facets, double vx,
+                     double vy, double w, std::vector<double>& c) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Wrench& n : facets.unit) {
+    for (std::size_t j = 0; j < sample.size(); ++j) {
+      const Wrench g = unit_mass_wrench(sample.x[j], sample.y[j], vx, vy, w);
+      c[j] = n[0] * g[0] + n[1] * g[1] + n[2] * g[2];
+    }
+    const OriginLpResult r = full.solve(c.data(), full.initial_basis());
+    BOOST_TEST(r.optimal);
+    best = std::min(best, r.value);
+  }
+  return best;
+}
 
-// The 4 x 2 rectangle with its COF at (1, 1) of the case frame, pushed on its bottom
-// edge at mu = 1: an offset COF, so no symmetry hides a wrong optimum.
-struct OffsetRectangle {
-  Slider slider{{{q(0), q(0)}, {q(4), q(0)}, {q(4), q(2)}, {q(0), q(2)}}, Vec2{q(1), q(1)}, std::nullopt};
-  LineContact contact =
-      make_line_contact(slider.to_slider_frame({q(0), q(0)}), slider.to_slider_frame({q(4), q(0)}), {q(0), q(1)});
-  StableRegion region = stable(slider, contact, q(1));
-  SlackFacets facets = slack_facets(region.composite);
-};
+// The offset-COF rectangle pushed on its bottom edge at mu = 1.
+SlackFacets rectangle_facets(const OffsetRectangle& rect) {
+  return slack_facets(stable(rect.slider, rect.contact, q(1)).composite);
+}
 
 }  // namespace
 
@@ -39,7 +52,7 @@ BOOST_AUTO_TEST_CASE(ColumnGenerationMatchesTheFullLp) {
   // Above 3000 samples the discrete adversary prices by column generation over a
   // working set; it must reach the same optimum as the full LP per facet.
   const OffsetRectangle rect;
-  const SlackFacets& facets = rect.facets;
+  const SlackFacets facets = rectangle_facets(rect);
   const SupportSample sample = sample_support(rect.slider.support(), 6000);
   BOOST_REQUIRE(sample.size() > 3000);
   DiscreteAdversary adversary(sample, facets);
@@ -51,16 +64,7 @@ BOOST_AUTO_TEST_CASE(ColumnGenerationMatchesTheFullLp) {
     // Neighbouring directions most of the time (as in a map), a jump now and then.
     const double cx = trial % 10 == 0 ? u(rng) : 0.3 * trial - 20, cy = u(rng) / 4, w = trial % 3 ? 1 : -1;
     const double vx = w * cy, vy = -w * cx;
-    double best = std::numeric_limits<double>::infinity();
-    for (const Wrench& n : facets.unit) {
-      for (std::size_t j = 0; j < sample.size(); ++j) {
-        const Wrench g = unit_mass_wrench(sample.x[j], sample.y[j], vx, vy, w);
-        c[j] = n[0] * g[0] + n[1] * g[1] + n[2] * g[2];
-      }
-      const OriginLpResult r = full.solve(c.data(), full.initial_basis());
-      BOOST_TEST(r.optimal);
-      best = std::min(best, r.value);
-    }
+    const double best = full_lp_slack(full, sample, facets, vx, vy, w, c);
     const DiscreteAdversary::Result d = adversary.solve(vx, vy, w);
     BOOST_TEST(std::abs(d.slack - best) < 1e-10, "trial " << trial << ": " << d.slack << " vs " << best);
     // The reported vertex reproduces the value.
@@ -81,7 +85,7 @@ BOOST_AUTO_TEST_CASE(BoxBoundsDecideAsAFullPass) {
   // near the center: those boxes are evaluated), far away (w small), translations
   // (w = 0, affine costs) and both senses; and the bounds must actually skip work.
   const OffsetRectangle rect;
-  const SlackFacets& facets = rect.facets;
+  const SlackFacets facets = rectangle_facets(rect);
   const SupportSample sample = sample_support(rect.slider.support(), 5000);
   BOOST_REQUIRE(sample.size() > 3000);
   DiscreteAdversary adversary(sample, facets);
@@ -109,14 +113,7 @@ BOOST_AUTO_TEST_CASE(BoxBoundsDecideAsAFullPass) {
       vy = std::sin(a);
       w = trial % 8 == 3 ? 1e-3 : -1e-3;
     }
-    double best = std::numeric_limits<double>::infinity();
-    for (const Wrench& n : facets.unit) {
-      for (std::size_t j = 0; j < sample.size(); ++j) {
-        const Wrench g = unit_mass_wrench(sample.x[j], sample.y[j], vx, vy, w);
-        c[j] = n[0] * g[0] + n[1] * g[1] + n[2] * g[2];
-      }
-      best = std::min(best, full.solve(c.data(), full.initial_basis()).value);
-    }
+    const double best = full_lp_slack(full, sample, facets, vx, vy, w, c);
     const DiscreteAdversary::Result d = adversary.solve(vx, vy, w);
     BOOST_TEST(std::abs(d.slack - best) < 1e-9, "trial " << trial << ": " << d.slack << " vs " << best);
     passes += d.full_passes;

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "analysis/adversary/exact_witness.h"
-#include "tests/support/adversary_square.h"
+#include "tests/support/adversary_shapes.h"
 
 using namespace pushcert;
 using pushcert::test::q;

@@ -12,7 +12,7 @@
 
 #include "analysis/adversary/probe.h"
 #include "geometry/velocity.h"
-#include "tests/support/adversary_square.h"
+#include "tests/support/adversary_shapes.h"
 
 using namespace pushcert;
 using pushcert::test::q;

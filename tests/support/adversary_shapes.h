@@ -1,7 +1,8 @@
 #pragma once
-// The adversary's tests' square: the 2x2 square with its COF at the centre, pushed on
-// its whole bottom edge at mu = 1/2 (Stable's region and F's facets worked by hand in
-// docs/stable.md).
+// The shapes of the adversary's tests: the 2x2 square with its COF at the centre, pushed
+// on its whole bottom edge at mu = 1/2 (Stable's region and F's facets worked by hand
+// in docs/stable.md), and the offset-COF rectangle of cases/offset_cof.json (the
+// benchmark's shape: no symmetry hides a wrong optimum).
 
 #include <optional>
 
@@ -20,6 +21,12 @@ struct Square {
   LineContact contact = make_line_contact({q(-1), q(-1)}, {q(1), q(-1)}, {q(0), q(1)});
   StableRegion region = stable(slider, contact, q(1, 2));
   SlackFacets facets = slack_facets(region.composite);
+};
+
+struct OffsetRectangle {
+  Slider slider{{{q(0), q(0)}, {q(4), q(0)}, {q(4), q(2)}, {q(0), q(2)}}, Vec2{q(1), q(1)}, std::nullopt};
+  LineContact contact =
+      make_line_contact(slider.to_slider_frame({q(0), q(0)}), slider.to_slider_frame({q(4), q(0)}), {q(0), q(1)});
 };
 
 }  // namespace pushcert::test
