@@ -41,22 +41,32 @@ double full_lp_slack(const OriginLp& full, const SupportSample& sample, const Sl
   return best;
 }
 
-// The offset-COF rectangle pushed on its bottom edge at mu = 1.
-SlackFacets rectangle_facets(const OffsetRectangle& rect) {
-  return slack_facets(stable(rect.slider, rect.contact, q(1)).composite);
-}
+// The offset-COF rectangle pushed on its bottom edge at mu = 1, about `samples` support
+// samples (above 3000: column generation with box bounds), the discrete adversary over
+// them and the plain LP over the whole sample to compare it with.
+struct RectangleAdversary {
+  explicit RectangleAdversary(std::size_t samples)
+      : facets(slack_facets(stable(rect.slider, rect.contact, q(1)).composite)),
+        sample(sample_support(rect.slider.support(), samples)),
+        adversary(sample, facets),
+        full(sample.x, sample.y) {}
+  OffsetRectangle rect;
+  SlackFacets facets;
+  SupportSample sample;
+  DiscreteAdversary adversary;
+  OriginLp full;
+};
 
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(ColumnGenerationMatchesTheFullLp) {
   // Above 3000 samples the discrete adversary prices by column generation over a
   // working set; it must reach the same optimum as the full LP per facet.
-  const OffsetRectangle rect;
-  const SlackFacets facets = rectangle_facets(rect);
-  const SupportSample sample = sample_support(rect.slider.support(), 6000);
+  RectangleAdversary r(6000);
+  const SlackFacets& facets = r.facets;
+  const SupportSample& sample = r.sample;
+  DiscreteAdversary& adversary = r.adversary;
   BOOST_REQUIRE(sample.size() > 3000);
-  DiscreteAdversary adversary(sample, facets);
-  const OriginLp full(sample.x, sample.y);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-8, 8);
   std::vector<double> c(sample.size());
@@ -64,7 +74,7 @@ BOOST_AUTO_TEST_CASE(ColumnGenerationMatchesTheFullLp) {
     // Neighbouring directions most of the time (as in a map), a jump now and then.
     const double cx = trial % 10 == 0 ? u(rng) : 0.3 * trial - 20, cy = u(rng) / 4, w = trial % 3 ? 1 : -1;
     const double vx = w * cy, vy = -w * cx;
-    const double best = full_lp_slack(full, sample, facets, vx, vy, w, c);
+    const double best = full_lp_slack(r.full, sample, facets, vx, vy, w, c);
     const DiscreteAdversary::Result d = adversary.solve(vx, vy, w);
     BOOST_TEST(std::abs(d.slack - best) < 1e-10, "trial " << trial << ": " << d.slack << " vs " << best);
     // The reported vertex reproduces the value.
@@ -84,12 +94,11 @@ BOOST_AUTO_TEST_CASE(BoxBoundsDecideAsAFullPass) {
   // the full LP for rotation centers inside the support (the curvature bound blows up
   // near the center: those boxes are evaluated), far away (w small), translations
   // (w = 0, affine costs) and both senses; and the bounds must actually skip work.
-  const OffsetRectangle rect;
-  const SlackFacets facets = rectangle_facets(rect);
-  const SupportSample sample = sample_support(rect.slider.support(), 5000);
+  RectangleAdversary r(5000);
+  const SlackFacets& facets = r.facets;
+  const SupportSample& sample = r.sample;
+  DiscreteAdversary& adversary = r.adversary;
   BOOST_REQUIRE(sample.size() > 3000);
-  DiscreteAdversary adversary(sample, facets);
-  const OriginLp full(sample.x, sample.y);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> inside_x(-0.999, 2.999), inside_y(-0.999, 0.999), angle(0, 2 * M_PI);
   std::vector<double> c(sample.size());
@@ -113,7 +122,7 @@ BOOST_AUTO_TEST_CASE(BoxBoundsDecideAsAFullPass) {
       vy = std::sin(a);
       w = trial % 8 == 3 ? 1e-3 : -1e-3;
     }
-    const double best = full_lp_slack(full, sample, facets, vx, vy, w, c);
+    const double best = full_lp_slack(r.full, sample, facets, vx, vy, w, c);
     const DiscreteAdversary::Result d = adversary.solve(vx, vy, w);
     BOOST_TEST(std::abs(d.slack - best) < 1e-9, "trial " << trial << ": " << d.slack << " vs " << best);
     passes += d.full_passes;
