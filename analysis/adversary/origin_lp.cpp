@@ -99,6 +99,8 @@ struct WrenchCosts {
   }
 };
 
+WrenchCosts wrench_costs(const UnitWrenchCosts& c) { return {c.gx, c.gy, c.gm, c.n[0], c.n[1], c.n[2]}; }
+
 // The revised simplex on the 3x3 basis. `cutoff`: stop as soon as the LP value is
 // proven >= cutoff (the weak-duality bound value + min_j r_j, valid because the
 // weights sum to 1); the result then has optimal = false and value = that bound.
@@ -227,19 +229,17 @@ OriginLpResult OriginLp::solve(const double* c, const std::array<std::size_t, 3>
 OriginLpResult OriginLp::solve_wrenches(const double* gx, const double* gy, const double* gm, const Wrench& n,
                                         const std::array<std::size_t, 3>& start, double cutoff, bool* cut) const {
   buffer_.resize(x_.size());
-  return simplex(x_.data(), y_.data(), x_.size(), WrenchCosts{gx, gy, gm, n[0], n[1], n[2]}, start, cutoff,
-                 buffer_.data(), cut);
+  return solve_origin_lp(x_.data(), y_.data(), x_.size(), {gx, gy, gm, n}, start, cutoff, buffer_.data(), cut);
 }
 
 OriginLpResult solve_origin_lp(const double* x, const double* y, std::size_t n, const UnitWrenchCosts& costs,
                                const std::array<std::size_t, 3>& start, double cutoff, double* r_buf, bool* cut) {
-  return simplex(x, y, n, WrenchCosts{costs.gx, costs.gy, costs.gm, costs.n[0], costs.n[1], costs.n[2]}, start,
-                 cutoff, r_buf, cut);
+  return simplex(x, y, n, wrench_costs(costs), start, cutoff, r_buf, cut);
 }
 
 OriginLpResult origin_lp_basis(const double* x, const double* y, const UnitWrenchCosts& costs,
                                const std::array<std::size_t, 3>& B) {
-  return basis_only(x, y, WrenchCosts{costs.gx, costs.gy, costs.gm, costs.n[0], costs.n[1], costs.n[2]}, B);
+  return basis_only(x, y, wrench_costs(costs), B);
 }
 
 }  // namespace pushcert

@@ -49,7 +49,9 @@ struct RectangleAdversary {
       : facets(slack_facets(stable(rect.slider, rect.contact, q(1)).composite)),
         sample(sample_support(rect.slider.support(), samples)),
         adversary(sample, facets),
-        full(sample.x, sample.y) {}
+        full(sample.x, sample.y) {
+    BOOST_TEST_REQUIRE(sample.size() > 3000);  // the working set and box bounds are on
+  }
   OffsetRectangle rect;
   SlackFacets facets;
   SupportSample sample;
@@ -63,25 +65,21 @@ BOOST_AUTO_TEST_CASE(ColumnGenerationMatchesTheFullLp) {
   // Above 3000 samples the discrete adversary prices by column generation over a
   // working set; it must reach the same optimum as the full LP per facet.
   RectangleAdversary r(6000);
-  const SlackFacets& facets = r.facets;
-  const SupportSample& sample = r.sample;
-  DiscreteAdversary& adversary = r.adversary;
-  BOOST_REQUIRE(sample.size() > 3000);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-8, 8);
-  std::vector<double> c(sample.size());
+  std::vector<double> c(r.sample.size());
   for (int trial = 0; trial < 150; ++trial) {
     // Neighbouring directions most of the time (as in a map), a jump now and then.
     const double cx = trial % 10 == 0 ? u(rng) : 0.3 * trial - 20, cy = u(rng) / 4, w = trial % 3 ? 1 : -1;
     const double vx = w * cy, vy = -w * cx;
-    const double best = full_lp_slack(r.full, sample, facets, vx, vy, w, c);
-    const DiscreteAdversary::Result d = adversary.solve(vx, vy, w);
+    const double best = full_lp_slack(r.full, r.sample, r.facets, vx, vy, w, c);
+    const DiscreteAdversary::Result d = r.adversary.solve(vx, vy, w);
     BOOST_TEST(std::abs(d.slack - best) < 1e-10, "trial " << trial << ": " << d.slack << " vs " << best);
     // The reported vertex reproduces the value.
     double value = 0;
     for (int i = 0; i < 3; ++i) {
-      const Wrench g = unit_mass_wrench(sample.x[d.lp.basis[i]], sample.y[d.lp.basis[i]], vx, vy, w);
-      const Wrench& n = facets.unit[d.facet];
+      const Wrench g = unit_mass_wrench(r.sample.x[d.lp.basis[i]], r.sample.y[d.lp.basis[i]], vx, vy, w);
+      const Wrench& n = r.facets.unit[d.facet];
       value += d.lp.weights[i] * (n[0] * g[0] + n[1] * g[1] + n[2] * g[2]);
     }
     BOOST_TEST(std::abs(value - d.slack) < 1e-10);
@@ -95,13 +93,9 @@ BOOST_AUTO_TEST_CASE(BoxBoundsDecideAsAFullPass) {
   // near the center: those boxes are evaluated), far away (w small), translations
   // (w = 0, affine costs) and both senses; and the bounds must actually skip work.
   RectangleAdversary r(5000);
-  const SlackFacets& facets = r.facets;
-  const SupportSample& sample = r.sample;
-  DiscreteAdversary& adversary = r.adversary;
-  BOOST_REQUIRE(sample.size() > 3000);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> inside_x(-0.999, 2.999), inside_y(-0.999, 0.999), angle(0, 2 * M_PI);
-  std::vector<double> c(sample.size());
+  std::vector<double> c(r.sample.size());
   double passes = 0, points = 0;
   for (int trial = 0; trial < 160; ++trial) {
     double vx, vy, w;
@@ -122,15 +116,15 @@ BOOST_AUTO_TEST_CASE(BoxBoundsDecideAsAFullPass) {
       vy = std::sin(a);
       w = trial % 8 == 3 ? 1e-3 : -1e-3;
     }
-    const double best = full_lp_slack(r.full, sample, facets, vx, vy, w, c);
-    const DiscreteAdversary::Result d = adversary.solve(vx, vy, w);
+    const double best = full_lp_slack(r.full, r.sample, r.facets, vx, vy, w, c);
+    const DiscreteAdversary::Result d = r.adversary.solve(vx, vy, w);
     BOOST_TEST(std::abs(d.slack - best) < 1e-9, "trial " << trial << ": " << d.slack << " vs " << best);
     passes += d.full_passes;
     points += static_cast<double>(d.pass_points);
   }
   // Negative control of the speed-up itself: the passes evaluated clearly fewer points
   // than full passes would have.
-  BOOST_TEST(points < 0.8 * passes * static_cast<double>(sample.size()));
+  BOOST_TEST(points < 0.8 * passes * static_cast<double>(r.sample.size()));
 }
 
 BOOST_AUTO_TEST_CASE(BoxBoundIsALowerBoundOfTheReducedCosts) {
