@@ -1,13 +1,14 @@
 #include "analysis/stable_analysis.h"
 
+#include <stdexcept>
+
 #include "geometry/wrench_pieces.h"
 
 namespace pushcert {
 
-std::vector<ContactStable> analyze_stable(const Case& c) {
-  std::vector<ContactStable> out;
-  out.reserve(c.contacts.size());
-  for (const ContactSpec& spec : c.contacts) {
+namespace {
+
+ContactStable analyze_contact(const Case& c, const ContactSpec& spec) {
     ContactStable result;
     switch (spec.type) {
       case ContactSpec::Type::kLine:
@@ -39,7 +40,23 @@ std::vector<ContactStable> analyze_stable(const Case& c) {
         break;
     }
     if (result.composite) result.pure_force = result.composite->pure_force;
-    out.push_back(std::move(result));
+    return result;
+}
+
+}  // namespace
+
+std::vector<ContactStable> analyze_stable(const Case& c) {
+  std::vector<ContactStable> out;
+  out.reserve(c.contacts.size());
+  for (const ContactSpec& spec : c.contacts) out.push_back(analyze_contact(c, spec));
+  return out;
+}
+
+std::vector<ContactStable> analyze_stable(const Case& c, const std::vector<std::size_t>& only) {
+  std::vector<ContactStable> out(c.contacts.size());
+  for (std::size_t i : only) {
+    if (i >= c.contacts.size()) throw std::invalid_argument("analyze_stable: contact index out of range");
+    out[i] = analyze_contact(c, c.contacts[i]);
   }
   return out;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Stable and the composite friction cone for every contact of a case.
 
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -27,5 +28,10 @@ struct ContactStable {
 /// Runs Stable on every line contact of `c` and builds every contact's composite
 /// friction cone. Exact; O(contacts * support vertices).
 std::vector<ContactStable> analyze_stable(const Case& c);
+
+/// The same for the contacts listed in `only` (indices into Case::contacts); the
+/// other entries are left empty (no region, no composite cone). For the analyses of one
+/// contact set of a case with many contacts.
+std::vector<ContactStable> analyze_stable(const Case& c, const std::vector<std::size_t>& only);
 
 }  // namespace pushcert

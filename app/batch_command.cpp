@@ -90,8 +90,7 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
   row.part = part;
   row.report_link = part + "/report.html";
   row.line_contacts = lines.size();
-  MinimalSets minimal;
-  if (lines.size() <= 12) minimal = minimal_sets(c);
+  const MinimalSets minimal = minimal_sets(c);
   std::vector<std::vector<std::size_t>> sets;
   for (std::size_t i : lines) sets.push_back({i});
   if (lines.size() > 1) sets.push_back(lines);

@@ -16,14 +16,21 @@ namespace pushcert::cli {
 namespace {
 
 const char* kDesignUsage =
-    "usage: pushcert design CASE.json [--bits K] [--json]\n"
+    "usage: pushcert design CASE.json [--bits K] [--cap N] [--json]\n"
     "\n"
-    "Fixture design over the case's candidate line contacts: the minimal contact sets\n"
-    "that make the slider controllable and those that make it STLC, ranked by their\n"
+    "Fixture design over the case's candidate line contacts: the minimum-size contact\n"
+    "sets that make the slider controllable and those that make it STLC (all of them,\n"
+    "up to N = 20 per property in lexicographic order, with their count), ranked by their\n"
     "friction margin: the largest delta such that the property holds with the pushes\n"
     "Stable guarantees for every mu' in [mu - delta, mu] (Section 4.5), found by exact\n"
     "bisection to mu/2^K (default K = 12); and their COF margin: the largest distance the\n"
     "center of friction may move with the property still guaranteed (a sound lower bound).\n";
+
+std::size_t line_contact_count(const Case& c) {
+  std::size_t n = 0;
+  for (const ContactSpec& s : c.contacts) n += s.type == ContactSpec::Type::kLine;
+  return n;
+}
 
 struct Ranked {
   std::vector<std::size_t> set;
@@ -62,6 +69,7 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
   std::string file;
   bool json = false;
   int bits = 12;
+  std::size_t cap = 20;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--help" || a == "-h") {
@@ -77,6 +85,13 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
         return kExitBadInput;
       }
       bits = std::stoi(v);
+    } else if (a == "--cap" && i + 1 < args.size()) {
+      const std::string v = args[++i];
+      if (v.empty() || v.size() > 6 || !std::all_of(v.begin(), v.end(), ::isdigit) || std::stoul(v) < 1) {
+        err << "pushcert design: --cap takes an integer from 1 to 999999\n";
+        return kExitBadInput;
+      }
+      cap = std::stoul(v);
     } else if (!a.empty() && a[0] != '-' && file.empty()) {
       file = a;
     } else {
@@ -97,14 +112,13 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
   }
   MinimalSets minimal;
   try {
-    minimal = minimal_sets(*c);
+    minimal = minimal_sets(*c, cap);
   } catch (const std::invalid_argument& e) {
     err << "pushcert: error: " << file << ": contacts: " << e.what() << "\n";
     return kExitBadInput;
   }
   if (sign(c->mu) == 0) {  // nothing is controllable by Stable's pushes without friction
-    minimal.controllable.clear();
-    minimal.stlc.clear();
+    minimal = MinimalSets{};
   }
   const std::vector<Ranked> ctrl = rank(*c, minimal.controllable, DesignProperty::kControllable, bits);
   const std::vector<Ranked> stlc = rank(*c, minimal.stlc, DesignProperty::kStlc, bits);
@@ -112,14 +126,27 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
     nlohmann::ordered_json doc{{"case", c->name},
                                {"mu", exact_json(c->mu)},
                                {"controllable", ranked_json(*c, ctrl)},
+                               {"controllable_size", minimal.controllable_size},
+                               {"controllable_count", minimal.controllable_count},
                                {"stlc", ranked_json(*c, stlc)},
+                               {"stlc_size", minimal.stlc_size},
+                               {"stlc_count", minimal.stlc_count},
                                {"cof_limit", exact_json(cof_square_limit(*c))}};
     doc["bits"] = bits;
     out << format_json(doc) << "\n";
     return kExitOk;
   }
-  auto show = [&](const char* title, const std::vector<Ranked>& r) {
-    out << title << (r.empty() ? ": none\n" : ":\n");
+  const std::size_t lines = line_contact_count(*c);
+  auto show = [&](const char* title, const char* property, const std::vector<Ranked>& r, std::size_t size,
+                  std::size_t count) {
+    if (r.empty()) {
+      out << title << ": none (all " << lines << " line contacts together are not " << property
+          << ", so no subset is)\n";
+      return;
+    }
+    out << title << ": " << count << " of " << size << " contact" << (size == 1 ? "" : "s");
+    if (count > r.size()) out << ", the first " << r.size() << " shown";
+    out << "\n";
     for (const Ranked& x : r) {
       std::string ids;
       for (std::size_t i : x.set) ids += (ids.empty() ? "" : ", ") + c->contacts[i].id;
@@ -129,8 +156,8 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
     }
   };
   out << "case " << c->name << " (mu " << to_string(c->mu) << "), margins to mu/2^" << bits << "\n";
-  show("minimal controllable sets", ctrl);
-  show("minimal STLC sets", stlc);
+  show("minimal controllable sets", "controllable", ctrl, minimal.controllable_size, minimal.controllable_count);
+  show("minimal STLC sets", "STLC", stlc, minimal.stlc_size, minimal.stlc_count);
   out << "COF margin: the property holds for every COF within that distance of the nominal one (a sound lower\n"
          "bound: Stable's guaranteed directions over the square of that half-width, bounded polyhedrally)\n";
   return kExitOk;

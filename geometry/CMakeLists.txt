@@ -6,6 +6,7 @@ add_library(pushcert_geometry
   slider.cpp
   contact.cpp
   polyhedral_cone.cpp
+  positive_span.cpp
   composite_friction_cone.cpp
   stable.cpp
   cone_kernel.cpp

@@ -59,7 +59,7 @@ struct StlcWitness {
     std::vector<Rational> minus;  ///< -p = sum minus_i * directions_i
   };
   Kind kind = Kind::kOppositePairs;
-  std::vector<SetDirection> directions;  ///< kOppositePairs: at most four (Corollary 2)
+  std::vector<SetDirection> directions;  ///< kOppositePairs: at most five (docs/certificates.md)
   std::vector<Pair> pairs;               ///< kOppositePairs: two pairs
   std::vector<Vec3> normals;             ///< kTwoNormals: n, m; kOneSense: (0,0,+-1)
   std::vector<ConeBound> bounds;         ///< per contact and normal
@@ -87,8 +87,10 @@ struct SetVerdicts {
 
 /// Decides controllability and STLC of the set `contacts` (indices of line contacts
 /// of `c`, in any order, no duplicates; throws std::invalid_argument otherwise) from
-/// the Stable results `stable` of analyze_stable(c). Exact. Cost grows with the
-/// number of extremal directions n of the set as O(n^4) for the STLC witness search.
+/// the Stable results `stable` of analyze_stable(c) (entries for the set's contacts
+/// suffice). Exact. O(n log n) in the number n of extreme directions of the set (the
+/// positive span, geometry/positive_span.h), plus Farkas bounds per contact for a
+/// negative witness.
 SetVerdicts certify_set(const Case& c, const std::vector<ContactStable>& stable,
                         std::vector<std::size_t> contacts);
 
@@ -98,6 +100,10 @@ struct SetProperties {
   bool stlc = false;
 };
 SetProperties set_properties(const std::vector<ContactStable>& stable, const std::vector<std::size_t>& contacts);
+
+/// The same for a direction set given by generators of its positive span (the
+/// extreme rays of the contacts' cones). O(m log m) for m generators.
+SetProperties direction_properties(std::vector<Vec3> generators);
 
 /// Theorem 6 for the slider: the edges of its convex hull (hull order, slider frame,
 /// whole edges as contacts) whose composite friction cone has a pure force in its

@@ -2,30 +2,82 @@
 
 #include <algorithm>
 #include <stdexcept>
-#include <string>
 
+#include "analysis/controllability/controllability.h"
 #include "analysis/controllability/verdict_pipeline.h"
+#include "analysis/stable_analysis.h"
 
 namespace pushcert {
 
-MinimalSets minimal_sets(const Case& c, std::size_t max_line_contacts) {
-  const std::vector<std::size_t> lines = line_contact_indices(c);
-  if (lines.size() > max_line_contacts)
-    throw std::invalid_argument("minimal_sets: " + std::to_string(lines.size()) +
-                                " line contacts exceed the limit of " + std::to_string(max_line_contacts));
-  const std::vector<std::vector<std::size_t>> subsets = nonempty_subsets(lines);
-  // Every subset's verdicts at once, by the fast exact pipeline.
-  const PipelineVerdicts verdicts = pipeline_verdicts(c, subsets);
-  auto contains_found = [](const std::vector<std::vector<std::size_t>>& found, const std::vector<std::size_t>& s) {
-    return std::any_of(found.begin(), found.end(), [&](const std::vector<std::size_t>& f) {
-      return std::includes(s.begin(), s.end(), f.begin(), f.end());
+namespace {
+
+// Sets of one size are decided in chunks, so that memory stays small for large C(n, k).
+constexpr std::size_t kChunk = 4096;
+
+// Visits the k-subsets of `items` in lexicographic order, in chunks.
+template <class Visit>
+void for_each_subset_chunk(const std::vector<std::size_t>& items, std::size_t k, Visit&& visit) {
+  const std::size_t n = items.size();
+  if (k == 0 || k > n) return;
+  std::vector<std::size_t> pick(k);
+  for (std::size_t i = 0; i < k; ++i) pick[i] = i;
+  std::vector<std::vector<std::size_t>> chunk;
+  for (;;) {
+    std::vector<std::size_t> set(k);
+    for (std::size_t i = 0; i < k; ++i) set[i] = items[pick[i]];
+    chunk.push_back(std::move(set));
+    if (chunk.size() == kChunk) {
+      visit(chunk);
+      chunk.clear();
+    }
+    std::size_t i = k;
+    while (i > 0 && pick[i - 1] == n - k + i - 1) --i;
+    if (i == 0) break;
+    ++pick[i - 1];
+    for (std::size_t j = i; j < k; ++j) pick[j] = pick[j - 1] + 1;
+  }
+  if (!chunk.empty()) visit(chunk);
+}
+
+// The minimum size (up to `bound`) at which `holds` has a set, all sets of that size
+// counted and the first `cap` kept.
+void search(const Case& c, const std::vector<std::size_t>& lines, std::size_t bound, bool stlc, std::size_t cap,
+            std::vector<std::vector<std::size_t>>* found, std::size_t* size, std::size_t* count) {
+  for (std::size_t k = 1; k <= bound && k <= lines.size(); ++k) {
+    std::size_t hits = 0;
+    for_each_subset_chunk(lines, k, [&](const std::vector<std::vector<std::size_t>>& sets) {
+      const PipelineVerdicts v = pipeline_verdicts(c, sets);
+      for (std::size_t i = 0; i < sets.size(); ++i) {
+        if (!(stlc ? v.sets[i].stlc : v.sets[i].controllable)) continue;
+        ++hits;
+        if (found->size() < cap) found->push_back(sets[i]);
+      }
     });
-  };
+    if (hits > 0) {
+      *size = k;
+      *count = hits;
+      return;
+    }
+  }
+  throw std::logic_error("minimal_sets: no set within the proven size bound");
+}
+
+}  // namespace
+
+MinimalSets minimal_sets(const Case& c, std::size_t cap) {
   MinimalSets m;
-  for (std::size_t k = 0; k < subsets.size(); ++k) {
-    const std::vector<std::size_t>& s = subsets[k];
-    if (verdicts.sets[k].controllable && !contains_found(m.controllable, s)) m.controllable.push_back(s);
-    if (verdicts.sets[k].stlc && !contains_found(m.stlc, s)) m.stlc.push_back(s);
+  const std::vector<std::size_t> lines = line_contact_indices(c);
+  if (lines.empty() || c.slider.circle()) return m;
+  const std::vector<ContactStable> stable = analyze_stable(c, lines);
+  const SetVerdicts all = certify_set(c, stable, lines);
+  if (all.controllable) search(c, lines, 2, false, cap, &m.controllable, &m.controllable_size, &m.controllable_count);
+  if (all.stlc) {
+    // The contacts of the whole set's witness are an STLC set: the search stops there.
+    std::vector<std::size_t> witness;
+    for (const SetDirection& d : all.stlc_witness.directions) witness.push_back(d.contact);
+    std::sort(witness.begin(), witness.end());
+    witness.erase(std::unique(witness.begin(), witness.end()), witness.end());
+    search(c, lines, witness.size(), true, cap, &m.stlc, &m.stlc_size, &m.stlc_count);
   }
   return m;
 }

@@ -1,27 +1,56 @@
 #include "analysis/design/robustness.h"
 
+#include <algorithm>
+#include <array>
 #include <optional>
 #include <stdexcept>
 
+#include "geometry/cone_kernel.h"
 #include "geometry/polygon.h"
+#include "geometry/polyhedral_cone.h"
 
 namespace pushcert {
 
-std::vector<ContactStable> robust_stable(const Case& c, const Rational& delta) {
+namespace {
+
+bool friction_source(StableBand::Source s) {
+  return s == StableBand::Source::kFrictionRight || s == StableBand::Source::kFrictionLeft;
+}
+
+// The nominal region's constraints and the friction-band constraints of Stable at
+// mu - delta (the bands alone: the end-point bands do not depend on mu).
+std::vector<StableConstraint> friction_robust_constraints(const Case& c, const StableRegion& nominal,
+                                                          const Rational& delta) {
+  std::vector<StableConstraint> constraints = nominal.constraints;
+  if (sign(delta) == 0) return constraints;
+  std::vector<Vec2T<Rational>> support;
+  for (const Vec2& x : c.slider.support().vertices) support.push_back({x.x, x.y});
+  StableInputT<Rational> in;
+  in.support = &support;
+  in.r2 = nominal.r2;
+  in.a = {nominal.contact.a.x, nominal.contact.a.y};
+  in.b = {nominal.contact.b.x, nominal.contact.b.y};
+  in.normal = {nominal.contact.normal.x, nominal.contact.normal.y};
+  in.mu = c.mu - delta;
+  const std::array<BandT<Rational>, 4> bands = stable_bands(in);
+  const StableBand::Source sources[2] = {StableBand::Source::kFrictionRight, StableBand::Source::kFrictionLeft};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const StableBand band{sources[k], Vec2{bands[k].d.x, bands[k].d.y}, bands[k].low, bands[k].high,
+                          bands[k].ccw_on_high_side};
+    for (const StableConstraint& con : band_constraints(band)) constraints.push_back(con);
+  }
+  return constraints;
+}
+
+}  // namespace
+
+std::vector<ContactStable> robust_stable(const Case& c, const Rational& delta, const std::vector<std::size_t>* only) {
   if (sign(delta) < 0 || delta > c.mu)
     throw std::invalid_argument("robust_stable: the friction uncertainty must lie in [0, mu]");
-  std::vector<ContactStable> out = analyze_stable(c);
+  std::vector<ContactStable> out = only ? analyze_stable(c, *only) : analyze_stable(c);
   if (sign(delta) == 0) return out;
-  for (std::size_t i = 0; i < c.contacts.size(); ++i) {
-    if (!out[i].region) continue;
-    StableRegion& r = *out[i].region;
-    const StableRegion low = stable(c.slider, c.contacts[i].line, c.mu - delta);
-    std::vector<StableConstraint> constraints = r.constraints;
-    for (const StableConstraint& k : low.constraints)
-      if (k.source == StableBand::Source::kFrictionRight || k.source == StableBand::Source::kFrictionLeft)
-        constraints.push_back(k);
-    set_constraints(&r, std::move(constraints));
-  }
+  for (ContactStable& cs : out)
+    if (cs.region) set_constraints(&*cs.region, friction_robust_constraints(c, *cs.region, delta));
   return out;
 }
 
@@ -41,63 +70,114 @@ Rational cof_square_limit(const Case& c) {
   return *limit;
 }
 
-std::vector<ContactStable> robust_stable_cof(const Case& c, const Rational& eps) {
+namespace {
+
+// What the COF-robust half-spaces need of the square of half-width eps around the
+// nominal COF, the same for every contact: its corners e, max over the support of
+// |x|^2 - 2 x . e at each corner, and a farthest support point from the nominal COF.
+struct CofSquare {
+  std::vector<Vec2> corners;
+  std::vector<Rational> tip_max;  ///< per corner
+  Vec2 far;
+  CofSquare(const Case& c, const Rational& eps) : corners{{eps, eps}, {-eps, eps}, {-eps, -eps}, {eps, -eps}} {
+    const std::vector<Vec2>& support = c.slider.support().vertices;
+    std::vector<Rational> sq;
+    sq.reserve(support.size());
+    for (const Vec2& x : support) sq.push_back(squared_length(x));
+    std::size_t k_far = 0;
+    for (std::size_t k = 1; k < support.size(); ++k)
+      if (sq[k] > sq[k_far]) k_far = k;
+    far = support[k_far];
+    for (const Vec2& e : corners) {
+      Rational m = sq[0] - Rational(2) * dot(support[0], e);
+      for (std::size_t k = 1; k < support.size(); ++k) {
+        const Rational t = sq[k] - Rational(2) * dot(support[k], e);
+        if (t > m) m = t;
+      }
+      tip_max.push_back(m);
+    }
+  }
+};
+
+// The nominal region's friction constraints (they do not depend on the COF) and, for
+// each end-point band, two half-spaces per corner of the square.
+std::vector<StableConstraint> cof_robust_constraints(const StableRegion& r, const CofSquare& square) {
+  std::vector<StableConstraint> kept;
+  for (const StableConstraint& k : r.constraints)
+    if (friction_source(k.source)) kept.push_back(k);  // friction bands do not depend on the COF
+  for (const StableBand& band : r.bands) {
+    if (friction_source(band.source)) continue;
+    const Vec2& p = band.normal;  // the end point, nominal slider frame
+    const Rational s = band.ccw_on_high_side ? Rational(1) : Rational(-1);
+    for (bool bisector : {true, false}) {
+      // c(e) = -|p|^2/2 + |e|^2/2 (bisector) or max_S(|x|^2 - 2 x.e) + 2|e|^2 - p.e (tip).
+      std::vector<Rational> value;
+      for (std::size_t k = 0; k < square.corners.size(); ++k) {
+        const Vec2& e = square.corners[k];
+        value.push_back(bisector ? -squared_length(p) / Rational(2) + squared_length(e) / Rational(2)
+                                 : square.tip_max[k] + Rational(2) * squared_length(e) - dot(p, e));
+      }
+      auto minorant = [&](const Vec2& e) {  // affine in e, <= c(e)
+        if (bisector) return -squared_length(p) / Rational(2);
+        return squared_length(square.far) - Rational(2) * dot(square.far, e) - dot(p, e);
+      };
+      const Rational high = *std::max_element(value.begin(), value.end());  // convex: the maximum is at a corner
+      for (const Vec2& e : square.corners) {
+        const Vec2 d = p - e;
+        for (const Rational& w_coefficient : {minorant(e), high})
+          kept.push_back({s * Vec3{d.y, -d.x, w_coefficient}, band.source, bisector});
+      }
+    }
+  }
+  return kept;
+}
+
+// Whether `property` holds for the set with the cones cut out by constraints(region)
+// for its contacts: only the cones' rays are computed, not the regions around them.
+template <class Constraints>
+bool robust_property_holds(const std::vector<ContactStable>& nominal, const std::vector<std::size_t>& contacts,
+                           DesignProperty property, Constraints&& constraints) {
+  std::vector<Vec3> directions;
+  for (std::size_t i : contacts) {
+    std::vector<Vec3> normals;
+    for (const StableConstraint& k : constraints(*nominal.at(i).region)) normals.push_back(k.normal);
+    const PolyhedralCone cone = PolyhedralCone::FromHalfspaces(normals);
+    directions.insert(directions.end(), cone.rays().begin(), cone.rays().end());
+  }
+  const SetProperties p = direction_properties(std::move(directions));
+  return property == DesignProperty::kControllable ? p.controllable : p.stlc;
+}
+
+std::vector<ContactStable> nominal_regions(const Case& c, const std::vector<std::size_t>& contacts) {
+  std::vector<ContactStable> nominal = analyze_stable(c, contacts);
+  for (std::size_t i : contacts)
+    if (!nominal[i].region) throw std::invalid_argument("margin: contact '" + c.contacts[i].id + "' is not a line contact");
+  return nominal;
+}
+
+}  // namespace
+
+std::vector<ContactStable> robust_stable_cof(const Case& c, const Rational& eps,
+                                             const std::vector<std::size_t>* only) {
   if (sign(eps) < 0) throw std::invalid_argument("robust_stable_cof: eps must be >= 0");
   if (sign(eps) > 0 && !(eps < cof_square_limit(c)))
     throw std::invalid_argument("robust_stable_cof: the COF square leaves the support region");
-  std::vector<ContactStable> out = analyze_stable(c);
+  std::vector<ContactStable> out = only ? analyze_stable(c, *only) : analyze_stable(c);
   if (sign(eps) == 0) return out;
-  const std::vector<Vec2> corners = {{eps, eps}, {-eps, eps}, {-eps, -eps}, {eps, -eps}};
-  const std::vector<Vec2>& support = c.slider.support().vertices;
-  Vec2 far = support.front();  // a farthest support point from the nominal COF
-  for (const Vec2& x : support)
-    if (squared_length(x) > squared_length(far)) far = x;
-  for (ContactStable& cs : out) {
-    if (!cs.region) continue;
-    StableRegion& r = *cs.region;
-    std::vector<StableConstraint> kept;
-    for (const StableConstraint& k : r.constraints)
-      if (k.source == StableBand::Source::kFrictionRight || k.source == StableBand::Source::kFrictionLeft)
-        kept.push_back(k);  // friction bands do not depend on the COF
-    for (const StableBand& band : r.bands) {
-      if (band.source != StableBand::Source::kFrictionRight && band.source != StableBand::Source::kFrictionLeft) {
-        const Vec2& p = band.normal;  // the end point, nominal slider frame
-        const Rational s = band.ccw_on_high_side ? Rational(1) : Rational(-1);
-        for (bool bisector : {true, false}) {
-          // c(e) = -|p|^2/2 + |e|^2/2 (bisector) or max_S(|x|^2 - 2 x.e) + 2|e|^2 - p.e (tip).
-          auto value = [&](const Vec2& e) {
-            if (bisector) return -squared_length(p) / Rational(2) + squared_length(e) / Rational(2);
-            Rational m = squared_length(support.front()) - Rational(2) * dot(support.front(), e);
-            for (const Vec2& x : support) {
-              const Rational t = squared_length(x) - Rational(2) * dot(x, e);
-              if (t > m) m = t;
-            }
-            return m + Rational(2) * squared_length(e) - dot(p, e);
-          };
-          auto minorant = [&](const Vec2& e) {  // affine in e, <= value(e)
-            if (bisector) return -squared_length(p) / Rational(2);
-            return squared_length(far) - Rational(2) * dot(far, e) - dot(p, e);
-          };
-          Rational high = value(corners[0]);  // convex: the maximum is at a corner
-          for (const Vec2& e : corners)
-            if (value(e) > high) high = value(e);
-          for (const Vec2& e : corners) {
-            const Vec2 d = p - e;
-            for (const Rational& w_coefficient : {minorant(e), high})
-              kept.push_back({s * Vec3{d.y, -d.x, w_coefficient}, band.source, bisector});
-          }
-        }
-      }
-    }
-    set_constraints(&r, std::move(kept));
-  }
+  const CofSquare square(c, eps);
+  for (ContactStable& cs : out)
+    if (cs.region) set_constraints(&*cs.region, cof_robust_constraints(*cs.region, square));
   return out;
 }
 
 CofMargin cof_margin(const Case& c, const std::vector<std::size_t>& contacts, DesignProperty property, int bits) {
+  const std::vector<ContactStable> nominal = nominal_regions(c, contacts);
   auto holds = [&](const Rational& eps) {
-    const SetProperties p = set_properties(robust_stable_cof(c, eps), contacts);
-    return property == DesignProperty::kControllable ? p.controllable : p.stlc;
+    if (sign(eps) == 0)
+      return robust_property_holds(nominal, contacts, property, [](const StableRegion& r) { return r.constraints; });
+    const CofSquare square(c, eps);
+    return robust_property_holds(nominal, contacts, property,
+                                 [&](const StableRegion& r) { return cof_robust_constraints(r, square); });
   };
   if (!holds(Rational(0))) throw std::invalid_argument("cof_margin: the property does not hold at the nominal COF");
   const Rational limit = cof_square_limit(c);
@@ -113,9 +193,10 @@ CofMargin cof_margin(const Case& c, const std::vector<std::size_t>& contacts, De
 FrictionMargin friction_margin(const Case& c, const std::vector<std::size_t>& contacts, DesignProperty property,
                                int bits) {
   if (sign(c.mu) <= 0) throw std::invalid_argument("friction_margin: mu must be positive");
+  const std::vector<ContactStable> nominal = nominal_regions(c, contacts);
   auto holds = [&](const Rational& delta) {
-    const SetProperties p = set_properties(robust_stable(c, delta), contacts);
-    return property == DesignProperty::kControllable ? p.controllable : p.stlc;
+    return robust_property_holds(nominal, contacts, property,
+                                 [&](const StableRegion& r) { return friction_robust_constraints(c, r, delta); });
   };
   if (!holds(Rational(0))) throw std::invalid_argument("friction_margin: the property does not hold at mu");
   // The robust set shrinks as delta grows, so the property is monotone in delta.

@@ -19,7 +19,9 @@ namespace pushcert {
 /// end-point bands do not depend on mu: the intersection is Stable(mu) cut by the
 /// friction-band half-spaces of Stable(mu - delta). Point contacts keep no region.
 /// Throws std::invalid_argument unless 0 <= delta <= mu.
-std::vector<ContactStable> robust_stable(const Case& c, const Rational& delta);
+/// With `only`, for the listed contacts alone (the other entries are left empty).
+std::vector<ContactStable> robust_stable(const Case& c, const Rational& delta,
+                                         const std::vector<std::size_t>* only = nullptr);
 
 /// Stable's directions guaranteed for every center of friction in the square of
 /// half-width eps around the nominal COF (which contains the disk of radius eps), for
@@ -31,7 +33,9 @@ std::vector<ContactStable> robust_stable(const Case& c, const Rational& delta);
 /// (for the sense of rotation where that is the worst case) and from above by its
 /// largest corner value (for the other). Exact. Throws std::invalid_argument for
 /// eps < 0 or a square that leaves the interior of the support's convex hull.
-std::vector<ContactStable> robust_stable_cof(const Case& c, const Rational& eps);
+/// With `only`, for the listed contacts alone (the other entries are left empty).
+std::vector<ContactStable> robust_stable_cof(const Case& c, const Rational& eps,
+                                             const std::vector<std::size_t>* only = nullptr);
 
 /// The largest half-width of a square around the COF inside the support's hull.
 Rational cof_square_limit(const Case& c);

@@ -183,7 +183,7 @@ Witness witness(const Json& root, const std::string& section) {
     only_keys(w, section, {"kind", "directions", "pairs"});
     const std::string dpath = at(section, "directions");
     const Json& dirs = typed(field(w, "directions", section), Json::Type::kArray, dpath);
-    if (dirs.items.empty() || dirs.items.size() > 4) malformed(dpath + ": expected 1 to 4 directions");
+    if (dirs.items.empty() || dirs.items.size() > 5) malformed(dpath + ": expected 1 to 5 directions");
     for (std::size_t i = 0; i < dirs.items.size(); ++i) out.directions.push_back(direction(dirs.items[i], at(dpath, i)));
     const std::string ppath = at(section, "pairs");
     const Json& pairs = typed(field(w, "pairs", section), Json::Type::kArray, ppath);

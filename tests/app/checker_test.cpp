@@ -493,8 +493,9 @@ BOOST_AUTO_TEST_CASE(MalformedCertificatesAndCases) {
   expect_code(check(mutate(good, R"("minus": ["0", "1", "0", "0"])", R"("minus": ["0", "1", "0"])")), 2,
               "stlc.pairs[0].minus: expected one coefficient per direction (4)");
   expect_code(check(mutate(good, R"({"contact": "top", "v": ["-1", "-2", "0"]}])",
-                           R"({"contact": "top", "v": ["-1", "-2", "0"]}, {"contact": "top", "v": ["-1", "-2", "0"]}])")),
-              2, "expected 1 to 4 directions");
+                           R"({"contact": "top", "v": ["-1", "-2", "0"]}, {"contact": "top", "v": ["-1", "-2", "0"]}, )"
+                           R"({"contact": "top", "v": ["-1", "-2", "0"]}])")),
+              2, "expected 1 to 5 directions");
   expect_code(check(mutate(good, R"("pairs": [)", R"("pairs": [{"plus": ["1", "0", "0", "0"], "minus": ["0", "1", "0", "0"]}, )")),
               2, "stlc.pairs: expected 2 pairs");
   // An empty contact set; a non-object document; deep nesting; a missing file.
