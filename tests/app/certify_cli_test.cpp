@@ -3,7 +3,10 @@
 
 // `pushcert certify` and `pushcert steer` as a user runs them.
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "tests/support/process.h"
 
@@ -70,6 +73,46 @@ BOOST_AUTO_TEST_CASE(WrittenCertificatesAreAcceptedByTheChecker) {
   const Run wrong = run(PUSHCERT_CHECK_BINARY,
                         (dir / "bottom+top.cert.json").string() + " " + PUSHCERT_CASES_DIR + "/legs.json");
   BOOST_TEST(wrong.code == 4);
+}
+
+BOOST_AUTO_TEST_CASE(APartWithManyEdgesIsCertifiedAndChecked) {
+  // Every edge of a 48-gon (integer vertices near an ellipse) a contact: the set of all
+  // of them has some 200 extreme directions, which takes the convex-hull method of the
+  // positive span. Every certificate is re-checked by pushcert-check; a corrupted
+  // coefficient of the whole set's STLC witness is rejected.
+  std::string vertices, contacts;
+  for (int i = 0; i < 48; ++i) {
+    const double a = 6.283185307179586 * (i + 0.3 * ((i * 7) % 5) / 5.0) / 48;
+    vertices += (i ? "," : "") + std::string("[") + std::to_string(std::lround(1000 * std::cos(a))) + "," +
+                std::to_string(std::lround(700 * std::sin(a))) + "]";
+    contacts += (i ? "," : "") + std::string(R"({"id": "e)") + std::to_string(i) + R"(", "type": "line", "edge": )" +
+                std::to_string(i) + "}";
+  }
+  const fs::path file = scratch() / "p48.json";
+  std::ofstream(file) << R"({"name": "p48", "slider": {"vertices": [)" << vertices
+                      << R"(]}, "mu": "1/2", "contacts": [)" << contacts << "]}";
+  const fs::path dir = scratch() / "certs48";
+  const Run r = run_pushcert("certify " + file.string() + " -o " + dir.string());
+  BOOST_TEST(r.code == 0, r.err);
+  std::string all;
+  for (int i = 0; i < 48; ++i) all += (i ? "+" : "") + std::string("e") + std::to_string(i);
+  const fs::path cert = dir / (all + ".cert.json");
+  BOOST_REQUIRE(fs::exists(cert));
+  const std::string text = slurp(cert);
+  BOOST_TEST(text.find("\"opposite_pairs\"") != std::string::npos);
+  const Run check = run(PUSHCERT_CHECK_BINARY, cert.string() + " " + file.string());
+  BOOST_TEST(check.code == 0, check.err);
+  // Corrupt the first "minus" coefficient list's first nonzero entry.
+  const std::size_t minus = text.find("\"minus\"");
+  BOOST_REQUIRE(minus != std::string::npos);
+  std::size_t q = text.find('"', text.find('[', minus) + 1);
+  while (text.compare(q, 3, "\"0\"") == 0) q = text.find('"', text.find(',', q) + 1);
+  std::string bad = text;
+  bad.insert(q + 1, "7");
+  const fs::path bad_cert = scratch() / "bad48.cert.json";
+  std::ofstream(bad_cert) << bad;
+  const Run rejected = run(PUSHCERT_CHECK_BINARY, bad_cert.string() + " " + file.string());
+  BOOST_TEST(rejected.code == 3, rejected.out << rejected.err);
 }
 
 BOOST_AUTO_TEST_CASE(BadSetsAreBadInput) {
