@@ -6,28 +6,6 @@
 
 namespace pushcert {
 
-namespace {
-
-Rational min_dot(const std::vector<Vec2>& pts, const Vec2& d) {
-  Rational best = dot(pts.front(), d);
-  for (const Vec2& p : pts) {
-    const Rational v = dot(p, d);
-    if (v < best) best = v;
-  }
-  return best;
-}
-
-Rational max_dot(const std::vector<Vec2>& pts, const Vec2& d) {
-  Rational best = dot(pts.front(), d);
-  for (const Vec2& p : pts) {
-    const Rational v = dot(p, d);
-    if (v > best) best = v;
-  }
-  return best;
-}
-
-}  // namespace
-
 Slider::Slider(const std::vector<Vec2>& vertices_case, const std::optional<Vec2>& cof_case,
                const std::optional<SupportRegion>& support_case) {
   const PolygonCheck check = check_simple_polygon(vertices_case);
@@ -35,8 +13,11 @@ Slider::Slider(const std::vector<Vec2>& vertices_case, const std::optional<Vec2>
     throw std::invalid_argument("Slider: " + check.describe());
   cof_case_ = cof_case ? *cof_case : area_centroid(vertices_case);
   ccw_ = sign(twice_signed_area(vertices_case)) > 0;
+  vertices_.reserve(vertices_case.size());
   for (const Vec2& p : vertices_case) vertices_.push_back(p - cof_case_);
+  vertices_approx_ = approximate_points(vertices_);
   hull_ = convex_hull(vertices_);
+  hull_approx_ = approximate_points(hull_);
   if (support_case) {
     support_.kind = support_case->kind;
     for (const Vec2& p : support_case->vertices) support_.vertices.push_back(p - cof_case_);
@@ -46,20 +27,20 @@ Slider::Slider(const std::vector<Vec2>& vertices_case, const std::optional<Vec2>
       if (sc.defect != PolygonDefect::kNone)
         throw std::invalid_argument("Slider: support polygon: " + sc.describe());
     }
+    support_approx_ = approximate_points(support_.vertices);
   } else {
     support_.kind = SupportRegion::Kind::kPolygon;
     support_.vertices = vertices_;
+    support_approx_ = vertices_approx_;
   }
   // On the hull's boundary all support friction would act on one line (Theorem 6's
   // proof): a degenerate distribution Stable does not model.
-  if (locate_in_convex_hull(support_.vertices, Vec2{}) != Location::kInside)
+  const Location cof_where =
+      support_case ? locate_in_convex_hull(support_.vertices, Vec2{}) : locate_in_hull(hull_, Vec2{});
+  if (cof_where != Location::kInside)
     throw std::invalid_argument(
         "Slider: the center of friction must lie inside the support region's convex hull");
-  r2_ = Rational(0);
-  for (const Vec2& p : support_.vertices) {
-    const Rational d = squared_length(p);
-    if (d > r2_) r2_ = d;
-  }
+  r2_ = squared_length(support_.vertices[farthest_point(support_.vertices, support_approx_)]);
   if (sign(r2_) == 0)
     throw std::invalid_argument("Slider: the support region is the center of friction alone");
 }
@@ -78,10 +59,21 @@ const Rational& Slider::r2() const {
   return r2_;
 }
 
-Rational Slider::support_min(const Vec2& d) const { return min_dot(support_.vertices, d); }
-Rational Slider::support_max(const Vec2& d) const { return max_dot(support_.vertices, d); }
-Rational Slider::slider_min(const Vec2& d) const { return min_dot(vertices_, d); }
-Rational Slider::slider_max(const Vec2& d) const { return max_dot(vertices_, d); }
+Extremes Slider::support_extremes(const Vec2& d) const {
+  return extreme_points(support_.vertices, support_approx_, d);
+}
+Rational Slider::support_min(const Vec2& d) const {
+  return dot(support_.vertices[support_extremes(d).min], d);
+}
+Rational Slider::support_max(const Vec2& d) const {
+  return dot(support_.vertices[support_extremes(d).max], d);
+}
+Rational Slider::slider_min(const Vec2& d) const {
+  return dot(vertices_[extreme_points(vertices_, vertices_approx_, d).min], d);
+}
+Rational Slider::slider_max(const Vec2& d) const {
+  return dot(vertices_[extreme_points(vertices_, vertices_approx_, d).max], d);
+}
 
 Vec2 Slider::edge_inward_normal(int i) const {
   const int n = static_cast<int>(vertices_.size());
@@ -92,10 +84,15 @@ Vec2 Slider::edge_inward_normal(int i) const {
 
 std::optional<HullEdge> Slider::hull_edge_containing(const Vec2& p, const Vec2& q) const {
   const std::size_t n = hull_.size();
+  const ApproxPoint ap{Bounded::From(p.x), Bounded::From(p.y)}, aq{Bounded::From(q.x), Bounded::From(q.y)};
   for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = (i + 1) % n;
     const Vec2& a = hull_[i];
-    const Vec2& b = hull_[(i + 1) % n];
-    if (on_segment(a, b, p) && on_segment(a, b, q)) return HullEdge{a, b, perp(b - a)};
+    const Vec2& b = hull_[j];
+    if (orientation(a, b, p, hull_approx_[i], hull_approx_[j], ap) != 0 ||
+        orientation(a, b, q, hull_approx_[i], hull_approx_[j], aq) != 0)
+      continue;
+    if (sign(dot(p - a, p - b)) <= 0 && sign(dot(q - a, q - b)) <= 0) return HullEdge{a, b, perp(b - a)};
   }
   return std::nullopt;
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "geometry/exact.h"
+#include "geometry/polygon.h"
 
 namespace pushcert {
 
@@ -49,6 +50,9 @@ class Slider final {
   /// the COF defaults to the center and must lie strictly inside the disk. Its support
   /// region is the disk; it has no vertices, hull or support polygon, and r2() is not
   /// defined for it (throws).
+  ///
+  /// Polygon construction costs O(n log n) (validation and hull, filtered predicates)
+  /// plus O(n) exact operations (the centroid and the move to the slider frame).
   Slider(const Circle& circle_case, const std::optional<Vec2>& cof_case);
 
   /// The disk (slider frame), for a disk slider.
@@ -68,19 +72,28 @@ class Slider final {
   /// Polygon sliders only (for a disk it is irrational in general; throws).
   const Rational& r2() const;
 
-  /// Minimum of d . x over the support region (attained at a vertex or point).
+  /// Minimum of d . x over the support region (attained at a vertex or point). Exact;
+  /// O(n) floating-point operations and a few exact ones (extreme_points).
   Rational support_min(const Vec2& d) const;
-  /// Maximum of d . x over the support region.
+  /// Maximum of d . x over the support region. Exact; O(n), as support_min.
   Rational support_max(const Vec2& d) const;
-  /// Minimum and maximum of d . x over the slider polygon itself.
+  /// Indices into support().vertices of a minimiser and a maximiser of d . x. O(n).
+  Extremes support_extremes(const Vec2& d) const;
+  /// Minimum and maximum of d . x over the slider polygon itself. Exact; O(n).
   Rational slider_min(const Vec2& d) const;
   Rational slider_max(const Vec2& d) const;
+
+  /// Double enclosures of vertices() and of support().vertices (same order), for
+  /// filtered scans and for drawing (their values are to_double of the coordinates).
+  const std::vector<ApproxPoint>& vertices_approx() const { return vertices_approx_; }
+  const std::vector<ApproxPoint>& support_approx() const { return support_approx_; }
 
   /// Inward normal (perp of the edge vector, oriented into the slider) of polygon
   /// edge i. Precondition: 0 <= i < n (throws).
   Vec2 edge_inward_normal(int i) const;
 
   /// The hull edge whose closed segment contains both points (slider frame), if any.
+  /// Exact; O(h) filtered orientation tests.
   std::optional<HullEdge> hull_edge_containing(const Vec2& p, const Vec2& q) const;
 
   /// Converts a case-frame point to the slider frame (subtracts the COF).
@@ -90,6 +103,7 @@ class Slider final {
   std::vector<Vec2> vertices_;
   bool ccw_ = true;
   std::vector<Vec2> hull_;
+  std::vector<ApproxPoint> vertices_approx_, support_approx_, hull_approx_;
   Vec2 cof_case_;
   SupportRegion support_;
   Rational r2_;

@@ -68,18 +68,36 @@ StableRegion stable(const Slider& slider, const LineContact& contact, const Rati
   // perpendicular bisector of COF-p (p . c = |p|^2/2) and the tip line
   // (p . c = -r^2). Counterclockwise centers must lie beyond a's bisector and beyond
   // b's tip line, so that the force passes right of a and left of b.
-  std::vector<Vec2T<Rational>> support;
-  for (const Vec2& x : slider.support().vertices) support.push_back({x.x, x.y});
+  // The friction bands need only the extremes of d . x over the support for the two
+  // friction-cone edges d = n +- mu J^T n (the directions stable_bands uses): the
+  // kernel gets the support points attaining them (found in O(n) by filtered scans),
+  // which give the same minima and maxima as the whole support.
+  const Vec2 tangent{mu * contact.normal.y, -(mu * contact.normal.x)};
+  const Vec2 right = contact.normal + tangent, left = contact.normal - tangent;
+  std::vector<Vec2T<Rational>> extremes;
+  for (const Vec2& d : {right, left}) {
+    const Extremes e = slider.support_extremes(d);
+    for (std::size_t i : {e.min, e.max})
+      extremes.push_back({slider.support().vertices[i].x, slider.support().vertices[i].y});
+  }
   StableInputT<Rational> in;
-  in.support = &support;
+  in.support = &extremes;
   in.r2 = slider.r2();
   in.a = {contact.a.x, contact.a.y};
   in.b = {contact.b.x, contact.b.y};
   in.normal = {contact.normal.x, contact.normal.y};
   in.mu = mu;
+  std::array<BandT<Rational>, 4> bands = stable_bands(in);
+  const auto same = [](const Vec2T<Rational>& u, const Vec2& v) { return u.x == v.x && u.y == v.y; };
+  if (!same(bands[0].d, right) || !same(bands[1].d, left)) {
+    // The kernel's friction directions are not the ones above: give it everything.
+    std::vector<Vec2T<Rational>> support;
+    for (const Vec2& x : slider.support().vertices) support.push_back({x.x, x.y});
+    in.support = &support;
+    bands = stable_bands(in);
+  }
   using S = StableBand::Source;
   const S sources[4] = {S::kFrictionRight, S::kFrictionLeft, S::kEndpointA, S::kEndpointB};
-  const std::array<BandT<Rational>, 4> bands = stable_bands(in);
   for (std::size_t k = 0; k < 4; ++k)
     region.bands.push_back({sources[k], Vec2{bands[k].d.x, bands[k].d.y}, bands[k].low, bands[k].high,
                             bands[k].ccw_on_high_side});

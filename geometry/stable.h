@@ -83,7 +83,10 @@ struct StableRegion {
 };
 
 /// Runs Stable for a line contact of `slider` (slider frame) with friction coefficient
-/// mu >= 0. The bands and r use the slider's support region. Exact.
+/// mu >= 0. The bands and r use the slider's support region. Exact; O(n) in the
+/// number n of support (and slider) vertices: a minimum and a maximum of d . x per
+/// friction band and for Theorem 4's strip, by filtered scans (Slider::support_extremes),
+/// and a constant amount of work for the eight half-spaces and their cone.
 /// Throws std::invalid_argument for mu < 0.
 StableRegion stable(const Slider& slider, const LineContact& contact, const Rational& mu);
 
