@@ -28,7 +28,23 @@ std::vector<Point> to_cgal(const std::vector<Vec2>& pts) {
   return out;
 }
 
-ApproxPoint approximate(const Vec2& p) { return {Bounded::From(p.x), Bounded::From(p.y)}; }
+// The enclosure of a rational: for a numerator and denominator below 2^53 their
+// correctly rounded quotient, within 2^-52 of its magnitude (what the sum with an exact
+// zero adds as error); otherwise Bounded::From (GMP's conversion).
+Bounded approximate(const Rational& q) {
+  const mpz_srcptr num = mpq_numref(q.mpq()), den = mpq_denref(q.mpq());
+  if (mpz_size(num) <= 1 && mpz_size(den) == 1) {
+    const mp_limb_t n = mpz_getlimbn(num, 0), d = mpz_getlimbn(den, 0);
+    if (n < (mp_limb_t{1} << 53) && d < (mp_limb_t{1} << 53)) {
+      const double v = (mpz_sgn(num) < 0 ? -1.0 : 1.0) * static_cast<double>(n);
+      if (d == 1) return Bounded::Exact(v);
+      return Bounded::Exact(v / static_cast<double>(d)) + Bounded::Exact(0.0);
+    }
+  }
+  return Bounded::From(q);
+}
+
+ApproxPoint approximate(const Vec2& p) { return {approximate(p.x), approximate(p.y)}; }
 
 int exact_orientation(const Vec2& a, const Vec2& b, const Vec2& c) {
   return sign(cross(b - a, c - a));
@@ -39,21 +55,19 @@ int filtered_orientation(const ApproxPoint& a, const ApproxPoint& b, const Appro
   return ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)).sign();
 }
 
-// mpq_get_d truncates towards zero, a monotone rounding: if the doubles of two
-// rationals differ, the rationals compare the same way. Equal doubles are decided
-// exactly.
-int compare_coordinate(const Rational& p, double pd, const Rational& q, double qd) {
-  if (pd < qd) return -1;
-  if (qd < pd) return 1;
+// The sign of p - q: from the enclosures when they decide, else exactly.
+int compare_coordinate(const Rational& p, const Bounded& pb, const Rational& q, const Bounded& qb) {
+  const int s = (pb - qb).sign();
+  if (s != Bounded::kUncertain) return s;
   const int c = mpq_cmp(p.mpq(), q.mpq());
   return (c > 0) - (c < 0);
 }
 
 // Lexicographic comparison (x, then y) of points i and j.
 int compare_lex(const std::vector<Vec2>& v, const std::vector<ApproxPoint>& a, std::size_t i, std::size_t j) {
-  const int cx = compare_coordinate(v[i].x, a[i].x.value(), v[j].x, a[j].x.value());
+  const int cx = compare_coordinate(v[i].x, a[i].x, v[j].x, a[j].x);
   if (cx != 0) return cx;
-  return compare_coordinate(v[i].y, a[i].y.value(), v[j].y, a[j].y.value());
+  return compare_coordinate(v[i].y, a[i].y, v[j].y, a[j].y);
 }
 
 // Point indices in lexicographic order; equal points by index.

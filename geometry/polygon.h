@@ -58,9 +58,10 @@ Vec2 area_centroid(const std::vector<Vec2>& vertices);
 /// monotone chain with filtered predicates).
 std::vector<Vec2> convex_hull(const std::vector<Vec2>& points);
 
-/// Double enclosures of exact points (Bounded::From of each coordinate), for the
-/// filtered scans below. Coordinates beyond the double range give infinite bounds,
-/// and the scans then decide in rationals.
+/// Double enclosures of exact points, for the filtered scans below: a coordinate with
+/// numerator and denominator below 2^53 is their rounded quotient (within 2^-52 of its
+/// magnitude), any other Bounded::From. Coordinates beyond the double range give
+/// infinite bounds, and the scans then decide in rationals.
 struct ApproxPoint {
   Bounded x, y;
 };

@@ -1,5 +1,8 @@
 #include "reports/case_reader.h"
 
+#include <gmp.h>
+
+#include <cstring>
 #include <fstream>
 #include <optional>
 #include <set>
@@ -65,10 +68,28 @@ Vec2 read_point(const JsonNode& n, const std::string& path) {
   return {read_number(n.items[0], index(path, 0)), read_number(n.items[1], index(path, 1))};
 }
 
+bool is_scalar_number(const JsonNode& n) { return n.type == Type::kNumber || n.type == Type::kString; }
+
+// A list of points. Well-formed points are read without building their field paths
+// (a large slider has hundreds of thousands of them); a point that fails is read again
+// by read_point, which names the field in its error.
 std::vector<Vec2> read_points(const JsonNode& n, const std::string& path) {
   expect(n, Type::kArray, path);
   std::vector<Vec2> pts;
-  for (std::size_t i = 0; i < n.items.size(); ++i) pts.push_back(read_point(n.items[i], index(path, i)));
+  pts.reserve(n.items.size());
+  for (std::size_t i = 0; i < n.items.size(); ++i) {
+    const JsonNode& item = n.items[i];
+    if (item.type == Type::kArray && item.items.size() == 2 && is_scalar_number(item.items[0]) &&
+        is_scalar_number(item.items[1])) {
+      std::optional<Rational> x = parse_rational_literal(item.items[0].text, nullptr);
+      std::optional<Rational> y = x ? parse_rational_literal(item.items[1].text, nullptr) : std::nullopt;
+      if (x && y) {
+        pts.push_back({std::move(*x), std::move(*y)});
+        continue;
+      }
+    }
+    pts.push_back(read_point(item, index(path, i)));
+  }
   return pts;
 }
 
@@ -94,10 +115,32 @@ std::string hex(const std::string& bytes) {
   return out;
 }
 
+// Appends to_string(q) (GMP's "p" or "p/q") without a temporary string per number.
+void append(std::string* out, const Rational& q) {
+  const mpz_srcptr num = mpq_numref(q.mpq()), den = mpq_denref(q.mpq());
+  const std::size_t old = out->size();
+  out->resize(old + mpz_sizeinbase(num, 10) + mpz_sizeinbase(den, 10) + 3);
+  char* p = &(*out)[old];
+  mpz_get_str(p, 10, num);
+  std::size_t len = std::strlen(p);
+  if (mpz_cmp_ui(den, 1) != 0) {
+    p[len++] = '/';
+    mpz_get_str(p + len, 10, den);
+    len += std::strlen(p + len);
+  }
+  out->resize(old + len);
+}
+
 std::string canon(const Vec2& p) { return to_string(p.x) + " " + to_string(p.y); }
+// The canonical text of a point list: its size, then every coordinate. O(total digits).
 std::string canon(const std::vector<Vec2>& pts) {
   std::string out = std::to_string(pts.size());
-  for (const Vec2& p : pts) out += " " + canon(p);
+  for (const Vec2& p : pts) {
+    out += ' ';
+    append(&out, p.x);
+    out += ' ';
+    append(&out, p.y);
+  }
   return out;
 }
 

@@ -32,9 +32,59 @@ Rational power_of_ten(long e) {
   return q;
 }
 
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// The common literals, "-12.34", "7", "3/8", with at most 18 digits in each integer
+// read: straight into machine integers and one canonicalised mpq, without the string
+// copies and big-integer steps of the general reader. Anything else (exponents, long
+// digit strings, malformed text) is left to the general reader (nullopt).
+std::optional<Rational> parse_short_literal(const std::string& text) {
+  const char* c = text.data();
+  const char* const end = c + text.size();
+  bool negative = false;
+  if (c < end && (*c == '+' || *c == '-')) negative = *c++ == '-';
+  unsigned long long whole = 0;
+  int digits = 0;
+  while (c < end && is_digit(*c)) {
+    whole = whole * 10 + static_cast<unsigned long long>(*c++ - '0');
+    if (++digits > 18) return std::nullopt;
+  }
+  Rational q;
+  if (c < end && *c == '/') {
+    if (digits == 0) return std::nullopt;
+    ++c;
+    unsigned long long den = 0;
+    int den_digits = 0;
+    while (c < end && is_digit(*c)) {
+      den = den * 10 + static_cast<unsigned long long>(*c++ - '0');
+      if (++den_digits > 18) return std::nullopt;
+    }
+    if (c != end || den_digits == 0 || den == 0) return std::nullopt;
+    mpz_set_ui(mpq_numref(q.mpq()), whole);
+    mpz_set_ui(mpq_denref(q.mpq()), den);
+  } else {
+    unsigned long long scale = 1;
+    if (c < end && *c == '.') {
+      ++c;
+      while (c < end && is_digit(*c)) {
+        whole = whole * 10 + static_cast<unsigned long long>(*c++ - '0');
+        scale *= 10;
+        if (++digits > 18) return std::nullopt;
+      }
+    }
+    if (c != end || digits == 0) return std::nullopt;
+    mpz_set_ui(mpq_numref(q.mpq()), whole);
+    mpz_set_ui(mpq_denref(q.mpq()), scale);
+  }
+  mpq_canonicalize(q.mpq());
+  if (negative) mpq_neg(q.mpq(), q.mpq());
+  return q;
+}
+
 }  // namespace
 
 std::optional<Rational> parse_rational_literal(const std::string& text, std::string* why) {
+  if (std::optional<Rational> q = parse_short_literal(text)) return q;
   auto fail = [&](const std::string& reason) -> std::optional<Rational> {
     if (why) *why = reason;
     return std::nullopt;

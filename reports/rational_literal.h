@@ -12,7 +12,9 @@ namespace pushcert {
 /// an optional sign, then digits with an optional fraction and exponent
 /// ("-12.5e-3", ".5" and "5." too), or "p/q" with integer p and positive digits q.
 /// On failure returns nullopt and sets *why to the reason. Exponents beyond
-/// +-10000 are refused (they would be astronomically large exact numbers).
+/// +-10000 are refused (they would be astronomically large exact numbers). O(length)
+/// for literals of up to 18 digits per integer (machine integers, one canonical mpq);
+/// longer ones go through GMP's string conversion.
 std::optional<Rational> parse_rational_literal(const std::string& text, std::string* why);
 
 }  // namespace pushcert

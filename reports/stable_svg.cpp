@@ -93,26 +93,30 @@ bool is_far(const Vec2& cor, const Rational& slider_radius2) {
   return Rational(36) * slider_radius2 < squared_length(cor);
 }
 
+/// What every panel needs of the slider, computed once per figure: the exact bounding
+/// box of the slider, its support region and the COF, the slider's largest squared
+/// radius (both by filtered scans, exact), the doubles of every drawn point, and
+/// whether the support is drawn separately. O(n) for n vertices and support points.
+struct SliderDrawing {
+  Rational xmin, xmax, ymin, ymax;
+  Rational radius2;
+  std::vector<std::pair<double, double>> vertices, support;
+  bool support_differs = false;
+};
+
 /// The window of one panel: a square around the slider, its support region, the COF
 /// and the rotation centers that are not far, enlarged by a quarter of its extent on
 /// every side (so the regions beyond the extremal centers and Stable's bands show, and
 /// the window is at least 1.5 times the slider's size).
-Window make_window(const Slider& slider, const StableRegion& region) {
-  std::vector<Vec2> pts = slider.vertices();
-  pts.insert(pts.end(), slider.support().vertices.begin(), slider.support().vertices.end());
-  pts.push_back(Vec2{});
-  Rational radius2(0);
-  for (const Vec2& v : slider.vertices()) radius2 = rmax(radius2, squared_length(v));
+Window make_window(const SliderDrawing& sd, const StableRegion& region) {
+  Rational xmin = sd.xmin, xmax = sd.xmax, ymin = sd.ymin, ymax = sd.ymax;
   for (const ExtremalDirection& d : region.extremal)
-    if (d.cor && !is_far(*d.cor, radius2)) pts.push_back(*d.cor);
-
-  Rational xmin = pts[0].x, xmax = pts[0].x, ymin = pts[0].y, ymax = pts[0].y;
-  for (const Vec2& p : pts) {
-    xmin = rmin(xmin, p.x);
-    xmax = rmax(xmax, p.x);
-    ymin = rmin(ymin, p.y);
-    ymax = rmax(ymax, p.y);
-  }
+    if (d.cor && !is_far(*d.cor, sd.radius2)) {
+      xmin = rmin(xmin, d.cor->x);
+      xmax = rmax(xmax, d.cor->x);
+      ymin = rmin(ymin, d.cor->y);
+      ymax = rmax(ymax, d.cor->y);
+    }
   const Rational extent = rmax(xmax - xmin, ymax - ymin);  // > 0: the slider has area
   Window w;
   w.side = Rational(3, 2) * extent;
@@ -331,6 +335,17 @@ std::string polygon_points(const Window& w, const std::vector<Vec2>& poly) {
   return s;
 }
 
+/// The same from the points' doubles (to_double of each coordinate, so the text is
+/// the same as from the exact points), into `out`. O(n).
+void append_polygon_points(std::string& out, const Window& w, const std::vector<std::pair<double, double>>& poly) {
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    if (i) out += ' ';
+    out += px(w.to_px_x(poly[i].first));
+    out += ',';
+    out += px(w.to_px_y(poly[i].second));
+  }
+}
+
 /// Whether the support region is drawn separately: only when it is not the slider
 /// polygon itself (points, or another polygon).
 bool support_differs(const Slider& slider) {
@@ -340,20 +355,50 @@ bool support_differs(const Slider& slider) {
          !std::equal(s.vertices.begin(), s.vertices.end(), slider.vertices().begin());
 }
 
-void draw_slider(std::string& out, const Window& w, const Slider& slider) {
-  out += "<polygon class=\"slider\" points=\"" + polygon_points(w, slider.vertices()) +
-         "\" fill=\"" + kSliderFill + "\" stroke=\"" + kSliderStroke +
+std::vector<std::pair<double, double>> to_doubles(const std::vector<Vec2>& pts) {
+  std::vector<std::pair<double, double>> out;
+  out.reserve(pts.size());
+  for (const Vec2& p : pts) out.emplace_back(to_double(p.x), to_double(p.y));
+  return out;
+}
+
+SliderDrawing slider_drawing(const Slider& slider) {
+  SliderDrawing sd;
+  const Vec2 ex{Rational(1), Rational(0)}, ey{Rational(0), Rational(1)};
+  // The COF (the origin) is inside the box from the start.
+  sd.xmin = sd.xmax = sd.ymin = sd.ymax = Rational(0);
+  for (const auto* set : {&slider.vertices(), &slider.support().vertices}) {
+    const std::vector<ApproxPoint>& approx =
+        set == &slider.vertices() ? slider.vertices_approx() : slider.support_approx();
+    const Extremes x = extreme_points(*set, approx, ex), y = extreme_points(*set, approx, ey);
+    sd.xmin = rmin(sd.xmin, (*set)[x.min].x);
+    sd.xmax = rmax(sd.xmax, (*set)[x.max].x);
+    sd.ymin = rmin(sd.ymin, (*set)[y.min].y);
+    sd.ymax = rmax(sd.ymax, (*set)[y.max].y);
+  }
+  sd.radius2 = rmax(Rational(0), squared_length(slider.vertices()[farthest_point(slider.vertices(), slider.vertices_approx())]));
+  sd.vertices = to_doubles(slider.vertices());
+  sd.support_differs = support_differs(slider);
+  if (sd.support_differs) sd.support = to_doubles(slider.support().vertices);
+  return sd;
+}
+
+void draw_slider(std::string& out, const Window& w, const Slider& slider, const SliderDrawing& sd) {
+  out += "<polygon class=\"slider\" points=\"";
+  append_polygon_points(out, w, sd.vertices);
+  out += std::string("\" fill=\"") + kSliderFill + "\" stroke=\"" + kSliderStroke +
          "\" stroke-width=\"1.5\" stroke-linejoin=\"round\"/>\n";
-  if (!support_differs(slider)) return;
+  if (!sd.support_differs) return;
   const SupportRegion& s = slider.support();
   if (s.kind == SupportRegion::Kind::kPolygon) {
-    out += "<polygon class=\"support\" points=\"" + polygon_points(w, s.vertices) +
-           "\" fill=\"none\" stroke=\"" + kSupportStroke +
+    out += "<polygon class=\"support\" points=\"";
+    append_polygon_points(out, w, sd.support);
+    out += std::string("\" fill=\"none\" stroke=\"") + kSupportStroke +
            "\" stroke-width=\"1.5\" stroke-dasharray=\"4 3\"/>\n";
   } else {
-    for (const Vec2& p : s.vertices)
-      out += "<rect class=\"support\" x=\"" + px(w.to_px_x(p.x) - 4) + "\" y=\"" +
-             px(w.to_px_y(p.y) - 4) + "\" width=\"8\" height=\"8\" fill=\"" +
+    for (const auto& p : sd.support)
+      out += "<rect class=\"support\" x=\"" + px(w.to_px_x(p.first) - 4) + "\" y=\"" +
+             px(w.to_px_y(p.second) - 4) + "\" width=\"8\" height=\"8\" fill=\"" +
              kSupportStroke + "\"/>\n";
   }
 }
@@ -677,13 +722,13 @@ std::string swatch_arrow(double x, double y, const char* color, bool hollow) {
   return s;
 }
 
-void draw_legend(std::string& out, double x, double y, const Slider& slider,
+void draw_legend(std::string& out, double x, double y, const Slider& slider, bool support_drawn,
                  const StableRegion& region) {
   out += "<g class=\"legend\">\n";
   text(out, x, y + 4, "Legend (slider frame, y up)", 12, "start", "font-weight=\"bold\"");
   y += 22;
   legend_row(out, x, y, swatch_rect(x, y, kSliderFill, 1, kSliderStroke), "slider");
-  if (support_differs(slider)) {
+  if (support_drawn) {
     const bool points = slider.support().kind == SupportRegion::Kind::kPoints;
     const std::string swatch =
         points ? "<rect x=\"" + px(x + 11) + "\" y=\"" + px(y - 4) +
@@ -739,8 +784,8 @@ void draw_legend(std::string& out, double x, double y, const Slider& slider,
 
 /// One panel: the COR diagram of one line contact with its title and legend.
 void draw_panel(std::string& out, int index, double x0, double y0, const Case& c,
-                const ContactSpec& spec, const StableRegion& region) {
-  Window w = make_window(c.slider, region);
+                const SliderDrawing& sd, const ContactSpec& spec, const StableRegion& region) {
+  Window w = make_window(sd, region);
   w.origin_x = x0;
   w.origin_y = y0 + kTitleHeight;
   const std::string clip_id = "plot-clip-" + std::to_string(index);
@@ -755,7 +800,7 @@ void draw_panel(std::string& out, int index, double x0, double y0, const Case& c
          "\"/></clipPath>\n";
   out += "<g clip-path=\"url(#" + clip_id + ")\">\n";
   draw_grid(out, w);
-  draw_slider(out, w, c.slider);
+  draw_slider(out, w, c.slider, sd);
   const std::vector<Vec2> ccw = rotation_part(region.cone, w, true);
   const std::vector<Vec2> cw = rotation_part(region.cone, w, false);
   if (!ccw.empty())
@@ -793,7 +838,7 @@ void draw_panel(std::string& out, int index, double x0, double y0, const Case& c
              ": no area to shade",
          13, "middle", "fill=\"#555555\"");
   }
-  draw_legend(out, w.origin_x + kPlot + kLegendGap, w.origin_y, c.slider, region);
+  draw_legend(out, w.origin_x + kPlot + kLegendGap, w.origin_y, c.slider, sd.support_differs, region);
   out += "</g>\n";
 }
 
@@ -838,6 +883,7 @@ std::string stable_svg(const Case& c, const std::vector<ContactStable>& results)
   const std::vector<std::string> note = point_contact_note(c, results);
 
   const int panels = static_cast<int>(lines.size());
+  const SliderDrawing sd = panels ? slider_drawing(c.slider) : SliderDrawing{};
   const int columns = std::max(1, std::min(kColumns, panels));
   const int rows = (panels + columns - 1) / columns;
   const double top = kHeaderHeight + kNoteLineHeight * static_cast<double>(note.size() + (panels ? 0 : 1));
@@ -865,7 +911,7 @@ std::string stable_svg(const Case& c, const std::vector<ContactStable>& results)
     const std::size_t i = lines[static_cast<std::size_t>(k)];
     const double x0 = kPanelPad + (k % columns) * kPanelWidth;
     const double y0 = top + (k / columns) * kPanelHeight;
-    draw_panel(out, k, x0, y0, c, c.contacts[i], *results[i].region);
+    draw_panel(out, k, x0, y0, c, sd, c.contacts[i], *results[i].region);
   }
   out += "</svg>\n";
   return out;
