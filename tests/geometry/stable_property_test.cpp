@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "geometry/cone_kernel.h"
 #include "geometry/polygon.h"
 #include "geometry/stable.h"
 #include "tests/support/random_sliders.h"
@@ -125,4 +126,38 @@ BOOST_AUTO_TEST_CASE(TheRegionsShapeFollowsThePureForcesOfF) {
   BOOST_TEST(counts[0] > 0);
   BOOST_TEST(counts[1] > 0);
   BOOST_TEST(counts[2] > 0);
+}
+
+BOOST_AUTO_TEST_CASE(TheBandsFromTheSupportsExtremesAreTheBandsOfTheWholeSupport) {
+  // stable() hands the kernel only the support points extreme along the two friction
+  // edges; the kernel on the whole support must give the same four bands.
+  std::mt19937 rng(424242);
+  for (int k = 0; k < kInstances; ++k) {
+    const Instance inst = random_instance(rng);
+    std::vector<Vec2T<Rational>> support;
+    for (const Vec2& x : inst.slider.support().vertices) support.push_back({x.x, x.y});
+    StableInputT<Rational> in;
+    in.support = &support;
+    in.r2 = inst.slider.r2();
+    in.a = {inst.contact.a.x, inst.contact.a.y};
+    in.b = {inst.contact.b.x, inst.contact.b.y};
+    in.normal = {inst.contact.normal.x, inst.contact.normal.y};
+    in.mu = inst.mu;
+    const std::array<BandT<Rational>, 4> full = stable_bands(in);
+    const StableRegion r = stable(inst.slider, inst.contact, inst.mu);
+    for (std::size_t b = 0; b < 4; ++b) {
+      BOOST_TEST((r.bands[b].normal == Vec2{full[b].d.x, full[b].d.y}));
+      BOOST_TEST((r.bands[b].low == full[b].low));
+      BOOST_TEST((r.bands[b].high == full[b].high));
+    }
+    // Theorem 4's strip from the filtered scans is the exact extent of the slider.
+    const Vec2 t = inst.contact.b - inst.contact.a;
+    Rational lo = dot(inst.slider.vertices()[0], t), hi = lo;
+    for (const Vec2& x : inst.slider.vertices()) {
+      lo = std::min(lo, dot(x, t));
+      hi = std::max(hi, dot(x, t));
+    }
+    BOOST_TEST((inst.slider.slider_min(t) == lo));
+    BOOST_TEST((inst.slider.slider_max(t) == hi));
+  }
 }

@@ -1,6 +1,11 @@
 #define BOOST_TEST_MODULE case_reader
 #include <boost/test/unit_test.hpp>
 
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "reports/case_reader.h"
 
 using namespace pushcert;
@@ -61,4 +66,42 @@ BOOST_AUTO_TEST_CASE(ErrorsCarryTheJsonPathAndTheReasonSeparately) {
     BOOST_TEST(e.path() == "contacts[0].edge");
     BOOST_TEST(e.reason() == "edge 7 is out of range (the slider has 3 edges, 0 to 2)");
   }
+}
+
+namespace {
+// A case with a convex 720-gon on the integer grid (every vertex distinct) whose
+// vertex `bad` has `text` as its y coordinate, or with vertices k and k+1 swapped.
+std::string big_case(int bad, const std::string& text, int swap_at = -1) {
+  std::vector<std::pair<long, long>> v;
+  for (int k = 0; k < 720; ++k)
+    v.emplace_back(std::lround(1e6 * std::cos(2 * M_PI * k / 720)), std::lround(1e6 * std::sin(2 * M_PI * k / 720)));
+  if (swap_at >= 0) std::swap(v[swap_at], v[swap_at + 1]);
+  std::string s = R"({"name": "big", "slider": {"vertices": [)";
+  for (int k = 0; k < 720; ++k)
+    s += (k ? "," : "") + std::string("[") + std::to_string(v[k].first) + "," +
+         (k == bad ? text : std::to_string(v[k].second)) + "]";
+  return s + R"(]}, "mu": "1/2", "contacts": [{"id": "a", "type": "line", "edge": 0}]})";
+}
+std::string error_of(const std::string& text) {
+  try {
+    read_case(text);
+  } catch (const CaseError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(ALargeSliderIsReadWithTheFieldOfItsOneBadPoint) {
+  BOOST_TEST(read_case(big_case(-1, "")).slider.vertices().size() == 720u);
+  // Read without path strings for the good points, the bad one is still named.
+  BOOST_TEST(error_of(big_case(500, "\"1/0\"")) == "slider.vertices[500][1]: '1/0' divides by zero");
+  BOOST_TEST(error_of(big_case(17, "true")) ==
+             "slider.vertices[17][1]: expected a number (or a number in a string), got a boolean");
+  BOOST_TEST(error_of(big_case(-1, "", 300)) ==
+             "slider.vertices: the polygon is self-intersecting: edges 299 and 301 meet");
+  // Long literals go through the general reader, exactly.
+  const Case c = read_case(big_case(3, "\"0.1234567890123456789012345\""));
+  BOOST_TEST(to_string(c.slider.vertices()[3].y + c.slider.cof_case().y) ==
+             "246913578024691357802469/2000000000000000000000000");
 }
