@@ -30,7 +30,10 @@ Rational read_exact_number(const JsonNode& n, const std::string& path);
 Vec2 read_exact_point(const JsonNode& n, const std::string& path);
 
 /// Parses and validates the text of a case file. Numbers are read as exact rationals.
-/// Throws CaseError naming the first offending field.
+/// Throws CaseError naming the first offending field. O(L + n log n) for a text of
+/// length L and a slider of n vertices (the polygon checks and hulls are sweeps and
+/// sorts; the canonical text and its SHA-256 are linear), plus O(n) per point contact
+/// located on the outline and per support point checked against the polygon.
 Case read_case(const std::string& json_text);
 
 /// Reads a case file from disk. Throws CaseError (path empty) if it cannot be read.

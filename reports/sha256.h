@@ -5,7 +5,7 @@
 
 namespace pushcert {
 
-/// The SHA-256 digest of `data` as 64 lowercase hex digits.
+/// The SHA-256 digest of `data` as 64 lowercase hex digits. O(size).
 std::string sha256_hex(const std::string& data);
 
 }  // namespace pushcert

@@ -19,7 +19,8 @@ nlohmann::ordered_json exact_json(const Vec3& v);
 /// The `pushcert stable --json` document (docs/cli.md): the case name, the COF in the
 /// case frame, and per contact the Stable half-spaces, extremal directions, pure-force
 /// class and composite friction cone. All numbers exact strings; all geometry in the
-/// slider frame. Deterministic: the same case gives byte-identical text.
+/// slider frame. Deterministic: the same case gives byte-identical text. Its size and
+/// cost depend on the contacts only, not on the number of slider vertices.
 nlohmann::ordered_json stable_json(const Case& c, const std::vector<ContactStable>& results);
 
 /// A short human summary of the same results.

@@ -14,7 +14,9 @@ namespace pushcert {
 /// (friction-cone-edge bands, bisectors and tip lines), the Stable region shaded with
 /// counterclockwise and clockwise rotation centers told apart, the translation
 /// directions marked at the panel border, and a legend. Coordinates are drawn in the
-/// slider frame. Doubles are used for drawing only. Deterministic output.
+/// slider frame. Doubles are used for drawing only. Deterministic output. O(n) once
+/// per figure (the slider's box and radius by filtered scans, the doubles of its n
+/// vertices and support points) plus O(n) text per panel for the outline.
 std::string stable_svg(const Case& c, const std::vector<ContactStable>& results);
 
 }  // namespace pushcert

@@ -23,6 +23,7 @@ so every edge is a hull edge; the vertex count printed is the count after that s
 
 import math
 import os
+import resource
 import subprocess
 import sys
 import tempfile
@@ -104,15 +105,26 @@ def spread(n, k):
     return sorted({(i * n) // k for i in range(k)})
 
 
+CPU = []  # (wall, cpu) of every best_time call, cpu = user + system of the child
+
+
 def best_time(cmd, repeat):
-    best = None
+    """Best wall-clock time of `repeat` runs; the CPU time (user + system) of the run
+    with the least CPU time is recorded in CPU (the machine is shared: wall time
+    includes waiting for a core)."""
+    best, best_cpu = None, None
     for _ in range(repeat):
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
         start = time.perf_counter()
         r = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
         elapsed = time.perf_counter() - start
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
         if r.returncode != 0:
             sys.exit("command failed (%d): %s\n%s" % (r.returncode, " ".join(cmd), r.stderr.decode()))
         best = elapsed if best is None else min(best, elapsed)
+        best_cpu = cpu if best_cpu is None else min(best_cpu, cpu)
+    CPU.append((best, best_cpu))
     return best
 
 
@@ -152,7 +164,8 @@ def main():
     svg = os.path.join(work, "out.svg")
 
     print("pushcert stable, best of %d, seconds (wall clock, whole process)" % repeat)
-    print("%-9s %8s %9s %9s %9s %9s" % ("coords", "n", "vertices", "plain", "--json", "--svg"))
+    print("%-9s %8s %9s %9s %9s %9s   %s" % ("coords", "n", "vertices", "plain", "--json", "--svg",
+                                             "cpu (user+sys) plain, --json, --svg"))
     table = {}
     for kind, make, text in (("decimal", decimal_polygon, decimal_text),
                              ("rational", rational_polygon, rational_text)):
@@ -163,8 +176,10 @@ def main():
             t = [best_time([pushcert, "stable", path], repeat),
                  best_time([pushcert, "stable", path, "--json"], repeat),
                  best_time([pushcert, "stable", path, "--svg", svg], repeat)]
-            table[(kind, n)] = (len(v), t)
-            print("%-9s %8d %9d %9.4f %9.4f %9.4f" % (kind, n, len(v), t[0], t[1], t[2]))
+            c = [cpu for _, cpu in CPU[-3:]]
+            table[(kind, n)] = (len(v), t, c)
+            print("%-9s %8d %9d %9.4f %9.4f %9.4f   cpu %7.4f %7.4f %7.4f" %
+                  (kind, n, len(v), t[0], t[1], t[2], c[0], c[1], c[2]))
             sys.stdout.flush()
     for kind in ("decimal", "rational"):
         xs = [table[(kind, n)][0] for n in sizes]
@@ -174,7 +189,8 @@ def main():
             tail = ""
             if len(big) >= 2:
                 tail = ", from 10^3 on %.2f" % slope([x for x, _ in big], [y for _, y in big])
-            print("growth exponent %-8s %-7s %.2f%s" % (kind, name, slope(xs, ys), tail))
+            cs = [table[(kind, n)][2][col] for n in sizes]
+            print("growth exponent %-8s %-7s wall %.2f%s; cpu %.2f" % (kind, name, slope(xs, ys), tail, slope(xs, cs)))
 
     print("\npushcert stable on a 256-gon (decimal), k of its edges line contacts, best of %d" % repeat)
     print("%6s %9s %9s %9s" % ("k", "plain", "--json", "--svg"))
@@ -188,7 +204,8 @@ def main():
              best_time([pushcert, "stable", path, "--svg", svg], repeat)]
         ks.append(k)
         times.append(t)
-        print("%6d %9.4f %9.4f %9.4f" % (k, t[0], t[1], t[2]))
+        c = [cpu for _, cpu in CPU[-3:]]
+        print("%6d %9.4f %9.4f %9.4f   cpu %7.4f %7.4f %7.4f" % (k, t[0], t[1], t[2], c[0], c[1], c[2]))
         sys.stdout.flush()
     for col, name in enumerate(("plain", "--json", "--svg")):
         print("growth exponent in k %-7s %.2f" % (name, slope(ks, [t[col] for t in times])))
@@ -201,7 +218,8 @@ def main():
             path = os.path.join(work, "others_%d.json" % k)
             write_case(path, "others-%d" % k, v, decimal_text, spread(len(v), k))
             for cmd in (["stable", path], ["certify", path, "--json"], ["design", path, "--json"]):
-                print("%-8s k=%d %9.4f" % (cmd[0], k, best_time([pushcert] + cmd, repeat)))
+                wall = best_time([pushcert] + cmd, repeat)
+                print("%-8s k=%d %9.4f   cpu %7.4f" % (cmd[0], k, wall, CPU[-1][1]))
                 sys.stdout.flush()
     if not keep:
         for f in os.listdir(work):
