@@ -1,6 +1,16 @@
+#include <poll.h>
+#include <sched.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <map>
+#include <optional>
+#include <set>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -29,14 +39,31 @@ namespace {
 namespace fs = std::filesystem;
 
 const char* kBatchUsage =
-    "usage: pushcert batch DIR -o OUT\n"
+    "usage: pushcert batch DIR -o OUT [--jobs N] [--shard K/N] [--checker PATH] [--check-timeout SECONDS]\n"
     "\n"
     "Certifies every part (case file) in DIR: for each part OUT/<part>/ gets the\n"
     "certificates of each line contact alone, all together and the minimal STLC sets,\n"
     "each re-checked by pushcert-check, and report.html; OUT/index.html links them.\n"
     "A bad part is listed with its error and the batch goes on. Files are written\n"
     "atomically and a part is done when its summary.json is written, so a batch that\n"
-    "was stopped resumes where it stopped.\n";
+    "was stopped resumes where it stopped.\n"
+    "\n"
+    "  --jobs N              parts certified in parallel by N worker processes, each\n"
+    "                        with one long-lived pushcert-check (default: the cores)\n"
+    "  --shard K/N           only the parts whose index in the sorted file list is K\n"
+    "                        modulo N (0 <= K < N); writes OUT/shard-K-of-N.json instead\n"
+    "                        of the index: pushcert merge builds it from all N shards\n"
+    "  --checker PATH        the checker (default: pushcert-check beside pushcert)\n"
+    "  --check-timeout S     seconds one certificate may take to check (default 300);\n"
+    "                        a checker that dies or hangs stops the batch (exit 1)\n";
+
+const char* kMergeUsage =
+    "usage: pushcert merge SHARD_OUT... -o OUT\n"
+    "\n"
+    "Joins the outputs of `pushcert batch DIR -o SHARD_OUT --shard K/N` for K = 0..N-1\n"
+    "(in any order, in separate folders or all in one) into OUT: the part folders are\n"
+    "copied (unless already in OUT) and OUT/index.html is written, byte for byte what\n"
+    "one unsharded batch writes.\n";
 
 constexpr const char* kSummaryFormat = "pushcert-batch-summary-v1";
 
@@ -80,8 +107,39 @@ std::optional<IndexRow> load_summary(const fs::path& file, const std::string& fi
   }
 }
 
-// Certifies one part into `dir`; returns its index row.
-IndexRow certify_part(const Case& c, const std::string& case_file, const std::string& part, const fs::path& dir) {
+// An index row as JSON (the worker's answer to its parent, and the shard record).
+nlohmann::ordered_json row_json(const IndexRow& r) {
+  return {{"part", r.part},
+          {"report", r.report_link},
+          {"error", r.error},
+          {"line_contacts", r.line_contacts},
+          {"controllable", r.controllable},
+          {"stlc", r.stlc},
+          {"minimal_stlc", r.minimal_stlc},
+          {"margins", r.margins},
+          {"all_checked", r.all_checked}};
+}
+
+// The inverse of row_json; throws nlohmann::json::exception on a missing or mistyped field.
+IndexRow row_from_json(const nlohmann::json& j) {
+  IndexRow r;
+  r.part = j.at("part").get<std::string>();
+  r.report_link = j.at("report").get<std::string>();
+  r.error = j.at("error").get<std::string>();
+  r.line_contacts = j.at("line_contacts").get<std::size_t>();
+  r.controllable = j.at("controllable").get<bool>();
+  r.stlc = j.at("stlc").get<bool>();
+  r.minimal_stlc = j.at("minimal_stlc").get<std::string>();
+  r.margins = j.at("margins").get<std::string>();
+  r.all_checked = j.at("all_checked").get<bool>();
+  return r;
+}
+
+// Certifies one part into `dir`, each certificate checked by `checker`; returns its index
+// row. Throws CheckerFailure if the checker fails, std::runtime_error if a file cannot be
+// written (summary.json, the "part done" marker, is then not written).
+IndexRow certify_part(const Case& c, const std::string& case_file, const std::string& part, const fs::path& dir,
+                      CheckerSession& checker) {
   const std::vector<ContactStable> stable = analyze_stable(c);
   std::vector<std::size_t> lines;
   for (std::size_t i = 0; i < c.contacts.size(); ++i)
@@ -106,7 +164,7 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
     const fs::path cert = dir / name;
     write_file_atomically(cert.string(), format_json(certificate_json(c, stable, verdicts.back())) + "\n");
     CheckerResult check{name, -1, ""};
-    check.exit_code = run_checker(cert.string(), case_file, &check.message);
+    check.exit_code = checker.check(cert.string(), case_file, &check.message);
     row.all_checked = row.all_checked && check.exit_code == 0;
     checks.push_back(check);
   }
@@ -125,7 +183,7 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
       const fs::path cert = dir / name;
       write_file_atomically(cert.string(), format_json(point_certificate_json(c, point_verdicts.back())) + "\n");
       CheckerResult check{name, -1, ""};
-      check.exit_code = run_checker(cert.string(), case_file, &check.message);
+      check.exit_code = checker.check(cert.string(), case_file, &check.message);
       row.all_checked = row.all_checked && check.exit_code == 0;
       point_checks.push_back(check);
     }
@@ -158,79 +216,557 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
   return row;
 }
 
-void progress(std::ostream& err, bool tty, std::size_t done, std::size_t total, const std::string& part) {
-  if (!tty) {  // one line per part started, for logs
-    if (done < total) err << "[" << done + 1 << "/" << total << "] " << part << "\n";
-    return;
+// One part, as the serial batch did it: resumed from its summary, certified, or a bad part.
+struct PartOutcome {
+  IndexRow row;
+  bool resumed = false;
+};
+
+PartOutcome do_part(const fs::path& file, const fs::path& out_dir, CheckerSession& checker) {
+  PartOutcome o;
+  const std::string part = file.stem().string();
+  try {
+    const Case c = read_case_file(file.string());
+    const fs::path dir = out_dir / part;
+    if (std::optional<IndexRow> done = load_summary(dir / "summary.json", c.fingerprint)) {
+      o.row = *done;
+      o.resumed = true;
+    } else {
+      o.row = certify_part(c, file.string(), part, dir, checker);
+    }
+  } catch (const CaseError& e) {
+    o.row = IndexRow{};
+    o.row.part = part;
+    o.row.error = e.what();
   }
+  return o;
+}
+
+struct Options {
+  std::string in_dir, out_dir, checker;
+  unsigned jobs = 1;
+  std::size_t shard = 0, shards = 1;
+  bool sharded = false;
+  double timeout_seconds = 300;
+};
+
+// ---------------------------------------------------------------- worker processes
+//
+// The parent forks --jobs workers before doing anything else with the analysis, so no
+// state of the analysis libraries (GMP, CGAL, function-local caches) is ever shared:
+// each worker is a separate process with its own pushcert-check. The parent sends part
+// numbers ("K\n") down one pipe and reads one JSON line per part back from another;
+// outputs depend on the part alone, never on which worker made them or when.
+
+bool write_all(int fd, const std::string& s) {
+  for (std::size_t sent = 0; sent < s.size();) {
+    const ssize_t n = write(fd, s.data() + sent, s.size() - sent);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    sent += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+// Reads from fd into *buffer until it holds a line; false at end of input.
+bool read_line(int fd, std::string* buffer, std::string* line) {
+  std::size_t end;
+  while ((end = buffer->find('\n')) == std::string::npos) {
+    char chunk[4096];
+    const ssize_t n = read(fd, chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    buffer->append(chunk, static_cast<std::size_t>(n));
+  }
+  *line = buffer->substr(0, end);
+  buffer->erase(0, end + 1);
+  return true;
+}
+
+// The body of a worker process; returns its exit code.
+int worker_main(int requests, int answers, const std::vector<fs::path>& files, const Options& o) {
+  CheckerSession checker(o.checker, o.timeout_seconds);
+  std::string buffer, line;
+  while (read_line(requests, &buffer, &line)) {
+    const std::size_t k = std::stoul(line);
+    nlohmann::ordered_json answer{{"index", k}};
+    bool fatal = false;
+    try {
+      const PartOutcome p = do_part(files[k], o.out_dir, checker);
+      answer["row"] = row_json(p.row);
+      answer["resumed"] = p.resumed;
+    } catch (const CheckerFailure& e) {
+      answer["fatal"] = e.what();
+      fatal = true;
+    } catch (const std::exception& e) {  // an output failure, or an internal error of the analysis
+      answer["fatal"] = files[k].filename().string() + ": " + e.what();
+      fatal = true;
+    }
+    if (!write_all(answers, answer.dump() + "\n") || fatal) return kExitFailure;
+  }
+  return kExitOk;
+}
+
+struct Worker {
+  pid_t pid = -1;
+  int requests = -1, answers = -1;  // the parent's ends
+  std::string buffer;
+  std::optional<std::size_t> busy;  // the part being certified
+};
+
+std::string describe_exit(int status) {
+  if (WIFEXITED(status)) return "exited with code " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return "was killed by signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
+  return "stopped";
+}
+
+void progress_bar(std::ostream& err, std::size_t done, std::size_t total, const std::string& part) {
   draw_progress_bar(err, "", done, total, part.substr(0, 30) + std::string(part.size() < 30 ? 30 - part.size() : 0, ' '));
 }
+
+// Certifies the parts files[selected[i]] with o.jobs workers; the outcomes come back in
+// the order of `selected`. Progress: on a terminal one bar, redrawn as parts finish;
+// otherwise "[i/total] part" for each part, in order (a part finished early waits for
+// those before it), so the log is the same for any number of workers. Returns the first
+// fatal failure (a checker or a worker that died or hung, an output failure), after the
+// other workers finished the part each had; no more parts are started after it.
+std::optional<std::string> run_workers(const std::vector<fs::path>& files, const std::vector<std::size_t>& selected,
+                                       const Options& o, std::ostream& out, std::ostream& err,
+                                       std::vector<std::optional<PartOutcome>>* outcomes) {
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  const std::size_t total = selected.size();
+  outcomes->assign(total, std::nullopt);
+  if (total == 0) {
+    if (tty) progress_bar(err, 0, 0, "");
+    return std::nullopt;
+  }
+  signal(SIGPIPE, SIG_IGN);  // a dead worker shows as EPIPE
+  out.flush();
+  err.flush();
+  std::vector<Worker> workers(std::min<std::size_t>(o.jobs, total));
+  std::map<std::size_t, std::size_t> position;  // file index -> position in `selected`
+  for (std::size_t i = 0; i < total; ++i) position[selected[i]] = i;
+  for (std::size_t w = 0; w < workers.size(); ++w) {
+    int req[2], ans[2];
+    if (pipe2(req, O_CLOEXEC) != 0 || pipe2(ans, O_CLOEXEC) != 0)
+      return std::string("cannot create a pipe for a worker: ") + strerror(errno);
+    const pid_t pid = fork();
+    if (pid < 0) return std::string("cannot start a worker: ") + strerror(errno);
+    if (pid == 0) {
+      for (std::size_t v = 0; v < w; ++v) {  // the parent's ends of earlier workers
+        close(workers[v].requests);
+        close(workers[v].answers);
+      }
+      close(req[1]);
+      close(ans[0]);
+      int code = kExitFailure;
+      try {
+        code = worker_main(req[0], ans[1], files, o);
+      } catch (...) {
+      }
+      _exit(code);  // no atexit handlers, no flush of the parent's stream buffers
+    }
+    close(req[0]);
+    close(ans[1]);
+    workers[w].pid = pid;
+    workers[w].requests = req[1];
+    workers[w].answers = ans[0];
+  }
+  std::optional<std::string> fatal;
+  std::size_t next = 0, done = 0, reported = 0;
+  auto dispatch = [&](Worker& w) {
+    if (!fatal && next < total && write_all(w.requests, std::to_string(selected[next]) + "\n")) {
+      w.busy = selected[next++];
+      return;
+    }
+    if (w.requests >= 0) close(w.requests);  // no more work: the worker ends
+    w.requests = -1;
+  };
+  for (Worker& w : workers) dispatch(w);
+  for (;;) {
+    std::vector<pollfd> fds;
+    std::vector<Worker*> who;
+    for (Worker& w : workers)
+      if (w.answers >= 0) {
+        fds.push_back({w.answers, POLLIN, 0});
+        who.push_back(&w);
+      }
+    if (fds.empty()) break;
+    if (poll(fds.data(), fds.size(), -1) < 0) {
+      if (errno == EINTR) continue;
+      fatal = fatal ? fatal : std::string("cannot wait for the workers: ") + strerror(errno);
+      break;
+    }
+    for (std::size_t i = 0; i < fds.size(); ++i) {
+      if (!fds[i].revents) continue;
+      Worker& w = *who[i];
+      char chunk[4096];
+      const ssize_t n = read(w.answers, chunk, sizeof chunk);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {  // the worker ended
+        close(w.answers);
+        w.answers = -1;
+        if (w.requests >= 0) close(w.requests);
+        w.requests = -1;
+        int status = 0;
+        waitpid(w.pid, &status, 0);
+        w.pid = -1;
+        if (w.busy && !fatal)
+          fatal = "the worker certifying " + files[*w.busy].filename().string() + " " + describe_exit(status);
+        continue;
+      }
+      w.buffer.append(chunk, static_cast<std::size_t>(n));
+      std::size_t end;
+      while ((end = w.buffer.find('\n')) != std::string::npos) {
+        const std::string line = w.buffer.substr(0, end);
+        w.buffer.erase(0, end + 1);
+        const std::size_t k = w.busy.value_or(files.size());
+        w.busy.reset();
+        try {
+          const nlohmann::json answer = nlohmann::json::parse(line);
+          if (answer.at("index").get<std::size_t>() != k) throw std::runtime_error("answer for another part");
+          if (answer.contains("fatal")) {
+            if (!fatal) fatal = answer.at("fatal").get<std::string>();
+          } else {
+            (*outcomes)[position.at(k)] = PartOutcome{row_from_json(answer.at("row")), answer.at("resumed").get<bool>()};
+            ++done;
+          }
+        } catch (const std::exception& e) {
+          if (!fatal) fatal = std::string("a worker answered out of protocol: ") + e.what();
+        }
+        if (tty && !fatal) progress_bar(err, done, total, files[k].stem().string());
+        while (!tty && reported < total && (*outcomes)[reported]) {
+          err << "[" << reported + 1 << "/" << total << "] " << files[selected[reported]].stem().string() << "\n";
+          ++reported;
+        }
+        dispatch(w);
+      }
+    }
+  }
+  for (Worker& w : workers)  // reaped above as each one ended; here only after a failed poll
+    if (w.pid > 0) {
+      kill(w.pid, SIGKILL);
+      int status = 0;
+      waitpid(w.pid, &status, 0);
+    }
+  return fatal;
+}
+
+// ---------------------------------------------------------------- arguments
+
+constexpr const char* kShardFormat = "pushcert-batch-shard-v1";
+
+std::string shard_file_name(std::size_t k, std::size_t n) {
+  return "shard-" + std::to_string(k) + "-of-" + std::to_string(n) + ".json";
+}
+
+// A whole number written in decimal digits only (no sign, no spaces), at most 9 digits.
+std::optional<std::size_t> whole_number(const std::string& s) {
+  if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  return static_cast<std::size_t>(std::stoul(s));
+}
+
+// Parses the arguments of batch into *o; returns the error message, if any.
+std::optional<std::string> parse_batch_args(const std::vector<std::string>& args, Options* o, bool* help) {
+  o->checker = default_checker_path();
+  cpu_set_t cpus;
+  const int cores = sched_getaffinity(0, sizeof cpus, &cpus) == 0 ? CPU_COUNT(&cpus) : 1;
+  o->jobs = static_cast<unsigned>(std::max(1, cores));
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    const bool has_value = i + 1 < args.size();
+    if (a == "--help" || a == "-h") {
+      *help = true;
+      return std::nullopt;
+    }
+    if (a == "-o" && has_value) {
+      o->out_dir = args[++i];
+    } else if (a == "--jobs" && has_value) {
+      const std::optional<std::size_t> n = whole_number(args[++i]);
+      if (!n || *n < 1 || *n > 1024) return "--jobs '" + args[i] + "': expected a whole number from 1 to 1024";
+      o->jobs = static_cast<unsigned>(*n);
+    } else if (a == "--shard" && has_value) {
+      const std::string v = args[++i];
+      const std::size_t slash = v.find('/');
+      const std::optional<std::size_t> k = slash == std::string::npos ? std::nullopt : whole_number(v.substr(0, slash));
+      const std::optional<std::size_t> n = slash == std::string::npos ? std::nullopt : whole_number(v.substr(slash + 1));
+      if (!k || !n) return "--shard '" + v + "': expected K/N, two whole numbers, e.g. 0/4 (shards are 0 to N-1)";
+      if (*n < 1) return "--shard '" + v + "': N, the number of shards, must be at least 1";
+      if (*k >= *n)
+        return "--shard '" + v + "': K must be below N (the " + std::to_string(*n) + " shards are 0 to " +
+               std::to_string(*n - 1) + ")";
+      o->shard = *k;
+      o->shards = *n;
+      o->sharded = true;
+    } else if (a == "--checker" && has_value) {
+      o->checker = args[++i];
+    } else if (a == "--check-timeout" && has_value) {
+      const std::string v = args[++i];
+      char* end = nullptr;
+      errno = 0;
+      const double t = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || errno != 0 || !(t > 0) || t > 86400)
+        return "--check-timeout '" + v + "': expected a number of seconds above 0 (at most 86400)";
+      o->timeout_seconds = t;
+    } else if (!a.empty() && a[0] != '-' && o->in_dir.empty()) {
+      o->in_dir = a;
+    } else {
+      return "unexpected argument '" + a + "'";
+    }
+  }
+  if (o->in_dir.empty() || o->out_dir.empty()) return std::string("needs DIR and -o OUT");
+  return std::nullopt;
+}
+
+std::string index_title(const std::string& in_dir) { return "pushcert part library: " + in_dir; }
 
 }  // namespace
 
 int run_batch(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  std::string in_dir, out_dir;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--help" || args[i] == "-h") {
-      out << kBatchUsage;
-      return kExitOk;
-    }
-    if (args[i] == "-o" && i + 1 < args.size()) {
-      out_dir = args[++i];
-    } else if (!args[i].empty() && args[i][0] != '-' && in_dir.empty()) {
-      in_dir = args[i];
-    } else {
-      err << "pushcert batch: unexpected argument '" << args[i] << "'\n\n" << kBatchUsage;
-      return kExitBadInput;
-    }
-  }
-  if (in_dir.empty() || out_dir.empty()) {
-    err << "pushcert batch: needs DIR and -o OUT\n\n" << kBatchUsage;
+  Options o;
+  bool help = false;
+  if (const std::optional<std::string> bad = parse_batch_args(args, &o, &help)) {
+    err << "pushcert batch: " << *bad << "\n\n" << kBatchUsage;
     return kExitBadInput;
   }
+  if (help) {
+    out << kBatchUsage;
+    return kExitOk;
+  }
   std::error_code ec;
-  if (!fs::is_directory(in_dir, ec)) {
-    err << "pushcert: error: " << in_dir << ": not a folder\n";
+  if (!fs::is_directory(o.in_dir, ec)) {
+    err << "pushcert: error: " << o.in_dir << ": not a folder\n";
     return kExitBadInput;
   }
   std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(in_dir, ec))
+  for (const auto& entry : fs::directory_iterator(o.in_dir, ec))
     if (entry.path().extension() == ".json") files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  const bool tty = isatty(STDERR_FILENO) != 0;
+  std::sort(files.begin(), files.end(),
+            [](const fs::path& a, const fs::path& b) { return a.filename().string() < b.filename().string(); });
+  // Shard K of N: the files whose index in the sorted list is K modulo N.
+  std::vector<std::size_t> selected;
+  for (std::size_t i = o.shard; i < files.size(); i += o.shards) selected.push_back(i);
+
+  std::vector<std::optional<PartOutcome>> outcomes;
+  if (const std::optional<std::string> fatal = run_workers(files, selected, o, out, err, &outcomes)) {
+    err << "\npushcert: error: " << *fatal << "\n"
+        << "pushcert: the batch stopped; finished parts keep their summary.json, the others are redone when it is "
+           "run again\n";
+    return kExitFailure;
+  }
   std::vector<IndexRow> rows;
-  std::size_t resumed = 0, bad = 0;
+  std::size_t resumed = 0, bad = 0, rejected = 0;
+  for (const std::optional<PartOutcome>& p : outcomes) {
+    rows.push_back(p->row);
+    resumed += p->resumed;
+    bad += !p->row.error.empty();
+    rejected += p->row.error.empty() && !p->row.all_checked;
+  }
+  std::string written;
   try {
-    for (std::size_t k = 0; k < files.size(); ++k) {
-      const std::string part = files[k].stem().string();
-      progress(err, tty, k, files.size(), part);
-      IndexRow row;
-      try {
-        const Case c = read_case_file(files[k].string());
-        const fs::path dir = fs::path(out_dir) / part;
-        if (std::optional<IndexRow> done = load_summary(dir / "summary.json", c.fingerprint)) {
-          row = *done;
-          ++resumed;
-        } else {
-          row = certify_part(c, files[k].string(), part, dir);
-        }
-      } catch (const CaseError& e) {
-        row.part = part;
-        row.error = e.what();
-        ++bad;
-      }
-      rows.push_back(row);
+    if (o.sharded) {
+      nlohmann::ordered_json parts = nlohmann::ordered_json::array();
+      for (const IndexRow& r : rows) parts.push_back(row_json(r));
+      const nlohmann::ordered_json record{{"format", kShardFormat},     {"source", o.in_dir},
+                                          {"shard", o.shard},           {"shards", o.shards},
+                                          {"library_parts", files.size()}, {"parts", parts}};
+      written = (fs::path(o.out_dir) / shard_file_name(o.shard, o.shards)).string();
+      write_file_atomically(written, format_json(record) + "\n");
+    } else {
+      written = (fs::path(o.out_dir) / "index.html").string();
+      write_file_atomically(written, index_html(index_title(o.in_dir), rows));
     }
-    progress(err, tty, files.size(), files.size(), "");
-    write_file_atomically((fs::path(out_dir) / "index.html").string(), index_html("pushcert part library: " + in_dir, rows));
   } catch (const std::runtime_error& e) {
     err << "\npushcert: error: " << e.what() << "\n";
     return kExitFailure;
   }
-  std::size_t rejected = 0;
-  for (const IndexRow& r : rows) rejected += r.error.empty() && !r.all_checked;
-  out << files.size() << " parts: " << files.size() - bad << " certified (" << resumed << " already done), " << bad
-      << " bad input; index: " << (fs::path(out_dir) / "index.html").string() << "\n";
+  if (o.sharded)
+    out << "shard " << o.shard << "/" << o.shards << ": " << rows.size() << " of " << files.size() << " parts: ";
+  else
+    out << files.size() << " parts: ";
+  out << rows.size() - bad << " certified (" << resumed << " already done), " << bad << " bad input; "
+      << (o.sharded ? "shard record: " : "index: ") << written << "\n";
+  if (rejected) {
+    err << "pushcert: error: pushcert-check rejected certificates of " << rejected << " part(s)\n";
+    return kExitFailure;
+  }
+  return bad ? kExitBadInput : kExitOk;
+}
+
+namespace {
+
+// One shard's record, read from SHARD_OUT/shard-K-of-N.json.
+struct ShardRecord {
+  fs::path dir, file;
+  std::string source;
+  std::size_t shard = 0, shards = 0, library_parts = 0;
+  std::vector<IndexRow> rows;
+};
+
+struct MergeError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+ShardRecord read_shard_record(const fs::path& dir, const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw MergeError(file.string() + ": cannot read the file");
+  ShardRecord r;
+  r.dir = dir;
+  r.file = file;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(text.str());
+    if (j.at("format").get<std::string>() != kShardFormat)
+      throw MergeError(file.string() + ": format: expected \"" + kShardFormat + "\"");
+    r.source = j.at("source").get<std::string>();
+    r.shard = j.at("shard").get<std::size_t>();
+    r.shards = j.at("shards").get<std::size_t>();
+    r.library_parts = j.at("library_parts").get<std::size_t>();
+    for (const nlohmann::json& row : j.at("parts")) r.rows.push_back(row_from_json(row));
+  } catch (const nlohmann::json::exception& e) {
+    throw MergeError(file.string() + ": not a shard record of pushcert batch: " + e.what());
+  }
+  if (r.shards < 1 || r.shard >= r.shards)
+    throw MergeError(file.string() + ": shard " + std::to_string(r.shard) + "/" + std::to_string(r.shards) +
+                     " is not a shard (K must be below N)");
+  if (file.filename() != shard_file_name(r.shard, r.shards))
+    throw MergeError(file.string() + ": holds shard " + std::to_string(r.shard) + "/" + std::to_string(r.shards) +
+                     ", which its name does not say");
+  return r;
+}
+
+// Copies the files of one part's folder into `to`, each atomically (leftover .tmp files
+// of a stopped run are not outputs and stay behind).
+void copy_part(const fs::path& from, const fs::path& to) {
+  std::vector<fs::path> names;
+  for (const auto& e : fs::directory_iterator(from))
+    if (e.is_regular_file() && e.path().extension() != ".tmp") names.push_back(e.path());
+  std::sort(names.begin(), names.end());
+  for (const fs::path& f : names) {
+    std::ifstream in(f, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!in) throw std::runtime_error(f.string() + ": cannot read");
+    write_file_atomically((to / f.filename()).string(), text.str());
+  }
+}
+
+}  // namespace
+
+int run_merge(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  std::vector<std::string> inputs;
+  std::string out_dir;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--help" || args[i] == "-h") {
+      out << kMergeUsage;
+      return kExitOk;
+    }
+    if (args[i] == "-o" && i + 1 < args.size() && out_dir.empty()) {
+      out_dir = args[++i];
+    } else if (!args[i].empty() && args[i][0] != '-') {
+      inputs.push_back(args[i]);
+    } else {
+      err << "pushcert merge: unexpected argument '" << args[i] << "'\n\n" << kMergeUsage;
+      return kExitBadInput;
+    }
+  }
+  if (inputs.empty() || out_dir.empty()) {
+    err << "pushcert merge: needs at least one SHARD_OUT and -o OUT\n\n" << kMergeUsage;
+    return kExitBadInput;
+  }
+  std::vector<ShardRecord> records;
+  std::vector<IndexRow> rows;
+  std::vector<const ShardRecord*> owner;  // per row
+  try {
+    std::set<fs::path> seen_dirs;
+    for (const std::string& input : inputs) {
+      std::error_code ec;
+      if (!fs::is_directory(input, ec)) throw MergeError(input + ": not a folder");
+      const fs::path canonical = fs::canonical(input, ec);
+      if (!seen_dirs.insert(ec ? fs::path(input) : canonical).second) throw MergeError(input + ": given twice");
+      std::vector<fs::path> found;
+      for (const auto& e : fs::directory_iterator(input, ec)) {
+        const std::string name = e.path().filename().string();
+        if (e.is_regular_file() && name.rfind("shard-", 0) == 0 && e.path().extension() == ".json")
+          found.push_back(e.path());
+      }
+      if (found.empty())
+        throw MergeError(input + ": holds no shard record (shard-K-of-N.json, written by pushcert batch --shard K/N)");
+      std::sort(found.begin(), found.end());
+      for (const fs::path& f : found) records.push_back(read_shard_record(input, f));
+    }
+    const ShardRecord& first = records.front();
+    std::map<std::size_t, const ShardRecord*> by_shard;
+    for (const ShardRecord& r : records) {
+      if (r.source != first.source)
+        throw MergeError("inconsistent shards: " + r.file.string() + " is of library \"" + r.source + "\", " +
+                         first.file.string() + " of \"" + first.source + "\" (run every shard with the same DIR)");
+      if (r.shards != first.shards || r.library_parts != first.library_parts)
+        throw MergeError("inconsistent shards: " + r.file.string() + " is shard " + std::to_string(r.shard) + "/" +
+                         std::to_string(r.shards) + " of " + std::to_string(r.library_parts) + " parts, " +
+                         first.file.string() + " shard " + std::to_string(first.shard) + "/" +
+                         std::to_string(first.shards) + " of " + std::to_string(first.library_parts));
+      if (!by_shard.emplace(r.shard, &r).second)
+        throw MergeError("shard " + std::to_string(r.shard) + "/" + std::to_string(r.shards) + " is given twice: " +
+                         by_shard[r.shard]->file.string() + " and " + r.file.string());
+    }
+    for (std::size_t k = 0; k < first.shards; ++k)
+      if (!by_shard.count(k))
+        throw MergeError("shard " + std::to_string(k) + "/" + std::to_string(first.shards) +
+                         " is missing (run pushcert batch ... --shard " + std::to_string(k) + "/" +
+                         std::to_string(first.shards) + " first)");
+    // By file name (the part and ".json"), the order batch sorts the library in.
+    std::map<std::string, const ShardRecord*> part_owner;
+    for (const ShardRecord& r : records)
+      for (const IndexRow& row : r.rows) {
+        const auto [it, fresh] = part_owner.emplace(row.part + ".json", &r);
+        if (!fresh)
+          throw MergeError("duplicate part \"" + row.part + "\": in " + it->second->file.string() + " and " +
+                           r.file.string());
+      }
+    if (part_owner.size() != first.library_parts)
+      throw MergeError("inconsistent shards: they hold " + std::to_string(part_owner.size()) +
+                       " parts, the library has " + std::to_string(first.library_parts));
+    // The part with sorted index i belongs to shard i mod N, as batch --shard chose.
+    std::size_t i = 0;
+    for (const auto& [file, r] : part_owner) {
+      const std::string part = file.substr(0, file.size() - 5);
+      if (i % first.shards != r->shard)
+        throw MergeError("inconsistent shards: part \"" + part + "\" is in shard " + std::to_string(r->shard) +
+                         ", its place in the library puts it in shard " + std::to_string(i % first.shards));
+      ++i;
+    }
+    for (const auto& [file, r] : part_owner) {
+      const std::string part = file.substr(0, file.size() - 5);
+      const auto it = std::find_if(r->rows.begin(), r->rows.end(), [&](const IndexRow& x) { return x.part == part; });
+      if (it->error.empty() && !fs::exists(r->dir / part / "summary.json"))
+        throw MergeError(r->file.string() + ": part \"" + part + "\" has no " + (r->dir / part / "summary.json").string() +
+                         " (was the shard's folder changed after it ran?)");
+      rows.push_back(*it);
+      owner.push_back(r);
+    }
+  } catch (const MergeError& e) {
+    err << "pushcert merge: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  std::size_t bad = 0, rejected = 0;
+  try {
+    std::error_code ec;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      bad += !rows[i].error.empty();
+      rejected += rows[i].error.empty() && !rows[i].all_checked;
+      if (!rows[i].error.empty()) continue;
+      const fs::path from = owner[i]->dir / rows[i].part, to = fs::path(out_dir) / rows[i].part;
+      if (!fs::equivalent(from, to, ec)) copy_part(from, to);
+    }
+    write_file_atomically((fs::path(out_dir) / "index.html").string(), index_html(index_title(records.front().source), rows));
+  } catch (const std::exception& e) {
+    err << "pushcert: error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  out << records.front().shards << " shards merged: " << rows.size() << " parts: " << rows.size() - bad
+      << " certified, " << bad << " bad input; index: " << (fs::path(out_dir) / "index.html").string() << "\n";
   if (rejected) {
     err << "pushcert: error: pushcert-check rejected certificates of " << rejected << " part(s)\n";
     return kExitFailure;

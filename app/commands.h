@@ -22,8 +22,12 @@ int run_certify(const std::vector<std::string>& args, std::ostream& out, std::os
 /// `pushcert steer CASE.json --set a,b --from x,y,theta --to x,y,theta [--json]`.
 int run_steer(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
-/// `pushcert batch DIR -o OUT`.
+/// `pushcert batch DIR -o OUT [--jobs N] [--shard K/N] [--checker PATH] [--check-timeout S]`.
 int run_batch(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+/// `pushcert merge SHARD_OUT... -o OUT`: the index of a sharded batch, byte for byte that
+/// of one unsharded run.
+int run_merge(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 /// `pushcert design CASE.json [--bits K] [--json]`.
 int run_design(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);

@@ -18,7 +18,8 @@ const char* kUsage =
     "                                              controllability and STLC with certificates\n"
     "  steer CASE.json --set a,b --from x,y,theta --to x,y,theta [--json]\n"
     "                                              a push sequence between two poses (Prop. 2)\n"
-    "  batch DIR -o OUT                            certificates and reports for a part library\n"
+    "  batch DIR -o OUT [--jobs N] [--shard K/N]   certificates and reports for a part library\n"
+    "  merge SHARD_OUT... -o OUT                   the index of a batch run in shards\n"
     "  design CASE.json [--bits K] [--json]        minimal contact sets ranked by friction margin\n"
     "  plan SCENE.json [--json] [--svg OUT.svg] [--search astar|paper] [--exact-goal]\n"
     "                                              a verified stable pushing path among obstacles\n"
@@ -50,6 +51,7 @@ int main(int argc, char** argv) {
     if (command == "certify") return run_certify(args, std::cout, std::cerr);
     if (command == "steer") return run_steer(args, std::cout, std::cerr);
     if (command == "batch") return run_batch(args, std::cout, std::cerr);
+    if (command == "merge") return run_merge(args, std::cout, std::cerr);
     if (command == "design") return run_design(args, std::cout, std::cerr);
     if (command == "plan") return run_plan(args, std::cout, std::cerr);
     if (command == "probe") return run_probe(args, std::cout, std::cerr);

@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 
 packages="cmake make g++ pkg-config libgmp-dev libmpfr-dev libcgal-dev libeigen3-dev \
 libnlopt-cxx-dev coinor-libipopt-dev libboost-test-dev nlohmann-json3-dev \
-gfortran liblapack-dev libblas-dev chromium"
+gfortran liblapack-dev libblas-dev parallel chromium"
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

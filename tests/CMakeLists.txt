@@ -70,6 +70,8 @@ target_compile_definitions(certify_cli_test PRIVATE PUSHCERT_CHECK_BINARY="$<TAR
 add_dependencies(certify_cli_test pushcert pushcert-check)
 pushcert_test(batch_cli_test app/batch_cli_test.cpp pushcert_reports)
 add_dependencies(batch_cli_test pushcert pushcert-check)
+pushcert_test(batch_parallel_test app/batch_parallel_test.cpp pushcert_reports)
+add_dependencies(batch_parallel_test pushcert pushcert-check)
 pushcert_test(report_browser_test app/report_browser_test.cpp pushcert_reports)
 add_dependencies(report_browser_test pushcert pushcert-check)
 pushcert_test(plan_cli_test app/plan_cli_test.cpp pushcert_reports)

@@ -5,6 +5,8 @@
 // with the pushcert libraries.
 //
 // Exit codes: 0 all claims established, 1 bad usage, 2 malformed, 3 refuted, 4 wrong case.
+// `pushcert-check --batch LIST` checks many certificates in one process, one verdict line
+// each, with exactly the verdicts of one run per certificate (run_batch below).
 // Order: both files are parsed (2), then the fingerprint is compared (4), then the rest of
 // the certificate's form is read (2), then the witnesses are checked (3).
 //
@@ -709,7 +711,7 @@ int root_sum_sign(const std::vector<std::pair<int, Q>>& terms) {
   malformed("witness: more than three support points are not decided by this checker");
 }
 
-int check_refutation(const Json& root, const Case& c) {
+int check_refutation(const Json& root, const Case& c, std::ostream& out) {
   only_keys(root, "", {"format", "kind", "case", "case_fingerprint", "verdict", "slack", "witness", "discrete_bound",
                        "contact", "direction", "in_stable", "violated_facet", "witness_source", "samples"});
   if (string_at(root, "verdict", "") != "refuted")
@@ -782,12 +784,14 @@ int check_refutation(const Json& root, const Case& c) {
     terms.push_back({sgn(num) >= 0 ? 1 : -1, Q(num * num / r)});
   }
   if (root_sum_sign(terms) >= 0) refuted("violated_facet: n . f(v) >= 0: the witness does not violate the half-space");
-  std::cout << "pushcert-check: refutation established for " << c.name << " contact " << id << " direction "
+  out << "pushcert-check: refutation established for " << c.name << " contact " << id << " direction "
             << str(v) << (inside ? " (inside Stable's region)" : " (outside Stable's region)") << "\n";
   return kOk;
 }
 
-int check(const std::string& cert_path, const std::string& case_path) {
+// Checks one certificate against its case; prints the verdict line on `out` and returns
+// kOk, or throws Failure (or another exception, see failure_line).
+int check(const std::string& cert_path, const std::string& case_path, std::ostream& out) {
   const std::string cert_text = slurp(cert_path);
   const Json root = in_file(cert_path, [&] { return parse_json(cert_text); });
   const Case c = load_case(case_path);
@@ -817,21 +821,21 @@ int check(const std::string& cert_path, const std::string& case_path) {
     for (const std::string& id : ids) set += (set.empty() ? "" : ",") + id;
     return "{" + set + "}";
   };
-  if (kind == "refutation") return in_file(cert_path, [&] { return check_refutation(root, c); });
+  if (kind == "refutation") return in_file(cert_path, [&] { return check_refutation(root, c, out); });
   if (kind == "point") {
     const PointCertificate cert = in_file(cert_path, [&] { return read_point_certificate(root); });
     PointVerifier(c, cert).run();
     if (cert.stlc)
-      std::cout << "pushcert-check: all 2 claims established for " << c.name << " " << set_text(cert.contacts)
+      out << "pushcert-check: all 2 claims established for " << c.name << " " << set_text(cert.contacts)
                 << " (point contacts)\n";
     else
-      std::cout << "pushcert-check: 1 claim established for " << c.name << " " << set_text(cert.contacts)
+      out << "pushcert-check: 1 claim established for " << c.name << " " << set_text(cert.contacts)
                 << " (point contacts; stlc undetermined, nothing to check)\n";
     return kOk;
   }
   const Certificate cert = in_file(cert_path, [&] { return read_certificate(root); });
   Verifier(c, cert).run();
-  std::cout << "pushcert-check: all 4 claims established for " << c.name << " " << set_text(cert.contacts) << "\n";
+  out << "pushcert-check: all 4 claims established for " << c.name << " " << set_text(cert.contacts) << "\n";
   return kOk;
 }
 
@@ -861,12 +865,96 @@ void print_generators(const Case& c) {
   }
 }
 
+// The line a failed check prints on stderr (without its newline) and its exit code, for
+// the exception being handled: what main reports for a run on one certificate, and what
+// --batch reports for each line.
+int failure_line(std::string* line) {
+  try {
+    throw;
+  } catch (const Failure& f) {
+    *line = std::string("pushcert-check: ") + f.what();
+    return f.code;
+  } catch (const std::bad_alloc&) {
+    *line = "pushcert-check: malformed: out of memory while reading or checking";
+  } catch (const std::exception& e) {
+    *line = std::string("pushcert-check: malformed: cannot be checked: ") + e.what();
+  } catch (...) {
+    *line = "pushcert-check: malformed: cannot be checked";
+  }
+  return kMalformed;
+}
+
+// One certificate checked as `pushcert-check CERT CASE` checks it: its exit code, and
+// through *line the line that run prints (stdout on success, stderr otherwise) without
+// its final newline.
+int verdict(const std::string& cert_path, const std::string& case_path, std::string* line) {
+  std::ostringstream out;
+  int code = kOk;
+  try {
+    code = check(cert_path, case_path, out);
+    *line = out.str();
+  } catch (...) {
+    code = failure_line(line);
+  }
+  while (!line->empty() && line->back() == '\n') line->pop_back();
+  return code;
+}
+
+// --batch LIST: each line of LIST ("-": standard input) names a certificate and its case,
+// "CERTIFICATE<TAB>CASE", or "CERTIFICATE CASE" with exactly one space when there is no
+// tab. For each line, in order, one line on stdout: the exit code the one-at-a-time run
+// would have, a space, and the line it would print; flushed at once, so a client can send
+// one request and wait for its answer. A line naming no two paths gets code 1 (bad
+// usage). Line breaks inside a message (a contact id may hold one) become spaces, so each
+// verdict is one line. Nothing is kept from one line to the next. Returns the largest
+// code of all lines (0: every certificate established), or 1 if LIST cannot be read.
+int run_batch(const std::string& list) {
+  std::ifstream file;
+  if (list != "-") {
+    file.open(list, std::ios::binary);
+    if (!file) {
+      std::cerr << "pushcert-check: " << list << ": cannot open the list\n";
+      return kUsage;
+    }
+  }
+  std::istream& in = list == "-" ? std::cin : file;
+  int worst = kOk;
+  std::string request;
+  for (std::size_t number = 1; std::getline(in, request); ++number) {
+    if (!request.empty() && request.back() == '\r') request.pop_back();
+    const std::size_t tab = request.find('\t');
+    const std::size_t space = request.find(' ');
+    const bool one_space = space != std::string::npos && request.find(' ', space + 1) == std::string::npos;
+    const std::size_t split = tab != std::string::npos ? tab : one_space ? space : std::string::npos;
+    std::string line;
+    int code = kUsage;
+    if (split == std::string::npos || split == 0 || split + 1 == request.size() ||
+        request.find('\t', split + 1) != std::string::npos) {
+      line = "pushcert-check: bad usage: " + list + " line " + std::to_string(number) +
+             ": expected CERTIFICATE and CASE separated by a tab (or by the line's only space)";
+    } else {
+      code = verdict(request.substr(0, split), request.substr(split + 1), &line);
+    }
+    std::replace(line.begin(), line.end(), '\n', ' ');
+    std::replace(line.begin(), line.end(), '\r', ' ');
+    std::cout << code << " " << line << "\n" << std::flush;
+    worst = std::max(worst, code);
+  }
+  if (in.bad()) {
+    std::cerr << "pushcert-check: " << list << ": cannot read the list\n";
+    return std::max(worst, static_cast<int>(kUsage));
+  }
+  return worst;
+}
+
 const char* kUsageText =
     "usage: pushcert-check CERT.json CASE.json\n"
+    "       pushcert-check --batch LIST   (LIST: lines \"CERT.json<TAB>CASE.json\"; - for stdin)\n"
     "       pushcert-check --canonical CASE.json | --fingerprint CASE.json | --halfspaces CASE.json\n"
     "       pushcert-check --generators CASE.json\n"
     "       pushcert-check --sha256 FILE\n"
-    "exit: 0 established, 1 bad usage, 2 malformed, 3 refuted, 4 wrong case\n";
+    "exit: 0 established, 1 bad usage, 2 malformed, 3 refuted, 4 wrong case\n"
+    "--batch prints \"CODE MESSAGE\" per line and exits with the largest CODE\n";
 
 int run(int argc, char** argv) {
   const std::string first = argc > 1 ? argv[1] : "";
@@ -874,6 +962,7 @@ int run(int argc, char** argv) {
     std::cout << kUsageText;
     return kOk;
   }
+  if (argc == 3 && first == "--batch") return run_batch(argv[2]);
   if (argc == 3 && first == "--sha256") {
     std::cout << sha256_hex(slurp(argv[2])) << "\n";
     return kOk;
@@ -891,7 +980,7 @@ int run(int argc, char** argv) {
     std::cerr << kUsageText;
     return kUsage;
   }
-  return check(argv[1], argv[2]);
+  return check(argv[1], argv[2], std::cout);
 }
 
 }  // namespace
@@ -900,17 +989,10 @@ int run(int argc, char** argv) {
 int main(int argc, char** argv) {
   try {
     return check::run(argc, argv);
-  } catch (const check::Failure& f) {
-    std::cerr << "pushcert-check: " << f.what() << "\n";
-    return f.code;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "pushcert-check: malformed: out of memory while reading or checking\n";
-    return check::kMalformed;
-  } catch (const std::exception& e) {
-    std::cerr << "pushcert-check: malformed: cannot be checked: " << e.what() << "\n";
-    return check::kMalformed;
   } catch (...) {
-    std::cerr << "pushcert-check: malformed: cannot be checked\n";
-    return check::kMalformed;
+    std::string line;
+    const int code = check::failure_line(&line);
+    std::cerr << line << "\n";
+    return code;
   }
 }

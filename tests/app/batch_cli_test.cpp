@@ -69,6 +69,83 @@ BOOST_AUTO_TEST_CASE(AStoppedBatchResumesWhereItStopped) {
   BOOST_TEST(changed.out.find("3 certified (2 already done)") != std::string::npos, changed.out);
 }
 
+namespace {
+
+// An executable shell script in the scratch folder, standing in for pushcert-check.
+fs::path fake_checker(const std::string& name, const std::string& body) {
+  const fs::path p = scratch() / name;
+  std::ofstream(p) << "#!/bin/sh\n" << body << "\n";
+  fs::permissions(p, fs::perms::owner_all);
+  return p;
+}
+
+// Files a stopped batch must not leave: temporaries, or an index or summary of parts whose
+// certificates were not all checked.
+void nothing_half_written(const fs::path& out) {
+  if (!fs::exists(out)) return;
+  for (const auto& e : fs::recursive_directory_iterator(out))
+    BOOST_TEST(e.path().extension() != ".tmp", e.path());
+  BOOST_TEST(!fs::exists(out / "index.html"));
+}
+
+}  // namespace
+
+// The long-lived checker dies, hangs or talks nonsense: the batch says so and exits 1,
+// and every part it finished keeps its summary; a run with the real checker resumes.
+BOOST_AUTO_TEST_CASE(ACheckerThatDiesOrHangsStopsTheBatch) {
+  const fs::path lib = library();
+  struct Case {
+    std::string what, checker, message;
+  };
+  const std::vector<Case> cases = {
+      {"dies", fake_checker("dies.sh", "read line; exit 7").string(), "died (it exited with code 7) while checking "},
+      {"killed", fake_checker("killed.sh", "read line; kill -9 $$").string(), "died (it was killed by signal 9"},
+      {"hangs", fake_checker("hangs.sh", "exec sleep 30").string() + " --check-timeout 0.5",
+       "gave no verdict within 0.5 s (killed) while checking "},
+      {"garbles", fake_checker("garbles.sh", "while read line; do echo nonsense; done").string(),
+       "answered out of protocol (\"nonsense\")"},
+      {"missing", (scratch() / "no-such-checker").string(), "died (it exited with code 127)"},
+  };
+  for (const Case& c : cases) {
+    const fs::path out = scratch() / ("checker_" + c.what);
+    const Run r = run("batch " + lib.string() + " -o " + out.string() + " --checker " + c.checker);
+    BOOST_TEST(r.code == 1, c.what << ": " << r.err);
+    BOOST_TEST(r.err.find("pushcert: error: the checker ") != std::string::npos, c.what << ": " << r.err);
+    BOOST_TEST(r.err.find(c.message) != std::string::npos, c.what << ": " << r.err);
+    BOOST_TEST(r.err.find("the batch stopped") != std::string::npos, c.what << ": " << r.err);
+    nothing_half_written(out);
+    for (const char* part : {"frictionless", "offset_cof", "square"})
+      BOOST_TEST(!fs::exists(out / part / "summary.json"), c.what << ": " << part);
+  }
+  // It answers the first three certificates, then is gone: parts whose certificates were
+  // all answered are done, the rest are redone by the next run, which ends as a clean one.
+  const fs::path out = scratch() / "checker_stops_later", clean = scratch() / "checker_clean";
+  const std::string real = (fs::path(PUSHCERT_BINARY).parent_path() / "pushcert-check").string();
+  const fs::path three = fake_checker("three.sh", "head -n 3 | " + real + " --batch -");
+  const Run stopped = run("batch " + lib.string() + " -o " + out.string() + " --jobs 1 --checker " + three.string());
+  BOOST_TEST(stopped.code == 1, stopped.err);
+  BOOST_TEST(stopped.err.find("died") != std::string::npos, stopped.err);
+  nothing_half_written(out);
+  BOOST_TEST(fs::exists(out / "frictionless" / "summary.json"));  // the first part by name: 2 certificates
+  BOOST_TEST(!fs::exists(out / "offset_cof" / "summary.json"));
+  const Run resumed = run("batch " + lib.string() + " -o " + out.string());
+  BOOST_TEST(resumed.out.find("3 certified (1 already done)") != std::string::npos, resumed.out);
+  BOOST_TEST(run("batch " + lib.string() + " -o " + clean.string()).code == 2);
+  BOOST_TEST(slurp(out / "index.html") == slurp(clean / "index.html"));
+  BOOST_TEST(slurp(out / "offset_cof" / "report.html") == slurp(clean / "offset_cof" / "report.html"));
+}
+
+// A checker that rejects every certificate: its verdicts reach the reports and the exit code.
+BOOST_AUTO_TEST_CASE(RejectedCertificatesAreReported) {
+  const fs::path lib = library(), out = scratch() / "rejecting";
+  const fs::path no = fake_checker("rejects.sh", "while read line; do echo '3 pushcert-check: refuted: by the test'; done");
+  const Run r = run("batch " + lib.string() + " -o " + out.string() + " --jobs 2 --checker " + no.string());
+  BOOST_TEST(r.code == 1);
+  BOOST_TEST(r.err.find("pushcert-check rejected certificates of 3 part(s)") != std::string::npos, r.err);
+  BOOST_TEST(slurp(out / "index.html").find("REJECTED") != std::string::npos);
+  BOOST_TEST(slurp(out / "square" / "report.html").find("refuted: by the test") != std::string::npos);
+}
+
 BOOST_AUTO_TEST_CASE(BadUsageIsRejected) {
   BOOST_TEST(run("batch").code == 2);
   BOOST_TEST(run("batch " + (scratch() / "nowhere").string() + " -o x").code == 2);

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -585,23 +586,53 @@ struct CheckJob {
   int expect = 0;
 };
 
+// The line a one-at-a-time run prints: stdout when established, stderr otherwise,
+// without its final newline.
+std::string verdict_line(const Run& r) {
+  std::string s = r.code == 0 ? r.out : r.err;
+  while (!s.empty() && s.back() == '\n') s.pop_back();
+  return s;
+}
+
 // Runs the jobs on two worker threads (each with its own files; the checker runs are
-// independent processes), then asserts on the main thread.
+// independent processes), then asserts on the main thread. Then the same certificates
+// go through one `pushcert-check --batch LIST`, whose line for each job must be the
+// one-at-a-time run's exit code and message, and whose exit code is the largest of them.
 void run_checks(const std::vector<CheckJob>& jobs) {
   std::vector<Run> results(jobs.size());
+  std::vector<fs::path> files(jobs.size());
   auto worker = [&](std::size_t first, const fs::path& dir) {
     fs::create_directories(dir);
     for (std::size_t k = first; k < jobs.size(); k += 2) {
-      const fs::path cert = dir / "cert.json";
-      std::ofstream(cert, std::ios::binary) << jobs[k].text;
-      results[k] = pushcert::test::run(PUSHCERT_CHECK_BINARY, cert.string() + " " + jobs[k].case_file, dir);
+      files[k] = dir / ("cert_" + std::to_string(k) + ".json");
+      std::ofstream(files[k], std::ios::binary) << jobs[k].text;
+      results[k] = pushcert::test::run(PUSHCERT_CHECK_BINARY, files[k].string() + " " + jobs[k].case_file, dir);
     }
   };
   std::thread second(worker, 1, scratch() / "worker1");
   worker(0, scratch() / "worker0");
   second.join();
-  for (std::size_t k = 0; k < jobs.size(); ++k)
+  int worst = 0;
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
     BOOST_TEST(results[k].code == jobs[k].expect, jobs[k].what << ": exit " << results[k].code << " " << results[k].err);
+    worst = std::max(worst, results[k].code);
+  }
+  const fs::path list = scratch() / "batch_list.txt";
+  {
+    std::ofstream l(list, std::ios::binary);
+    for (std::size_t k = 0; k < jobs.size(); ++k) l << files[k].string() << "\t" << jobs[k].case_file << "\n";
+  }
+  const Run batch = checker("--batch " + list.string());
+  BOOST_TEST(batch.code == worst);
+  std::istringstream lines(batch.out);
+  std::string line;
+  std::size_t k = 0;
+  for (; std::getline(lines, line); ++k) {
+    BOOST_REQUIRE(k < jobs.size());
+    BOOST_TEST(line == std::to_string(results[k].code) + " " + verdict_line(results[k]), jobs[k].what);
+  }
+  BOOST_TEST(k == jobs.size());
+  for (const fs::path& f : files) fs::remove(f);
 }
 
 // Certifies every case of `cases_dir` with `sets` and runs the checker on each
@@ -1608,10 +1639,119 @@ BOOST_AUTO_TEST_CASE(BrokenRefutationsAreRefused) {
       {"not a refutation", replaced(ok, "\"verdict\": \"refuted\"", "\"verdict\": \"not_refuted\""), 2},
       {"unknown field", replaced(ok, "\"samples\"", "\"sample_count\""), 2},
   };
-  for (const Mutant& m : mutants) {
-    const Run r = check(m.text, bundled("square"));
-    BOOST_TEST(r.code == m.code, m.what << ": exit " << r.code << " " << r.err);
+  std::vector<CheckJob> jobs = {{"the refutation itself", ok, bundled("square"), 0}};
+  for (const Mutant& m : mutants) jobs.push_back({m.what, m.text, bundled("square"), m.code});
+  jobs.push_back({"the fingerprint of another case", ok, bundled("offset_cof"), 4});
+  run_checks(jobs);  // one at a time and in one --batch run
+}
+
+// ---------------------------------------------------------------- --batch
+//
+// `pushcert-check --batch LIST`: one verdict line "CODE MESSAGE" per line of LIST, in
+// order, CODE and MESSAGE those of the one-at-a-time run; exit code the largest CODE.
+// (run_checks above compares the two modes on every bundled certificate and mutant.)
+
+namespace {
+
+// Runs `pushcert-check --batch -` with `input` on its standard input.
+Run batch_on_stdin(const std::string& input) {
+  const fs::path in = write_file("stdin.txt", input), out = scratch() / "batch.out", err = scratch() / "batch.err";
+  const std::string cmd = std::string(PUSHCERT_CHECK_BINARY) + " --batch - <" + in.string() + " >" + out.string() +
+                          " 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(BatchModeAnswersLineByLineAsSingleRunsDo) {
+  const fs::path dir = scratch() / "batch_square";
+  const Run certify = run_binary(PUSHCERT_BINARY, "certify " + bundled("square") + " --sets all -o " + dir.string());
+  BOOST_REQUIRE_MESSAGE(certify.code == 0, certify.err);
+  const fs::path good = dir / "bottom+top.cert.json";
+  BOOST_REQUIRE(fs::exists(good));
+  // A folder name with a space: the tab separates the two paths.
+  fs::create_directories(scratch() / "with space");
+  const fs::path spaced = scratch() / "with space" / "cert.json";
+  fs::copy_file(good, spaced, fs::copy_options::overwrite_existing);
+  const fs::path garbage = write_file("garbage.json", "{\"format\": ");
+  const std::string sq = bundled("square");
+  struct Line {
+    std::string request, single_args;  // the --batch line, and the same as arguments
+  };
+  const std::vector<Line> lines = {
+      {good.string() + "\t" + sq, good.string() + " " + sq},
+      {good.string() + " " + sq, good.string() + " " + sq},  // one space, no tab
+      {good.string() + "\t" + bundled("offset_cof"), good.string() + " " + bundled("offset_cof")},  // wrong case
+      {garbage.string() + "\t" + sq, garbage.string() + " " + sq},                                // malformed
+      {(scratch() / "missing.json").string() + "\t" + sq, (scratch() / "missing.json").string() + " " + sq},
+      {spaced.string() + "\t" + sq, "'" + spaced.string() + "' " + sq},
+  };
+  std::string input;
+  for (const Line& l : lines) input += l.request + "\n";
+  const Run batch = batch_on_stdin(input);
+  const std::vector<std::string> got = lines_of(batch.out);
+  BOOST_REQUIRE_EQUAL(got.size(), lines.size());
+  std::vector<int> codes;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const Run single = checker(lines[i].single_args);
+    codes.push_back(single.code);
+    BOOST_TEST(got[i] == std::to_string(single.code) + " " + verdict_line(single), "line " << i + 1);
   }
-  const Run other = check(ok, bundled("offset_cof"));
-  BOOST_TEST(other.code == 4, "the fingerprint of another case: exit " << other.code << " " << other.err);
+  BOOST_TEST((codes == std::vector<int>{0, 0, 4, 2, 2, 0}));
+  BOOST_TEST(batch.code == 4);  // the largest verdict code
+  BOOST_TEST(batch.err.empty(), batch.err);
+
+  // Established only: exit 0. The same list from a file as from standard input.
+  const std::string all_good = lines[0].request + "\n" + lines[5].request + "\n";
+  const Run ok = batch_on_stdin(all_good);
+  BOOST_TEST(ok.code == 0);
+  const Run from_file = checker("--batch " + write_file("list.txt", all_good).string());
+  BOOST_TEST(from_file.code == 0);
+  BOOST_TEST(from_file.out == ok.out);
+  BOOST_TEST(lines_of(ok.out).size() == 2u);
+
+  // A line that names no two paths is bad usage (code 1) and the next line is answered.
+  const Run bad = batch_on_stdin("just-one-path\n" + all_good + "a b c\n\n");
+  const std::vector<std::string> b = lines_of(bad.out);
+  BOOST_REQUIRE_EQUAL(b.size(), 5u);
+  BOOST_TEST(b[0].rfind("1 pushcert-check: bad usage: - line 1: expected CERTIFICATE and CASE", 0) == 0, b[0]);
+  BOOST_TEST(b[1].rfind("0 ", 0) == 0);
+  BOOST_TEST(b[2].rfind("0 ", 0) == 0);
+  BOOST_TEST(b[3].rfind("1 pushcert-check: bad usage: - line 4:", 0) == 0, b[3]);  // two spaces, no tab
+  BOOST_TEST(b[4].rfind("1 pushcert-check: bad usage: - line 5:", 0) == 0, b[4]);  // empty
+  BOOST_TEST(bad.code == 1);
+
+  // No lines: nothing to say, success. A list that cannot be opened: bad usage.
+  const Run none = batch_on_stdin("");
+  BOOST_TEST(none.code == 0);
+  BOOST_TEST(none.out.empty());
+  const Run missing = checker("--batch " + (scratch() / "no_such_list.txt").string());
+  BOOST_TEST(missing.code == 1);
+  BOOST_TEST(missing.out.empty());
+  BOOST_TEST(missing.err.find("cannot open the list") != std::string::npos, missing.err);
+  BOOST_TEST(checker("--batch").code == 1);
+}
+
+// A message holding a line break (a contact id may) stays one verdict line in --batch.
+BOOST_AUTO_TEST_CASE(BatchVerdictsStayOneLineEach) {
+  const std::string fingerprint = fingerprint_of(bundled("square"));
+  const fs::path cert = write_file(
+      "newline_id.json", header("square", fingerprint, R"(["bot\ntom"])", false, false) +
+                             R"("controllability": {"kind": "translations_only", "reason": "empty", "bounds": []},)"
+                             R"( "stlc": {"kind": "one_sense", "normals": [["0","0","1"]], "bounds": []}})");
+  const Run single = checker(cert.string() + " " + bundled("square"));
+  BOOST_TEST(single.code == 3);
+  BOOST_REQUIRE(single.err.find("bot\ntom") != std::string::npos);  // the id, line break and all
+  const Run batch = batch_on_stdin(cert.string() + "\t" + bundled("square") + "\n");
+  std::string expected = verdict_line(single);
+  std::replace(expected.begin(), expected.end(), '\n', ' ');
+  BOOST_TEST(batch.out == "3 " + expected + "\n");
 }

@@ -1,0 +1,270 @@
+#define BOOST_TEST_MODULE batch_parallel
+#include <boost/test/unit_test.hpp>
+
+// `pushcert batch` at scale: --jobs N writes the same bytes for any N, --shard K/N
+// splits the library by index modulo N, and `pushcert merge` joins the shards into
+// exactly what one unsharded run writes (run by hand and by GNU parallel).
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "tests/support/process.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using pushcert::test::Run;
+using pushcert::test::slurp;
+
+fs::path scratch() { return pushcert::test::scratch("pushcert_batch_parallel"); }
+
+Run run(const std::string& args) { return pushcert::test::run(PUSHCERT_BINARY, args, scratch()); }
+
+const std::string kLibrary = std::string(PUSHCERT_CASES_DIR) + "/library";
+
+// Every regular file under `dir`, by relative path, with its bytes; the shard records
+// (top-level shard-K-of-N.json) left out if `without_shard_records`.
+std::map<std::string, std::string> tree(const fs::path& dir, bool without_shard_records = false) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    const fs::path rel = fs::relative(e.path(), dir);
+    if (without_shard_records && rel.parent_path().empty() && rel.string().rfind("shard-", 0) == 0) continue;
+    files[rel.string()] = slurp(e.path());
+  }
+  return files;
+}
+
+// Asserts that two output trees hold the same files with the same bytes.
+void same_tree(const std::map<std::string, std::string>& a, const std::map<std::string, std::string>& b,
+               const std::string& what) {
+  BOOST_TEST(a.size() == b.size(), what << ": " << a.size() << " files against " << b.size());
+  for (const auto& [name, bytes] : a) {
+    const auto it = b.find(name);
+    if (it == b.end()) {
+      BOOST_TEST(false, what << ": " << name << " is missing");
+      continue;
+    }
+    BOOST_TEST((it->second == bytes), what << ": " << name << " differs");
+  }
+  for (const auto& [name, bytes] : b)
+    if (!a.count(name)) BOOST_TEST(false, what << ": " << name << " is extra");
+}
+
+// The reference: the bundled library in one run with one worker.
+const std::map<std::string, std::string>& single_run() {
+  static const std::map<std::string, std::string> files = [] {
+    const fs::path out = scratch() / "single";
+    const Run r = run("batch " + kLibrary + " -o " + out.string() + " --jobs 1");
+    BOOST_TEST_REQUIRE(r.code == 0, r.err);
+    return tree(out);
+  }();
+  return files;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(EveryOutputByteIsTheSameForOneAndTwoJobs) {
+  const std::map<std::string, std::string>& one = single_run();
+  BOOST_TEST(one.count("index.html") == 1u);
+  BOOST_TEST(one.size() > 24u * 3);  // 24 parts with a report, a summary and certificates each
+  const fs::path out = scratch() / "two_jobs";
+  const Run two = run("batch " + kLibrary + " -o " + out.string() + " --jobs 2");
+  BOOST_TEST_REQUIRE(two.code == 0, two.err);
+  same_tree(one, tree(out), "--jobs 2 against --jobs 1");
+  // The log (stderr is no terminal here) lists the parts in order, whatever finished first.
+  const Run one_log = pushcert::test::run(PUSHCERT_BINARY, "batch " + kLibrary + " -o " + (scratch() / "log1").string() + " --jobs 1", scratch());
+  BOOST_TEST(one_log.err == two.err);
+  BOOST_TEST(two.err.find("[1/24] bar_10x1\n[2/24] c_shape\n") == 0u, two.err);
+  // More jobs than parts: one worker per part.
+  const fs::path many = scratch() / "many_jobs";
+  const Run r = run("batch " + kLibrary + " -o " + many.string() + " --jobs 40");
+  BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  same_tree(one, tree(many), "--jobs 40 against --jobs 1");
+}
+
+BOOST_AUTO_TEST_CASE(FourShardsMergeIntoTheSingleRun) {
+  std::string shards;
+  for (int k = 0; k < 4; ++k) {
+    const fs::path out = scratch() / ("shard" + std::to_string(k));
+    const Run r = run("batch " + kLibrary + " -o " + out.string() + " --shard " + std::to_string(k) + "/4");
+    BOOST_TEST_REQUIRE(r.code == 0, r.err);
+    BOOST_TEST(r.out.find("shard " + std::to_string(k) + "/4: 6 of 24 parts: 6 certified") == 0u, r.out);
+    BOOST_TEST(fs::exists(out / ("shard-" + std::to_string(k) + "-of-4.json")));
+    BOOST_TEST(!fs::exists(out / "index.html"));  // a shard writes no index of its own
+    shards += " " + out.string();
+  }
+  // Shard 1 holds the files of index 1, 5, 9, ...: c_shape is the second file by name.
+  BOOST_TEST(fs::exists(scratch() / "shard1" / "c_shape" / "summary.json"));
+  BOOST_TEST(!fs::exists(scratch() / "shard0" / "c_shape"));
+  const fs::path merged = scratch() / "merged";
+  const Run m = run("merge" + shards + " -o " + merged.string());
+  BOOST_TEST_REQUIRE(m.code == 0, m.err);
+  BOOST_TEST(m.out.find("4 shards merged: 24 parts: 24 certified, 0 bad input") == 0u, m.out);
+  same_tree(single_run(), tree(merged), "4 shards merged");
+}
+
+// The Slurm way: every shard writes into the same folder, merged in place.
+BOOST_AUTO_TEST_CASE(ShardsInOneFolderMergeInPlace) {
+  const fs::path out = scratch() / "one_folder";
+  for (int k : {2, 0, 1}) {
+    const Run r = run("batch " + kLibrary + " -o " + out.string() + " --shard " + std::to_string(k) + "/3 --jobs 1");
+    BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  }
+  const Run m = run("merge " + out.string() + " -o " + out.string());
+  BOOST_TEST_REQUIRE(m.code == 0, m.err);
+  same_tree(single_run(), tree(out, true), "3 shards in one folder");
+}
+
+BOOST_AUTO_TEST_CASE(FourShardsRunByGnuParallel) {
+  BOOST_TEST_REQUIRE(std::system("parallel --version >/dev/null 2>&1") == 0,
+                     "GNU parallel is not installed (app/quickstart.sh installs the Debian package parallel)");
+  const fs::path out = scratch() / "gnu_parallel";
+  const std::string cmd = "parallel --will-cite --halt now,fail=1 " + std::string(PUSHCERT_BINARY) + " batch " +
+                          kLibrary + " -o " + out.string() + "/shard{} --shard {}/4 --jobs 1 ::: 0 1 2 3 >" +
+                          (scratch() / "parallel.out").string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  BOOST_TEST_REQUIRE((WIFEXITED(status) && WEXITSTATUS(status) == 0), slurp(scratch() / "parallel.out"));
+  const Run m = run("merge " + out.string() + "/shard3 " + out.string() + "/shard1 " + out.string() + "/shard0 " +
+                    out.string() + "/shard2 -o " + out.string() + "/merged");
+  BOOST_TEST_REQUIRE(m.code == 0, m.err);
+  same_tree(single_run(), tree(out / "merged"), "GNU parallel shards merged");
+}
+
+// Each shard resumes on its own: a finished part is not redone, a missing summary is.
+BOOST_AUTO_TEST_CASE(AShardResumes) {
+  const fs::path out = scratch() / "resume";
+  const std::string args = "batch " + kLibrary + " -o " + out.string() + " --shard 1/2";
+  const Run first = run(args);
+  BOOST_TEST_REQUIRE(first.code == 0, first.err);
+  BOOST_TEST(first.out.find("shard 1/2: 12 of 24 parts: 12 certified (0 already done)") == 0u, first.out);
+  const auto stamp = fs::last_write_time(out / "c_shape" / "report.html");
+  BOOST_TEST(!fs::exists(out / "comb"));  // comb (index 2) is shard 0's
+  fs::remove(out / "corners_no_pure_force" / "summary.json");
+  const Run again = run(args);
+  BOOST_TEST(again.out.find("12 certified (11 already done)") != std::string::npos, again.out);
+  BOOST_TEST((fs::last_write_time(out / "c_shape" / "report.html") == stamp));
+  BOOST_TEST(fs::exists(out / "corners_no_pure_force" / "summary.json"));
+}
+
+BOOST_AUTO_TEST_CASE(BadShardAndJobArgumentsAreRejected) {
+  const fs::path out = scratch() / "bad_args";
+  struct Case {
+    std::string args, message;
+  };
+  const std::vector<Case> cases = {
+      {"--shard 4/4", "--shard '4/4': K must be below N (the 4 shards are 0 to 3)"},
+      {"--shard 5/4", "K must be below N"},
+      {"--shard 0/0", "--shard '0/0': N, the number of shards, must be at least 1"},
+      {"--shard x/4", "--shard 'x/4': expected K/N, two whole numbers"},
+      {"--shard 1", "expected K/N"},
+      {"--shard 1/2/3", "expected K/N"},
+      {"--shard -1/4", "expected K/N"},
+      {"--shard 1/", "expected K/N"},
+      {"--jobs 0", "--jobs '0': expected a whole number from 1 to 1024"},
+      {"--jobs two", "--jobs 'two'"},
+      {"--jobs 2.5", "--jobs '2.5'"},
+      {"--check-timeout 0", "--check-timeout '0': expected a number of seconds above 0"},
+      {"--check-timeout soon", "--check-timeout 'soon'"},
+  };
+  for (const Case& c : cases) {
+    const Run r = run("batch " + kLibrary + " -o " + out.string() + " " + c.args);
+    BOOST_TEST(r.code == 2, c.args);
+    BOOST_TEST(r.err.find("pushcert batch: " + c.message) == 0u, c.args << ": " << r.err);
+  }
+  BOOST_TEST(!fs::exists(out));  // nothing written
+}
+
+namespace {
+
+// Shard outputs of a small library (three parts) for the merge's error cases.
+fs::path small_library() {
+  const fs::path lib = scratch() / "small_lib";
+  if (!fs::exists(lib)) {
+    fs::create_directories(lib);
+    for (const char* name : {"square.json", "frictionless.json", "offset_cof.json"})
+      fs::copy_file(fs::path(PUSHCERT_CASES_DIR) / name, lib / name);
+  }
+  return lib;
+}
+
+fs::path shard_of_small(const std::string& name, const std::string& shard) {
+  const fs::path out = scratch() / "merge_errors" / name;
+  const Run r = run("batch " + small_library().string() + " -o " + out.string() + " --shard " + shard);
+  BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  return out;
+}
+
+void replace_in(const fs::path& file, const std::string& from, const std::string& to) {
+  std::string text = slurp(file);
+  const std::size_t at = text.find(from);
+  BOOST_REQUIRE_MESSAGE(at != std::string::npos, from << " not in " << file);
+  text.replace(at, from.size(), to);
+  std::ofstream(file, std::ios::binary) << text;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(InconsistentShardsAreNotMerged) {
+  const fs::path a0 = shard_of_small("a0", "0/2"), a1 = shard_of_small("a1", "1/2");
+  const fs::path b0 = shard_of_small("b0", "0/3");
+  const fs::path again0 = shard_of_small("again0", "0/2");
+  const fs::path out = scratch() / "merge_errors" / "out";
+  struct Case {
+    std::string what, args, message;
+  };
+  std::vector<Case> cases = {
+      {"a missing shard", a0.string(), "shard 1/2 is missing"},
+      {"a shard twice", a0.string() + " " + again0.string() + " " + a1.string(), "shard 0/2 is given twice"},
+      {"a folder twice", a0.string() + " " + a0.string() + " " + a1.string(), a0.string() + ": given twice"},
+      {"shards of different splits", a0.string() + " " + a1.string() + " " + b0.string(),
+       "inconsistent shards: " + (b0 / "shard-0-of-3.json").string() + " is shard 0/3 of 3 parts"},
+      {"no shard record", small_library().string() + " " + a1.string(), "holds no shard record"},
+      {"not a folder", (scratch() / "nowhere").string(), "not a folder"},
+  };
+  for (const Case& c : cases) {
+    const Run r = run("merge " + c.args + " -o " + out.string());
+    BOOST_TEST(r.code == 2, c.what);
+    BOOST_TEST(r.err.find("pushcert merge: ") == 0u, c.what << ": " << r.err);
+    BOOST_TEST(r.err.find(c.message) != std::string::npos, c.what << ": " << r.err);
+  }
+  BOOST_TEST(run("merge -o " + out.string()).code == 2);
+  BOOST_TEST(run("merge " + a0.string()).code == 2);
+  BOOST_TEST(!fs::exists(out));
+
+  // A library run with another DIR spelling, a part in two shards, a record renamed.
+  const fs::path other = shard_of_small("other", "1/2");
+  replace_in(other / "shard-1-of-2.json", "small_lib\"", "small_lib/\"");
+  Run r = run("merge " + a0.string() + " " + other.string() + " -o " + out.string());
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(r.err.find("is of library") != std::string::npos, r.err);
+  // Sorted: frictionless (0), offset_cof (1), square (2); shard 1/2 is offset_cof alone.
+  const fs::path dup = shard_of_small("dup", "1/2");
+  replace_in(dup / "shard-1-of-2.json", "\"part\": \"offset_cof\"", "\"part\": \"frictionless\"");
+  r = run("merge " + a0.string() + " " + dup.string() + " -o " + out.string());
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(r.err.find("duplicate part \"frictionless\"") != std::string::npos, r.err);
+  const fs::path renamed = shard_of_small("renamed", "1/2");
+  fs::rename(renamed / "shard-1-of-2.json", renamed / "shard-0-of-2.json");
+  r = run("merge " + a1.string() + " " + renamed.string() + " -o " + out.string());
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(r.err.find("which its name does not say") != std::string::npos, r.err);
+  // A shard whose part folder lost its summary (changed after it ran).
+  const fs::path broken = shard_of_small("broken", "1/2");
+  fs::remove(broken / "offset_cof" / "summary.json");
+  r = run("merge " + a0.string() + " " + broken.string() + " -o " + out.string());
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(r.err.find("has no") != std::string::npos, r.err);
+  BOOST_TEST(!fs::exists(out));
+
+  // The consistent pair merges.
+  r = run("merge " + a1.string() + " " + a0.string() + " -o " + out.string());
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(fs::exists(out / "index.html"));
+  BOOST_TEST(fs::exists(out / "square" / "report.html"));
+}
