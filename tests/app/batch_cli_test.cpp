@@ -121,10 +121,14 @@ BOOST_AUTO_TEST_CASE(ACheckerThatDiesOrHangsStopsTheBatch) {
   // all answered are done, the rest are redone by the next run, which ends as a clean one.
   const fs::path out = scratch() / "checker_stops_later", clean = scratch() / "checker_clean";
   const std::string real = (fs::path(PUSHCERT_BINARY).parent_path() / "pushcert-check").string();
-  const fs::path three = fake_checker("three.sh", "head -n 3 | " + real + " --batch -");
-  const Run stopped = run("batch " + lib.string() + " -o " + out.string() + " --jobs 1 --checker " + three.string());
+  const fs::path three = fake_checker(
+      "three.sh", "n=0; while [ $n -lt 3 ] && read -r line; do printf '%s\\n' \"$line\"; n=$((n+1)); done | " + real +
+                      " --batch -");
+  const Run stopped = run("batch " + lib.string() + " -o " + out.string() + " --jobs 1 --check-timeout 20 --checker " +
+                          three.string());
   BOOST_TEST(stopped.code == 1, stopped.err);
-  BOOST_TEST(stopped.err.find("died") != std::string::npos, stopped.err);
+  // Gone before or after it read the fourth request: "stopped reading requests" or "died".
+  BOOST_TEST(stopped.err.find("(it exited with code 0) while checking") != std::string::npos, stopped.err);
   nothing_half_written(out);
   BOOST_TEST(fs::exists(out / "frictionless" / "summary.json"));  // the first part by name: 2 certificates
   BOOST_TEST(!fs::exists(out / "offset_cof" / "summary.json"));
