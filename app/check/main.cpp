@@ -789,19 +789,41 @@ int check_refutation(const Json& root, const Case& c, std::ostream& out) {
   return kOk;
 }
 
+// The last case that --batch read: the case file's bytes, the case read from them and
+// its fingerprint (once computed). A case is reused only for a file whose bytes are
+// exactly these (compared in full, not by a hash), whatever its path, so every verdict
+// is the one a fresh run gives; a case that fails to read is never kept. The certificates
+// of one part, checked one after the other, share one reading of their case.
+struct CaseMemo {
+  std::string text;
+  std::optional<Case> c;
+  std::optional<std::string> fingerprint;
+};
+
 // Checks one certificate against its case; prints the verdict line on `out` and returns
-// kOk, or throws Failure (or another exception, see failure_line).
-int check(const std::string& cert_path, const std::string& case_path, std::ostream& out) {
+// kOk, or throws Failure (or another exception, see failure_line). `memo` (--batch only,
+// else null) may hold the case of the previous check.
+int check(const std::string& cert_path, const std::string& case_path, std::ostream& out, CaseMemo* memo = nullptr) {
   const std::string cert_text = slurp(cert_path);
   const Json root = in_file(cert_path, [&] { return parse_json(cert_text); });
-  const Case c = load_case(case_path);
+  CaseMemo fresh;
+  CaseMemo& m = memo ? *memo : fresh;
+  std::string case_text = slurp(case_path);
+  if (!m.c || m.text != case_text) {
+    m.c.reset();
+    m.fingerprint.reset();
+    m.c = in_file(case_path, [&] { return read_case(parse_json(case_text)); });
+    m.text = std::move(case_text);
+  }
+  const Case& c = *m.c;
   const std::string fingerprint = in_file(cert_path, [&] {
     typed(root, Json::Type::kObject, "(certificate)");
     if (string_at(root, "format", "") != "pushcert-certificate-v1")
       malformed("format: expected \"pushcert-certificate-v1\"");
     return string_at(root, "case_fingerprint", "");
   });
-  const std::string expected = sha256_hex(canonical_text(c));
+  if (!m.fingerprint) m.fingerprint = sha256_hex(canonical_text(c));
+  const std::string& expected = *m.fingerprint;
   if (fingerprint != expected)
     throw Failure(kWrongCase, "wrong case: the certificate's case_fingerprint " + fingerprint + " is not " + expected +
                                   ", the fingerprint of " + case_path);
@@ -886,12 +908,12 @@ int failure_line(std::string* line) {
 
 // One certificate checked as `pushcert-check CERT CASE` checks it: its exit code, and
 // through *line the line that run prints (stdout on success, stderr otherwise) without
-// its final newline.
-int verdict(const std::string& cert_path, const std::string& case_path, std::string* line) {
+// its final newline. `memo`: see CaseMemo.
+int verdict(const std::string& cert_path, const std::string& case_path, CaseMemo* memo, std::string* line) {
   std::ostringstream out;
   int code = kOk;
   try {
-    code = check(cert_path, case_path, out);
+    code = check(cert_path, case_path, out, memo);
     *line = out.str();
   } catch (...) {
     code = failure_line(line);
@@ -906,7 +928,8 @@ int verdict(const std::string& cert_path, const std::string& case_path, std::str
 // would have, a space, and the line it would print; flushed at once, so a client can send
 // one request and wait for its answer. A line naming no two paths gets code 1 (bad
 // usage). Line breaks inside a message (a contact id may hold one) become spaces, so each
-// verdict is one line. Nothing is kept from one line to the next. Returns the largest
+// verdict is one line. Only the last case read is kept from one line to the next, and
+// only for a case file of the very same bytes (CaseMemo). Returns the largest
 // code of all lines (0: every certificate established), or 1 if LIST cannot be read.
 int run_batch(const std::string& list) {
   std::ifstream file;
@@ -919,6 +942,7 @@ int run_batch(const std::string& list) {
   }
   std::istream& in = list == "-" ? std::cin : file;
   int worst = kOk;
+  CaseMemo memo;
   std::string request;
   for (std::size_t number = 1; std::getline(in, request); ++number) {
     if (!request.empty() && request.back() == '\r') request.pop_back();
@@ -933,7 +957,7 @@ int run_batch(const std::string& list) {
       line = "pushcert-check: bad usage: " + list + " line " + std::to_string(number) +
              ": expected CERTIFICATE and CASE separated by a tab (or by the line's only space)";
     } else {
-      code = verdict(request.substr(0, split), request.substr(split + 1), &line);
+      code = verdict(request.substr(0, split), request.substr(split + 1), &memo, &line);
     }
     std::replace(line.begin(), line.end(), '\n', ' ');
     std::replace(line.begin(), line.end(), '\r', ' ');

@@ -1683,6 +1683,11 @@ BOOST_AUTO_TEST_CASE(BatchModeAnswersLineByLineAsSingleRunsDo) {
   fs::copy_file(good, spaced, fs::copy_options::overwrite_existing);
   const fs::path garbage = write_file("garbage.json", "{\"format\": ");
   const std::string sq = bundled("square");
+  const fs::path same_bytes = write_file("square_copy.json", slurp(sq));
+  std::string text = slurp(sq);
+  const std::size_t mu = text.find("\"mu\": \"1/2\"");
+  BOOST_REQUIRE(mu != std::string::npos);
+  const fs::path changed = write_file("square_changed.json", text.replace(mu, 11, "\"mu\": \"1/3\""));
   struct Line {
     std::string request, single_args;  // the --batch line, and the same as arguments
   };
@@ -1693,6 +1698,12 @@ BOOST_AUTO_TEST_CASE(BatchModeAnswersLineByLineAsSingleRunsDo) {
       {garbage.string() + "\t" + sq, garbage.string() + " " + sq},                                // malformed
       {(scratch() / "missing.json").string() + "\t" + sq, (scratch() / "missing.json").string() + " " + sq},
       {spaced.string() + "\t" + sq, "'" + spaced.string() + "' " + sq},
+      // The batch checker keeps the last case read, for a case file of the same bytes
+      // only: back to the square, the square's bytes under another name, then one
+      // number of it changed.
+      {good.string() + "\t" + sq, good.string() + " " + sq},
+      {good.string() + "\t" + same_bytes.string(), good.string() + " " + same_bytes.string()},
+      {good.string() + "\t" + changed.string(), good.string() + " " + changed.string()},
   };
   std::string input;
   for (const Line& l : lines) input += l.request + "\n";
@@ -1705,7 +1716,7 @@ BOOST_AUTO_TEST_CASE(BatchModeAnswersLineByLineAsSingleRunsDo) {
     codes.push_back(single.code);
     BOOST_TEST(got[i] == std::to_string(single.code) + " " + verdict_line(single), "line " << i + 1);
   }
-  BOOST_TEST((codes == std::vector<int>{0, 0, 4, 2, 2, 0}));
+  BOOST_TEST((codes == std::vector<int>{0, 0, 4, 2, 2, 0, 0, 0, 4}));
   BOOST_TEST(batch.code == 4);  // the largest verdict code
   BOOST_TEST(batch.err.empty(), batch.err);
 
