@@ -538,6 +538,12 @@ int run_batch(const std::vector<std::string>& args, std::ostream& out, std::ostr
     err << "pushcert: error: " << o.in_dir << ": not a folder\n";
     return kExitBadInput;
   }
+  if (fs::is_directory(o.checker, ec) || access(o.checker.c_str(), X_OK) != 0) {
+    const bool chosen = o.checker != default_checker_path();
+    err << "pushcert: error: " << (chosen ? "--checker " : "the checker ") << o.checker
+        << ": not an executable file" << (chosen ? "" : " (pushcert-check belongs beside pushcert)") << "\n";
+    return chosen ? kExitBadInput : kExitFailure;
+  }
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(o.in_dir, ec))
     if (entry.path().extension() == ".json") files.push_back(entry.path());

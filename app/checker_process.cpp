@@ -188,7 +188,6 @@ int CheckerSession::check(const std::string& certificate, const std::string& cas
   if (line.size() < 2 || line[0] < '0' || line[0] > '4' || line[1] != ' ')
     fail(certificate, "answered out of protocol (\"" + line.substr(0, 80) + "\")");
   *message = line.substr(2);
-  ++checked_;
   return line[0] - '0';
 }
 

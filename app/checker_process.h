@@ -45,9 +45,6 @@ class CheckerSession {
   /// then killed and reaped, and the session is unusable.
   int check(const std::string& certificate, const std::string& case_file, std::string* message);
 
-  /// The number of certificates checked through the long-lived process.
-  std::size_t checked() const { return checked_; }
-
  private:
   void start();
   // Marks the session broken, reaps the checker (killing it unless it already ended, or,
@@ -60,7 +57,6 @@ class CheckerSession {
   pid_t pid_ = -1;
   int to_checker_ = -1, from_checker_ = -1;
   std::string buffer_;  // bytes read past the last verdict line
-  std::size_t checked_ = 0;
   bool broken_ = false;
 };
 

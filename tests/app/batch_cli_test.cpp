@@ -104,7 +104,6 @@ BOOST_AUTO_TEST_CASE(ACheckerThatDiesOrHangsStopsTheBatch) {
        "gave no verdict within 0.5 s (killed) while checking "},
       {"garbles", fake_checker("garbles.sh", "while read line; do echo nonsense; done").string(),
        "answered out of protocol (\"nonsense\")"},
-      {"missing", (scratch() / "no-such-checker").string(), "died (it exited with code 127)"},
   };
   for (const Case& c : cases) {
     const fs::path out = scratch() / ("checker_" + c.what);
@@ -117,6 +116,14 @@ BOOST_AUTO_TEST_CASE(ACheckerThatDiesOrHangsStopsTheBatch) {
     for (const char* part : {"frictionless", "offset_cof", "square"})
       BOOST_TEST(!fs::exists(out / part / "summary.json"), c.what << ": " << part);
   }
+  // A checker that is not there is refused before anything is written.
+  const Run missing = run("batch " + lib.string() + " -o " + (scratch() / "checker_missing").string() + " --checker " +
+                          (scratch() / "no-such-checker").string());
+  BOOST_TEST(missing.code == 2);
+  BOOST_TEST(missing.err.find("--checker " + (scratch() / "no-such-checker").string() + ": not an executable file") !=
+                 std::string::npos,
+             missing.err);
+  BOOST_TEST(!fs::exists(scratch() / "checker_missing"));
   // It answers the first three certificates, then is gone: parts whose certificates were
   // all answered are done, the rest are redone by the next run, which ends as a clean one.
   const fs::path out = scratch() / "checker_stops_later", clean = scratch() / "checker_clean";
