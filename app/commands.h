@@ -25,6 +25,10 @@ int run_steer(const std::vector<std::string>& args, std::ostream& out, std::ostr
 /// `pushcert batch DIR -o OUT`.
 int run_batch(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
+/// `pushcert generate OUT --parts N --seed S [--min-edges A] [--max-edges B]
+/// [--convex-percent P]`: a seeded random part library.
+int run_generate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
 /// `pushcert design CASE.json [--bits K] [--json]`.
 int run_design(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 

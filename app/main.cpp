@@ -19,6 +19,8 @@ const char* kUsage =
     "  steer CASE.json --set a,b --from x,y,theta --to x,y,theta [--json]\n"
     "                                              a push sequence between two poses (Prop. 2)\n"
     "  batch DIR -o OUT                            certificates and reports for a part library\n"
+    "  generate OUT --parts N --seed S [--min-edges 8] [--max-edges 64] [--convex-percent 50]\n"
+    "                                              a seeded random part library (case files)\n"
     "  design CASE.json [--bits K] [--json]        minimal contact sets ranked by friction margin\n"
     "  plan SCENE.json [--json] [--svg OUT.svg] [--search astar|paper] [--exact-goal]\n"
     "                                              a verified stable pushing path among obstacles\n"
@@ -50,6 +52,7 @@ int main(int argc, char** argv) {
     if (command == "certify") return run_certify(args, std::cout, std::cerr);
     if (command == "steer") return run_steer(args, std::cout, std::cerr);
     if (command == "batch") return run_batch(args, std::cout, std::cerr);
+    if (command == "generate") return run_generate(args, std::cout, std::cerr);
     if (command == "design") return run_design(args, std::cout, std::cerr);
     if (command == "plan") return run_plan(args, std::cout, std::cerr);
     if (command == "probe") return run_probe(args, std::cout, std::cerr);

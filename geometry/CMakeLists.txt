@@ -11,7 +11,8 @@ add_library(pushcert_geometry
   cone_kernel.cpp
   velocity.cpp
   wrench_pieces.cpp
-  triangulation.cpp)
+  triangulation.cpp
+  random_polygon.cpp)
 target_include_directories(pushcert_geometry PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pushcert>)
 target_link_libraries(pushcert_geometry PUBLIC CGAL::CGAL gmp)

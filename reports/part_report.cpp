@@ -8,7 +8,6 @@
 #include "reports/certificate_json.h"
 #include "reports/markup.h"
 #include "reports/stable_json.h"
-#include "reports/stable_svg.h"
 
 namespace pushcert {
 
@@ -24,92 +23,134 @@ U3 unit(const Vec3& v) {
   return {x / n, y / n, z / n};
 }
 
+/// A figure coordinate in whole units: the figures are a few hundred pixels (or map
+/// units) wide, so a fraction of a unit is not visible. "-0" is written "0".
+/// Deterministic.
 std::string num(double x) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", x);
-  return buf;
+  std::snprintf(buf, sizeof buf, "%.0f", x);
+  std::string s(buf);
+  if (s == "-0") s = "0";
+  return s;
 }
 
 std::string show(const Vec3& v) { return "(" + to_string(v.x) + ", " + to_string(v.y) + ", " + to_string(v.z) + ")"; }
 std::string show(const Vec2& p) { return "(" + to_string(p.x) + ", " + to_string(p.y) + ")"; }
+std::string approx(const Vec2& p) {
+  return "(" + display_number(to_double(p.x)) + ", " + display_number(to_double(p.y)) + ")";
+}
 
 const char* kColors[] = {"#3b6fb6", "#c0504d", "#4f9a59", "#8064a2", "#d08a2e", "#3aa6a6", "#8c6d46", "#b0467e"};
+const char* color_of(std::size_t contact) { return kColors[contact % 8]; }
 
-// Map coordinates of a direction: longitude atan2(vy, vx) and latitude asin(w/|v|).
-struct LonLat {
-  double lon, lat;  // radians
+// The equirectangular map of the velocity sphere, in map units: 720 x 360, longitude
+// = direction of (vx, vy) from -pi (left) to pi, latitude asin(w/|v|) from pi/2 (top)
+// to -pi/2. Cones are shaded by testing the centers of 4 x 4 cells against their
+// half-spaces (a drawing adapter in doubles), one stroked run per row of cells.
+constexpr int kMapWidth = 720, kMapHeight = 360, kCell = 4;
+constexpr double kPi = 3.14159265358979323846;
+
+double map_x(double lon) { return (lon + kPi) / (2 * kPi) * kMapWidth; }
+double map_y(double lat) { return (kPi / 2 - lat) / kPi * kMapHeight; }
+struct MapPoint {
+  double x, y;
 };
-LonLat lonlat(const U3& u) { return {std::atan2(u.y, u.x), std::asin(std::max(-1.0, std::min(1.0, u.z)))}; }
+MapPoint map_point(const Vec3& v) {
+  const U3 u = unit(v);
+  return {map_x(std::atan2(u.y, u.x)), map_y(std::asin(std::max(-1.0, std::min(1.0, u.z))))};
+}
 
-}  // namespace
-
-std::string direction_sphere_svg(const Case& c, const std::vector<ContactStable>& stable, const SetVerdicts& v) {
-  // Equirectangular map of the velocity sphere: longitude = direction of (vx, vy),
-  // latitude = asin(w / |v|). Translations lie on the equator, ccw rotations above,
-  // cw below, the pure spins at the poles. Cones are drawn by testing the centers of
-  // map cells against their half-spaces (a drawing adapter in doubles).
-  const double left = 50, top = 30, width = 720, height = 360;
-  const int cols = 240, rows = 120;
-  std::ostringstream s;
-  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 820 470\" width=\"820\" height=\"470\" "
-       "font-family=\"sans-serif\" font-size=\"12\">\n";
-  s << "<rect x=\"" << num(left) << "\" y=\"" << num(top) << "\" width=\"" << num(width) << "\" height=\"" << num(height)
-    << "\" fill=\"#fafafa\" stroke=\"#444\"/>\n";
-  auto px = [&](double lon) { return left + (lon + M_PI) / (2 * M_PI) * width; };
-  auto py = [&](double lat) { return top + (M_PI / 2 - lat) / M_PI * height; };
-  for (std::size_t k = 0; k < v.contacts.size(); ++k) {
-    const std::size_t i = v.contacts[k];
-    const PolyhedralCone& cone = stable[i].region->cone;
-    const char* color = kColors[k % 8];
-    std::vector<U3> normals;
-    for (const Vec3& n : cone.halfspaces()) normals.push_back(unit(n));
-    s << "<g class=\"cone\" fill=\"" << color << "\" fill-opacity=\"0.45\" shape-rendering=\"crispEdges\">";
-    if (cone.dimension() == 3) {
-      for (int r = 0; r < rows; ++r) {
-        const double lat = M_PI / 2 - (r + 0.5) * M_PI / rows;
-        int run = -1;
-        for (int col = 0; col <= cols; ++col) {
-          bool inside = false;
-          if (col < cols) {
-            const double lon = -M_PI + (col + 0.5) * 2 * M_PI / cols;
-            const U3 d{std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
-            inside = true;
-            for (const U3& n : normals) inside = inside && n.x * d.x + n.y * d.y + n.z * d.z >= 0;
-          }
-          if (inside && run < 0) run = col;
-          if (!inside && run >= 0) {
-            s << "<rect x=\"" << num(left + run * width / cols) << "\" y=\"" << num(top + r * height / rows)
-              << "\" width=\"" << num((col - run) * width / cols) << "\" height=\"" << num(height / rows + 0.2) << "\"/>";
-            run = -1;
-          }
-        }
+// The shading of one cone on the map: a path of horizontal runs, each drawn as a line
+// of width kCell through the middle of its row of cells, in relative moves.
+std::string cone_runs(const PolyhedralCone& cone) {
+  if (cone.dimension() != 3) return "";
+  std::vector<U3> normals;
+  for (const Vec3& n : cone.halfspaces()) normals.push_back(unit(n));
+  const int cols = kMapWidth / kCell, rows = kMapHeight / kCell;
+  std::string d;
+  int px = 0, py = 0;  // the pen after the last run
+  for (int r = 0; r < rows; ++r) {
+    const double lat = kPi / 2 - (r + 0.5) * kPi / rows;
+    int run = -1;
+    for (int col = 0; col <= cols; ++col) {
+      bool inside = false;
+      if (col < cols) {
+        const double lon = -kPi + (col + 0.5) * 2 * kPi / cols;
+        const U3 v{std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
+        inside = true;
+        for (const U3& n : normals) inside = inside && n.x * v.x + n.y * v.y + n.z * v.z >= 0;
+      }
+      if (inside && run < 0) run = col;
+      if (!inside && run >= 0) {
+        const int x = run * kCell, y = r * kCell + kCell / 2, w = (col - run) * kCell;
+        d += d.empty() ? "M" + std::to_string(x) + " " + std::to_string(y)
+                       : "m" + std::to_string(x - px) + " " + std::to_string(y - py);
+        d += "h" + std::to_string(w);
+        px = x + w;
+        py = y;
+        run = -1;
       }
     }
-    s << "</g>\n";
-    for (const Vec3& ray : cone.rays()) {
-      const LonLat ll = lonlat(unit(ray));
-      s << "<circle cx=\"" << num(px(ll.lon)) << "\" cy=\"" << num(py(ll.lat)) << "\" r=\"3.5\" fill=\"" << color << "\"/>\n";
+  }
+  return d;
+}
+
+// One contact's cone on the map (shading and dotted extreme rays), in its colour.
+std::string cone_group(const PolyhedralCone& cone, std::size_t contact, const std::string& id_attr) {
+  const char* color = color_of(contact);
+  std::string s = "<g class=\"cone\"" + id_attr + ">";
+  const std::string runs = cone_runs(cone);
+  if (!runs.empty()) {
+    s += std::string("<path d=\"") + runs + "\" stroke=\"" + color + "\" stroke-opacity=\".45\" stroke-width=\"" +
+         std::to_string(kCell) + "\" fill=\"none\"/>";
+  } else if (cone.rays().size() >= 2) {
+    // Too thin for a cell: its outline, the great-circle arcs between consecutive rays
+    // (split where an arc crosses the map's left and right edge).
+    std::string d;
+    const std::vector<Vec3>& rays = cone.rays();
+    const std::size_t arcs = rays.size() == 2 ? 1 : rays.size();
+    for (std::size_t k = 0; k < arcs; ++k) {
+      const U3 a = unit(rays[k]), b = unit(rays[(k + 1) % rays.size()]);
+      double last_x = -1e9;
+      for (int t = 0; t <= 4; ++t) {
+        const double f = t / 4.0;
+        const double x = (1 - f) * a.x + f * b.x, y = (1 - f) * a.y + f * b.y, z = (1 - f) * a.z + f * b.z;
+        const double n = std::sqrt(x * x + y * y + z * z);
+        const MapPoint p{map_x(std::atan2(y, x)), map_y(std::asin(std::max(-1.0, std::min(1.0, z / n))))};
+        d += (t == 0 || std::abs(p.x - last_x) > kMapWidth / 2 ? "M" : "L") + num(p.x) + " " + num(p.y);
+        last_x = p.x;
+      }
     }
-    s << "<rect x=\"" << num(left + 150 * (k % 4)) << "\" y=\"" << num(top + height + 40 + 18 * (k / 4))
-      << "\" width=\"12\" height=\"12\" fill=\"" << color << "\" fill-opacity=\"0.6\"/><text x=\""
-      << num(left + 16 + 150 * (k % 4)) << "\" y=\"" << num(top + height + 50 + 18 * (k / 4)) << "\">"
-      << markup_escape(c.contacts[i].id) << "</text>\n";
+    s += "<path d=\"" + d + "\" stroke=\"" + color + "\" stroke-width=\"3\" fill=\"none\"/>";
   }
-  // Grid: the equator (translations) and the meridians of the axis directions.
-  s << "<line x1=\"" << num(left) << "\" y1=\"" << num(py(0)) << "\" x2=\"" << num(left + width) << "\" y2=\"" << num(py(0))
-    << "\" stroke=\"#888\" stroke-dasharray=\"4 3\"/>\n";
-  const char* lon_labels[5] = {"-x", "-y", "+x", "+y", "-x"};
-  for (int q = 0; q <= 4; ++q) {
-    const double x = left + q * width / 4;
-    s << "<line x1=\"" << num(x) << "\" y1=\"" << num(top) << "\" x2=\"" << num(x) << "\" y2=\"" << num(top + height)
-      << "\" stroke=\"#ddd\"/><text x=\"" << num(x) << "\" y=\"" << num(top + height + 16)
-      << "\" text-anchor=\"middle\" fill=\"#666\">" << lon_labels[q] << "</text>\n";
+  std::string dots;  // each ray a round dot: a zero-length segment with round caps
+  for (const Vec3& ray : cone.rays()) {
+    const MapPoint p = map_point(ray);
+    dots += "M" + num(p.x) + " " + num(p.y) + "h0";
   }
-  s << "<text x=\"" << num(left + width + 6) << "\" y=\"" << num(py(0) + 4) << "\" fill=\"#444\">w = 0</text>\n"
-    << "<text x=\"" << num(left + width + 6) << "\" y=\"" << num(top + 10) << "\" fill=\"#444\">ccw</text>\n"
-    << "<text x=\"" << num(left + width + 6) << "\" y=\"" << num(top + height) << "\" fill=\"#444\">cw</text>\n"
-    << "<text x=\"" << num(left) << "\" y=\"18\" fill=\"#222\">The direction set on the velocity sphere: "
-       "longitude = direction of (vx, vy), latitude = asin(w/|v|); x marks the witness directions</text>\n";
+  if (!dots.empty())
+    s += "<path class=\"rays\" d=\"" + dots + "\" stroke=\"" + color + "\" stroke-width=\"10\" stroke-linecap=\"round\"/>";
+  return s + "</g>\n";
+}
+
+// The map's frame: background, the equator (translations) and the meridians of the
+// axis directions; `labels` adds their names.
+std::string map_frame(bool labels) {
+  std::string s = "<rect width=\"720\" height=\"360\" fill=\"#fafafa\" stroke=\"#444\"/>"
+                  "<path d=\"M0 180h720\" stroke=\"#888\" stroke-dasharray=\"4 3\"/>"
+                  "<path d=\"M180 0v360M360 0v360M540 0v360\" stroke=\"#ddd\"/>";
+  if (labels) {
+    const char* lon_labels[5] = {"-x", "-y", "+x", "+y", "-x"};
+    s += "<g fill=\"#666\" text-anchor=\"middle\">";
+    for (int q = 0; q <= 4; ++q) s += "<text x=\"" + std::to_string(180 * q) + "\" y=\"376\">" + lon_labels[q] + "</text>";
+    s += "</g><g fill=\"#444\"><text x=\"726\" y=\"184\">w = 0</text><text x=\"726\" y=\"10\">ccw</text>"
+         "<text x=\"726\" y=\"360\">cw</text></g>";
+  }
+  return s;
+}
+
+// The witness directions of a set's verdicts: v1, v2 when controllable, d1.. when STLC.
+std::vector<std::pair<Vec3, std::string>> witness_directions(const SetVerdicts& v) {
   std::vector<std::pair<Vec3, std::string>> marks;
   if (v.controllable) {
     marks.push_back({v.controllability.v1.v, "v1"});
@@ -118,25 +159,266 @@ std::string direction_sphere_svg(const Case& c, const std::vector<ContactStable>
   if (v.stlc)
     for (std::size_t k = 0; k < v.stlc_witness.directions.size(); ++k)
       marks.push_back({v.stlc_witness.directions[k].v, "d" + std::to_string(k + 1)});
+  return marks;
+}
+
+// Crosses at the witness directions, in map units; `size` is the half-width of a cross.
+std::string witness_marks(const SetVerdicts& v, double size, bool labels) {
+  const auto marks = witness_directions(v);
+  std::string s;
   for (std::size_t k = 0; k < marks.size(); ++k) {
-    const LonLat ll = lonlat(unit(marks[k].first));
-    const double x = px(ll.lon), y = py(ll.lat);
-    s << "<g class=\"witness\"><path d=\"M" << num(x - 5) << "," << num(y - 5) << " L" << num(x + 5) << "," << num(y + 5)
-      << " M" << num(x - 5) << "," << num(y + 5) << " L" << num(x + 5) << "," << num(y - 5)
-      << "\" stroke=\"#000\" stroke-width=\"2\"/><text x=\"" << num(x + 6) << "\" y=\"" << num(y - 6 - 12 * (k % 2))
-      << "\">" << marks[k].second << "</text></g>\n";
+    const MapPoint p = map_point(marks[k].first);
+    s += "<g class=\"witness\"><path d=\"M" + num(p.x - size) + " " + num(p.y - size) + "l" + num(2 * size) + " " +
+         num(2 * size) + "m0 " + num(-2 * size) + "l" + num(-2 * size) + " " + num(2 * size) +
+         "\" stroke=\"#000\" stroke-width=\"" + num(size / 2.5) + "\"/>";
+    if (labels)
+      s += "<text x=\"" + num(p.x + 6) + "\" y=\"" + num(p.y - 6 - 12 * (k % 2)) + "\">" + marks[k].second + "</text>";
+    s += "</g>";
+  }
+  return s + "\n";
+}
+
+// The set's map: the frame and each contact's cone (`cone_href` gives the id of a
+// contact's cone group drawn once elsewhere in the page; empty: draw it here), the
+// witnesses, and a key of the contacts' colours.
+std::string sphere_plot(const Case& c, const std::vector<ContactStable>& stable, const SetVerdicts& v, bool shared) {
+  std::ostringstream s;
+  const int key_rows = static_cast<int>((v.contacts.size() + 5) / 6);
+  const int height = 440 + 18 * key_rows;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"sphere\" viewBox=\"0 0 820 " << height << "\" width=\"820\" height=\""
+    << height << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
+    << "<text x=\"50\" y=\"18\" fill=\"#222\">The direction set on the velocity sphere: longitude = direction of (vx, vy), "
+       "latitude = asin(w/|v|); x marks the witness directions</text>\n<g transform=\"translate(50 30)\">"
+    << (shared ? "<use href=\"#map-frame\"/>" : map_frame(true)) << "\n";
+  for (std::size_t i : v.contacts)
+    s << (shared ? "<use href=\"#cone-" + std::to_string(i) + "\"/>" : cone_group(stable[i].region->cone, i, ""));
+  s << "\n" << witness_marks(v, 5, true) << "</g>\n";
+  for (std::size_t k = 0; k < v.contacts.size(); ++k) {
+    const std::size_t i = v.contacts[k];
+    const int x = 50 + 120 * static_cast<int>(k % 6), y = 420 + 18 * static_cast<int>(k / 6);
+    s << "<rect x=\"" << x << "\" y=\"" << y << "\" width=\"12\" height=\"12\" fill=\"" << color_of(i)
+      << "\" fill-opacity=\".6\"/><text x=\"" << x + 16 << "\" y=\"" << y + 10 << "\">" << markup_escape(c.contacts[i].id)
+      << "</text>";
+  }
+  s << "\n</svg>\n";
+  return s.str();
+}
+
+}  // namespace
+
+std::string direction_sphere_svg(const Case& c, const std::vector<ContactStable>& stable, const SetVerdicts& v) {
+  return sphere_plot(c, stable, v, false);
+}
+
+namespace {
+
+// The window of a COR-plane panel: a square around the slider, its support, the COF
+// and (for one contact's panel) its extremal rotation centers that are not far,
+// enlarged by a quarter of its extent on every side. The slider is drawn once, in the
+// window without centers, and each panel uses it through window_transform.
+struct PlaneWindow {
+  double xmin = 0, ymin = 0, side = 1;
+  double size = 200;  // pixels
+  double px(double x) const { return (x - xmin) / side * size; }
+  double py(double y) const { return (ymin + side - y) / side * size; }
+  std::string at(const Vec2& p) const { return num(px(to_double(p.x))) + " " + num(py(to_double(p.y))); }
+};
+
+PlaneWindow plane_window(const Slider& slider, const StableRegion* region = nullptr) {
+  double xmin = 0, xmax = 0, ymin = 0, ymax = 0, radius2 = 0;  // the COF is the origin
+  auto take = [&](const Vec2& p) {
+    const double x = to_double(p.x), y = to_double(p.y);
+    xmin = std::min(xmin, x), xmax = std::max(xmax, x), ymin = std::min(ymin, y), ymax = std::max(ymax, y);
+  };
+  for (const Vec2& p : slider.vertices()) {
+    take(p);
+    radius2 = std::max(radius2, to_double(squared_length(p)));
+  }
+  for (const Vec2& p : slider.support().vertices) take(p);
+  // The extremal centers within six slider radii (farther ones would shrink the
+  // slider to a dot; they are listed in words).
+  if (region)
+    for (const ExtremalDirection& d : region->extremal)
+      if (d.cor && to_double(squared_length(*d.cor)) <= 36 * radius2) take(*d.cor);
+  const double extent = std::max(xmax - xmin, ymax - ymin);
+  PlaneWindow w;
+  w.side = 1.5 * extent;
+  w.xmin = (xmin + xmax) / 2 - w.side / 2;
+  w.ymin = (ymin + ymax) / 2 - w.side / 2;
+  return w;
+}
+
+// The transform that maps the drawing of window `from` onto window `to` (same size).
+std::string window_transform(const PlaneWindow& from, const PlaneWindow& to) {
+  const double s = from.side / to.side;
+  const double tx = (from.xmin - to.xmin) / to.side * to.size;
+  const double ty = ((to.ymin + to.side) - (from.ymin + from.side)) / to.side * to.size;
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "translate(%s %s) scale(%.4g)", num(tx).c_str(), num(ty).c_str(), s);
+  return buf;
+}
+
+// The ccw (or cw) rotation centers of a 3-dimensional cone inside the window, as a
+// polygon in pixels: the window clipped by each half-space n . v >= 0, which for
+// v = (w cy, -w cx, w) reads w (-n.y cx + n.x cy + n.z) >= 0 (doubles, drawing only).
+std::vector<std::pair<double, double>> rotation_centers(const PolyhedralCone& cone, const PlaneWindow& w, bool ccw) {
+  if (cone.dimension() != 3) return {};
+  std::vector<std::pair<double, double>> poly = {
+      {w.xmin, w.ymin}, {w.xmin + w.side, w.ymin}, {w.xmin + w.side, w.ymin + w.side}, {w.xmin, w.ymin + w.side}};
+  for (const Vec3& n : cone.halfspaces()) {
+    const U3 u = unit(n);
+    const double s = ccw ? 1 : -1, a = -s * u.y, b = s * u.x, k = s * u.z;
+    std::vector<std::pair<double, double>> out;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const auto p = poly[i], q = poly[(i + 1) % poly.size()];
+      const double fp = a * p.first + b * p.second + k, fq = a * q.first + b * q.second + k;
+      if (fp >= 0) out.push_back(p);
+      if ((fp < 0) != (fq < 0)) {
+        const double t = fp / (fp - fq);
+        out.push_back({p.first + t * (q.first - p.first), p.second + t * (q.second - p.second)});
+      }
+    }
+    poly = out;
+    if (poly.size() < 3) return {};
+  }
+  double area = 0;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const auto p = poly[i], q = poly[(i + 1) % poly.size()];
+    area += p.first * q.second - p.second * q.first;
+  }
+  if (std::abs(area) < 1e-9 * w.side * w.side) return {};
+  for (auto& p : poly) p = {w.px(p.first), w.py(p.second)};
+  return poly;
+}
+
+std::string points_attr(const std::vector<std::pair<double, double>>& poly) {
+  std::string s;
+  for (const auto& p : poly) s += (s.empty() ? "" : " ") + num(p.first) + "," + num(p.second);
+  return s;
+}
+
+std::string outline(const PlaneWindow& w, const std::vector<Vec2>& pts) {
+  std::string d;
+  for (const Vec2& p : pts) d += (d.empty() ? "M" : "L") + w.at(p);
+  return d + "z";
+}
+
+// The page's shared drawings, referenced by <use> from the figures: the map frame,
+// each line contact's cone on the map, and the slider in the COR-plane window.
+std::string shared_defs(const Case& c, const std::vector<ContactStable>& stable, const std::vector<std::size_t>& lines,
+                        const PlaneWindow& w) {
+  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"0\" height=\"0\" style=\"position:absolute\" "
+                  "aria-hidden=\"true\"><defs>\n<g id=\"map-frame\" font-family=\"sans-serif\" font-size=\"12\">" +
+                  map_frame(true) + "</g>\n<g id=\"map-grid\">" + map_frame(false) + "</g>\n";
+  for (std::size_t i : lines) s += cone_group(stable[i].region->cone, i, " id=\"cone-" + std::to_string(i) + "\"");
+  s += "<g id=\"slider\"><path d=\"" + outline(w, c.slider.vertices()) +
+       "\" fill=\"#e4e4e4\" stroke=\"#333\" vector-effect=\"non-scaling-stroke\"/>";
+  const SupportRegion& support = c.slider.support();
+  if (support.kind == SupportRegion::Kind::kPoints) {
+    for (const Vec2& p : support.vertices)
+      s += "<rect x=\"" + num(w.px(to_double(p.x)) - 2) + "\" y=\"" + num(w.py(to_double(p.y)) - 2) +
+           "\" width=\"4\" height=\"4\" fill=\"#2a7f2a\"/>";
+  } else if (support.vertices != c.slider.vertices()) {
+    s += "<path d=\"" + outline(w, support.vertices) +
+         "\" fill=\"none\" stroke=\"#2a7f2a\" stroke-dasharray=\"4 3\" vector-effect=\"non-scaling-stroke\"/>";
+  }
+  s += "</g>\n";
+  return s + "</defs></svg>\n";
+}
+
+// A direction in words: exactly, with its rotation center to four significant digits
+// (the exact center follows from v and is in the certificate).
+std::string describe_direction(const Case& c, const SetDirection& d) {
+  std::string text = show(d.v) + " from " + markup_escape(c.contacts[d.contact].id);
+  if (sign(d.v.z) == 0) return text + " (translation)";
+  return text + " (" + (sign(d.v.z) > 0 ? "ccw" : "cw") + " about " + approx(rotation_center(d.v)) + ")";
+}
+
+// The contacts' figure: one panel per line contact with its Stable region in the COR
+// plane (ccw and cw centers, the extremal centers inside the window, the contact) and
+// its cone on the velocity sphere with the witnesses of the contact alone, when that
+// set is among `sets`.
+std::string contacts_figure(const Case& c, const std::vector<ContactStable>& stable,
+                            const std::vector<std::size_t>& lines, const std::vector<SetVerdicts>& sets,
+                            const PlaneWindow& base) {
+  const int columns = lines.size() > 1 ? 2 : 1, rows = static_cast<int>((lines.size() + 1) / 2);
+  const int pw = 490, ph = 240, width = columns * pw, height = rows * ph;
+  std::ostringstream s;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"contacts\" viewBox=\"0 0 " << width << " " << height
+    << "\" width=\"" << width << "\" height=\"" << height << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    const std::size_t i = lines[k];
+    const StableRegion& region = *stable[i].region;
+    const int x0 = static_cast<int>(k % 2) * pw, y0 = static_cast<int>(k / 2) * ph;
+    s << "<g class=\"panel\" transform=\"translate(" << x0 << " " << y0 << ")\"><text y=\"14\"><tspan font-weight=\"bold\">"
+      << markup_escape(c.contacts[i].id) << "</tspan>: pure force " << to_string(region.composite.pure_force)
+      << (region.empty() ? "; Stable finds no direction" : "") << "</text>\n<g transform=\"translate(0 24)\">"
+      << "<rect width=\"200\" height=\"200\" fill=\"#fff\" stroke=\"#555\"/>";
+    const PlaneWindow w = plane_window(c.slider, &region);
+    s << "<svg width=\"200\" height=\"200\"><use href=\"#slider\" transform=\"" << window_transform(base, w) << "\"/>";
+    const auto ccw = rotation_centers(region.cone, w, true), cw = rotation_centers(region.cone, w, false);
+    if (!ccw.empty())
+      s << "<polygon class=\"ccw-region\" points=\"" << points_attr(ccw) << "\" fill=\"#3b7dd8\" fill-opacity=\".35\"/>";
+    if (!cw.empty())
+      s << "<polygon class=\"cw-region\" points=\"" << points_attr(cw) << "\" fill=\"#e8590c\" fill-opacity=\".35\"/>";
+    s << "<path d=\"M" << w.at(region.contact.a) << "L" << w.at(region.contact.b)
+      << "\" stroke=\"#b00020\" stroke-width=\"3\"/>";
+    for (const ExtremalDirection& d : region.extremal) {
+      if (!d.cor) continue;
+      const double x = w.px(to_double(d.cor->x)), y = w.py(to_double(d.cor->y));
+      if (x < 0 || x > w.size || y < 0 || y > w.size) {
+        // Off the window: a wedge at the border, pointing towards the center.
+        const double ox = w.px(0), oy = w.py(0), dx = x - ox, dy = y - oy, len = std::hypot(dx, dy);
+        const double ux = dx / len, uy = dy / len;
+        double t = 1e300;
+        if (ux > 0) t = std::min(t, (w.size - ox) / ux);
+        if (ux < 0) t = std::min(t, -ox / ux);
+        if (uy > 0) t = std::min(t, (w.size - oy) / uy);
+        if (uy < 0) t = std::min(t, -oy / uy);
+        const double tx = ox + t * ux, ty = oy + t * uy, bx = tx - 9 * ux, by = ty - 9 * uy;
+        s << "<path d=\"M" << num(tx) << " " << num(ty) << "L" << num(bx - 4 * uy) << " " << num(by + 4 * ux) << "L"
+          << num(bx + 4 * uy) << " " << num(by - 4 * ux) << "z\" fill=\""
+          << (d.kind == MotionKind::kCounterclockwise ? "#173f8a" : "#9c3a06") << "\"/>";
+        continue;
+      }
+      s << "<circle cx=\"" << num(x) << "\" cy=\"" << num(y) << "\" r=\"3\" fill=\""
+        << (d.kind == MotionKind::kCounterclockwise ? "#173f8a" : "#9c3a06") << "\"/>";
+    }
+    s << "<circle cx=\"" << num(w.px(0)) << "\" cy=\"" << num(w.py(0)) << "\" r=\"3\"/></svg></g>\n<g transform=\"translate(220 24) scale(.35)\"><use href=\"#map-grid\"/><use href=\"#cone-" << i << "\"/>";
+    for (const SetVerdicts& v : sets)
+      if (v.contacts.size() == 1 && v.contacts[0] == i) s << witness_marks(v, 12, false);
+    s << "</g></g>\n";
   }
   s << "</svg>\n";
   return s.str();
 }
 
-namespace {
-
-std::string describe_direction(const Case& c, const SetDirection& d) {
-  std::string text = show(d.v) + " from " + markup_escape(c.contacts[d.contact].id);
-  if (sign(d.v.z) == 0) return text + " (translation)";
-  const Vec2 cor = rotation_center(d.v);
-  return text + " (" + (sign(d.v.z) > 0 ? "ccw" : "cw") + " about " + show(cor) + ")";
+// Each line contact's Stable region in words: its extremal directions, as rotation
+// centers and translation directions to four significant digits (the exact rays are in
+// the certificates and in `pushcert stable --json`).
+std::string contacts_table(const Case& c, const std::vector<ContactStable>& stable, const std::vector<std::size_t>& lines) {
+  std::ostringstream s;
+  s << "<table><tr><th>contact</th><th>pure force</th><th>extremal directions of Stable's cone: rotation centers "
+       "(slider frame) and unit translation directions</th></tr>\n";
+  for (std::size_t i : lines) {
+    const StableRegion& region = *stable[i].region;
+    s << "<tr><td>" << markup_escape(c.contacts[i].id) << "</td><td>" << to_string(region.composite.pure_force) << "</td><td>";
+    if (region.extremal.empty()) s << "none: Stable finds no direction";
+    for (std::size_t k = 0; k < region.extremal.size(); ++k) {
+      const ExtremalDirection& d = region.extremal[k];
+      s << (k ? "; " : "");
+      if (d.cor) {
+        s << to_string(d.kind) << " about " << approx(*d.cor);
+      } else {  // the unit direction of the translation
+        const double x = to_double(d.v.x), y = to_double(d.v.y), n = std::hypot(x, y);
+        s << "translation (" << display_number(std::round(x / n * 1000) / 1000) << ", "
+          << display_number(std::round(y / n * 1000) / 1000) << ")";
+      }
+    }
+    s << "</td></tr>\n";
+  }
+  s << "</table>\n";
+  return s.str();
 }
 
 std::string ids(const Case& c, const std::vector<std::size_t>& set) {
@@ -149,34 +431,29 @@ std::string verdict_text(const Case& c, const SetVerdicts& v) {
   std::ostringstream s;
   const ControllabilityWitness& cw = v.controllability;
   if (v.controllable) {
-    s << "<p><b>Controllable</b> (and accessible, small-time accessible): the set contains "
-      << describe_direction(c, cw.v1) << " and " << describe_direction(c, cw.v2)
-      << ", not both translations and not opposite, so by Prop. 2 the slider can be pushed from any pose to any "
-         "other in the obstacle-free plane.</p>\n";
+    s << "<p><b>Controllable</b> (Prop. 2): v1 = " << describe_direction(c, cw.v1) << " and v2 = "
+      << describe_direction(c, cw.v2) << ", not both translations and not opposite.</p>\n";
   } else if (cw.kind == ControllabilityWitness::Kind::kTranslationsOnly) {
-    s << "<p><b>Not controllable</b> (" << cw.reason << "): every direction of the set is a translation ("
-      << "w = 0, shown by bounds with normals (0,0,1) and (0,0,-1) on every contact), so the slider cannot be "
-         "rotated (Prop. 1).</p>\n";
+    s << "<p><b>Not controllable</b> (" << cw.reason << "): every direction is a translation (bounds with normals "
+      << "(0,0,1) and (0,0,-1) on every contact); the slider cannot rotate (Prop. 1).</p>\n";
   } else {
-    s << "<p><b>Not controllable</b> (" << cw.reason << "): every direction lies on the line through "
-      << show(cw.line) << " (Prop. 1).</p>\n";
+    s << "<p><b>Not controllable</b> (" << cw.reason << "): every direction lies on the line through " << show(cw.line)
+      << " (Prop. 1).</p>\n";
   }
   const StlcWitness& sw = v.stlc_witness;
   if (v.stlc) {
-    s << "<p><b>Small-time locally controllable</b>: the directions ";
+    s << "<p><b>Small-time locally controllable</b> (Prop. 4): ";
     for (std::size_t k = 0; k < sw.directions.size(); ++k)
       s << (k ? ", " : "") << "d" << k + 1 << " = " << describe_direction(c, sw.directions[k]);
-    s << " have two independent pairs of opposite vectors in their positive span, one of them rotating: they "
-         "positively span a great circle outside w = 0 (Prop. 4, Corollary 2).</p>\n";
+    s << " positively span a great circle outside w = 0.</p>\n";
   } else if (sw.kind == StlcWitness::Kind::kOneSense) {
-    s << "<p><b>Not small-time locally controllable</b>: the slider turns " << (sign(sw.normals[0].z) > 0 ? "counterclockwise" : "clockwise")
-      << " only (every direction has " << (sign(sw.normals[0].z) > 0 ? "w &gt;= 0" : "w &lt;= 0")
-      << "), so no great circle outside w = 0 is positively spanned (Prop. 4).</p>\n";
+    s << "<p><b>Not small-time locally controllable</b> (Prop. 4): every direction has "
+      << (sign(sw.normals[0].z) > 0 ? "w &gt;= 0: it turns counterclockwise only" : "w &lt;= 0: it turns clockwise only")
+      << ".</p>\n";
   } else {
-    s << "<p><b>Not small-time locally controllable</b>: every direction v satisfies n . v &gt;= 0 and m . v &gt;= 0 "
+    s << "<p><b>Not small-time locally controllable</b> (Prop. 4): every direction v has n . v &gt;= 0 and m . v &gt;= 0 "
          "for n = "
-      << show(sw.normals[0]) << ", m = " << show(sw.normals[1])
-      << ": the positive span lies in a wedge and contains no great circle (Prop. 4).</p>\n";
+      << show(sw.normals[0]) << ", m = " << show(sw.normals[1]) << ": a wedge, no great circle.</p>\n";
   }
   if (!v.theorems.theorem5_contacts.empty())
     s << "<p>Theorem 5 holds for " << markup_escape(ids(c, v.theorems.theorem5_contacts))
@@ -288,27 +565,50 @@ std::string part_report_html(const Case& c, const std::vector<ContactStable>& st
   const nlohmann::ordered_json t6 = theorem6_json(c);
   s << "<p>Theorem 6: " << t6["qualifying_hull_edges"].size() << " of " << t6["hull_edges"].get<std::size_t>()
     << " convex-hull edges qualify (pushing the whole edge is controllable by Stable's pushes).</p>\n";
-  s << "<h2>Stable regions</h2>\n<p>Rotation centers of the stable pushing directions of each line contact "
-       "(procedure Stable, Section 3.3.1, Fig. 11).</p>\n"
-    << stable_svg(c, stable) << "\n";
+  std::vector<std::size_t> lines;
+  for (std::size_t i = 0; i < c.contacts.size(); ++i)
+    if (c.contacts[i].type == ContactSpec::Type::kLine && stable[i].region) lines.push_back(i);
+  s << "<p>How the verdicts read: a set is controllable when it has two directions that are not both translations "
+       "and not opposite (Prop. 2; then the slider can be pushed from any pose to any other in the obstacle-free "
+       "plane, and it is accessible and small-time accessible), and small-time locally controllable when the positive "
+       "span of its directions contains a great circle outside w = 0 (Prop. 4, Corollary 2). Each verdict below names "
+       "its witness exactly; the certificates hold the same witnesses for pushcert-check.</p>\n";
+  if (!lines.empty()) {
+    const PlaneWindow w = plane_window(c.slider);
+    s << shared_defs(c, stable, lines, w);
+    s << "<h2>Line contacts</h2>\n<p>Each line contact's Stable region (procedure Stable, Section 3.3.1, Fig. 11): "
+         "left, the rotation centers of its stable pushing directions in the slider frame (blue ccw, orange cw; dots: "
+         "the extremal centers; red: the contact; black: the COF); right, the same directions on "
+         "the velocity sphere (the map of the contact sets below) with the witnesses of the contact alone. Wedges "
+         "at a panel's border point towards extremal centers beyond it. The "
+         "detailed construction of each region (bands, bisectors, tip lines): <code>pushcert stable CASE.json --svg "
+         "OUT.svg</code>.</p>\n"
+      << contacts_figure(c, stable, lines, sets, w) << contacts_table(c, stable, lines);
+  }
   for (std::size_t k = 0; k < sets.size(); ++k) {
     const SetVerdicts& v = sets[k];
     s << "<h2>Contact set " << markup_escape(ids(c, v.contacts)) << "</h2>\n";
-    s << direction_sphere_svg(c, stable, v) << "\n" << verdict_text(c, v);
+    if (v.contacts.size() > 1) s << sphere_plot(c, stable, v, !lines.empty());
+    else s << "<p>Its directions: the panel of " << markup_escape(c.contacts[v.contacts[0]].id) << " above.</p>\n";
+    s << verdict_text(c, v);
     if (k < checks.size())
-      s << "<p class=\"" << (checks[k].exit_code == 0 ? "checked" : "unchecked") << "\">pushcert-check "
-        << markup_escape(checks[k].certificate_file) << ": " << markup_escape(checks[k].message) << "</p>\n";
-    s << "<details><summary>Certificate</summary><pre>" << markup_escape(format_json(certificate_json(c, stable, v)))
-      << "</pre></details>\n";
+      s << "<p class=\"" << (checks[k].exit_code == 0 ? "checked" : "unchecked") << "\">pushcert-check <a href=\""
+        << markup_escape(checks[k].certificate_file) << "\">" << markup_escape(checks[k].certificate_file)
+        << "</a>: " << markup_escape(checks[k].message) << "</p>\n";
+    else  // no certificate file beside the report: the certificate itself
+      s << "<details><summary>Certificate</summary><pre>" << markup_escape(format_json(certificate_json(c, stable, v)))
+        << "</pre></details>\n";
   }
   for (std::size_t k = 0; k < point_sets.size(); ++k) {
     const PointSetVerdicts& v = point_sets[k];
     s << "<h2>Point pushing: " << markup_escape(ids(c, v.contacts)) << "</h2>\n" << point_verdict_text(c, v);
     if (k < point_checks.size())
-      s << "<p class=\"" << (point_checks[k].exit_code == 0 ? "checked" : "unchecked") << "\">pushcert-check "
-        << markup_escape(point_checks[k].certificate_file) << ": " << markup_escape(point_checks[k].message) << "</p>\n";
-    s << "<details><summary>Certificate</summary><pre>" << markup_escape(format_json(point_certificate_json(c, v)))
-      << "</pre></details>\n";
+      s << "<p class=\"" << (point_checks[k].exit_code == 0 ? "checked" : "unchecked") << "\">pushcert-check <a href=\""
+        << markup_escape(point_checks[k].certificate_file) << "\">" << markup_escape(point_checks[k].certificate_file)
+        << "</a>: " << markup_escape(point_checks[k].message) << "</p>\n";
+    else
+      s << "<details><summary>Certificate</summary><pre>" << markup_escape(format_json(point_certificate_json(c, v)))
+        << "</pre></details>\n";
   }
   s << "</body></html>\n";
   return s.str();

@@ -108,3 +108,9 @@ target_link_libraries(plan_bench PRIVATE pushcert_reports)
 target_compile_definitions(plan_bench PRIVATE PUSHCERT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 add_executable(adversary_bench bench/adversary_bench.cpp)
 target_link_libraries(adversary_bench PRIVATE pushcert_adversary)
+
+# The part-library generator (pushcert generate).
+pushcert_test(random_polygon_test geometry/random_polygon_test.cpp pushcert_geometry)
+pushcert_test(random_case_test reports/random_case_test.cpp pushcert_reports)
+pushcert_test(generate_cli_test app/generate_cli_test.cpp pushcert_reports)
+add_dependencies(generate_cli_test pushcert pushcert-check)

@@ -1,0 +1,43 @@
+#pragma once
+// Writer of case files, format v1 (docs/case-format.md): the inverse of case_reader.h
+// for the fields a generated part uses.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/exact.h"
+
+namespace pushcert {
+
+/// One line contact of a case document: a polygon edge by index, or a segment on a
+/// hull edge given by its end points (case frame).
+struct CaseDocumentContact {
+  std::string id;
+  std::optional<std::size_t> edge;  ///< polygon edge index; else `from`, `to`
+  Vec2 from, to;
+};
+
+/// The fields of a case file that a writer sets. Nothing is validated here: read the
+/// text back with read_case to validate it.
+struct CaseDocument {
+  std::string name;
+  std::string comment;                      ///< omitted when empty
+  std::vector<Vec2> vertices;               ///< case frame
+  std::optional<Vec2> center_of_friction;  ///< omitted: the area centroid
+  Rational mu;
+  std::vector<CaseDocumentContact> contacts;
+};
+
+/// A number of the case format as a JSON string: a terminating decimal ("12.34",
+/// "-0.5", "7") when the denominator has no prime factors but 2 and 5, else the
+/// fraction in lowest terms ("123/7"). Exact: the reader gives back the same rational.
+std::string case_number_literal(const Rational& q);
+
+/// The case file text: one member per line, vertices on one line, one contact per
+/// line, numbers as case_number_literal strings (mu as its fraction). Deterministic:
+/// equal documents give equal bytes. O(size of the document).
+std::string case_document_json(const CaseDocument& doc);
+
+}  // namespace pushcert
