@@ -25,8 +25,8 @@ const char* kGenerateUsage =
     "into hull edges), MIN to MAX hull edges, every hull edge a line contact (from/to\n"
     "across a notch), decimal or fractional coordinates, the COF at the area centroid or\n"
     "elsewhere strictly inside the hull, mu from 1/10 to 1. The same seed gives the same\n"
-    "files byte for byte on every platform, and part i does not depend on N. All parts\n"
-    "are drawn before any file is written; each file is written atomically. Prints the mix.\n";
+    "files byte for byte on every platform, and part i does not depend on N. OUT must be\n"
+    "new or hold no .json file. Each file is written atomically. Prints the mix.\n";
 
 // A nonnegative decimal integer that fits `max`, or nullopt.
 std::optional<unsigned long long> parse_count(const std::string& text, unsigned long long max) {
@@ -94,24 +94,37 @@ int run_generate(const std::vector<std::string>& args, std::ostream& out, std::o
     return kExitBadInput;
   }
   std::error_code ec;
-  if (fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec)) {
-    err << "pushcert: error: " << out_dir << ": exists and is not a folder\n";
-    return kExitBadInput;
+  if (fs::exists(out_dir, ec)) {
+    if (!fs::is_directory(out_dir, ec)) {
+      err << "pushcert: error: " << out_dir << ": exists and is not a folder\n";
+      return kExitBadInput;
+    }
+    // Case files already there would join the library in `pushcert batch` (a larger
+    // library of an earlier run would keep its extra parts): only a folder without
+    // them is written to.
+    for (const auto& entry : fs::directory_iterator(out_dir, ec))
+      if (entry.path().extension() == ".json") {
+        err << "pushcert: error: " << out_dir << ": already holds case files (" << entry.path().filename().string()
+            << "); give a new or empty folder\n";
+        return kExitBadInput;
+      }
   }
 
-  // Everything is drawn first, so a failure writes nothing.
+  // Each part is drawn and written in turn (every option was checked above, so drawing
+  // cannot fail on input); only the mix is kept.
   std::vector<RandomCase> cases;
-  cases.reserve(*parts);
   try {
-    for (unsigned long long k = 0; k < *parts; ++k) cases.push_back(random_case(*seed, k, options));
-  } catch (const std::exception& e) {
-    err << "pushcert: internal error: " << e.what() << "\n";
-    return kExitFailure;
-  }
-  try {
-    for (const RandomCase& c : cases) write_file_atomically((fs::path(out_dir) / (c.name + ".json")).string(), c.text);
+    for (unsigned long long k = 0; k < *parts; ++k) {
+      RandomCase c = random_case(*seed, k, options);
+      write_file_atomically((fs::path(out_dir) / (c.name + ".json")).string(), c.text);
+      c.text.clear();
+      cases.push_back(std::move(c));
+    }
   } catch (const std::runtime_error& e) {
     err << "pushcert: error: " << e.what() << "\n";
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    err << "pushcert: internal error: " << e.what() << "\n";
     return kExitFailure;
   }
 

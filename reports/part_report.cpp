@@ -111,14 +111,21 @@ std::string cone_group(const PolyhedralCone& cone, std::size_t contact, const st
     const std::size_t arcs = rays.size() == 2 ? 1 : rays.size();
     for (std::size_t k = 0; k < arcs; ++k) {
       const U3 a = unit(rays[k]), b = unit(rays[(k + 1) % rays.size()]);
+      // One segment per 10 degrees of arc: the map's curvature shows, short arcs stay short.
+      const double angle = std::acos(std::max(-1.0, std::min(1.0, a.x * b.x + a.y * b.y + a.z * b.z)));
+      const int steps = std::max(1, static_cast<int>(std::ceil(angle / (kPi / 18))));
       double last_x = -1e9;
-      for (int t = 0; t <= 4; ++t) {
-        const double f = t / 4.0;
+      std::string last;
+      for (int t = 0; t <= steps; ++t) {
+        const double f = static_cast<double>(t) / steps;
         const double x = (1 - f) * a.x + f * b.x, y = (1 - f) * a.y + f * b.y, z = (1 - f) * a.z + f * b.z;
         const double n = std::sqrt(x * x + y * y + z * z);
         const MapPoint p{map_x(std::atan2(y, x)), map_y(std::asin(std::max(-1.0, std::min(1.0, z / n))))};
-        d += (t == 0 || std::abs(p.x - last_x) > kMapWidth / 2 ? "M" : "L") + num(p.x) + " " + num(p.y);
+        const std::string at = num(p.x) + " " + num(p.y);
+        const bool jump = t == 0 || std::abs(p.x - last_x) > kMapWidth / 2;
+        if (jump || at != last) d += (jump ? "M" : "L") + at;
         last_x = p.x;
+        last = at;
       }
     }
     s += "<path d=\"" + d + "\" stroke=\"" + color + "\" stroke-width=\"3\" fill=\"none\"/>";
@@ -163,11 +170,16 @@ std::vector<std::pair<Vec3, std::string>> witness_directions(const SetVerdicts& 
 }
 
 // Crosses at the witness directions, in map units; `size` is the half-width of a cross.
-std::string witness_marks(const SetVerdicts& v, double size, bool labels) {
+// With `mark` a drawing id of the page, each cross is a use of it.
+std::string witness_marks(const SetVerdicts& v, double size, bool labels, const char* mark = nullptr) {
   const auto marks = witness_directions(v);
   std::string s;
   for (std::size_t k = 0; k < marks.size(); ++k) {
     const MapPoint p = map_point(marks[k].first);
+    if (mark) {
+      s += std::string("<use class=\"witness\" href=\"#") + mark + "\" x=\"" + num(p.x) + "\" y=\"" + num(p.y) + "\"/>";
+      continue;
+    }
     s += "<g class=\"witness\"><path d=\"M" + num(p.x - size) + " " + num(p.y - size) + "l" + num(2 * size) + " " +
          num(2 * size) + "m0 " + num(-2 * size) + "l" + num(-2 * size) + " " + num(2 * size) +
          "\" stroke=\"#000\" stroke-width=\"" + num(size / 2.5) + "\"/>";
@@ -309,7 +321,8 @@ std::string shared_defs(const Case& c, const std::vector<ContactStable>& stable,
                         const PlaneWindow& w) {
   std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"0\" height=\"0\" style=\"position:absolute\" "
                   "aria-hidden=\"true\"><defs>\n<g id=\"map-frame\" font-family=\"sans-serif\" font-size=\"12\">" +
-                  map_frame(true) + "</g>\n<g id=\"map-grid\">" + map_frame(false) + "</g>\n";
+                  map_frame(true) + "</g>\n<g id=\"map-grid\">" + map_frame(false) +
+                  "</g>\n<path id=\"mark\" d=\"M-12 -12l24 24m0 -24l-24 24\" stroke=\"#000\" stroke-width=\"5\"/>\n";
   for (std::size_t i : lines) s += cone_group(stable[i].region->cone, i, " id=\"cone-" + std::to_string(i) + "\"");
   s += "<g id=\"slider\"><path d=\"" + outline(w, c.slider.vertices()) +
        "\" fill=\"#e4e4e4\" stroke=\"#333\" vector-effect=\"non-scaling-stroke\"/>";
@@ -355,7 +368,9 @@ std::string contacts_figure(const Case& c, const std::vector<ContactStable>& sta
       << (region.empty() ? "; Stable finds no direction" : "") << "</text>\n<g transform=\"translate(0 24)\">"
       << "<rect width=\"200\" height=\"200\" fill=\"#fff\" stroke=\"#555\"/>";
     const PlaneWindow w = plane_window(c.slider, &region);
-    s << "<svg width=\"200\" height=\"200\"><use href=\"#slider\" transform=\"" << window_transform(base, w) << "\"/>";
+    const std::string t = window_transform(base, w);
+    s << "<svg width=\"200\" height=\"200\"><use href=\"#slider\""
+      << (t == "translate(0 0) scale(1)" ? "" : " transform=\"" + t + "\"") << "/>";
     const auto ccw = rotation_centers(region.cone, w, true), cw = rotation_centers(region.cone, w, false);
     if (!ccw.empty())
       s << "<polygon class=\"ccw-region\" points=\"" << points_attr(ccw) << "\" fill=\"#3b7dd8\" fill-opacity=\".35\"/>";
@@ -386,7 +401,7 @@ std::string contacts_figure(const Case& c, const std::vector<ContactStable>& sta
     }
     s << "<circle cx=\"" << num(w.px(0)) << "\" cy=\"" << num(w.py(0)) << "\" r=\"3\"/></svg></g>\n<g transform=\"translate(220 24) scale(.35)\"><use href=\"#map-grid\"/><use href=\"#cone-" << i << "\"/>";
     for (const SetVerdicts& v : sets)
-      if (v.contacts.size() == 1 && v.contacts[0] == i) s << witness_marks(v, 12, false);
+      if (v.contacts.size() == 1 && v.contacts[0] == i) s << witness_marks(v, 12, false, "mark");
     s << "</g></g>\n";
   }
   s << "</svg>\n";

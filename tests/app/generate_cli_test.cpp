@@ -56,6 +56,16 @@ BOOST_AUTO_TEST_CASE(BadOptionsAreRefusedAndNothingIsWritten) {
   }
   const Run r = run("generate " + out.string() + " --parts 5 --seed 1 --max-edges 81");
   BOOST_TEST(r.err.find("--max-edges: at most 80 hull edges") != std::string::npos, r.err);
+  // A folder that already holds case files is not written to (its files would join the
+  // library); an empty one is.
+  const fs::path used = scratch() / "used";
+  BOOST_REQUIRE(run("generate " + used.string() + " --parts 3 --seed 1").code == 0);
+  const Run again = run("generate " + used.string() + " --parts 2 --seed 1");
+  BOOST_TEST(again.code == 2);
+  BOOST_TEST(again.err.find("already holds case files") != std::string::npos, again.err);
+  BOOST_TEST(pushcert::test::json_files(used).size() == 3u);
+  fs::create_directories(scratch() / "empty");
+  BOOST_TEST(run("generate " + (scratch() / "empty").string() + " --parts 2 --seed 1").code == 0);
 }
 
 BOOST_AUTO_TEST_CASE(TheBatchCertifiesAGeneratedLibrary) {

@@ -38,7 +38,7 @@ stats() {
   sort -n | awk '{ v[NR] = $1 } END {
     if (NR == 0) { print "none"; exit }
     m = (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2
-    printf "median %.1f KB, max %.1f KB", m / 1024, v[NR] / 1024 }'
+    printf "median %.1f KB, max %.1f KB\n", m / 1024, v[NR] / 1024 }'
 }
 
 # Runs batch on library $1 into $2; prints the seconds taken. Fails on a rejection.

@@ -81,9 +81,10 @@ BOOST_FIXTURE_TEST_CASE(EachContactsConeIsDrawnOnceAndUsedByTheSets, Fixture) {
   BOOST_TEST(count(html, "href=\"#cone-0\"") == 2u);
   BOOST_TEST(count(html, "href=\"#cone-1\"") == 2u);
   BOOST_TEST(count(html, "href=\"#slider\"") == 2u);
+  BOOST_TEST(count(html, "href=\"#mark\"") == 4u);  // v1 and v2 of each contact alone
   // Every reference resolves to a drawing defined in the page.
-  for (std::size_t p = html.find("<use href=\"#"); p != std::string::npos; p = html.find("<use href=\"#", p + 1)) {
-    const std::size_t start = p + 12, end = html.find('"', start);
+  for (std::size_t p = html.find(" href=\"#"); p != std::string::npos; p = html.find(" href=\"#", p + 1)) {
+    const std::size_t start = p + 8, end = html.find('"', start);
     const std::string id = html.substr(start, end - start);
     BOOST_TEST(count(html, "id=\"" + id + "\"") == 1u, id);
   }
