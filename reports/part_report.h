@@ -26,12 +26,17 @@ struct CheckerResult {
 /// witness directions of the verdicts marked. Doubles for drawing only; deterministic.
 std::string direction_sphere_svg(const Case& c, const std::vector<ContactStable>& stable, const SetVerdicts& v);
 
-/// A self-contained HTML page for one part: the slider with its contacts and COF, the
-/// Stable region of each line contact (stable_svg), for every certified set the
-/// direction set on the sphere, each verdict in words with its witness, the
-/// certificate, and the checker's result; and the minimal controllable and STLC sets.
-/// `checks[i]` belongs to `sets[i]`; sets of point-type contacts (Section 3.2) follow
-/// with their verdicts in words, `point_checks[i]` belonging to `point_sets[i]`.
+/// A self-contained HTML page for one part: the part's data, a summary of the sets,
+/// the minimal controllable and STLC sets; one figure with a panel per line contact (its
+/// Stable region in the COR plane and its cone on the velocity sphere, drawn once per
+/// page as shared SVG drawings that the set figures reference) and its extremal
+/// directions in words; for every certified set each verdict in words with its exact
+/// witness and the checker's result linking the certificate file (the certificate
+/// itself when there is no checker result), and for sets of two or more contacts the
+/// direction set on the sphere. `checks[i]` belongs to `sets[i]`; sets of point-type
+/// contacts (Section 3.2) follow with their verdicts in words, `point_checks[i]`
+/// belonging to `point_sets[i]`. Doubles for drawing only; deterministic. Size about
+/// linear in the contacts and sets (docs/reports.md).
 std::string part_report_html(const Case& c, const std::vector<ContactStable>& stable,
                              const std::vector<SetVerdicts>& sets, const std::vector<CheckerResult>& checks,
                              const MinimalSets& minimal, const std::vector<PointSetVerdicts>& point_sets = {},
