@@ -28,6 +28,9 @@ int run_batch(const std::vector<std::string>& args, std::ostream& out, std::ostr
 /// `pushcert merge SHARD_OUT... -o OUT`: the index of a sharded batch, byte for byte that
 /// of one unsharded run.
 int run_merge(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+/// `pushcert generate OUT --parts N --seed S [--min-edges A] [--max-edges B]
+/// [--convex-percent P]`: a seeded random part library.
+int run_generate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 /// `pushcert design CASE.json [--bits K] [--json]`.
 int run_design(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);

@@ -20,7 +20,10 @@ const char* kUsage =
     "                                              a push sequence between two poses (Prop. 2)\n"
     "  batch DIR -o OUT [--jobs N] [--shard K/N]   certificates and reports for a part library\n"
     "  merge SHARD_OUT... -o OUT                   the index of a batch run in shards\n"
-    "  design CASE.json [--bits K] [--json]        minimal contact sets ranked by friction margin\n"
+    "  generate OUT --parts N --seed S [--min-edges 8] [--max-edges 64] [--convex-percent 50]\n"
+    "                                              a seeded random part library (case files)\n"
+    "  design CASE.json [--bits K] [--cap N] [--json]\n"
+    "                                              minimum contact sets ranked by their margins\n"
     "  plan SCENE.json [--json] [--svg OUT.svg] [--search astar|paper] [--exact-goal]\n"
     "                                              a verified stable pushing path among obstacles\n"
     "  probe CASE.json --contact ID (--direction vx,vy,w | --cor x,y --sense ccw|cw | --translation dx,dy)\n"
@@ -52,6 +55,7 @@ int main(int argc, char** argv) {
     if (command == "steer") return run_steer(args, std::cout, std::cerr);
     if (command == "batch") return run_batch(args, std::cout, std::cerr);
     if (command == "merge") return run_merge(args, std::cout, std::cerr);
+    if (command == "generate") return run_generate(args, std::cout, std::cerr);
     if (command == "design") return run_design(args, std::cout, std::cerr);
     if (command == "plan") return run_plan(args, std::cout, std::cerr);
     if (command == "probe") return run_probe(args, std::cout, std::cerr);
