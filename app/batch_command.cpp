@@ -148,7 +148,7 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
   row.part = part;
   row.report_link = part + "/report.html";
   row.line_contacts = lines.size();
-  const MinimalSets minimal = minimal_sets(c);
+  const MinimalSets minimal = minimal_sets(c, stable);
   std::vector<std::vector<std::size_t>> sets;
   for (std::size_t i : lines) sets.push_back({i});
   if (lines.size() > 1) sets.push_back(lines);

@@ -358,6 +358,29 @@ std::optional<std::vector<Rational>> solve_on_support(const std::vector<Vec3>& g
   return x;
 }
 
+
+// The sign of det(a, b, c) when the floating-point filter decides it, else 2 (the
+// bound of det_sign above).
+int filtered_det(const Approx& a, const Approx& b, const Approx& c) {
+  if (!(a.usable && b.usable && c.usable)) return 2;
+  const double t1 = a.x * (b.y * c.z), t2 = a.x * (b.z * c.y), t3 = a.y * (b.z * c.x);
+  const double t4 = a.y * (b.x * c.z), t5 = a.z * (b.x * c.y), t6 = a.z * (b.y * c.x);
+  const double d = (t1 - t2) + (t3 - t4) + (t5 - t6);
+  const double bound = 1e-14 * (std::abs(t1) + std::abs(t2) + std::abs(t3) + std::abs(t4) + std::abs(t5) + std::abs(t6));
+  if (d > bound) return 1;
+  if (d < -bound) return -1;
+  return 2;
+}
+
+// True when the filter proves a x b nonzero.
+bool surely_not_parallel(const Approx& a, const Approx& b) {
+  if (!(a.usable && b.usable)) return false;
+  const double p[3][2] = {{a.y * b.z, a.z * b.y}, {a.z * b.x, a.x * b.z}, {a.x * b.y, a.y * b.x}};
+  for (const auto& t : p)
+    if (std::abs(t[0] - t[1]) > 1e-14 * (std::abs(t[0]) + std::abs(t[1]))) return true;
+  return false;
+}
+
 }  // namespace
 
 std::optional<std::vector<Rational>> conic_combination(const std::vector<Vec3>& generators,
@@ -369,15 +392,31 @@ std::optional<std::vector<Rational>> conic_combination(const std::vector<Vec3>& 
     for (std::size_t i = 0; i < idx.size(); ++i) coefficients[idx[i]] = x[i];
     return coefficients;
   };
-  for (std::size_t i = 0; i < k; ++i)
+  // The filter only rules supports out (where it proves a condition fails); every
+  // support it keeps is solved exactly, so the answer is the exact search's.
+  std::vector<Approx> a;
+  for (const Vec3& g : generators) a.push_back(approx(g));
+  const Approx at = approx(target);
+  for (std::size_t i = 0; i < k; ++i) {
+    if (surely_not_parallel(a[i], at)) continue;
     if (auto x = solve_on_support(generators, {i}, target)) return fill({i}, *x);
+  }
   for (std::size_t i = 0; i < k; ++i)
-    for (std::size_t j = i + 1; j < k; ++j)
+    for (std::size_t j = i + 1; j < k; ++j) {
+      const int s = filtered_det(a[i], a[j], at);
+      if (s == 1 || s == -1) continue;  // target off the plane of the pair
       if (auto x = solve_on_support(generators, {i, j}, target)) return fill({i, j}, *x);
+    }
   for (std::size_t i = 0; i < k; ++i)
     for (std::size_t j = i + 1; j < k; ++j)
-      for (std::size_t l = j + 1; l < k; ++l)
+      for (std::size_t l = j + 1; l < k; ++l) {
+        const int d = filtered_det(a[i], a[j], a[l]);
+        if (d == 1 || d == -1) {
+          const int s0 = filtered_det(at, a[j], a[l]), s1 = filtered_det(a[i], at, a[l]), s2 = filtered_det(a[i], a[j], at);
+          if ((s0 != 2 && s0 == -d) || (s1 != 2 && s1 == -d) || (s2 != 2 && s2 == -d)) continue;  // a negative coefficient
+        }
         if (auto x = solve_on_support(generators, {i, j, l}, target)) return fill({i, j, l}, *x);
+      }
   return std::nullopt;
 }
 

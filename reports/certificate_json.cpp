@@ -1,5 +1,7 @@
 #include "reports/certificate_json.h"
 
+#include "reports/sha256.h"
+
 #include "reports/stable_json.h"
 
 namespace pushcert {
@@ -185,17 +187,28 @@ ordered_json theorem6_json(const Case& c) {
   return {{"qualifying_hull_edges", edges}, {"hull_edges", h.size()}};
 }
 
+namespace {
+constexpr std::size_t kMaxLabel = 160;  // a label longer than this is abbreviated
+}  // namespace
+
 std::string set_label(const Case& c, const std::vector<std::size_t>& contacts) {
+  std::vector<std::string> ids;
   std::string label;
   for (std::size_t i : contacts) {
-    if (!label.empty()) label += "+";
+    std::string id;
     for (char ch : c.contacts[i].id) {
       const bool ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
                       ch == '_' || ch == '-';
-      label += ok ? ch : '_';
+      id += ok ? ch : '_';
     }
+    label += (label.empty() ? "" : "+") + id;
+    ids.push_back(id);
   }
-  return label;
+  if (label.size() <= kMaxLabel) return label;
+  // Too long for a file name (255 bytes on most file systems, with ".cert.json"): the
+  // first and last ids, how many lie between, and a digest of the full label.
+  return ids.front() + "+" + std::to_string(ids.size() - 2) + "_more+" + ids.back() + "_" +
+         sha256_hex(label).substr(0, 12);
 }
 
 }  // namespace pushcert

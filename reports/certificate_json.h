@@ -33,7 +33,9 @@ nlohmann::ordered_json point_set_verdicts_json(const Case& c, const PointSetVerd
 nlohmann::ordered_json theorem6_json(const Case& c);
 
 /// A file-name-safe label of a contact set: the ids joined by "+" with characters
-/// outside [A-Za-z0-9_-] replaced by "_".
+/// outside [A-Za-z0-9_-] replaced by "_". A label over 160 characters (a large set)
+/// becomes "<first>+<k>_more+<last>_<12 hex digits of the SHA-256 of the full label>",
+/// so that it stays a valid file name and distinct sets keep distinct names.
 std::string set_label(const Case& c, const std::vector<std::size_t>& contacts);
 
 }  // namespace pushcert

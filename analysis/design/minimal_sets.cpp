@@ -65,10 +65,14 @@ void search(const Case& c, const std::vector<std::size_t>& lines, std::size_t bo
 }  // namespace
 
 MinimalSets minimal_sets(const Case& c, std::size_t cap) {
+  if (c.slider.circle()) return {};
+  return minimal_sets(c, analyze_stable(c, line_contact_indices(c)), cap);
+}
+
+MinimalSets minimal_sets(const Case& c, const std::vector<ContactStable>& stable, std::size_t cap) {
   MinimalSets m;
   const std::vector<std::size_t> lines = line_contact_indices(c);
   if (lines.empty() || c.slider.circle()) return m;
-  const std::vector<ContactStable> stable = analyze_stable(c, lines);
   const SetVerdicts all = certify_set(c, stable, lines);
   if (all.controllable) search(c, lines, 2, false, cap, &m.controllable, &m.controllable_size, &m.controllable_count);
   if (all.stlc) {

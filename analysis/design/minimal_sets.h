@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "analysis/case.h"
+#include "analysis/stable_analysis.h"
 
 namespace pushcert {
 
@@ -34,5 +35,9 @@ struct MinimalSets {
 /// all sets of the minimum size are counted and the first `cap` (lexicographic) kept.
 /// Cost: C(n, k) set verdicts for the sizes k searched, n line contacts.
 MinimalSets minimal_sets(const Case& c, std::size_t cap = 20);
+
+/// The same with the Stable results of analyze_stable(c) already at hand (entries for
+/// the line contacts suffice).
+MinimalSets minimal_sets(const Case& c, const std::vector<ContactStable>& stable, std::size_t cap = 20);
 
 }  // namespace pushcert

@@ -94,10 +94,13 @@ BOOST_AUTO_TEST_CASE(APartWithManyEdgesIsCertifiedAndChecked) {
   const fs::path dir = scratch() / "certs48";
   const Run r = run_pushcert("certify " + file.string() + " -o " + dir.string());
   BOOST_TEST(r.code == 0, r.err);
-  std::string all;
-  for (int i = 0; i < 48; ++i) all += (i ? "+" : "") + std::string("e") + std::to_string(i);
-  const fs::path cert = dir / (all + ".cert.json");
-  BOOST_REQUIRE(fs::exists(cert));
+  // The whole set's label is too long for a file name: first and last ids, the count
+  // between and a digest.
+  fs::path cert;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.path().filename().string().rfind("e0+46_more+e47_", 0) == 0) cert = entry.path();
+  BOOST_REQUIRE(!cert.empty());
+  BOOST_TEST(cert.filename().string().size() == std::string("e0+46_more+e47_").size() + 12 + 10);
   const std::string text = slurp(cert);
   BOOST_TEST(text.find("\"opposite_pairs\"") != std::string::npos);
   const Run check = run(PUSHCERT_CHECK_BINARY, cert.string() + " " + file.string());
