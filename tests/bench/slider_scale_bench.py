@@ -13,7 +13,9 @@ with four line contacts spread around the outline. It runs `pushcert stable CASE
 `stable CASE --json` and `stable CASE --svg OUT` on each (best of K runs, wall clock,
 the process's whole life: reading, validation, Stable, writing) and prints the times
 and the fitted growth exponent (least-squares slope of log time against log n). It
-then times `stable` on a 256-gon with 8 ... 256 of its edges as line contacts. With
+then times `stable` on a 256-gon with 8 ... 256 of its edges as line contacts, and
+`stable`, `certify` and `design` on n-gons with every edge a line contact, n = 8 ...
+256, with the ratio t(256) / t(16). With
 --others it also times `certify` and `design` on the largest slider with 2 and 4 line
 contacts.
 
@@ -209,6 +211,31 @@ def main():
         sys.stdout.flush()
     for col, name in enumerate(("plain", "--json", "--svg")):
         print("growth exponent in k %-7s %.2f" % (name, slope(ks, [t[col] for t in times])))
+
+    print("\npushcert certify and design on an n-gon (decimal), every edge a line contact, best of %d"
+          % repeat)
+    print("%6s %9s %9s %9s   %s" % ("n", "stable", "certify", "design", "cpu stable, certify, design"))
+    ns, rows = [], []
+    for n in contact_counts:
+        v = decimal_polygon(n)
+        path = os.path.join(work, "all_edges_%d.json" % n)
+        write_case(path, "all-edges-%d" % n, v, decimal_text, list(range(len(v))))
+        t = [best_time([pushcert, "stable", path], repeat),
+             best_time([pushcert, "certify", path], repeat),
+             best_time([pushcert, "design", path], repeat)]
+        c = [cpu for _, cpu in CPU[-3:]]
+        ns.append(len(v))
+        rows.append((t, c))
+        print("%6d %9.4f %9.4f %9.4f   cpu %7.4f %7.4f %7.4f" % (len(v), t[0], t[1], t[2], c[0], c[1], c[2]))
+        sys.stdout.flush()
+    for col, name in enumerate(("stable", "certify", "design")):
+        wall = [r[0][col] for r in rows]
+        cpu = [r[1][col] for r in rows]
+        ratio = ""
+        if 16 in ns and 256 in ns:
+            ratio = "; t(256)/t(16) wall %.1f, cpu %.1f" % (wall[ns.index(256)] / wall[ns.index(16)],
+                                                            cpu[ns.index(256)] / cpu[ns.index(16)])
+        print("growth exponent in n %-8s wall %.2f, cpu %.2f%s" % (name, slope(ns, wall), slope(ns, cpu), ratio))
 
     if others:
         n = max(sizes)
