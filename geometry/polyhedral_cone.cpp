@@ -1,5 +1,7 @@
 #include "geometry/polyhedral_cone.h"
 
+#include "geometry/approx_vec.h"
+
 #include <gmp.h>
 
 #include <algorithm>
@@ -23,35 +25,13 @@ std::vector<Vec3> nonzero(const std::vector<Vec3>& in) {
   return out;
 }
 
-// A filtered determinant sign: a floating-point evaluation with an error bound, and
-// the exact rational evaluation only when the bound cannot decide. The inputs are the
-// nearest doubles of exact rationals (relative error <= 2^-53 each); the six triple
-// products and their sum then err by at most about 12 * 2^-53 of the sum of the
-// absolute triple products, so 1e-14 of that sum (some 45 units in the last place) is
-// a safe bound.
-struct Approx {
-  double x, y, z;
-  bool usable;  ///< every nonzero component within [1e-100, 1e100]: no underflow or overflow
-};
-
-Approx approx(const Vec3& v) {
-  Approx a{to_double(v.x), to_double(v.y), to_double(v.z), true};
-  for (const std::pair<double, const Rational*>& c : {std::make_pair(a.x, &v.x), {a.y, &v.y}, {a.z, &v.z}}) {
-    const double m = std::abs(c.first);
-    if (sign(*c.second) != 0 && !(m >= 1e-100 && m <= 1e100)) a.usable = false;
-  }
-  return a;
-}
+// A filtered determinant sign (geometry/approx_vec.h), exact where the filter abstains.
+using Approx = ApproxVec;
+Approx approx(const Vec3& v) { return approx_vec(v); }
 
 int det_sign(const Approx& a, const Approx& b, const Approx& c, const Vec3& ea, const Vec3& eb, const Vec3& ec) {
-  if (!(a.usable && b.usable && c.usable)) return sign(det(ea, eb, ec));
-  const double t1 = a.x * (b.y * c.z), t2 = a.x * (b.z * c.y), t3 = a.y * (b.z * c.x);
-  const double t4 = a.y * (b.x * c.z), t5 = a.z * (b.x * c.y), t6 = a.z * (b.y * c.x);
-  const double d = (t1 - t2) + (t3 - t4) + (t5 - t6);
-  const double bound = 1e-14 * (std::abs(t1) + std::abs(t2) + std::abs(t3) + std::abs(t4) + std::abs(t5) + std::abs(t6));
-  if (d > bound) return 1;
-  if (d < -bound) return -1;
-  return sign(det(ea, eb, ec));
+  const int s = filtered_det_sign(a, b, c);
+  return s == kFilterUndecided ? sign(det(ea, eb, ec)) : s;
 }
 
 // The second stage: primitive integer forms below 2^41 give determinants below
@@ -359,28 +339,6 @@ std::optional<std::vector<Rational>> solve_on_support(const std::vector<Vec3>& g
 }
 
 
-// The sign of det(a, b, c) when the floating-point filter decides it, else 2 (the
-// bound of det_sign above).
-int filtered_det(const Approx& a, const Approx& b, const Approx& c) {
-  if (!(a.usable && b.usable && c.usable)) return 2;
-  const double t1 = a.x * (b.y * c.z), t2 = a.x * (b.z * c.y), t3 = a.y * (b.z * c.x);
-  const double t4 = a.y * (b.x * c.z), t5 = a.z * (b.x * c.y), t6 = a.z * (b.y * c.x);
-  const double d = (t1 - t2) + (t3 - t4) + (t5 - t6);
-  const double bound = 1e-14 * (std::abs(t1) + std::abs(t2) + std::abs(t3) + std::abs(t4) + std::abs(t5) + std::abs(t6));
-  if (d > bound) return 1;
-  if (d < -bound) return -1;
-  return 2;
-}
-
-// True when the filter proves a x b nonzero.
-bool surely_not_parallel(const Approx& a, const Approx& b) {
-  if (!(a.usable && b.usable)) return false;
-  const double p[3][2] = {{a.y * b.z, a.z * b.y}, {a.z * b.x, a.x * b.z}, {a.x * b.y, a.y * b.x}};
-  for (const auto& t : p)
-    if (std::abs(t[0] - t[1]) > 1e-14 * (std::abs(t[0]) + std::abs(t[1]))) return true;
-  return false;
-}
-
 }  // namespace
 
 std::optional<std::vector<Rational>> conic_combination(const std::vector<Vec3>& generators,
@@ -403,17 +361,18 @@ std::optional<std::vector<Rational>> conic_combination(const std::vector<Vec3>& 
   }
   for (std::size_t i = 0; i < k; ++i)
     for (std::size_t j = i + 1; j < k; ++j) {
-      const int s = filtered_det(a[i], a[j], at);
+      const int s = filtered_det_sign(a[i], a[j], at);
       if (s == 1 || s == -1) continue;  // target off the plane of the pair
       if (auto x = solve_on_support(generators, {i, j}, target)) return fill({i, j}, *x);
     }
   for (std::size_t i = 0; i < k; ++i)
     for (std::size_t j = i + 1; j < k; ++j)
       for (std::size_t l = j + 1; l < k; ++l) {
-        const int d = filtered_det(a[i], a[j], a[l]);
+        const int d = filtered_det_sign(a[i], a[j], a[l]);
         if (d == 1 || d == -1) {
-          const int s0 = filtered_det(at, a[j], a[l]), s1 = filtered_det(a[i], at, a[l]), s2 = filtered_det(a[i], a[j], at);
-          if ((s0 != 2 && s0 == -d) || (s1 != 2 && s1 == -d) || (s2 != 2 && s2 == -d)) continue;  // a negative coefficient
+          const int s0 = filtered_det_sign(at, a[j], a[l]), s1 = filtered_det_sign(a[i], at, a[l]),
+                    s2 = filtered_det_sign(a[i], a[j], at);
+          if (s0 == -d || s1 == -d || s2 == -d) continue;  // a negative coefficient
         }
         if (auto x = solve_on_support(generators, {i, j, l}, target)) return fill({i, j, l}, *x);
       }

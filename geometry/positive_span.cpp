@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "geometry/approx_vec.h"
 #include "geometry/polyhedral_cone.h"
 
 namespace pushcert {
@@ -71,50 +72,6 @@ std::vector<ConicTerm> planar_reversal(const Vec3& p, const Vec3& u,
   if (sign(d) == 0 || sign(beta) <= 0 || sign(gamma) <= 0)
     throw std::logic_error("PositiveSpan: the directions do not reverse a generator");
   return {{left->first, beta}, {right->first, gamma}};
-}
-
-// A vector's nearest doubles, for a filter that decides a determinant's sign when
-// its floating-point value is far from zero and leaves the rest to rationals.
-struct ApproxVec {
-  double x = 0, y = 0, z = 0;
-  bool usable = false;  ///< every component finite and far from underflow
-};
-
-ApproxVec approx(const Vec3& v) {
-  ApproxVec a{to_double(v.x), to_double(v.y), to_double(v.z), true};
-  for (double c : {a.x, a.y, a.z}) {
-    const double m = std::abs(c);
-    if (!(m == 0 || (m >= 1e-100 && m <= 1e100))) a.usable = false;
-  }
-  // A component rounded to zero from a nonzero value would break the error bound.
-  if ((a.x == 0) != (sign(v.x) == 0) || (a.y == 0) != (sign(v.y) == 0) || (a.z == 0) != (sign(v.z) == 0))
-    a.usable = false;
-  return a;
-}
-
-// The sign of det(a, b, c) when the double evaluation decides it, else 2. Each input
-// is within a relative 2^-53 of the exact value; the six products and their sum then
-// err by less than 1e-14 of the sum of the products' magnitudes.
-int filtered_det_sign(const ApproxVec& a, const ApproxVec& b, const ApproxVec& c) {
-  if (!(a.usable && b.usable && c.usable)) return 2;
-  const double t1 = a.x * (b.y * c.z), t2 = a.x * (b.z * c.y), t3 = a.y * (b.z * c.x);
-  const double t4 = a.y * (b.x * c.z), t5 = a.z * (b.x * c.y), t6 = a.z * (b.y * c.x);
-  const double d = (t1 - t2) + (t3 - t4) + (t5 - t6);
-  const double bound =
-      1e-14 * (std::abs(t1) + std::abs(t2) + std::abs(t3) + std::abs(t4) + std::abs(t5) + std::abs(t6));
-  if (d > bound) return 1;
-  if (d < -bound) return -1;
-  return 2;
-}
-
-// False when the doubles prove a and b not parallel (a component of a x b certainly
-// nonzero); true when they may be parallel.
-bool maybe_parallel(const ApproxVec& a, const ApproxVec& b) {
-  if (!(a.usable && b.usable)) return true;
-  const double p[3][2] = {{a.y * b.z, a.z * b.y}, {a.z * b.x, a.x * b.z}, {a.x * b.y, a.y * b.x}};
-  for (const auto& t : p)
-    if (std::abs(t[0] - t[1]) > 1e-14 * (std::abs(t[0]) + std::abs(t[1]))) return false;
-  return true;
 }
 
 }  // namespace
@@ -179,7 +136,7 @@ void PositiveSpan::describe_by_hull() {
                       CGAL::make_extreme_points_traits_adapter(CGAL::make_property_map(points)));
 
   hull_ = std::make_unique<Hull>();
-  for (const Vec3& v : g_) hull_->approx.push_back(approx(v));
+  for (const Vec3& v : g_) hull_->approx.push_back(approx_vec(v));
   for (Mesh::Face_index f : mesh.faces()) {
     std::array<std::size_t, 3> tri{};
     std::size_t k = 0;
@@ -311,9 +268,9 @@ std::vector<ConicTerm> PositiveSpan::reversal(std::size_t t) const {
     return planar_reversal(n, u, in_plane);
   }
   // L = R^3. An opposite generator first (the filter rules out most candidates).
-  const ApproxVec au = approx(u);
+  const ApproxVec au = approx_vec(u);
   for (std::size_t i = 0; i < g_.size(); ++i) {
-    if (hull_ && !maybe_parallel(au, hull_->approx[i])) continue;
+    if (hull_ && surely_not_parallel(au, hull_->approx[i])) continue;
     if (!is_zero(g_[i]) && is_zero(cross(u, g_[i])) && sign(dot(u, g_[i])) < 0)
       return {{i, -dot(u, g_[i]) / dot(g_[i], g_[i])}};
   }
@@ -327,15 +284,15 @@ std::vector<ConicTerm> PositiveSpan::reversal(std::size_t t) const {
   }
   // The ray through -u leaves the hull (which has the origin inside) through a facet.
   const Vec3 d = -u;
-  const ApproxVec ad = approx(d);
+  const ApproxVec ad = approx_vec(d);
   for (const auto& tri : hull_->faces) {
     // The filter rules out most facets: a certain sign of the facet's determinant and
     // a certain opposite sign of one of the three that replace a vertex by d.
     const ApproxVec &fa = hull_->approx[tri[0]], &fb = hull_->approx[tri[1]], &fc = hull_->approx[tri[2]];
     const int fs = filtered_det_sign(fa, fb, fc);
-    if (fs != 2) {
+    if (fs != kFilterUndecided) {
       const int f1 = filtered_det_sign(ad, fb, fc), f2 = filtered_det_sign(fa, ad, fc), f3 = filtered_det_sign(fa, fb, ad);
-      if ((f1 != 2 && f1 * fs < 0) || (f2 != 2 && f2 * fs < 0) || (f3 != 2 && f3 * fs < 0)) continue;
+      if (f1 == -fs || f2 == -fs || f3 == -fs) continue;
     }
     const Vec3 &a = g_[tri[0]], &b = g_[tri[1]], &c = g_[tri[2]];
     const Rational den = det(a, b, c);
