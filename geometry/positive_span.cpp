@@ -256,6 +256,14 @@ bool PositiveSpan::contains_rotating_plane() const {
 }
 
 std::vector<ConicTerm> PositiveSpan::reversal(std::size_t t) const {
+  // In generator order: where a hull face's vertex cycle starts is the hull's business
+  // (it can differ from one process to the next), the combination is not.
+  std::vector<ConicTerm> terms = reversal_terms(t);
+  std::sort(terms.begin(), terms.end(), [](const ConicTerm& p, const ConicTerm& q) { return p.index < q.index; });
+  return terms;
+}
+
+std::vector<ConicTerm> PositiveSpan::reversal_terms(std::size_t t) const {
   if (t >= g_.size() || is_zero(g_[t]) || lineality_dimension_ < 2 || !lineality_contains(g_[t]))
     throw std::invalid_argument("PositiveSpan::reversal: the generator is not a nonzero direction in the lineality space");
   const Vec3& u = g_[t];

@@ -59,7 +59,8 @@ class PositiveSpan final {
   /// -g_t as a conic combination of at most three generators, none of them t, when
   /// g_t is a nonzero generator in L (throws std::invalid_argument otherwise). When
   /// some generator is a negative multiple of g_t, the combination is that one
-  /// generator. Deterministic. O(m) after construction (a scan of the hull's facets
+  /// generator. Deterministic: the terms are in increasing generator order, and the
+  /// same generators give the same terms. O(m) after construction (a scan of the hull's facets
   /// or of the generators in L).
   std::vector<ConicTerm> reversal(std::size_t t) const;
 
@@ -74,6 +75,7 @@ class PositiveSpan final {
   void describe_small();
   void describe_by_hull();
   void describe_low_rank();
+  std::vector<ConicTerm> reversal_terms(std::size_t t) const;
 
   std::vector<Vec3> g_;
   int rank_ = 0;

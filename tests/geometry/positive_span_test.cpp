@@ -25,6 +25,7 @@ void check_reversal(const PositiveSpan& s, std::size_t t) {
   const std::vector<ConicTerm> terms = s.reversal(t);
   BOOST_TEST(!terms.empty());
   BOOST_TEST(terms.size() <= 3u);
+  for (std::size_t k = 1; k < terms.size(); ++k) BOOST_TEST(terms[k - 1].index < terms[k].index);
   Vec3 sum;
   for (const ConicTerm& term : terms) {
     BOOST_TEST(sign(term.coefficient) > 0);
