@@ -260,6 +260,39 @@ bool PolyhedralCone::contains_in_interior(const Vec3& v) const {
   return true;
 }
 
+namespace {
+
+// For a full-dimensional cone with extreme rays `rays`: the irredundant half-spaces
+// among `keep` are its facets, those tight at two independent extreme rays; of equal
+// normals the first is kept. (The removal in irredundant_halfspaces gives the same
+// result, more slowly.)
+std::vector<std::size_t> facet_indices(const std::vector<Vec3>& normals, const std::vector<std::size_t>& keep,
+                                       const std::vector<Vec3>& rays) {
+  std::vector<std::size_t> facets;
+  std::vector<Vec3> seen;
+  for (std::size_t i : keep) {
+    std::vector<Vec3> tight;
+    for (const Vec3& r : rays)
+      if (sign(dot(normals[i], r)) == 0) tight.push_back(r);
+    if (rank(tight) < 2) continue;
+    const Vec3 p = primitive(normals[i]);
+    if (std::find(seen.begin(), seen.end(), p) != seen.end()) continue;
+    seen.push_back(p);
+    facets.push_back(i);
+  }
+  return facets;
+}
+
+}  // namespace
+
+std::vector<std::size_t> irredundant_halfspaces(const std::vector<Vec3>& normals, const PolyhedralCone& cone) {
+  if (cone.dimension() != 3) return irredundant_halfspaces(normals);
+  std::vector<std::size_t> keep;
+  for (std::size_t i = 0; i < normals.size(); ++i)
+    if (!is_zero(normals[i])) keep.push_back(i);
+  return facet_indices(normals, keep, cone.rays());
+}
+
 std::vector<std::size_t> irredundant_halfspaces(const std::vector<Vec3>& normals) {
   std::vector<std::size_t> keep;
   for (std::size_t i = 0; i < normals.size(); ++i)
@@ -273,24 +306,7 @@ std::vector<std::size_t> irredundant_halfspaces(const std::vector<Vec3>& normals
   bool pointed = false;
   const std::vector<Vec3> target = rays_of(keep, &pointed);
   if (!pointed) throw std::invalid_argument("irredundant_halfspaces: the cone is not pointed");
-  if (rank(target) == 3) {
-    // A full-dimensional cone: the irredundant half-spaces are its facets, those tight
-    // at two independent extreme rays; of equal normals the first is kept. (The
-    // removal below gives the same result, more slowly.)
-    std::vector<std::size_t> facets;
-    std::vector<Vec3> seen;
-    for (std::size_t i : keep) {
-      std::vector<Vec3> tight;
-      for (const Vec3& r : target)
-        if (sign(dot(normals[i], r)) == 0) tight.push_back(r);
-      if (rank(tight) < 2) continue;
-      const Vec3 p = primitive(normals[i]);
-      if (std::find(seen.begin(), seen.end(), p) != seen.end()) continue;
-      seen.push_back(p);
-      facets.push_back(i);
-    }
-    return facets;
-  }
+  if (rank(target) == 3) return facet_indices(normals, keep, target);
   for (std::size_t k = keep.size(); k-- > 0;) {
     std::vector<std::size_t> trial = keep;
     trial.erase(trial.begin() + static_cast<std::ptrdiff_t>(k));

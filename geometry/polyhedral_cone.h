@@ -66,6 +66,10 @@ class PolyhedralCone final {
 /// the earliest of duplicated normals is kept. Zero normals are always dropped.
 std::vector<std::size_t> irredundant_halfspaces(const std::vector<Vec3>& normals);
 
+/// The same, given the cone those normals describe (PolyhedralCone::FromHalfspaces of
+/// them), so that its extreme rays are not computed again. Same result.
+std::vector<std::size_t> irredundant_halfspaces(const std::vector<Vec3>& normals, const PolyhedralCone& cone);
+
 /// The primitive vectors n = +-(a_i x a_j) over all pairs i < j with n . a_k >= 0 for
 /// every k, sorted and deduplicated. For normals of rank 3 these are the extreme rays of
 /// the cone { v : a . v >= 0 }; for generators of rank 3 they are the facet normals of

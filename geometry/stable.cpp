@@ -44,7 +44,7 @@ void set_constraints(StableRegion* region, std::vector<StableConstraint> constra
   for (const StableConstraint& c : constraints) normals.push_back(c.normal);
   region->constraints = std::move(constraints);
   region->cone = PolyhedralCone::FromHalfspaces(normals);
-  region->irredundant = irredundant_halfspaces(normals);
+  region->irredundant = irredundant_halfspaces(normals, region->cone);
   region->extremal.clear();
   for (const Vec3& r : region->cone.rays()) {
     ExtremalDirection d{r, motion_kind(r), std::nullopt};

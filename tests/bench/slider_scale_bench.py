@@ -131,6 +131,8 @@ def best_time(cmd, repeat):
 
 
 def slope(xs, ys):
+    if len(set(xs)) < 2:
+        return float("nan")  # one size: no growth to fit
     lx = [math.log(x) for x in xs]
     ly = [math.log(y) for y in ys]
     mx, my = sum(lx) / len(lx), sum(ly) / len(ly)
