@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "analysis/controllability/controllability.h"
+#include "analysis/controllability/verdict_pipeline.h"
 #include "analysis/design/minimal_sets.h"
 #include "analysis/design/robustness.h"
 #include "analysis/stable_analysis.h"
@@ -25,12 +26,6 @@ const char* kDesignUsage =
     "Stable guarantees for every mu' in [mu - delta, mu] (Section 4.5), found by exact\n"
     "bisection to mu/2^K (default K = 12); and their COF margin: the largest distance the\n"
     "center of friction may move with the property still guaranteed (a sound lower bound).\n";
-
-std::size_t line_contact_count(const Case& c) {
-  std::size_t n = 0;
-  for (const ContactSpec& s : c.contacts) n += s.type == ContactSpec::Type::kLine;
-  return n;
-}
 
 struct Ranked {
   std::vector<std::size_t> set;
@@ -136,7 +131,7 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
     out << format_json(doc) << "\n";
     return kExitOk;
   }
-  const std::size_t lines = line_contact_count(*c);
+  const std::size_t lines = line_contact_indices(*c).size();
   auto show = [&](const char* title, const char* property, const std::vector<Ranked>& r, std::size_t size,
                   std::size_t count) {
     if (r.empty()) {

@@ -53,12 +53,8 @@ void set_constraints(StableRegion* region, std::vector<StableConstraint> constra
   }
 }
 
-StableRegion stable(const Slider& slider, const LineContact& contact, const Rational& mu) {
+std::vector<StableBand> stable_bands_for(const Slider& slider, const LineContact& contact, const Rational& mu) {
   if (sign(mu) < 0) throw std::invalid_argument("stable: mu must be >= 0");
-  StableRegion region;
-  region.contact = contact;
-  region.mu = mu;
-  region.r2 = slider.r2();
   // Steps 1 and 2 (geometry/cone_kernel.h computes the bands for every number type).
   // Step 1: for a force along a friction-cone edge d, the rotation center lies in the
   // band perpendicular to d enclosing the support; centers beyond the right edge's
@@ -98,9 +94,20 @@ StableRegion stable(const Slider& slider, const LineContact& contact, const Rati
   }
   using S = StableBand::Source;
   const S sources[4] = {S::kFrictionRight, S::kFrictionLeft, S::kEndpointA, S::kEndpointB};
+  std::vector<StableBand> out;
   for (std::size_t k = 0; k < 4; ++k)
-    region.bands.push_back({sources[k], Vec2{bands[k].d.x, bands[k].d.y}, bands[k].low, bands[k].high,
-                            bands[k].ccw_on_high_side});
+    out.push_back({sources[k], Vec2{bands[k].d.x, bands[k].d.y}, bands[k].low, bands[k].high,
+                   bands[k].ccw_on_high_side});
+  return out;
+}
+
+
+StableRegion stable(const Slider& slider, const LineContact& contact, const Rational& mu) {
+  StableRegion region;
+  region.contact = contact;
+  region.mu = mu;
+  region.r2 = slider.r2();
+  region.bands = stable_bands_for(slider, contact, mu);
 
   // Step 3: the intersection.
   std::vector<StableConstraint> constraints;

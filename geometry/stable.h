@@ -90,6 +90,11 @@ struct StableRegion {
 /// Throws std::invalid_argument for mu < 0.
 StableRegion stable(const Slider& slider, const LineContact& contact, const Rational& mu);
 
+/// Stable's four bands alone (steps 1 and 2): friction right, friction left, end point
+/// a, end point b, as in StableRegion::bands. O(n) in the support's vertices.
+/// Throws std::invalid_argument for mu < 0.
+std::vector<StableBand> stable_bands_for(const Slider& slider, const LineContact& contact, const Rational& mu);
+
 /// Sets a region's constraints and recomputes what follows from them: the cone, the
 /// irredundant indices and the extremal directions. Used by Stable and by the robust
 /// variants that intersect more half-spaces (analysis/design/robustness.h).

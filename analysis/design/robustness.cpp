@@ -5,7 +5,6 @@
 #include <optional>
 #include <stdexcept>
 
-#include "geometry/cone_kernel.h"
 #include "geometry/polygon.h"
 #include "geometry/polyhedral_cone.h"
 
@@ -23,22 +22,9 @@ std::vector<StableConstraint> friction_robust_constraints(const Case& c, const S
                                                           const Rational& delta) {
   std::vector<StableConstraint> constraints = nominal.constraints;
   if (sign(delta) == 0) return constraints;
-  std::vector<Vec2T<Rational>> support;
-  for (const Vec2& x : c.slider.support().vertices) support.push_back({x.x, x.y});
-  StableInputT<Rational> in;
-  in.support = &support;
-  in.r2 = nominal.r2;
-  in.a = {nominal.contact.a.x, nominal.contact.a.y};
-  in.b = {nominal.contact.b.x, nominal.contact.b.y};
-  in.normal = {nominal.contact.normal.x, nominal.contact.normal.y};
-  in.mu = c.mu - delta;
-  const std::array<BandT<Rational>, 4> bands = stable_bands(in);
-  const StableBand::Source sources[2] = {StableBand::Source::kFrictionRight, StableBand::Source::kFrictionLeft};
-  for (std::size_t k = 0; k < 2; ++k) {
-    const StableBand band{sources[k], Vec2{bands[k].d.x, bands[k].d.y}, bands[k].low, bands[k].high,
-                          bands[k].ccw_on_high_side};
-    for (const StableConstraint& con : band_constraints(band)) constraints.push_back(con);
-  }
+  for (const StableBand& band : stable_bands_for(c.slider, nominal.contact, c.mu - delta))
+    if (friction_source(band.source))
+      for (const StableConstraint& con : band_constraints(band)) constraints.push_back(con);
   return constraints;
 }
 
