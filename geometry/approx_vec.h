@@ -43,6 +43,19 @@ inline int filtered_det_sign(const ApproxVec& a, const ApproxVec& b, const Appro
   return kFilterUndecided;
 }
 
+/// The sign of a . b when the double evaluation decides it, else kFilterUndecided. The
+/// three products and their sum err by at most about 6 * 2^-53 of the sum of the
+/// products' magnitudes; 1e-14 of it is a safe bound.
+inline int filtered_dot_sign(const ApproxVec& a, const ApproxVec& b) {
+  if (!(a.usable && b.usable)) return kFilterUndecided;
+  const double t1 = a.x * b.x, t2 = a.y * b.y, t3 = a.z * b.z;
+  const double d = t1 + t2 + t3;
+  const double bound = 1e-14 * (std::abs(t1) + std::abs(t2) + std::abs(t3));
+  if (d > bound) return 1;
+  if (d < -bound) return -1;
+  return kFilterUndecided;
+}
+
 /// True when the doubles prove a x b nonzero (a and b not parallel); false when they
 /// may be parallel.
 inline bool surely_not_parallel(const ApproxVec& a, const ApproxVec& b) {
@@ -51,6 +64,13 @@ inline bool surely_not_parallel(const ApproxVec& a, const ApproxVec& b) {
   for (const auto& t : p)
     if (std::abs(t[0] - t[1]) > 1e-14 * (std::abs(t[0]) + std::abs(t[1]))) return true;
   return false;
+}
+
+/// a x b = 0 (a or b zero, or the two parallel), exactly: decided by the doubles when they
+/// prove the cross product nonzero, else by the exact cross product.
+inline bool parallel(const Vec3& a, const Vec3& b) {
+  if (surely_not_parallel(approx_vec(a), approx_vec(b))) return false;
+  return is_zero(cross(a, b));
 }
 
 }  // namespace pushcert

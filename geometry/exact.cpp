@@ -3,6 +3,7 @@
 #include <gmp.h>
 
 #include <memory>
+#include <utility>
 #include <stdexcept>
 #include <vector>
 
@@ -77,8 +78,28 @@ std::vector<Rational> make_primitive(const std::vector<const Rational*>& parts) 
 
 }  // namespace
 
+namespace {
+
+bool integral(const Vec3& v) {
+  return mpz_cmp_ui(mpq_denref(v.x.mpq()), 1) == 0 && mpz_cmp_ui(mpq_denref(v.y.mpq()), 1) == 0 &&
+         mpz_cmp_ui(mpq_denref(v.z.mpq()), 1) == 0;
+}
+
+}  // namespace
+
 Vec3 primitive(const Vec3& a) {
   if (is_zero(a)) throw std::invalid_argument("primitive: the zero vector spans no ray");
+  if (integral(a)) {
+    // Already integers (the common case: rays and normals computed here are primitive):
+    // only the gcd is needed, and a copy shares a's storage when it is 1.
+    mpz_t g;
+    mpz_init(g);
+    mpz_gcd(g, mpq_numref(a.x.mpq()), mpq_numref(a.y.mpq()));
+    mpz_gcd(g, g, mpq_numref(a.z.mpq()));
+    const bool one = mpz_cmp_ui(g, 1) == 0;
+    mpz_clear(g);
+    if (one) return a;
+  }
   std::vector<Rational> c = make_primitive({&a.x, &a.y, &a.z});
   return {c[0], c[1], c[2]};
 }
@@ -88,6 +109,101 @@ Vec2 primitive(const Vec2& a) {
     throw std::invalid_argument("primitive: the zero vector spans no ray");
   std::vector<Rational> c = make_primitive({&a.x, &a.y});
   return {c[0], c[1]};
+}
+
+namespace {
+
+// 128-bit integers: components below 2^41 give cross products below 2^83.
+__extension__ using Wide = __int128;
+__extension__ using UWide = unsigned __int128;
+constexpr std::size_t kWideBits = 41;
+
+bool to_wide(const Vec3& v, Wide out[3]) {
+  const Rational* in[3] = {&v.x, &v.y, &v.z};
+  for (int i = 0; i < 3; ++i) {
+    const mpz_srcptr num = mpq_numref(in[i]->mpq());
+    if (mpz_sizeinbase(num, 2) > kWideBits) return false;
+    out[i] = mpz_get_si(num);
+  }
+  return true;
+}
+
+int trailing_zeros(UWide x) {
+  const auto low = static_cast<unsigned long long>(x);
+  return low ? __builtin_ctzll(low) : 64 + __builtin_ctzll(static_cast<unsigned long long>(x >> 64));
+}
+
+// Binary gcd (Stein): shifts and subtractions, no 128-bit division.
+UWide gcd(UWide a, UWide b) {
+  if (a == 0) return b;
+  if (b == 0) return a;
+  const int shift = trailing_zeros(a | b);
+  a >>= trailing_zeros(a);
+  do {
+    b >>= trailing_zeros(b);
+    if (a > b) std::swap(a, b);
+    b -= a;
+  } while (b != 0);
+  return a << shift;
+}
+
+Rational from_wide(Wide v) {
+  const bool negative = v < 0;
+  const UWide m = negative ? -static_cast<UWide>(v) : static_cast<UWide>(v);
+  mpz_t z;
+  mpz_init(z);
+  const unsigned long long words[2] = {static_cast<unsigned long long>(m), static_cast<unsigned long long>(m >> 64)};
+  mpz_import(z, 2, -1, sizeof words[0], 0, 0, words);  // least significant word first
+  if (negative) mpz_neg(z, z);
+  Rational q{CGAL::Gmpz(z)};
+  mpz_clear(z);
+  return q;
+}
+
+UWide magnitude(Wide v) { return v < 0 ? -static_cast<UWide>(v) : static_cast<UWide>(v); }
+
+}  // namespace
+
+Vec3 primitive_cross(const Vec3& a, const Vec3& b) {
+  if (integral(a) && integral(b)) {
+    Wide wa[3], wb[3];
+    if (to_wide(a, wa) && to_wide(b, wb)) {
+      Wide c[3] = {wa[1] * wb[2] - wa[2] * wb[1], wa[2] * wb[0] - wa[0] * wb[2], wa[0] * wb[1] - wa[1] * wb[0]};
+      const UWide g = gcd(gcd(magnitude(c[0]), magnitude(c[1])), magnitude(c[2]));
+      if (g == 0) return Vec3{};
+      for (Wide& x : c) x /= static_cast<Wide>(g);
+      return {from_wide(c[0]), from_wide(c[1]), from_wide(c[2])};
+    }
+    // GMP integers: no rational canonicalization on the way.
+    mpz_t c[3], g, t;
+    for (mpz_t& x : c) mpz_init(x);
+    mpz_init(g);
+    mpz_init(t);
+    const mpz_srcptr ax = mpq_numref(a.x.mpq()), ay = mpq_numref(a.y.mpq()), az = mpq_numref(a.z.mpq());
+    const mpz_srcptr bx = mpq_numref(b.x.mpq()), by = mpq_numref(b.y.mpq()), bz = mpq_numref(b.z.mpq());
+    mpz_mul(c[0], ay, bz);
+    mpz_submul(c[0], az, by);
+    mpz_mul(c[1], az, bx);
+    mpz_submul(c[1], ax, bz);
+    mpz_mul(c[2], ax, by);
+    mpz_submul(c[2], ay, bx);
+    mpz_gcd(g, c[0], c[1]);
+    mpz_gcd(g, g, c[2]);
+    Vec3 out;
+    if (mpz_sgn(g) != 0) {
+      Rational* o[3] = {&out.x, &out.y, &out.z};
+      for (int i = 0; i < 3; ++i) {
+        mpz_divexact(t, c[i], g);
+        *o[i] = Rational(CGAL::Gmpz(t));
+      }
+    }
+    for (mpz_t& x : c) mpz_clear(x);
+    mpz_clear(g);
+    mpz_clear(t);
+    return out;
+  }
+  const Vec3 c = cross(a, b);
+  return is_zero(c) ? c : primitive(c);
 }
 
 bool lex_less(const Vec3& a, const Vec3& b) {

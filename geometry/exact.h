@@ -74,6 +74,11 @@ Vec3 primitive(const Vec3& a);
 /// The same for a planar vector.
 Vec2 primitive(const Vec2& a);
 
+/// primitive(a x b), or the zero vector when a and b are parallel. The same result as
+/// primitive(cross(a, b)), computed in integers when a and b have integer components:
+/// 128-bit ones when they are below 2^41 in magnitude, GMP integers otherwise.
+Vec3 primitive_cross(const Vec3& a, const Vec3& b);
+
 /// Strict lexicographic order (x, then y, then z); for deterministic sorting.
 bool lex_less(const Vec3& a, const Vec3& b);
 

@@ -74,9 +74,11 @@ std::vector<Vec3> pairwise_feasible_crosses(const std::vector<Vec3>& a_in) {
   const std::vector<Vec3> a = nonzero(a_in);
   std::vector<Approx> d;
   std::vector<WideVec> w;
+  std::vector<Vec3> integer;  // the primitive forms: their crosses are integer arithmetic
   for (const Vec3& v : a) {
     d.push_back(approx(v));
-    w.push_back(wide(v));
+    integer.push_back(primitive(v));
+    w.push_back(wide(integer.back()));
   }
   std::vector<Vec3> out;
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -92,10 +94,10 @@ std::vector<Vec3> pairwise_feasible_crosses(const std::vector<Vec3>& a_in) {
         any_neg |= sgn < 0;
       }
       if (any_pos && any_neg) continue;
-      const Vec3 u = cross(a[i], a[j]);
+      const Vec3 u = primitive_cross(integer[i], integer[j]);
       if (is_zero(u)) continue;
-      if (!any_neg) out.push_back(primitive(u));
-      if (!any_pos) out.push_back(primitive(-u));
+      if (!any_neg) out.push_back(u);
+      if (!any_pos) out.push_back(-u);
     }
   }
   sort_unique(&out);
@@ -108,6 +110,78 @@ namespace {
 // is pointed). A ray is extreme iff it is feasible and tight at two independent
 // constraints, so every extreme ray is +-(a_i x a_j) for some pair.
 std::vector<Vec3> rays_of_pointed(const std::vector<Vec3>& a) { return pairwise_feasible_crosses(a); }
+
+// Above this many half-spaces the cone is built by clipping rather than by pairs.
+constexpr std::size_t kPairwiseMost = 12;
+
+// Extreme rays of { v : a . v >= 0 } for normals of rank 3, in O(k r) for k normals and
+// r rays instead of O(k^3): a simplicial cone of three independent normals, cut by each
+// normal in turn. The cone's rays are kept in cyclic order (a convex polygon on the
+// sphere); a cut keeps the rays on the closed positive side and adds, on each edge
+// whose ends lie strictly on opposite sides, the ray where the plane crosses it
+// (Sutherland-Hodgman). Every ray kept is extreme, so the result is the set of extreme
+// rays that the pairwise method finds; SetRays puts it in canonical order.
+std::vector<Vec3> rays_by_clipping(const std::vector<Vec3>& a) {
+  // Three independent normals (rank 3 is a precondition).
+  std::size_t i0 = 0, i1 = 0, i2 = 0;
+  bool found = false;
+  for (std::size_t j = 1; j < a.size() && !found; ++j) {
+    if (parallel(a[0], a[j])) continue;
+    const Approx a0 = approx(a[0]), aj = approx(a[j]);
+    for (std::size_t l = j + 1; l < a.size() && !found; ++l)
+      if (det_sign(a0, aj, approx(a[l]), a[0], a[j], a[l]) != 0) {
+        i1 = j;
+        i2 = l;
+        found = true;
+      }
+  }
+  if (!found) throw std::logic_error("rays_by_clipping: the normals do not have rank 3");
+  std::vector<Vec3> poly = pairwise_feasible_crosses({a[i0], a[i1], a[i2]});  // 3 rays: any order is cyclic
+  std::vector<Approx> poly_approx;
+  for (const Vec3& r : poly) poly_approx.push_back(approx(r));
+  std::vector<int> side;
+  std::vector<Vec3> next;
+  std::vector<Approx> next_approx;
+  for (const Vec3& n : a) {
+    if (poly.empty()) break;
+    const Approx an = approx(n);
+    side.resize(poly.size());
+    bool any_negative = false;
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      const int f = filtered_dot_sign(an, poly_approx[k]);
+      side[k] = f == kFilterUndecided ? sign(dot(n, poly[k])) : f;
+      any_negative |= side[k] < 0;
+    }
+    if (!any_negative) continue;
+    next.clear();
+    next_approx.clear();
+    auto add = [&](const Vec3& r, const Approx& ar) {
+      if (!next.empty() && next.back() == r) return;  // a 2-ray wedge meets its one edge twice
+      next.push_back(r);
+      next_approx.push_back(ar);
+    };
+    const std::size_t m = poly.size();
+    for (std::size_t k = 0; k < m; ++k) {
+      if (side[k] >= 0) add(poly[k], poly_approx[k]);
+      const std::size_t l = (k + 1) % m;
+      if (m > 1 && side[k] * side[l] < 0) {
+        // |n . r_k| r_l + |n . r_l| r_k: on the plane, strictly between the two.
+        Rational dk = dot(n, poly[k]), dl = dot(n, poly[l]);
+        if (sign(dk) < 0) dk = -dk;
+        if (sign(dl) < 0) dl = -dl;
+        const Vec3 x = primitive(dk * poly[l] + dl * poly[k]);
+        add(x, approx(x));
+      }
+    }
+    if (next.size() > 1 && next.front() == next.back()) {
+      next.pop_back();
+      next_approx.pop_back();
+    }
+    poly.swap(next);
+    poly_approx.swap(next_approx);
+  }
+  return poly;
+}
 
 // Any nonzero vector orthogonal to the nonzero vector r.
 Vec3 some_orthogonal(const Vec3& r) {
@@ -133,7 +207,7 @@ int rank(const std::vector<Vec3>& vectors) {
   if (!first) return 0;
   const Vec3* second = nullptr;
   for (const Vec3& v : vectors)
-    if (!is_zero(cross(*first, v))) {
+    if (!parallel(*first, v)) {
       second = &v;
       break;
     }
@@ -149,7 +223,7 @@ PolyhedralCone PolyhedralCone::FromHalfspaces(const std::vector<Vec3>& normals) 
   if (rank(a) < 3)
     throw std::invalid_argument("PolyhedralCone: the half-spaces contain a line (cone not pointed)");
   PolyhedralCone cone;
-  cone.SetRays(rays_of_pointed(a));
+  cone.SetRays(a.size() > kPairwiseMost ? rays_by_clipping(a) : rays_of_pointed(a));
   return cone;
 }
 
@@ -224,7 +298,7 @@ void PolyhedralCone::SetRays(std::vector<Vec3> rays) {
       return det_sign(as, approx(a), approx(b), s, a, b) > 0;
     });
     for (std::size_t i = 0; i < rays.size(); ++i)
-      halfspaces_.push_back(primitive(cross(rays[i], rays[(i + 1) % rays.size()])));
+      halfspaces_.push_back(primitive_cross(rays[i], rays[(i + 1) % rays.size()]));
   } else if (dimension_ == 2) {
     const Vec3 p = primitive(cross(rays[0], rays[1]));
     halfspaces_.push_back(p);
@@ -332,7 +406,7 @@ std::optional<std::vector<Rational>> solve_on_support(const std::vector<Vec3>& g
   std::vector<Rational> x(idx.size());
   if (idx.size() == 1) {
     const Vec3& u = g[idx[0]];
-    if (is_zero(u) || !is_zero(cross(u, t))) return std::nullopt;
+    if (is_zero(u) || !parallel(u, t)) return std::nullopt;
     x[0] = dot(u, t) / dot(u, u);
   } else if (idx.size() == 2) {
     const Vec3 &u = g[idx[0]], &w = g[idx[1]];

@@ -60,23 +60,45 @@ MapPoint map_point(const Vec3& v) {
   return {map_x(std::atan2(u.y, u.x)), map_y(std::asin(std::max(-1.0, std::min(1.0, u.z))))};
 }
 
+// The unit vectors at the centres of the map's cells, computed once: every cone of
+// every report is shaded by testing the same cells, and the trigonometry would
+// otherwise dominate a report's cost.
+struct MapGrid {
+  static constexpr int kCols = kMapWidth / kCell, kRows = kMapHeight / kCell;
+  std::vector<U3> cells;  // row-major
+  MapGrid() {
+    cells.reserve(static_cast<std::size_t>(kCols) * kRows);
+    for (int r = 0; r < kRows; ++r) {
+      const double lat = kPi / 2 - (r + 0.5) * kPi / kRows;
+      for (int col = 0; col < kCols; ++col) {
+        const double lon = -kPi + (col + 0.5) * 2 * kPi / kCols;
+        cells.push_back({std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)});
+      }
+    }
+  }
+  const U3& at(int r, int col) const { return cells[static_cast<std::size_t>(r) * kCols + static_cast<std::size_t>(col)]; }
+};
+
+const MapGrid& map_grid() {
+  static const MapGrid grid;
+  return grid;
+}
+
 // The shading of one cone on the map: a path of horizontal runs, each drawn as a line
 // of width kCell through the middle of its row of cells, in relative moves.
 std::string cone_runs(const PolyhedralCone& cone) {
   if (cone.dimension() != 3) return "";
   std::vector<U3> normals;
   for (const Vec3& n : cone.halfspaces()) normals.push_back(unit(n));
-  const int cols = kMapWidth / kCell, rows = kMapHeight / kCell;
+  const MapGrid& grid = map_grid();
   std::string d;
   int px = 0, py = 0;  // the pen after the last run
-  for (int r = 0; r < rows; ++r) {
-    const double lat = kPi / 2 - (r + 0.5) * kPi / rows;
+  for (int r = 0; r < MapGrid::kRows; ++r) {
     int run = -1;
-    for (int col = 0; col <= cols; ++col) {
+    for (int col = 0; col <= MapGrid::kCols; ++col) {
       bool inside = false;
-      if (col < cols) {
-        const double lon = -kPi + (col + 0.5) * 2 * kPi / cols;
-        const U3 v{std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
+      if (col < MapGrid::kCols) {
+        const U3& v = grid.at(r, col);
         inside = true;
         for (const U3& n : normals) inside = inside && n.x * v.x + n.y * v.y + n.z * v.z >= 0;
       }

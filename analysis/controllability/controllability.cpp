@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "geometry/approx_vec.h"
 #include "geometry/polyhedral_cone.h"
 #include "geometry/positive_span.h"
 
@@ -68,7 +69,7 @@ ControllabilityWitness controllability_witness(const SetAnalysis& set) {
     return w;
   }
   for (const SetDirection& other : d) {
-    if (!is_zero(cross(rotation->v, other.v))) {
+    if (!parallel(rotation->v, other.v)) {
       w.kind = ControllabilityWitness::Kind::kPair;
       w.v1 = *rotation;
       w.v2 = other;
@@ -124,7 +125,7 @@ StlcWitness stlc_positive(const SetAnalysis& set, const PositiveSpan& span) {
     const std::size_t x = first[1].index;  // g_a = -k g_x with k = first[1].coefficient
     std::size_t c = n;
     for (std::size_t i = 0; i < n && c == n; ++i)
-      if (span.lineality_contains(g[i]) && !is_zero(cross(g[a], g[i]))) c = i;
+      if (span.lineality_contains(g[i]) && !parallel(g[a], g[i])) c = i;
     if (c == n) throw std::logic_error("certify_set: the lineality space holds one line of directions");
     Dependence second;
     if (span.lineality_dimension() == 2) {
@@ -157,7 +158,7 @@ StlcWitness stlc_positive(const SetAnalysis& set, const PositiveSpan& span) {
   const Dependence& d2 = deps.back();
   if (deps.size() == 1) {
     while (!rotating(d1[p1].index)) ++p1;
-    while (p2 < d2.size() && is_zero(cross(g[d1[p1].index], g[d2[p2].index]))) ++p2;
+    while (p2 < d2.size() && parallel(g[d1[p1].index], g[d2[p2].index])) ++p2;
     if (p2 == d2.size()) throw std::logic_error("certify_set: a dependence of rank one");
   }
   StlcWitness w;
@@ -184,7 +185,7 @@ StlcWitness stlc_positive(const SetAnalysis& set, const PositiveSpan& span) {
     if (is_zero(plus) || plus + minus != Vec3{}) throw std::logic_error("certify_set: an STLC pair does not cancel");
     p[k] = plus;
   }
-  if (is_zero(cross(p[0], p[1])) || (sign(p[0].z) == 0 && sign(p[1].z) == 0))
+  if (parallel(p[0], p[1]) || (sign(p[0].z) == 0 && sign(p[1].z) == 0))
     throw std::logic_error("certify_set: the STLC pairs do not span a rotating plane");
   return w;
 }
@@ -203,7 +204,7 @@ StlcWitness stlc_negative(const SetAnalysis& set, const PositiveSpan& span) {
   }
   std::vector<Vec3> chosen;
   for (const Vec3& n : dual) {
-    if (chosen.empty() || !is_zero(cross(chosen.front(), n))) chosen.push_back(n);
+    if (chosen.empty() || !parallel(chosen.front(), n)) chosen.push_back(n);
     if (chosen.size() == 2) break;
   }
   if (chosen.size() != 2) throw std::logic_error("certify_set: no two independent dual normals");
@@ -276,7 +277,7 @@ SetProperties direction_properties(std::vector<Vec3> g) {
   for (const Vec3& r : g) {
     if (sign(r.z) == 0) continue;
     for (const Vec3& other : g)
-      if (!is_zero(cross(r, other))) p.controllable = true;
+      if (!parallel(r, other)) p.controllable = true;
     break;  // every direction not parallel to one rotation pairs with it
   }
   p.stlc = PositiveSpan(std::move(g)).contains_rotating_plane();

@@ -84,6 +84,23 @@ std::string str(const Vec2& v) { return "(" + str(v.x) + ", " + str(v.y) + ")"; 
 
 // ---------------------------------------------------------------- plane geometry
 
+std::vector<Z2> scaled_to_integers(const std::vector<Vec2>& points) {
+  mpz_class l = 1;
+  for (const Vec2& p : points) {
+    mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), p.x.get_den_mpz_t());
+    mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), p.y.get_den_mpz_t());
+  }
+  std::vector<Z2> out(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    // x * l = num * (l / den), exactly: den divides l.
+    mpz_divexact(out[i].x.get_mpz_t(), l.get_mpz_t(), points[i].x.get_den_mpz_t());
+    out[i].x *= points[i].x.get_num();
+    mpz_divexact(out[i].y.get_mpz_t(), l.get_mpz_t(), points[i].y.get_den_mpz_t());
+    out[i].y *= points[i].y.get_num();
+  }
+  return out;
+}
+
 namespace {
 
 Vec2 sub(const Vec2& a, const Vec2& b) { return {a.x - b.x, a.y - b.y}; }
@@ -97,7 +114,32 @@ int orient(const Vec2& a, const Vec2& b, const Vec2& c) { return sgn(cross(sub(b
 // c on the closed segment [a, b], given that a, b, c are collinear.
 bool within(const Vec2& a, const Vec2& b, const Vec2& c) { return sgn(dot(sub(c, a), sub(c, b))) <= 0; }
 
-bool segments_meet(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+// The same predicates on points scaled to integers (one factor for all the points),
+// with scratch integers so that no predicate allocates: the checker reads polygons
+// of many vertices, and these run over all pairs of their edges.
+// (p1 - p0) x (q1 - q0) (cross) or (p1 - p0) . (q1 - q0) (dot), its sign.
+int product_sign(const Z2& p0, const Z2& p1, const Z2& q0, const Z2& q1, bool cross) {
+  static mpz_class t[4];
+  mpz_sub(t[0].get_mpz_t(), p1.x.get_mpz_t(), p0.x.get_mpz_t());
+  mpz_sub(t[1].get_mpz_t(), p1.y.get_mpz_t(), p0.y.get_mpz_t());
+  mpz_sub(t[2].get_mpz_t(), q1.x.get_mpz_t(), q0.x.get_mpz_t());
+  mpz_sub(t[3].get_mpz_t(), q1.y.get_mpz_t(), q0.y.get_mpz_t());
+  if (cross) {
+    mpz_mul(t[0].get_mpz_t(), t[0].get_mpz_t(), t[3].get_mpz_t());
+    mpz_submul(t[0].get_mpz_t(), t[1].get_mpz_t(), t[2].get_mpz_t());
+  } else {
+    mpz_mul(t[0].get_mpz_t(), t[0].get_mpz_t(), t[2].get_mpz_t());
+    mpz_addmul(t[0].get_mpz_t(), t[1].get_mpz_t(), t[3].get_mpz_t());
+  }
+  return mpz_sgn(t[0].get_mpz_t());
+}
+int orient(const Z2& a, const Z2& b, const Z2& c) { return product_sign(a, b, a, c, true); }
+bool within(const Z2& a, const Z2& b, const Z2& c) { return product_sign(a, c, b, c, false) <= 0; }
+// (b - a) . (c - b) < 0: the path a, b, c turns back at b.
+bool turns_back(const Z2& a, const Z2& b, const Z2& c) { return product_sign(a, b, b, c, false) < 0; }
+bool same(const Z2& a, const Z2& b) { return a.x == b.x && a.y == b.y; }
+
+bool segments_meet(const Z2& a, const Z2& b, const Z2& c, const Z2& d) {
   const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
   if (o1 * o2 < 0 && o3 * o4 < 0) return true;
   return (o1 == 0 && within(a, b, c)) || (o2 == 0 && within(a, b, d)) || (o3 == 0 && within(c, d, a)) ||
@@ -113,17 +155,18 @@ Q area2(const std::vector<Vec2>& v) {
 
 // At least 3 distinct vertices, nonzero area, no two edges meeting except adjacent ones
 // at their shared vertex (an edge may not fold back onto the previous one).
-void check_polygon(const std::vector<Vec2>& v, const std::string& path) {
-  const std::size_t n = v.size();
+void check_polygon(const std::vector<Vec2>& vertices, const std::string& path) {
+  const std::size_t n = vertices.size();
   if (n < 3) malformed(path + ": a polygon needs at least 3 vertices");
+  const std::vector<Z2> v = scaled_to_integers(vertices);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j)
       if (same(v[i], v[j]))
         malformed(path + ": vertices " + std::to_string(i) + " and " + std::to_string(j) + " coincide");
-  if (sgn(area2(v)) == 0) malformed(path + ": the polygon has zero area");
+  if (sgn(area2(vertices)) == 0) malformed(path + ": the polygon has zero area");
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 &a = v[i], &b = v[(i + 1) % n], &c = v[(i + 2) % n];
-    if (orient(a, b, c) == 0 && sgn(dot(sub(b, a), sub(c, b))) < 0)
+    const Z2 &a = v[i], &b = v[(i + 1) % n], &c = v[(i + 2) % n];
+    if (orient(a, b, c) == 0 && turns_back(a, b, c))
       malformed(path + ": the polygon folds back at vertex " + std::to_string((i + 1) % n));
     for (std::size_t j = i + 2; j < n; ++j) {
       if (i == 0 && j == n - 1) continue;  // adjacent through vertex 0
@@ -135,13 +178,18 @@ void check_polygon(const std::vector<Vec2>& v, const std::string& path) {
 
 // c strictly inside conv(s): no line through c has all of s on one closed side. If such a
 // line exists it can be turned about c until it passes through some s_i != c.
-bool strictly_inside_hull(const std::vector<Vec2>& s, const Vec2& c) {
+bool strictly_inside_hull(const std::vector<Vec2>& points, const Vec2& center) {
+  std::vector<Vec2> all = points;
+  all.push_back(center);
+  std::vector<Z2> s = scaled_to_integers(all);  // one factor for the points and c
+  const Z2 c = s.back();
+  s.pop_back();
   bool any = false;
-  for (const Vec2& si : s) {
+  for (const Z2& si : s) {
     if (same(si, c)) continue;
     any = true;
     bool left = false, right = false;
-    for (const Vec2& sj : s) {
+    for (const Z2& sj : s) {
       const int o = orient(c, si, sj);
       left = left || o > 0;
       right = right || o < 0;
@@ -388,6 +436,8 @@ Case read_case(const Json& root) {
     const Q d2 = dot(c.support.back(), c.support.back());
     if (d2 > c.r2) c.r2 = d2;
   }
+  c.vertices_z = scaled_to_integers(c.vertices);
+  c.support_z = scaled_to_integers(sup);
   return c;
 }
 
@@ -448,33 +498,83 @@ Vec3 primitive(const Vec3& v) {
   return out;
 }
 
-LineGeometry line_geometry(const Case& c, const CaseContact& k) {
-  if (c.disk || !k.is_line()) refuted("contact \"" + k.id + "\" is not a line contact of a polygon slider");
-  const std::size_t n = c.vertices.size();
-  Vec2 p, q;
-  if (k.kind == CaseContact::Kind::kEdge) {
-    p = c.vertices[static_cast<std::size_t>(k.edge)];
-    q = c.vertices[(static_cast<std::size_t>(k.edge) + 1) % n];
-  } else {
-    p = k.p;
-    q = k.q;
-  }
-  // The hull side: all vertices on one closed side of the line; the inward normal
-  // n = perp(q - p) points to that side (swap p and q if needed).
+namespace {
+
+// The exact line of an edge contact's hull-side and within-edge tests, on the integer
+// vertices: p, q the contact's ends in the case, swapped so that every vertex lies on
+// the left of p -> q (inward normal perp(q - p)). Refutes a contact off the hull.
+void orient_edge(const Case& c, const CaseContact& k, std::size_t* ip, std::size_t* iq) {
+  const std::vector<Z2>& v = c.vertices_z;
   bool pos = false, neg = false;
-  for (const Vec2& v : c.vertices) {
-    const int s = sgn(dot(sub(v, p), perp(sub(q, p))));
+  for (const Z2& x : v) {
+    const int s = orient(v[*ip], v[*iq], x);
     pos = pos || s > 0;
     neg = neg || s < 0;
   }
   if (pos && neg) refuted("contact \"" + k.id + "\" is not on the convex hull of the slider (vertices on both sides)");
-  if (neg) std::swap(p, q);
+  if (neg) std::swap(*ip, *iq);
+}
+
+// The indices of the least and the greatest of d . s over the support points s, for the
+// integer direction dz = a positive multiple of d (the order is that of the rationals).
+std::pair<std::size_t, std::size_t> extreme_support(const Case& c, const Z2& dz) {
+  mpz_class t, lo, hi;
+  std::size_t imin = 0, imax = 0;
+  for (std::size_t i = 0; i < c.support_z.size(); ++i) {
+    const Z2& s = c.support_z[i];
+    mpz_mul(t.get_mpz_t(), dz.x.get_mpz_t(), s.x.get_mpz_t());
+    mpz_addmul(t.get_mpz_t(), dz.y.get_mpz_t(), s.y.get_mpz_t());
+    if (i == 0 || mpz_cmp(t.get_mpz_t(), lo.get_mpz_t()) < 0) {
+      lo = t;
+      imin = i;
+    }
+    if (i == 0 || mpz_cmp(t.get_mpz_t(), hi.get_mpz_t()) > 0) {
+      hi = t;
+      imax = i;
+    }
+  }
+  return {imin, imax};
+}
+
+}  // namespace
+
+LineGeometry line_geometry(const Case& c, const CaseContact& k) {
+  if (c.disk || !k.is_line()) refuted("contact \"" + k.id + "\" is not a line contact of a polygon slider");
+  const std::size_t n = c.vertices.size();
+  Vec2 p, q;
+  // An edge contact's ends are vertices: its hull-side test and its friction bands run on
+  // the integer vertices and support points (edge_p, edge_q their indices).
+  const bool on_edge = k.kind == CaseContact::Kind::kEdge;
+  std::size_t edge_p = 0, edge_q = 0;
+  if (on_edge) {
+    edge_p = static_cast<std::size_t>(k.edge);
+    edge_q = (edge_p + 1) % n;
+    orient_edge(c, k, &edge_p, &edge_q);
+    p = c.vertices[edge_p];
+    q = c.vertices[edge_q];
+  } else {
+    p = k.p;
+    q = k.q;
+    // The hull side: all vertices on one closed side of the line; the inward normal
+    // n = perp(q - p) points to that side (swap p and q if needed).
+    bool pos = false, neg = false;
+    for (const Vec2& v : c.vertices) {
+      const int s = sgn(dot(sub(v, p), perp(sub(q, p))));
+      pos = pos || s > 0;
+      neg = neg || s < 0;
+    }
+    if (pos && neg) refuted("contact \"" + k.id + "\" is not on the convex hull of the slider (vertices on both sides)");
+    if (neg) std::swap(p, q);
+  }
   // The segment must lie within the hull edge: between the extreme vertices on its line.
   const Vec2 u = sub(q, p);
   bool first = true;
   Q tmin, tmax;
-  for (const Vec2& v : c.vertices) {
-    if (sgn(dot(sub(v, p), perp(u))) != 0) continue;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& v = c.vertices[i];
+    const bool on_line = on_edge ? orient(c.vertices_z[edge_p], c.vertices_z[edge_q], c.vertices_z[i]) == 0
+                                 : sgn(dot(sub(v, p), perp(u))) == 0;
+    if (!on_line) continue;
     const Q t = dot(sub(v, p), u);
     if (first || t < tmin) tmin = t;
     if (first || t > tmax) tmax = t;
@@ -499,8 +599,20 @@ LineGeometry line_geometry(const Case& c, const CaseContact& k) {
     }
     return b;
   };
-  g.bands[0] = friction("friction_right", dr, true);
-  g.bands[1] = friction("friction_left", dl, false);
+  // An edge contact: the same extremes found on integers. With N = perp(Q - P) on the
+  // integer vertices (a positive multiple of n) and mu = m / e, e N +- m perp_cw(N) is a
+  // positive multiple of n +- mu t, and the support points differ from the slider frame's
+  // by a positive factor and the COF, so the minimum and maximum are at the same points.
+  auto friction_z = [&](const char* source, const Vec2& d, bool ccw_low, int side) {
+    const Z2 &zp = c.vertices_z[edge_p], &zq = c.vertices_z[edge_q];
+    const mpz_class nx = zp.y - zq.y, ny = zq.x - zp.x;  // perp(Q - P)
+    const mpz_class &m = c.mu.get_num(), &e = c.mu.get_den();
+    const Z2 dz{e * nx + side * m * ny, e * ny - side * m * nx};  // perp_cw(N) = (N.y, -N.x)
+    const std::pair<std::size_t, std::size_t> ext = extreme_support(c, dz);
+    return Band{source, d, dot(d, c.support[ext.first]), dot(d, c.support[ext.second]), ccw_low};
+  };
+  g.bands[0] = on_edge ? friction_z("friction_right", dr, true, 1) : friction("friction_right", dr, true);
+  g.bands[1] = on_edge ? friction_z("friction_left", dl, false, -1) : friction("friction_left", dl, false);
   g.bands[2] = Band{"endpoint_a", g.a, -c.r2, dot(g.a, g.a) / 2, false};
   g.bands[3] = Band{"endpoint_b", g.b, -c.r2, dot(g.b, g.b) / 2, true};
   // Band (d, low, high): ccw side low gives low*w - psi_d(v) >= 0 and high*w - psi_d(v) >= 0,

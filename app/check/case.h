@@ -26,6 +26,10 @@ struct Vec2 {
   Q x, y;
 };
 using Vec3 = std::array<Q, 3>;
+// A point of a list scaled to integers (scaled_to_integers).
+struct Z2 {
+  mpz_class x, y;
+};
 
 // Exit codes of the checker (docs/certificates.md) and the failure that carries one.
 enum Code { kOk = 0, kUsage = 1, kMalformed = 2, kRefuted = 3, kWrongCase = 4 };
@@ -74,9 +78,16 @@ struct Case {
   Vec2 cof;                   // case frame
   std::vector<Vec2> support;  // support vertices or points, slider frame (polygon sliders)
   Q r2;                       // max |x - COF|^2 over the support (polygon sliders; 0 for a disk)
+  // The vertices and the support points (case frame) scaled to integers, each list by
+  // its own positive factor: the signs of orientations and the order of dot products
+  // with one direction are those of the rational points, and integers need no gcds.
+  std::vector<Z2> vertices_z, support_z;
 
   const CaseContact* find(const std::string& id) const;
 };
+
+// The points times the lcm of all their coordinates' denominators: integers, in order.
+std::vector<Z2> scaled_to_integers(const std::vector<Vec2>& points);
 
 // Reads and validates a case document. Throws Failure(kMalformed) naming the JSON path.
 Case read_case(const Json& root);

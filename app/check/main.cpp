@@ -27,7 +27,11 @@
 // witness for a set with a disk's boundary is pure_only, for mu = 0 and the center at
 // the COF.
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -275,13 +279,22 @@ std::map<std::string, Geometry> contact_set(const Case& c, const std::vector<std
   return out;
 }
 
+// The line geometry of a case's contacts, by position in the case, computed when first
+// needed: the certificates of one part share it (--batch). A contact whose geometry
+// is refuted is not kept, so it is refuted again each time.
+using LineGeometryCache = std::map<std::size_t, LineGeometry>;
+
 class Verifier {
  public:
-  Verifier(const Case& c, const Certificate& cert) : case_(c), cert_(cert) {}
+  Verifier(const Case& c, const Certificate& cert, LineGeometryCache& cache) : case_(c), cert_(cert), cache_(cache) {}
 
   void run() {
-    geometry_ = contact_set<LineGeometry>(case_, cert_.contacts, true,
-                                         [&](const CaseContact& k) { return line_geometry(case_, k); });
+    geometry_ = contact_set<LineGeometry>(case_, cert_.contacts, true, [&](const CaseContact& k) {
+      const std::size_t pos = static_cast<std::size_t>(&k - case_.contacts.data());
+      const auto it = cache_.find(pos);
+      if (it != cache_.end()) return it->second;
+      return cache_.emplace(pos, line_geometry(case_, k)).first->second;
+    });
     if (!(cert_.small_time_accessible == cert_.accessible && cert_.accessible == cert_.controllable))
       refuted("claims: small_time_accessible, accessible and controllable must agree (Props. 1 and 2)");
     if (cert_.stlc && !cert_.controllable) refuted("claims: stlc true with controllable false (STLC implies controllability)");
@@ -292,6 +305,7 @@ class Verifier {
  private:
   const Case& case_;
   const Certificate& cert_;
+  LineGeometryCache& cache_;  // the case's, shared by the certificates of one part
   std::map<std::string, LineGeometry> geometry_;  // the contacts of the set
 
   const LineGeometry& of(const std::string& section, const std::string& path, const std::string& id) const {
@@ -634,13 +648,25 @@ class PointVerifier {
 
 // ---------------------------------------------------------------- files and the command
 
+// The whole file, by plain reads: --batch reads two files per certificate, and a stream's
+// buffers cost more than the reading.
 std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Failure(kMalformed, "malformed: " + path + ": cannot open the file");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  if (in.bad()) throw Failure(kMalformed, "malformed: " + path + ": cannot read the file");
-  return buf.str();
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw Failure(kMalformed, "malformed: " + path + ": cannot open the file");
+  std::string text;
+  char buf[1 << 16];
+  for (;;) {
+    const ssize_t got = ::read(fd, buf, sizeof buf);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) {
+      ::close(fd);
+      throw Failure(kMalformed, "malformed: " + path + ": cannot read the file");
+    }
+    if (got == 0) break;
+    text.append(buf, static_cast<std::size_t>(got));
+  }
+  ::close(fd);
+  return text;
 }
 
 // Runs f; a malformed-input failure gets the file name after "malformed: ".
@@ -789,15 +815,17 @@ int check_refutation(const Json& root, const Case& c, std::ostream& out) {
   return kOk;
 }
 
-// The last case that --batch read: the case file's bytes, the case read from them and
-// its fingerprint (once computed). A case is reused only for a file whose bytes are
-// exactly these (compared in full, not by a hash), whatever its path, so every verdict
-// is the one a fresh run gives; a case that fails to read is never kept. The certificates
-// of one part, checked one after the other, share one reading of their case.
+// The last case that --batch read: the case file's bytes, the case read from them, its
+// fingerprint and its contacts' line geometry (each once computed). A case is reused
+// only for a file whose bytes are exactly these (compared in full, not by a hash),
+// whatever its path, so every verdict is the one a fresh run gives; a case that fails to
+// read is never kept. The certificates of one part, checked one after the other, share
+// one reading of their case and one computation of each contact's half-spaces.
 struct CaseMemo {
   std::string text;
   std::optional<Case> c;
   std::optional<std::string> fingerprint;
+  LineGeometryCache lines;
 };
 
 // Checks one certificate against its case; prints the verdict line on `out` and returns
@@ -812,6 +840,7 @@ int check(const std::string& cert_path, const std::string& case_path, std::ostre
   if (!m.c || m.text != case_text) {
     m.c.reset();
     m.fingerprint.reset();
+    m.lines.clear();
     m.c = in_file(case_path, [&] { return read_case(parse_json(case_text)); });
     m.text = std::move(case_text);
   }
@@ -856,7 +885,7 @@ int check(const std::string& cert_path, const std::string& case_path, std::ostre
     return kOk;
   }
   const Certificate cert = in_file(cert_path, [&] { return read_certificate(root); });
-  Verifier(c, cert).run();
+  Verifier(c, cert, m.lines).run();
   out << "pushcert-check: all 4 claims established for " << c.name << " " << set_text(cert.contacts) << "\n";
   return kOk;
 }

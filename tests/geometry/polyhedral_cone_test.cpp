@@ -147,3 +147,62 @@ BOOST_AUTO_TEST_CASE(TheFilteredPredicateAgreesWithExactArithmeticNearDegeneraci
     BOOST_TEST((pairwise_feasible_crosses(a) == exact_crosses(a)));
   }
 }
+
+BOOST_AUTO_TEST_CASE(ManyHalfspacesGiveThePairwiseExtremeRays) {
+  // Above a dozen normals FromHalfspaces clips a simplicial cone by one normal at a
+  // time; its rays must be the feasible pairwise crosses (the definition of an extreme
+  // ray for normals of rank 3) on seeded random sets built to be degenerate: repeated
+  // and scaled normals, normals through existing rays, cones squeezed to a wedge, a
+  // ray or {0}, and rational normals with large components.
+  std::mt19937 rng(20261217);
+  std::uniform_int_distribution<int> coord(-6, 6), count(13, 40), kind(0, 5);
+  const Rational big = Rational(CGAL::Gmpz("100000000000000000000"));  // 1e20
+  int dims[4] = {0, 0, 0, 0};
+  for (int trial = 0; trial < 400; ++trial) {
+    std::vector<Vec3> a;
+    const int n = count(rng);
+    while (static_cast<int>(a.size()) < n) {
+      switch (a.size() < 3 ? 0 : kind(rng)) {
+        case 0:
+          a.push_back(V(coord(rng), coord(rng), coord(rng) + 8));  // a roughly upward cone
+          break;
+        case 1:  // a repeat, scaled
+          a.push_back(Rational(1 + std::abs(coord(rng))) * a[static_cast<std::size_t>(std::abs(coord(rng))) % a.size()]);
+          break;
+        case 2: {  // through the ray of two earlier normals' planes
+          const Vec3& p = a[static_cast<std::size_t>(std::abs(coord(rng))) % a.size()];
+          const Vec3& q = a[a.size() - 1];
+          a.push_back(p + Rational(coord(rng)) * q);
+          break;
+        }
+        case 3:  // the opposite of an earlier one: squeezes the cone onto its plane
+          if (trial % 4 == 0) a.push_back(-a[static_cast<std::size_t>(std::abs(coord(rng))) % a.size()]);
+          break;
+        case 4:
+          a.push_back({Rational(coord(rng), 7) * big, Rational(coord(rng), 11) * big, Rational(big) * Rational(3)});
+          break;
+        default:  // any direction: most cones with several of these are {0}
+          if (trial % 3 == 0) a.push_back(V(coord(rng), coord(rng), coord(rng)));
+          else a.push_back(V(coord(rng), coord(rng), coord(rng) + 9));
+      }
+    }
+    if (rank(a) < 3) continue;
+    std::vector<Vec3> expected;
+    bool pointed = true;
+    try {
+      const PolyhedralCone cone = PolyhedralCone::FromHalfspaces(a);
+      expected = pairwise_feasible_crosses(a);
+      BOOST_TEST(same_set(cone.rays(), expected));
+      ++dims[cone.dimension()];
+      for (const Vec3& r : cone.rays())
+        for (const Vec3& k : a) BOOST_TEST(sign(dot(k, r)) >= 0);
+    } catch (const std::invalid_argument&) {
+      pointed = false;
+    }
+    BOOST_TEST(pointed);  // rank 3 normals always describe a pointed cone
+  }
+  // Every dimension of result occurs, so the degenerate paths of the clipping run.
+  for (int d = 0; d < 4; ++d) BOOST_TEST_MESSAGE("dimension " << d << ": " << dims[d]);
+  BOOST_TEST(dims[3] > 0);
+  BOOST_TEST(dims[2] + dims[1] + dims[0] > 0);
+}
