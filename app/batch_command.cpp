@@ -148,7 +148,10 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
   row.part = part;
   row.report_link = part + "/report.html";
   row.line_contacts = lines.size();
-  const MinimalSets minimal = minimal_sets(c, stable);
+  // The whole set's verdicts serve both its certificate and the minimal-set search.
+  std::optional<SetVerdicts> whole;
+  if (!lines.empty()) whole = certify_set(c, stable, lines);
+  const MinimalSets minimal = whole ? minimal_sets(c, *whole) : MinimalSets{};
   std::vector<std::vector<std::size_t>> sets;
   for (std::size_t i : lines) sets.push_back({i});
   if (lines.size() > 1) sets.push_back(lines);
@@ -158,7 +161,7 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
   std::vector<CheckerResult> checks;
   row.all_checked = true;
   for (const auto& set : sets) {
-    verdicts.push_back(certify_set(c, stable, set));
+    verdicts.push_back(set == lines ? *whole : certify_set(c, stable, set));
     const std::string name = set_label(c, set) + ".cert.json";
     const fs::path cert = dir / name;
     write_file_atomically(cert.string(), format_json(certificate_json(c, stable, verdicts.back())) + "\n");

@@ -28,6 +28,25 @@ PureForce classify_pure_force(const PolyhedralCone& cone) {
   return zero ? PureForce::kBoundary : PureForce::kNone;
 }
 
+PureForce classify_pure_force(const std::vector<Vec3>& generators) {
+  bool pos = false, neg = false, zero = false;
+  for (const Vec3& g : generators) {
+    if (is_zero(g)) continue;
+    const int s = sign(g.z);
+    pos |= s > 0;
+    neg |= s < 0;
+    zero |= s == 0;
+  }
+  if (pos && neg) return rank(generators) == 3 ? PureForce::kInterior : PureForce::kBoundary;
+  return zero ? PureForce::kBoundary : PureForce::kNone;
+}
+
+PureForce line_contact_pure_force(const LineContact& c, const Rational& mu) {
+  const FrictionEdges e = friction_edges(c.normal, mu);
+  return classify_pure_force(
+      std::vector<Vec3>{wrench(c.a, e.right), wrench(c.a, e.left), wrench(c.b, e.right), wrench(c.b, e.left)});
+}
+
 namespace {
 
 CompositeFrictionCone finish(std::vector<Vec3> generators) {

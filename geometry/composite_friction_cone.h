@@ -37,4 +37,13 @@ CompositeFrictionCone composite_friction_cone(const PointContact& contact, const
 /// below 3 has no interior, so its pure forces (if any) are on its boundary.
 PureForce classify_pure_force(const PolyhedralCone& cone);
 
+/// The same classification from any generators of the cone, without its rays: the
+/// interior of a cone of dimension 3 meets m = 0 iff generators of both strict signs
+/// of m exist, and an extreme ray has m = 0 iff some generator has. Exact.
+PureForce classify_pure_force(const std::vector<Vec3>& generators);
+
+/// The pure-force class of a line contact's composite friction cone (what
+/// composite_friction_cone(contact, mu).pure_force is), from its four generators.
+PureForce line_contact_pure_force(const LineContact& contact, const Rational& mu);
+
 }  // namespace pushcert

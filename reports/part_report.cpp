@@ -258,27 +258,37 @@ struct PlaneWindow {
   std::string at(const Vec2& p) const { return num(px(to_double(p.x))) + " " + num(py(to_double(p.y))); }
 };
 
-PlaneWindow plane_window(const Slider& slider, const StableRegion* region = nullptr) {
-  double xmin = 0, xmax = 0, ymin = 0, ymax = 0, radius2 = 0;  // the COF is the origin
-  auto take = [&](const Vec2& p) {
+// The slider's box and squared radius about the COF (the origin), the same for every
+// window of one part: computed once.
+struct SliderExtent {
+  double xmin = 0, xmax = 0, ymin = 0, ymax = 0, radius2 = 0;
+  void take(const Vec2& p) {
     const double x = to_double(p.x), y = to_double(p.y);
     xmin = std::min(xmin, x), xmax = std::max(xmax, x), ymin = std::min(ymin, y), ymax = std::max(ymax, y);
-  };
-  for (const Vec2& p : slider.vertices()) {
-    take(p);
-    radius2 = std::max(radius2, to_double(squared_length(p)));
   }
-  for (const Vec2& p : slider.support().vertices) take(p);
+};
+
+SliderExtent slider_extent(const Slider& slider) {
+  SliderExtent e;
+  for (const Vec2& p : slider.vertices()) {
+    e.take(p);
+    e.radius2 = std::max(e.radius2, to_double(squared_length(p)));
+  }
+  for (const Vec2& p : slider.support().vertices) e.take(p);
+  return e;
+}
+
+PlaneWindow plane_window(SliderExtent e, const StableRegion* region = nullptr) {
   // The extremal centers within six slider radii (farther ones would shrink the
   // slider to a dot; they are listed in words).
   if (region)
     for (const ExtremalDirection& d : region->extremal)
-      if (d.cor && to_double(squared_length(*d.cor)) <= 36 * radius2) take(*d.cor);
-  const double extent = std::max(xmax - xmin, ymax - ymin);
+      if (d.cor && to_double(squared_length(*d.cor)) <= 36 * e.radius2) e.take(*d.cor);
+  const double extent = std::max(e.xmax - e.xmin, e.ymax - e.ymin);
   PlaneWindow w;
   w.side = 1.5 * extent;
-  w.xmin = (xmin + xmax) / 2 - w.side / 2;
-  w.ymin = (ymin + ymax) / 2 - w.side / 2;
+  w.xmin = (e.xmin + e.xmax) / 2 - w.side / 2;
+  w.ymin = (e.ymin + e.ymax) / 2 - w.side / 2;
   return w;
 }
 
@@ -375,7 +385,7 @@ std::string describe_direction(const Case& c, const SetDirection& d) {
 // set is among `sets`.
 std::string contacts_figure(const Case& c, const std::vector<ContactStable>& stable,
                             const std::vector<std::size_t>& lines, const std::vector<SetVerdicts>& sets,
-                            const PlaneWindow& base) {
+                            const PlaneWindow& base, const SliderExtent& extent) {
   const int columns = lines.size() > 1 ? 2 : 1, rows = static_cast<int>((lines.size() + 1) / 2);
   const int pw = 490, ph = 240, width = columns * pw, height = rows * ph;
   std::ostringstream s;
@@ -389,7 +399,7 @@ std::string contacts_figure(const Case& c, const std::vector<ContactStable>& sta
       << markup_escape(c.contacts[i].id) << "</tspan>: pure force " << to_string(region.composite.pure_force)
       << (region.empty() ? "; Stable finds no direction" : "") << "</text>\n<g transform=\"translate(0 24)\">"
       << "<rect width=\"200\" height=\"200\" fill=\"#fff\" stroke=\"#555\"/>";
-    const PlaneWindow w = plane_window(c.slider, &region);
+    const PlaneWindow w = plane_window(extent, &region);
     const std::string t = window_transform(base, w);
     s << "<svg width=\"200\" height=\"200\"><use href=\"#slider\""
       << (t == "translate(0 0) scale(1)" ? "" : " transform=\"" + t + "\"") << "/>";
@@ -611,7 +621,8 @@ std::string part_report_html(const Case& c, const std::vector<ContactStable>& st
        "span of its directions contains a great circle outside w = 0 (Prop. 4, Corollary 2). Each verdict below names "
        "its witness exactly; the certificates hold the same witnesses for pushcert-check.</p>\n";
   if (!lines.empty()) {
-    const PlaneWindow w = plane_window(c.slider);
+    const SliderExtent extent = slider_extent(c.slider);
+    const PlaneWindow w = plane_window(extent);
     s << shared_defs(c, stable, lines, w);
     s << "<h2>Line contacts</h2>\n<p>Each line contact's Stable region (procedure Stable, Section 3.3.1, Fig. 11): "
          "left, the rotation centers of its stable pushing directions in the slider frame (blue ccw, orange cw; dots: "
@@ -620,7 +631,7 @@ std::string part_report_html(const Case& c, const std::vector<ContactStable>& st
          "at a panel's border point towards extremal centers beyond it. The "
          "detailed construction of each region (bands, bisectors, tip lines): <code>pushcert stable CASE.json --svg "
          "OUT.svg</code>.</p>\n"
-      << contacts_figure(c, stable, lines, sets, w) << contacts_table(c, stable, lines);
+      << contacts_figure(c, stable, lines, sets, w, extent) << contacts_table(c, stable, lines);
   }
   for (std::size_t k = 0; k < sets.size(); ++k) {
     const SetVerdicts& v = sets[k];

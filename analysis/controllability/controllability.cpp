@@ -291,7 +291,7 @@ std::vector<std::size_t> theorem6_edges(const Slider& slider, const Rational& mu
     const Vec2& p = h[i];
     const Vec2& q = h[(i + 1) % h.size()];
     const LineContact edge = make_line_contact(p, q, perp(q - p));
-    if (composite_friction_cone(edge, mu).pure_force == PureForce::kInterior) edges.push_back(i);
+    if (line_contact_pure_force(edge, mu) == PureForce::kInterior) edges.push_back(i);
   }
   return edges;
 }

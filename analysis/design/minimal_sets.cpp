@@ -70,10 +70,16 @@ MinimalSets minimal_sets(const Case& c, std::size_t cap) {
 }
 
 MinimalSets minimal_sets(const Case& c, const std::vector<ContactStable>& stable, std::size_t cap) {
+  const std::vector<std::size_t> lines = line_contact_indices(c);
+  if (lines.empty() || c.slider.circle()) return {};
+  return minimal_sets(c, certify_set(c, stable, lines), cap);
+}
+
+MinimalSets minimal_sets(const Case& c, const SetVerdicts& all, std::size_t cap) {
   MinimalSets m;
   const std::vector<std::size_t> lines = line_contact_indices(c);
   if (lines.empty() || c.slider.circle()) return m;
-  const SetVerdicts all = certify_set(c, stable, lines);
+  if (all.contacts != lines) throw std::invalid_argument("minimal_sets: the verdicts are not the whole set's");
   if (all.controllable) search(c, lines, 2, false, cap, &m.controllable, &m.controllable_size, &m.controllable_count);
   if (all.stlc) {
     // The contacts of the whole set's witness are an STLC set: the search stops there.

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "analysis/case.h"
+#include "analysis/controllability/controllability.h"
 #include "analysis/stable_analysis.h"
 
 namespace pushcert {
@@ -39,5 +40,9 @@ MinimalSets minimal_sets(const Case& c, std::size_t cap = 20);
 /// The same with the Stable results of analyze_stable(c) already at hand (entries for
 /// the line contacts suffice).
 MinimalSets minimal_sets(const Case& c, const std::vector<ContactStable>& stable, std::size_t cap = 20);
+
+/// The same with the whole set's verdicts, certify_set(c, stable, line contacts), at
+/// hand: they decide which searches run and bound the STLC one.
+MinimalSets minimal_sets(const Case& c, const SetVerdicts& whole, std::size_t cap = 20);
 
 }  // namespace pushcert

@@ -65,3 +65,22 @@ BOOST_AUTO_TEST_CASE(APointContactsConeIsItsFrictionConeAndHasNoInterior) {
   const CompositeFrictionCone off = composite_friction_cone(PointContact{P(1, -1), P(0, 1)}, Rational(0));
   BOOST_TEST((off.pure_force == PureForce::kNone));
 }
+
+BOOST_AUTO_TEST_CASE(ThePureForceClassFromGeneratorsIsTheConesClass) {
+  // line_contact_pure_force classifies from the four generators without building the
+  // cone; on a grid of contacts through, beside and at the COF, with mu = 0, small and
+  // large, both must agree with the cone's rays.
+  int seen[3] = {0, 0, 0};
+  for (int x0 = -3; x0 <= 3; ++x0)
+    for (int len = 0; len <= 3; ++len)
+      for (int y : {-1, 0, 2})
+        for (const Rational& mu : {Rational(0), Rational(1, 3), Rational(2)}) {
+          const Vec2 a = P(x0, y), b = P(x0 + len, y);
+          if (len == 0) continue;
+          const LineContact c = make_line_contact(a, b, P(0, 1));
+          const PureForce expected = composite_friction_cone(c, mu).pure_force;
+          BOOST_TEST((line_contact_pure_force(c, mu) == expected));
+          ++seen[static_cast<int>(expected)];
+        }
+  for (int k = 0; k < 3; ++k) BOOST_TEST(seen[k] > 0);  // every class occurs
+}
