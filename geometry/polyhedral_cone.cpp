@@ -121,7 +121,11 @@ constexpr std::size_t kPairwiseMost = 12;
 // whose ends lie strictly on opposite sides, the ray where the plane crosses it
 // (Sutherland-Hodgman). Every ray kept is extreme, so the result is the set of extreme
 // rays that the pairwise method finds; SetRays puts it in canonical order.
-std::vector<Vec3> rays_by_clipping(const std::vector<Vec3>& a) {
+std::vector<Vec3> rays_by_clipping(const std::vector<Vec3>& a_in) {
+  // The primitive forms cut out the same cone, and integer dot products are cheaper.
+  std::vector<Vec3> a;
+  a.reserve(a_in.size());
+  for (const Vec3& n : a_in) a.push_back(primitive(n));
   // Three independent normals (rank 3 is a precondition).
   std::size_t i0 = 0, i1 = 0, i2 = 0;
   bool found = false;
@@ -361,10 +365,22 @@ std::vector<std::size_t> facet_indices(const std::vector<Vec3>& normals, const s
 
 std::vector<std::size_t> irredundant_halfspaces(const std::vector<Vec3>& normals, const PolyhedralCone& cone) {
   if (cone.dimension() != 3) return irredundant_halfspaces(normals);
-  std::vector<std::size_t> keep;
-  for (std::size_t i = 0; i < normals.size(); ++i)
-    if (!is_zero(normals[i])) keep.push_back(i);
-  return facet_indices(normals, keep, cone.rays());
+  // A normal of a 3-dimensional cone is tight at two independent rays iff its plane is
+  // a facet's, and then its primitive form is that facet's normal: what facet_indices
+  // finds, by lookup among the cone's facets.
+  std::vector<std::size_t> facets;
+  std::vector<bool> taken(cone.halfspaces().size(), false);
+  for (std::size_t i = 0; i < normals.size(); ++i) {
+    if (is_zero(normals[i])) continue;
+    const Vec3 p = primitive(normals[i]);
+    for (std::size_t f = 0; f < cone.halfspaces().size(); ++f)
+      if (!taken[f] && cone.halfspaces()[f] == p) {
+        taken[f] = true;
+        facets.push_back(i);
+        break;
+      }
+  }
+  return facets;
 }
 
 std::vector<std::size_t> irredundant_halfspaces(const std::vector<Vec3>& normals) {

@@ -89,11 +89,24 @@ const MapGrid& map_grid() {
 std::string cone_runs(const PolyhedralCone& cone) {
   if (cone.dimension() != 3) return "";
   std::vector<U3> normals;
-  for (const Vec3& n : cone.halfspaces()) normals.push_back(unit(n));
+  std::vector<double> horizontal;  // |n_xy| of each unit normal
+  for (const Vec3& n : cone.halfspaces()) {
+    normals.push_back(unit(n));
+    horizontal.push_back(std::hypot(normals.back().x, normals.back().y));
+  }
   const MapGrid& grid = map_grid();
   std::string d;
   int px = 0, py = 0;  // the pen after the last run
   for (int r = 0; r < MapGrid::kRows; ++r) {
+    // A row whose cells all fail one half-space by a clear margin is skipped: over a
+    // row (latitude fixed), n . v is at most cos(lat) |n_xy| + n_z sin(lat), and the
+    // cells' computed values are within far less than 1e-9 of the exact ones.
+    const U3& first = grid.at(r, 0);
+    const double cos_lat = std::sqrt(first.x * first.x + first.y * first.y), sin_lat = first.z;
+    bool row_outside = false;
+    for (std::size_t k = 0; k < normals.size() && !row_outside; ++k)
+      row_outside = cos_lat * horizontal[k] + normals[k].z * sin_lat < -1e-9;
+    if (row_outside) continue;
     int run = -1;
     for (int col = 0; col <= MapGrid::kCols; ++col) {
       bool inside = false;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <optional>
 #include <stdexcept>
 
@@ -74,13 +75,36 @@ struct CofSquare {
     for (std::size_t k = 1; k < support.size(); ++k)
       if (sq[k] > sq[k_far]) k_far = k;
     far = support[k_far];
+    // The maximum of |x|^2 - 2 x . e over the support, per corner: the doubles pick
+    // the candidates within twice their error bound of the largest value, and only
+    // those are evaluated exactly (the exact maximum is among them).
+    std::vector<double> sq_d, x_d, y_d;
+    double scale = 0;
+    for (std::size_t k = 0; k < support.size(); ++k) {
+      sq_d.push_back(to_double(sq[k]));
+      x_d.push_back(to_double(support[k].x));
+      y_d.push_back(to_double(support[k].y));
+    }
+    std::vector<double> value(support.size());
     for (const Vec2& e : corners) {
-      Rational m = sq[0] - Rational(2) * dot(support[0], e);
-      for (std::size_t k = 1; k < support.size(); ++k) {
-        const Rational t = sq[k] - Rational(2) * dot(support[k], e);
-        if (t > m) m = t;
+      const double ex = to_double(e.x), ey = to_double(e.y);
+      double best = -HUGE_VAL;
+      scale = 0;
+      for (std::size_t k = 0; k < support.size(); ++k) {
+        value[k] = sq_d[k] - 2 * (x_d[k] * ex + y_d[k] * ey);
+        best = std::max(best, value[k]);
+        scale = std::max(scale, std::abs(sq_d[k]) + 2 * (std::abs(x_d[k] * ex) + std::abs(y_d[k] * ey)));
       }
-      tip_max.push_back(m);
+      // Each value errs by a few units in the last place of `scale`; 1e-12 is ample.
+      const double cut = best - 2e-12 * scale;
+      const bool finite = std::isfinite(best) && scale > 1e-290 && scale < 1e290;  // else: all exact
+      std::optional<Rational> m;
+      for (std::size_t k = 0; k < support.size(); ++k) {
+        if (finite && value[k] < cut) continue;
+        const Rational t = sq[k] - Rational(2) * dot(support[k], e);
+        if (!m || t > *m) m = t;
+      }
+      tip_max.push_back(*m);
     }
   }
 };
