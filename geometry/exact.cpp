@@ -48,32 +48,28 @@ Rational det(const Vec3& a, const Vec3& b, const Vec3& c) { return dot(a, cross(
 
 namespace {
 
-// The components scaled to coprime integers with their signs kept. Works on fresh
-// mpz values: Gmpq shares its representation between copies, so it is never
-// mutated in place here.
-std::vector<Rational> make_primitive(const std::vector<const Rational*>& parts) {
-  mpz_t lcm, gcd, tmp;
+// The components scaled to coprime integers with their signs kept, into out[0..n).
+// Works on fresh mpz values: Gmpq shares its representation between copies, so it is
+// never mutated in place here. Stack storage for at most three components: this runs
+// for every ray and normal the cones compute.
+void make_primitive(const Rational* const* parts, std::size_t n, Rational* out) {
+  mpz_t lcm, gcd, scaled[3];
   mpz_init_set_ui(lcm, 1);
   mpz_init_set_ui(gcd, 0);
-  mpz_init(tmp);
-  for (const Rational* q : parts) mpz_lcm(lcm, lcm, mpq_denref(q->mpq()));
-  std::vector<__mpz_struct> scaled(parts.size());
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    mpz_init(&scaled[i]);
-    mpz_divexact(&scaled[i], lcm, mpq_denref(parts[i]->mpq()));
-    mpz_mul(&scaled[i], &scaled[i], mpq_numref(parts[i]->mpq()));
-    mpz_gcd(gcd, gcd, &scaled[i]);
+  for (std::size_t i = 0; i < n; ++i) mpz_lcm(lcm, lcm, mpq_denref(parts[i]->mpq()));
+  for (std::size_t i = 0; i < n; ++i) {
+    mpz_init(scaled[i]);
+    mpz_divexact(scaled[i], lcm, mpq_denref(parts[i]->mpq()));
+    mpz_mul(scaled[i], scaled[i], mpq_numref(parts[i]->mpq()));
+    mpz_gcd(gcd, gcd, scaled[i]);
   }
-  std::vector<Rational> out;
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    mpz_divexact(tmp, &scaled[i], gcd);
-    out.emplace_back(CGAL::Gmpz(tmp));
-    mpz_clear(&scaled[i]);
+  for (std::size_t i = 0; i < n; ++i) {
+    mpz_divexact(scaled[i], scaled[i], gcd);
+    out[i] = Rational(CGAL::Gmpz(scaled[i]));
+    mpz_clear(scaled[i]);
   }
   mpz_clear(lcm);
   mpz_clear(gcd);
-  mpz_clear(tmp);
-  return out;
 }
 
 }  // namespace
@@ -100,14 +96,18 @@ Vec3 primitive(const Vec3& a) {
     mpz_clear(g);
     if (one) return a;
   }
-  std::vector<Rational> c = make_primitive({&a.x, &a.y, &a.z});
+  const Rational* parts[3] = {&a.x, &a.y, &a.z};
+  Rational c[3];
+  make_primitive(parts, 3, c);
   return {c[0], c[1], c[2]};
 }
 
 Vec2 primitive(const Vec2& a) {
   if (sign(a.x) == 0 && sign(a.y) == 0)
     throw std::invalid_argument("primitive: the zero vector spans no ray");
-  std::vector<Rational> c = make_primitive({&a.x, &a.y});
+  const Rational* parts[2] = {&a.x, &a.y};
+  Rational c[2];
+  make_primitive(parts, 2, c);
   return {c[0], c[1]};
 }
 

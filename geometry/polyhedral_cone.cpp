@@ -275,7 +275,21 @@ PolyhedralCone PolyhedralCone::FromGenerators(const std::vector<Vec3>& generator
   // Rank 3: facets are planes through two generators with all generators on one side.
   const std::vector<Vec3> facets = pairwise_feasible_crosses(g);
   if (rank(facets) < 3) throw std::invalid_argument("PolyhedralCone: generators contain a line");
-  cone.SetRays(rays_of_pointed(facets));
+  // The extreme rays are generators (primitive and distinct here), and a generator is
+  // extreme iff it lies on two independent facets: no crosses of the facets needed.
+  std::vector<Approx> facet_approx;
+  for (const Vec3& f : facets) facet_approx.push_back(approx(f));
+  std::vector<Vec3> rays;
+  for (const Vec3& v : g) {
+    const Approx av = approx(v);
+    std::vector<Vec3> tight;
+    for (std::size_t k = 0; k < facets.size(); ++k) {
+      const int f = filtered_dot_sign(facet_approx[k], av);
+      if (f == kFilterUndecided && sign(dot(facets[k], v)) == 0) tight.push_back(facets[k]);
+    }
+    if (rank(tight) >= 2) rays.push_back(v);
+  }
+  cone.SetRays(std::move(rays));
   return cone;
 }
 

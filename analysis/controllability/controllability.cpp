@@ -224,10 +224,17 @@ bool theorem7_holds(const std::vector<ContactStable>& stable, const std::vector<
       if (sign(r.z) == 0) ends.push_back({r.x, r.y});
   }
   if (ends.empty()) return false;
-  for (const Vec2& t : ends) {
+  // cross(t, u) = det((t, 0), (u, 0), e_z): the filtered determinant, exact where it abstains.
+  std::vector<ApproxVec> approx;
+  for (const Vec2& t : ends) approx.push_back(approx_vec(Vec3{t.x, t.y, Rational(0)}));
+  const ApproxVec e_z = approx_vec(Vec3{Rational(0), Rational(0), Rational(1)});
+  for (std::size_t i = 0; i < ends.size(); ++i) {
+    const Vec2& t = ends[i];
     bool left = true, right = true;
-    for (const Vec2& u : ends) {
-      const int s = sign(cross(t, u));
+    for (std::size_t j = 0; j < ends.size() && (left || right); ++j) {
+      const Vec2& u = ends[j];
+      const int f = filtered_det_sign(approx[i], approx[j], e_z);
+      const int s = f == kFilterUndecided ? sign(cross(t, u)) : f;
       if (s < 0) left = false;
       if (s > 0) right = false;
     }

@@ -206,3 +206,28 @@ BOOST_AUTO_TEST_CASE(ManyHalfspacesGiveThePairwiseExtremeRays) {
   BOOST_TEST(dims[3] > 0);
   BOOST_TEST(dims[2] + dims[1] + dims[0] > 0);
 }
+
+BOOST_AUTO_TEST_CASE(GeneratorsOnFacetsAreNotExtreme) {
+  // FromGenerators keeps the generators that lie on two independent facets. Seeded
+  // random generators plus sums of pairs (on a facet when the pair spans one, else
+  // inside) and scaled repeats: the rays must be the rays of the facets' cone,
+  // computed by pairwise crosses.
+  std::mt19937 rng(1217);
+  std::uniform_int_distribution<int> coord(-5, 5), pick(0, 1000);
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<Vec3> gens;
+    for (int k = 0; k < 4 + trial % 4; ++k) gens.push_back(V(coord(rng), coord(rng), 6 + std::abs(coord(rng))));
+    const std::size_t base = gens.size();
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 a = gens[static_cast<std::size_t>(pick(rng)) % base];
+      const Vec3 b = gens[static_cast<std::size_t>(pick(rng)) % base];
+      gens.push_back(a + b);
+      gens.push_back(Rational(3) * a);
+    }
+    const PolyhedralCone cone = PolyhedralCone::FromGenerators(gens);
+    if (cone.dimension() < 3) continue;
+    const std::vector<Vec3> facets = pairwise_feasible_crosses(gens);
+    BOOST_TEST(same_set(cone.rays(), pairwise_feasible_crosses(facets)));
+    BOOST_TEST(same_set(cone.halfspaces(), facets));
+  }
+}
