@@ -11,7 +11,17 @@ Slider::Slider(const std::vector<Vec2>& vertices_case, const std::optional<Vec2>
   const PolygonCheck check = check_simple_polygon(vertices_case);
   if (check.defect != PolygonDefect::kNone)
     throw std::invalid_argument("Slider: " + check.describe());
-  cof_case_ = cof_case ? *cof_case : area_centroid(vertices_case);
+  build(vertices_case, cof_case ? *cof_case : area_centroid(vertices_case), support_case, false);
+}
+
+Slider::Slider(Validated, const std::vector<Vec2>& vertices_case, const Vec2& cof_case,
+               const std::optional<SupportRegion>& support_case) {
+  build(vertices_case, cof_case, support_case, true);
+}
+
+void Slider::build(const std::vector<Vec2>& vertices_case, const Vec2& cof_case,
+                   const std::optional<SupportRegion>& support_case, bool checked) {
+  cof_case_ = cof_case;
   ccw_ = sign(twice_signed_area(vertices_case)) > 0;
   vertices_.reserve(vertices_case.size());
   for (const Vec2& p : vertices_case) vertices_.push_back(p - cof_case_);
@@ -22,7 +32,7 @@ Slider::Slider(const std::vector<Vec2>& vertices_case, const std::optional<Vec2>
     support_.kind = support_case->kind;
     for (const Vec2& p : support_case->vertices) support_.vertices.push_back(p - cof_case_);
     if (support_.vertices.empty()) throw std::invalid_argument("Slider: the support region is empty");
-    if (support_.kind == SupportRegion::Kind::kPolygon) {
+    if (support_.kind == SupportRegion::Kind::kPolygon && !checked) {
       const PolygonCheck sc = check_simple_polygon(support_.vertices);
       if (sc.defect != PolygonDefect::kNone)
         throw std::invalid_argument("Slider: support polygon: " + sc.describe());
@@ -35,11 +45,13 @@ Slider::Slider(const std::vector<Vec2>& vertices_case, const std::optional<Vec2>
   }
   // On the hull's boundary all support friction would act on one line (Theorem 6's
   // proof): a degenerate distribution Stable does not model.
-  const Location cof_where =
-      support_case ? locate_in_convex_hull(support_.vertices, Vec2{}) : locate_in_hull(hull_, Vec2{});
-  if (cof_where != Location::kInside)
-    throw std::invalid_argument(
-        "Slider: the center of friction must lie inside the support region's convex hull");
+  if (!checked) {
+    const Location cof_where =
+        support_case ? locate_in_convex_hull(support_.vertices, Vec2{}) : locate_in_hull(hull_, Vec2{});
+    if (cof_where != Location::kInside)
+      throw std::invalid_argument(
+          "Slider: the center of friction must lie inside the support region's convex hull");
+  }
   r2_ = squared_length(support_.vertices[farthest_point(support_.vertices, support_approx_)]);
   if (sign(r2_) == 0)
     throw std::invalid_argument("Slider: the support region is the center of friction alone");

@@ -46,6 +46,16 @@ class Slider final {
   Slider(const std::vector<Vec2>& vertices_case, const std::optional<Vec2>& cof_case,
          const std::optional<SupportRegion>& support_case);
 
+  /// What a reader asserts when it has validated a polygon slider itself (to name the
+  /// offending field in its messages): `check_simple_polygon` accepts the vertices and a
+  /// support polygon, and the COF lies in the interior of the support's convex hull.
+  struct Validated {};
+  /// The constructor above without repeating those checks (they cost two sorts and a
+  /// sweep of the vertices); `cof_case` is the resolved COF (given, or the area
+  /// centroid). The remaining checks (a support that is not the COF alone) still run.
+  Slider(Validated, const std::vector<Vec2>& vertices_case, const Vec2& cof_case,
+         const std::optional<SupportRegion>& support_case);
+
   /// A disk slider with center `circle_case.center` (case frame) and a positive radius;
   /// the COF defaults to the center and must lie strictly inside the disk. Its support
   /// region is the disk; it has no vertices, hull or support polygon, and r2() is not
@@ -100,6 +110,10 @@ class Slider final {
   Vec2 to_slider_frame(const Vec2& p_case) const { return p_case - cof_case_; }
 
  private:
+  // The polygon constructors' common part; `checked`: the caller validated the polygons
+  // and the COF's place (Validated).
+  void build(const std::vector<Vec2>& vertices_case, const Vec2& cof_case,
+             const std::optional<SupportRegion>& support_case, bool checked);
   std::vector<Vec2> vertices_;
   bool ccw_ = true;
   std::vector<Vec2> hull_;

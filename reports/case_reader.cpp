@@ -149,6 +149,7 @@ struct SliderInput {
   std::optional<Vec2> cof;
   std::optional<SupportRegion> support;
   std::optional<Circle> circle;  ///< a disk slider instead of vertices
+  Vec2 cof_resolved;             ///< polygons: the COF given or the area centroid, validated
 };
 
 // A disk slider: {"circle": {"center": [x, y], "radius": r}} with an optional COF.
@@ -208,6 +209,7 @@ SliderInput read_slider(const JsonNode& s) {
   }
   const std::vector<Vec2>& support_pts = in.support ? in.support->vertices : in.vertices;
   const Vec2 cof = in.cof ? *in.cof : area_centroid(in.vertices);
+  in.cof_resolved = cof;
   const Location where = locate_in_convex_hull(support_pts, cof);
   if (where != Location::kInside)
     throw CaseError(in.cof ? "slider.center_of_friction" : "slider.support",
@@ -373,7 +375,7 @@ Case read_case(const std::string& json_text) {
     if (in.circle)
       built.emplace(*in.circle, in.cof);
     else
-      built.emplace(in.vertices, in.cof, in.support);
+      built.emplace(Slider::Validated{}, in.vertices, in.cof_resolved, in.support);  // checked by read_slider
   } catch (const std::invalid_argument& e) {
     throw CaseError("slider", e.what());
   }

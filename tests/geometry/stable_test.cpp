@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "geometry/random_polygon.h"
 #include "geometry/stable.h"
 
 // Known answers for the procedure Stable, each derived by hand in docs/stable.md
@@ -200,4 +201,20 @@ BOOST_AUTO_TEST_CASE(MirroringTheCaseSwapsTheSensesOfRotation) {
 BOOST_AUTO_TEST_CASE(NegativeFrictionIsRejected) {
   const Slider s(kSquare, std::nullopt, std::nullopt);
   BOOST_CHECK_THROW(stable(s, contact_on(s, P(-1, -1), P(1, -1)), Rational(-1, 2)), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(AValidatedSliderIsTheCheckedOne) {
+  // A reader that has validated the polygon and the COF builds the slider without the
+  // checks; everything the slider derives must be what the checked constructor derives.
+  SeededRandom rng(20261217);
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<Vec2> v = random_convex_polygon(rng, 3 + trial % 20, 1000);
+    if (trial % 2) std::reverse(v.begin(), v.end());  // both orientations
+    const Slider checked(v, std::nullopt, std::nullopt);
+    const Slider trusted(Slider::Validated{}, v, checked.cof_case(), std::nullopt);
+    BOOST_TEST((trusted.vertices() == checked.vertices()));
+    BOOST_TEST((trusted.hull() == checked.hull()));
+    BOOST_TEST((trusted.support().vertices == checked.support().vertices));
+    BOOST_TEST((trusted.r2() == checked.r2()));
+  }
 }
