@@ -435,24 +435,30 @@ Extremes extreme_points(const std::vector<Vec2>& points, const std::vector<Appro
   const std::size_t n = points.size();
   const ApproxPoint ad = approximate(d);
   // Enclosures [lo, hi] of d . p; the extreme values lie among the points whose
-  // enclosure reaches the best certain bound.
-  std::vector<double> lo(n), hi(n);
+  // enclosure reaches the best certain bound. The enclosures are computed again in the
+  // second pass (the same operations give the same doubles) rather than stored.
+  auto enclosure = [&](std::size_t i, double* lo, double* hi) {
+    const Bounded b = ad.x * approx[i].x + ad.y * approx[i].y;
+    // One ulp outwards covers the rounding of the two ends.
+    *lo = std::nextafter(b.value() - b.error(), -HUGE_VAL);
+    *hi = std::nextafter(b.value() + b.error(), HUGE_VAL);
+  };
   double max_lo = -HUGE_VAL, min_hi = HUGE_VAL;
   bool finite = true;
   for (std::size_t i = 0; i < n; ++i) {
-    const Bounded b = ad.x * approx[i].x + ad.y * approx[i].y;
-    // One ulp outwards covers the rounding of the two ends.
-    lo[i] = std::nextafter(b.value() - b.error(), -HUGE_VAL);
-    hi[i] = std::nextafter(b.value() + b.error(), HUGE_VAL);
-    if (!std::isfinite(lo[i]) || !std::isfinite(hi[i])) finite = false;
-    max_lo = std::max(max_lo, lo[i]);
-    min_hi = std::min(min_hi, hi[i]);
+    double lo, hi;
+    enclosure(i, &lo, &hi);
+    if (!std::isfinite(lo) || !std::isfinite(hi)) finite = false;
+    max_lo = std::max(max_lo, lo);
+    min_hi = std::min(min_hi, hi);
   }
   Extremes out;
   std::optional<Rational> best_min, best_max;
   for (std::size_t i = 0; i < n; ++i) {
-    const bool may_be_min = !finite || lo[i] <= min_hi;
-    const bool may_be_max = !finite || hi[i] >= max_lo;
+    double lo, hi;
+    enclosure(i, &lo, &hi);
+    const bool may_be_min = !finite || lo <= min_hi;
+    const bool may_be_max = !finite || hi >= max_lo;
     if (!may_be_min && !may_be_max) continue;
     const Rational value = dot(points[i], d);
     if (may_be_min && (!best_min || value < *best_min)) {

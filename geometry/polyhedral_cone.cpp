@@ -211,7 +211,7 @@ int rank(const std::vector<Vec3>& vectors) {
   if (!first) return 0;
   const Vec3* second = nullptr;
   for (const Vec3& v : vectors)
-    if (!parallel(*first, v)) {
+    if (&v != first && !parallel(*first, v)) {
       second = &v;
       break;
     }
