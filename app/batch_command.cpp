@@ -140,6 +140,16 @@ IndexRow row_from_json(const nlohmann::json& j) {
 // written (summary.json, the "part done" marker, is then not written).
 IndexRow certify_part(const Case& c, const std::string& case_file, const std::string& part, const fs::path& dir,
                       CheckerSession& checker) {
+  // A part that fails midway leaves no verdicts behind for the next part.
+  struct Drain {
+    CheckerSession& session;
+    ~Drain() {
+      try {
+        session.discard_pending();
+      } catch (...) {  // the session is broken now; its next use says so
+      }
+    }
+  } drain{checker};
   const std::vector<ContactStable> stable = analyze_stable(c);
   std::vector<std::size_t> lines;
   for (std::size_t i = 0; i < c.contacts.size(); ++i)
@@ -165,10 +175,8 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
     const std::string name = set_label(c, set) + ".cert.json";
     const fs::path cert = dir / name;
     write_file_atomically(cert.string(), format_json(certificate_json(c, stable, verdicts.back())) + "\n");
-    CheckerResult check{name, -1, ""};
-    check.exit_code = checker.check(cert.string(), case_file, &check.message);
-    row.all_checked = row.all_checked && check.exit_code == 0;
-    checks.push_back(check);
+    checker.submit(cert.string(), case_file);  // checked while the next one is computed
+    checks.push_back(CheckerResult{name, -1, ""});
   }
   std::vector<std::size_t> points;
   for (std::size_t i = 0; i < c.contacts.size(); ++i)
@@ -184,10 +192,8 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
       const std::string name = set_label(c, set) + ".cert.json";
       const fs::path cert = dir / name;
       write_file_atomically(cert.string(), format_json(point_certificate_json(c, point_verdicts.back())) + "\n");
-      CheckerResult check{name, -1, ""};
-      check.exit_code = checker.check(cert.string(), case_file, &check.message);
-      row.all_checked = row.all_checked && check.exit_code == 0;
-      point_checks.push_back(check);
+      checker.submit(cert.string(), case_file);
+      point_checks.push_back(CheckerResult{name, -1, ""});
     }
   }
   if (!lines.empty()) {
@@ -205,6 +211,12 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
                   to_double(e.radius));
     row.margins = text;
   }
+  // The verdicts, in submission order: the checker has worked on them meanwhile.
+  for (std::vector<CheckerResult>* list : {&checks, &point_checks})
+    for (CheckerResult& check : *list) {
+      check.exit_code = checker.receive(&check.message);
+      row.all_checked = row.all_checked && check.exit_code == 0;
+    }
   write_file_atomically((dir / "report.html").string(),
                         part_report_html(c, stable, verdicts, checks, minimal, point_verdicts, point_checks));
   nlohmann::ordered_json summary{{"format", kSummaryFormat},     {"part", part},

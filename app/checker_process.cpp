@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 namespace pushcert::cli {
 
@@ -149,10 +150,36 @@ void CheckerSession::fail(const std::string& certificate, const std::string& wha
 }
 
 int CheckerSession::check(const std::string& certificate, const std::string& case_file, std::string* message) {
-  if (certificate.find_first_of("\t\n\r") != std::string::npos || case_file.find_first_of("\t\n\r") != std::string::npos)
-    return run_checker(certificate, case_file, message);
+  if (!queue_.empty()) throw std::logic_error("CheckerSession::check: verdicts are still pending");
+  submit(certificate, case_file);
+  return receive(message);
+}
+
+void CheckerSession::submit(const std::string& certificate, const std::string& case_file) {
+  Pending p;
+  p.certificate = certificate;
+  if (certificate.find_first_of("\t\n\r") != std::string::npos || case_file.find_first_of("\t\n\r") != std::string::npos) {
+    p.done = true;
+    p.code = run_checker(certificate, case_file, &p.message);
+    queue_.push_back(std::move(p));
+    return;
+  }
   if (broken_) throw CheckerFailure("the checker " + checker_ + " failed earlier");
   if (pid_ < 0) start();
+  // Room first: at most kMaxPending requests are in the checker's hands, so its verdicts
+  // always fit in the pipe and it never blocks while this process writes.
+  std::size_t in_flight = 0;
+  for (const Pending& q : queue_) in_flight += q.done ? 0 : 1;
+  while (in_flight >= kMaxPending) {
+    // Move the oldest outstanding verdict into place (earlier done entries keep their order).
+    for (Pending& q : queue_)
+      if (!q.done) {
+        q.code = read_verdict(q.certificate, &q.message);
+        q.done = true;
+        break;
+      }
+    --in_flight;
+  }
   const std::string request = certificate + "\t" + case_file + "\n";
   for (std::size_t sent = 0; sent < request.size();) {
     const ssize_t n = write(to_checker_, request.data() + sent, request.size() - sent);
@@ -160,6 +187,29 @@ int CheckerSession::check(const std::string& certificate, const std::string& cas
     if (n <= 0) fail(certificate, "stopped reading requests", true);
     sent += static_cast<std::size_t>(n);
   }
+  queue_.push_back(std::move(p));
+}
+
+int CheckerSession::receive(std::string* message) {
+  if (queue_.empty()) throw std::logic_error("CheckerSession::receive: nothing was submitted");
+  Pending p = std::move(queue_.front());
+  queue_.pop_front();
+  if (!p.done) p.code = read_verdict(p.certificate, &p.message);
+  *message = std::move(p.message);
+  return p.code;
+}
+
+void CheckerSession::discard_pending() {
+  if (broken_) {  // the checker is gone: nothing more will come
+    queue_.clear();
+    return;
+  }
+  std::string ignored;
+  while (!queue_.empty()) receive(&ignored);
+}
+
+int CheckerSession::read_verdict(const std::string& certificate, std::string* message) {
+  if (broken_ || from_checker_ < 0) throw CheckerFailure("the checker " + checker_ + " failed earlier");
   using Clock = std::chrono::steady_clock;
   const Clock::time_point deadline =
       Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_seconds_));

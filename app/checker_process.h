@@ -6,6 +6,7 @@
 #include <sys/types.h>
 
 #include <stdexcept>
+#include <deque>
 #include <string>
 
 namespace pushcert::cli {
@@ -45,7 +46,28 @@ class CheckerSession {
   /// then killed and reaped, and the session is unusable.
   int check(const std::string& certificate, const std::string& case_file, std::string* message);
 
+  /// The same split in two, so that certificates are checked while the next ones are
+  /// computed: submit() sends a certificate (waiting first for the oldest verdict when
+  /// kMaxPending are outstanding, so neither pipe can fill), receive() returns the
+  /// verdicts in submission order. receive() with nothing pending, and check() with
+  /// something pending, throw std::logic_error.
+  /// The timeout counts from the start of each receive() (or of the wait in submit()).
+  void submit(const std::string& certificate, const std::string& case_file);
+  int receive(std::string* message);
+  std::size_t pending() const { return queue_.size(); }
+  /// Receives and drops every pending verdict (after a failure midway through a part).
+  void discard_pending();
+  static constexpr std::size_t kMaxPending = 16;
+
  private:
+  struct Pending {
+    std::string certificate;
+    bool done = false;  // checked already (by run_checker): code and message below
+    int code = -1;
+    std::string message;
+  };
+  // Waits for the verdict line of the oldest request sent to the checker process.
+  int read_verdict(const std::string& certificate, std::string* message);
   void start();
   // Marks the session broken, reaps the checker (killing it unless it already ended, or,
   // with `ended`, ends within 2 s) and throws CheckerFailure.
@@ -58,6 +80,7 @@ class CheckerSession {
   int to_checker_ = -1, from_checker_ = -1;
   std::string buffer_;  // bytes read past the last verdict line
   bool broken_ = false;
+  std::deque<Pending> queue_;  // submitted, not yet received, oldest first
 };
 
 }  // namespace pushcert::cli
