@@ -143,12 +143,29 @@ std::vector<Vec3> rays_by_clipping(const std::vector<Vec3>& a_in) {
   std::vector<Vec3> poly = pairwise_feasible_crosses({a[i0], a[i1], a[i2]});  // 3 rays: any order is cyclic
   std::vector<Approx> poly_approx;
   for (const Vec3& r : poly) poly_approx.push_back(approx(r));
+  std::vector<Approx> a_approx;
+  for (const Vec3& n : a) a_approx.push_back(approx(n));
+  auto on_plane = [&](std::size_t i, std::size_t k) {
+    const int f = filtered_dot_sign(a_approx[i], poly_approx[k]);
+    return f == kFilterUndecided && sign(dot(a[i], poly[k])) == 0;
+  };
+  // edge[k]: the index of a normal whose plane holds the edge from ray k to ray k + 1,
+  // while the polygon has at least three rays (kUnknown after it degenerates). The
+  // crossing on an edge is then the cross of two primitive normals, integers of half
+  // the size of the combination of the two rays.
+  constexpr std::size_t kUnknown = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> edge(poly.size(), kUnknown);
+  for (std::size_t k = 0; k < poly.size(); ++k)
+    for (std::size_t i : {i0, i1, i2})
+      if (on_plane(i, k) && on_plane(i, (k + 1) % poly.size())) edge[k] = i;
   std::vector<int> side;
   std::vector<Vec3> next;
   std::vector<Approx> next_approx;
-  for (const Vec3& n : a) {
+  std::vector<std::size_t> next_edge;
+  for (std::size_t ni = 0; ni < a.size(); ++ni) {
     if (poly.empty()) break;
-    const Approx an = approx(n);
+    const Vec3& n = a[ni];
+    const Approx& an = a_approx[ni];
     side.resize(poly.size());
     bool any_negative = false;
     for (std::size_t k = 0; k < poly.size(); ++k) {
@@ -159,30 +176,49 @@ std::vector<Vec3> rays_by_clipping(const std::vector<Vec3>& a_in) {
     if (!any_negative) continue;
     next.clear();
     next_approx.clear();
-    auto add = [&](const Vec3& r, const Approx& ar) {
+    next_edge.clear();
+    auto add = [&](const Vec3& r, const Approx& ar, std::size_t outgoing) {
       if (!next.empty() && next.back() == r) return;  // a 2-ray wedge meets its one edge twice
       next.push_back(r);
       next_approx.push_back(ar);
+      next_edge.push_back(outgoing);
     };
     const std::size_t m = poly.size();
     for (std::size_t k = 0; k < m; ++k) {
-      if (side[k] >= 0) add(poly[k], poly_approx[k]);
       const std::size_t l = (k + 1) % m;
+      // A kept ray on the plane whose successor is cut goes on along the plane.
+      if (side[k] >= 0) add(poly[k], poly_approx[k], side[k] == 0 && side[l] < 0 ? ni : edge[k]);
       if (m > 1 && side[k] * side[l] < 0) {
-        // |n . r_k| r_l + |n . r_l| r_k: on the plane, strictly between the two.
-        Rational dk = dot(n, poly[k]), dl = dot(n, poly[l]);
-        if (sign(dk) < 0) dk = -dk;
-        if (sign(dl) < 0) dl = -dl;
-        const Vec3 x = primitive(dk * poly[l] + dl * poly[k]);
-        add(x, approx(x));
+        Vec3 x;
+        if (m >= 3 && edge[k] != kUnknown) {
+          // On both planes: +-(n x e), the sign that lies between ray k and ray l, i.e.
+          // turns from ray k about e the way ray l does.
+          const Vec3& e = a[edge[k]];
+          x = primitive_cross(n, e);
+          const Approx ax = approx(x);
+          const int way_l = det_sign(a_approx[edge[k]], poly_approx[k], poly_approx[l], e, poly[k], poly[l]);
+          const int way_x = det_sign(a_approx[edge[k]], poly_approx[k], ax, e, poly[k], x);
+          if (way_x != way_l) x = -x;
+        } else {
+          // |n . r_k| r_l + |n . r_l| r_k: on the plane, strictly between the two.
+          Rational dk = dot(n, poly[k]), dl = dot(n, poly[l]);
+          if (sign(dk) < 0) dk = -dk;
+          if (sign(dl) < 0) dl = -dl;
+          x = primitive(dk * poly[l] + dl * poly[k]);
+        }
+        // Leaving the half-space the boundary follows the plane; entering, the edge.
+        add(x, approx(x), side[k] > 0 ? ni : edge[k]);
       }
     }
     if (next.size() > 1 && next.front() == next.back()) {
       next.pop_back();
       next_approx.pop_back();
+      next_edge.pop_back();
     }
+    if (next.size() < 3) std::fill(next_edge.begin(), next_edge.end(), kUnknown);
     poly.swap(next);
     poly_approx.swap(next_approx);
+    edge.swap(next_edge);
   }
   return poly;
 }

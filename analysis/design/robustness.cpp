@@ -66,6 +66,8 @@ struct CofSquare {
   std::vector<Vec2> corners;
   std::vector<Rational> tip_max;  ///< per corner
   Vec2 far;
+  Rational far2;                      ///< |far|^2
+  std::vector<Rational> e2, far_dot_e;  ///< per corner: |e|^2 and far . e
   CofSquare(const Case& c, const Rational& eps) : corners{{eps, eps}, {-eps, eps}, {-eps, -eps}, {eps, -eps}} {
     const std::vector<Vec2>& support = c.slider.support().vertices;
     std::vector<Rational> sq;
@@ -75,6 +77,11 @@ struct CofSquare {
     for (std::size_t k = 1; k < support.size(); ++k)
       if (sq[k] > sq[k_far]) k_far = k;
     far = support[k_far];
+    far2 = sq[k_far];
+    for (const Vec2& e : corners) {
+      e2.push_back(squared_length(e));
+      far_dot_e.push_back(dot(far, e));
+    }
     // The maximum of |x|^2 - 2 x . e over the support, per corner: the doubles pick
     // the candidates within twice their error bound of the largest value, and only
     // those are evaluated exactly (the exact maximum is among them).
@@ -119,22 +126,23 @@ std::vector<StableConstraint> cof_robust_constraints(const StableRegion& r, cons
     if (friction_source(band.source)) continue;
     const Vec2& p = band.normal;  // the end point, nominal slider frame
     const Rational s = band.ccw_on_high_side ? Rational(1) : Rational(-1);
+    const Rational half_p2 = squared_length(p) / Rational(2);
+    std::vector<Rational> p_dot_e;
+    for (const Vec2& e : square.corners) p_dot_e.push_back(dot(p, e));
     for (bool bisector : {true, false}) {
       // c(e) = -|p|^2/2 + |e|^2/2 (bisector) or max_S(|x|^2 - 2 x.e) + 2|e|^2 - p.e (tip).
       std::vector<Rational> value;
-      for (std::size_t k = 0; k < square.corners.size(); ++k) {
-        const Vec2& e = square.corners[k];
-        value.push_back(bisector ? -squared_length(p) / Rational(2) + squared_length(e) / Rational(2)
-                                 : square.tip_max[k] + Rational(2) * squared_length(e) - dot(p, e));
-      }
-      auto minorant = [&](const Vec2& e) {  // affine in e, <= c(e)
-        if (bisector) return -squared_length(p) / Rational(2);
-        return squared_length(square.far) - Rational(2) * dot(square.far, e) - dot(p, e);
+      for (std::size_t k = 0; k < square.corners.size(); ++k)
+        value.push_back(bisector ? -half_p2 + square.e2[k] / Rational(2)
+                                 : square.tip_max[k] + Rational(2) * square.e2[k] - p_dot_e[k]);
+      auto minorant = [&](std::size_t k) {  // affine in e, <= c(e)
+        if (bisector) return -half_p2;
+        return square.far2 - Rational(2) * square.far_dot_e[k] - p_dot_e[k];
       };
       const Rational high = *std::max_element(value.begin(), value.end());  // convex: the maximum is at a corner
-      for (const Vec2& e : square.corners) {
-        const Vec2 d = p - e;
-        for (const Rational& w_coefficient : {minorant(e), high})
+      for (std::size_t k = 0; k < square.corners.size(); ++k) {
+        const Vec2 d = p - square.corners[k];
+        for (const Rational& w_coefficient : {minorant(k), high})
           kept.push_back({s * Vec3{d.y, -d.x, w_coefficient}, band.source, bisector});
       }
     }
