@@ -232,35 +232,37 @@ int run_certify(const std::vector<std::string>& args, std::ostream& out, std::os
   const std::optional<Sets> sets = choose_sets(*c, *o, o->case_file, err);
   if (!sets) return kExitBadInput;
   const std::vector<ContactStable> stable = analyze_stable(*c);
-  nlohmann::ordered_json doc;
-  doc["case"] = c->name;
-  doc["case_fingerprint"] = c->fingerprint;
-  doc["theorem6"] = theorem6_json(*c);
-  doc["sets"] = nlohmann::ordered_json::array();
   std::vector<SetVerdicts> verdicts;
-  for (const std::vector<std::size_t>& set : sets->line) {
-    verdicts.push_back(certify_set(*c, stable, set));
-    doc["sets"].push_back(set_verdicts_json(*c, stable, verdicts.back()));
-  }
+  for (const std::vector<std::size_t>& set : sets->line) verdicts.push_back(certify_set(*c, stable, set));
   std::vector<PointSetVerdicts> point_verdicts;
-  doc["point_sets"] = nlohmann::ordered_json::array();
-  for (const std::vector<std::size_t>& set : sets->point) {
-    point_verdicts.push_back(certify_point_set(*c, set));
-    doc["point_sets"].push_back(point_set_verdicts_json(*c, point_verdicts.back()));
+  for (const std::vector<std::size_t>& set : sets->point) point_verdicts.push_back(certify_point_set(*c, set));
+  // The JSON document (printed with --json, written as certify.json with -o), built only
+  // when one of them asks for it.
+  nlohmann::ordered_json doc;
+  if (o->json || o->out_dir) {
+    doc["case"] = c->name;
+    doc["case_fingerprint"] = c->fingerprint;
+    doc["theorem6"] = theorem6_json(*c);
+    doc["sets"] = nlohmann::ordered_json::array();
+    for (const SetVerdicts& v : verdicts) doc["sets"].push_back(set_verdicts_json(*c, stable, v));
+    doc["point_sets"] = nlohmann::ordered_json::array();
+    for (const PointSetVerdicts& v : point_verdicts) doc["point_sets"].push_back(point_set_verdicts_json(*c, v));
   }
-  // Every certificate to write, with its file name.
-  std::vector<std::pair<std::string, nlohmann::ordered_json>> certificates;
-  for (const SetVerdicts& v : verdicts)
-    certificates.push_back({set_label(*c, v.contacts) + ".cert.json", certificate_json(*c, stable, v)});
-  for (const PointSetVerdicts& v : point_verdicts)
-    certificates.push_back({set_label(*c, v.contacts) + ".cert.json", point_certificate_json(*c, v)});
   if (o->out_dir) {
+    // Every certificate, with its file name, each checked by one long-lived checker
+    // (the certificates of one case share its reading) before the next is written.
+    std::vector<std::pair<std::string, nlohmann::ordered_json>> certificates;
+    for (const SetVerdicts& v : verdicts)
+      certificates.push_back({set_label(*c, v.contacts) + ".cert.json", certificate_json(*c, stable, v)});
+    for (const PointSetVerdicts& v : point_verdicts)
+      certificates.push_back({set_label(*c, v.contacts) + ".cert.json", point_certificate_json(*c, v)});
     try {
+      CheckerSession checker(default_checker_path(), 300);  // seconds per certificate, as batch's default
       for (const auto& [name, json] : certificates) {
         const fs::path cert = fs::path(*o->out_dir) / name;
         write_file_atomically(cert.string(), format_json(json) + "\n");
         std::string message;
-        const int code = run_checker(cert.string(), o->case_file, &message);
+        const int code = checker.check(cert.string(), o->case_file, &message);
         if (code != 0) {
           err << "pushcert: error: pushcert-check rejected " << cert.string() << " (exit " << code << "): " << message;
           std::error_code ec;
