@@ -261,7 +261,7 @@ struct Options {
   unsigned jobs = 1;
   std::size_t shard = 0, shards = 1;
   bool sharded = false;
-  double timeout_seconds = 300;
+  double timeout_seconds = kDefaultCheckTimeoutSeconds;
 };
 
 // ---------------------------------------------------------------- worker processes

@@ -257,7 +257,7 @@ int run_certify(const std::vector<std::string>& args, std::ostream& out, std::os
     for (const PointSetVerdicts& v : point_verdicts)
       certificates.push_back({set_label(*c, v.contacts) + ".cert.json", point_certificate_json(*c, v)});
     try {
-      CheckerSession checker(default_checker_path(), 300);  // seconds per certificate, as batch's default
+      CheckerSession checker(default_checker_path(), kDefaultCheckTimeoutSeconds);
       for (const auto& [name, json] : certificates) {
         const fs::path cert = fs::path(*o->out_dir) / name;
         write_file_atomically(cert.string(), format_json(json) + "\n");

@@ -28,6 +28,9 @@ struct CheckerFailure : std::runtime_error {
 /// the destructor (its stdin closed, then waited for). Each check() sends one request
 /// line and reads one verdict line, so verdicts are those of run_checker. Not thread-safe;
 /// meant for one process (a batch worker) at a time, and not to be copied.
+/// How long one certificate may take to check by default (batch --check-timeout, certify -o).
+inline constexpr double kDefaultCheckTimeoutSeconds = 300;
+
 class CheckerSession {
  public:
   /// `checker`: the executable (default_checker_path() normally); `timeout_seconds`:

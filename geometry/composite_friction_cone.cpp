@@ -15,17 +15,8 @@ const char* to_string(PureForce p) {
 }
 
 PureForce classify_pure_force(const PolyhedralCone& cone) {
-  bool pos = false, neg = false, zero = false;
-  for (const Vec3& r : cone.rays()) {
-    const int s = sign(r.z);
-    pos |= s > 0;
-    neg |= s < 0;
-    zero |= s == 0;
-  }
-  // The interior of a 3-dimensional cone is the set of strictly positive combinations
-  // of its extreme rays: it meets m = 0 iff rays of both strict signs exist.
-  if (pos && neg) return cone.dimension() == 3 ? PureForce::kInterior : PureForce::kBoundary;
-  return zero ? PureForce::kBoundary : PureForce::kNone;
+  // The extreme rays generate the cone, and their rank is its dimension.
+  return classify_pure_force(cone.rays());
 }
 
 PureForce classify_pure_force(const std::vector<Vec3>& generators) {
@@ -37,6 +28,8 @@ PureForce classify_pure_force(const std::vector<Vec3>& generators) {
     neg |= s < 0;
     zero |= s == 0;
   }
+  // The interior of a 3-dimensional cone is the set of strictly positive combinations
+  // of its generators: it meets m = 0 iff generators of both strict signs exist.
   if (pos && neg) return rank(generators) == 3 ? PureForce::kInterior : PureForce::kBoundary;
   return zero ? PureForce::kBoundary : PureForce::kNone;
 }

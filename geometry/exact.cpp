@@ -74,18 +74,24 @@ void make_primitive(const Rational* const* parts, std::size_t n, Rational* out) 
 
 }  // namespace
 
-namespace {
-
-bool integral(const Vec3& v) {
+bool is_integral(const Vec3& v) {
   return mpz_cmp_ui(mpq_denref(v.x.mpq()), 1) == 0 && mpz_cmp_ui(mpq_denref(v.y.mpq()), 1) == 0 &&
          mpz_cmp_ui(mpq_denref(v.z.mpq()), 1) == 0;
 }
 
-}  // namespace
+bool to_wide(const Vec3& v, Wide out[3]) {
+  const Rational* in[3] = {&v.x, &v.y, &v.z};
+  for (int i = 0; i < 3; ++i) {
+    const mpz_srcptr num = mpq_numref(in[i]->mpq());
+    if (mpz_sizeinbase(num, 2) > kWideBits) return false;
+    out[i] = mpz_get_si(num);
+  }
+  return true;
+}
 
 Vec3 primitive(const Vec3& a) {
   if (is_zero(a)) throw std::invalid_argument("primitive: the zero vector spans no ray");
-  if (integral(a)) {
+  if (is_integral(a)) {
     // Already integers (the common case: rays and normals computed here are primitive):
     // only the gcd is needed, and a copy shares a's storage when it is 1.
     mpz_t g;
@@ -113,20 +119,7 @@ Vec2 primitive(const Vec2& a) {
 
 namespace {
 
-// 128-bit integers: components below 2^41 give cross products below 2^83.
-__extension__ using Wide = __int128;
 __extension__ using UWide = unsigned __int128;
-constexpr std::size_t kWideBits = 41;
-
-bool to_wide(const Vec3& v, Wide out[3]) {
-  const Rational* in[3] = {&v.x, &v.y, &v.z};
-  for (int i = 0; i < 3; ++i) {
-    const mpz_srcptr num = mpq_numref(in[i]->mpq());
-    if (mpz_sizeinbase(num, 2) > kWideBits) return false;
-    out[i] = mpz_get_si(num);
-  }
-  return true;
-}
 
 int trailing_zeros(UWide x) {
   const auto low = static_cast<unsigned long long>(x);
@@ -165,7 +158,7 @@ UWide magnitude(Wide v) { return v < 0 ? -static_cast<UWide>(v) : static_cast<UW
 }  // namespace
 
 Vec3 primitive_cross(const Vec3& a, const Vec3& b) {
-  if (integral(a) && integral(b)) {
+  if (is_integral(a) && is_integral(b)) {
     Wide wa[3], wb[3];
     if (to_wide(a, wa) && to_wide(b, wb)) {
       Wide c[3] = {wa[1] * wb[2] - wa[2] * wb[1], wa[2] * wb[0] - wa[0] * wb[2], wa[0] * wb[1] - wa[1] * wb[0]};

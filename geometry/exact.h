@@ -7,6 +7,7 @@
 
 #include <CGAL/Gmpq.h>
 
+#include <cstddef>
 #include <string>
 
 namespace pushcert {
@@ -73,6 +74,17 @@ Rational det(const Vec3& a, const Vec3& b, const Vec3& c);
 Vec3 primitive(const Vec3& a);
 /// The same for a planar vector.
 Vec2 primitive(const Vec2& a);
+
+/// 128-bit integer forms of integer vectors, for the fast paths of the exact
+/// constructions and predicates: components below 2^kWideBits = 2^41 in magnitude give
+/// cross products below 2^83 and determinants below 6 * 2^123 < 2^127.
+__extension__ using Wide = __int128;  // GCC and Clang
+inline constexpr std::size_t kWideBits = 41;
+/// Every component an integer (denominator 1).
+bool is_integral(const Vec3& v);
+/// The components of an integral vector as 128-bit integers, if each is below
+/// 2^kWideBits in magnitude; false otherwise (out is then unspecified).
+bool to_wide(const Vec3& v, Wide out[3]);
 
 /// primitive(a x b), or the zero vector when a and b are parallel. The same result as
 /// primitive(cross(a, b)), computed in integers when a and b have integer components:

@@ -34,33 +34,19 @@ int det_sign(const Approx& a, const Approx& b, const Approx& c, const Vec3& ea, 
   return s == kFilterUndecided ? sign(det(ea, eb, ec)) : s;
 }
 
-// The second stage: primitive integer forms below 2^41 give determinants below
-// 6 * 2^123 < 2^127, exact in 128-bit integers; larger ones go to GMP.
-__extension__ using Wide = __int128;  // GCC and Clang; exact for the bounds above
+// The second stage: primitive integer forms below 2^41 give exact determinants in
+// 128-bit integers (geometry/exact.h); larger ones go to GMP.
 struct WideVec {
   Wide x, y, z;
   bool usable;
 };
-constexpr std::size_t kWideBits = 41;
 
 // The 128-bit form of an integer vector (a positive multiple of v when v has
 // denominators: its primitive form), if its components are small enough.
 WideVec wide(const Vec3& v) {
-  const bool integral = mpz_cmp_ui(mpq_denref(v.x.mpq()), 1) == 0 && mpz_cmp_ui(mpq_denref(v.y.mpq()), 1) == 0 &&
-                        mpz_cmp_ui(mpq_denref(v.z.mpq()), 1) == 0;
-  const Vec3 p = integral ? v : primitive(v);
-  WideVec w{0, 0, 0, true};
-  Wide* out[3] = {&w.x, &w.y, &w.z};
-  const Rational* in[3] = {&p.x, &p.y, &p.z};
-  for (int i = 0; i < 3; ++i) {
-    const mpz_srcptr num = mpq_numref(in[i]->mpq());
-    if (mpz_sizeinbase(num, 2) > kWideBits) {
-      w.usable = false;
-      return w;
-    }
-    *out[i] = mpz_get_si(num);
-  }
-  return w;
+  Wide c[3] = {0, 0, 0};
+  const bool usable = to_wide(is_integral(v) ? v : primitive(v), c);
+  return WideVec{c[0], c[1], c[2], usable};
 }
 
 int wide_det_sign(const WideVec& a, const WideVec& b, const WideVec& c) {
