@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/large_pages.h"
 
 namespace {
 
@@ -38,6 +39,7 @@ const char* kUsage =
 
 int main(int argc, char** argv) {
   using namespace pushcert::cli;
+  pushcert::cli::use_large_pages();
   std::vector<std::string> args(argv + 1, argv + argc);
   try {
     if (args.empty()) {

@@ -220,6 +220,27 @@ class SimplicitySweep {
   std::optional<std::pair<std::size_t, std::size_t>> found_;
 };
 
+// Andrew's monotone chain over distinct points in lexicographic order: the lower hull
+// left to right, then the upper hull right to left, each keeping only strict left
+// turns. Indices, counterclockwise from the first point. O(n).
+std::vector<std::size_t> hull_chain(const IndexedPoints& pts, const std::vector<std::size_t>& order) {
+  if (order.size() <= 2) return order;
+  std::vector<std::size_t> chain;
+  chain.reserve(order.size() + 1);
+  for (std::size_t i : order) {
+    while (chain.size() >= 2 && pts.orient(chain[chain.size() - 2], chain.back(), i) <= 0) chain.pop_back();
+    chain.push_back(i);
+  }
+  const std::size_t lower = chain.size();
+  for (std::size_t r = order.size() - 1; r-- > 0;) {
+    const std::size_t i = order[r];
+    while (chain.size() > lower && pts.orient(chain[chain.size() - 2], chain.back(), i) <= 0) chain.pop_back();
+    chain.push_back(i);
+  }
+  chain.pop_back();  // the first point again
+  return chain;
+}
+
 // mpz_t with a destructor.
 struct Z {
   mpz_t z;
@@ -344,9 +365,21 @@ std::string PolygonCheck::describe() const {
   return "unknown polygon defect";
 }
 
+namespace {
+
+PolygonCheck defect_found(PolygonDefect defect, int first = -1, int second = -1) {
+  PolygonCheck c;
+  c.defect = defect;
+  c.first = first;
+  c.second = second;
+  return c;
+}
+
+}  // namespace
+
 PolygonCheck check_simple_polygon(const std::vector<Vec2>& v) {
   const std::size_t n = v.size();
-  if (n < 3) return {PolygonDefect::kTooFewVertices, -1, -1};
+  if (n < 3) return defect_found(PolygonDefect::kTooFewVertices);
   const IndexedPoints pts(v);
   const std::vector<std::size_t> order = lex_order(v, pts.a);
   // Equal points are consecutive in `order`, by index within a run: the pair with the
@@ -358,17 +391,26 @@ PolygonCheck check_simple_polygon(const std::vector<Vec2>& v) {
     while (r + 1 < n && compare_lex(v, pts.a, order[r], order[r + 1]) == 0) ++r;
   }
   if (repeated)
-    return {PolygonDefect::kRepeatedVertex, static_cast<int>(repeated->first), static_cast<int>(repeated->second)};
+    return defect_found(PolygonDefect::kRepeatedVertex, static_cast<int>(repeated->first),
+                        static_cast<int>(repeated->second));
   bool all_collinear = true;
   for (std::size_t i = 2; i < n && all_collinear; ++i)
     if (pts.orient(0, 1, i) != 0) all_collinear = false;
-  if (all_collinear) return {PolygonDefect::kCollinear, -1, -1};
+  if (all_collinear) return defect_found(PolygonDefect::kCollinear);
   const SimplicitySweep sweep(pts, order);
   if (sweep.found())
-    return {PolygonDefect::kSelfIntersecting, static_cast<int>(sweep.found()->first),
-            static_cast<int>(sweep.found()->second)};
-  if (sign(twice_signed_area(v)) == 0) return {PolygonDefect::kCollinear, -1, -1};
-  return {};
+    return defect_found(PolygonDefect::kSelfIntersecting, static_cast<int>(sweep.found()->first),
+                        static_cast<int>(sweep.found()->second));
+  // A simple polygon turns strictly at its lexicographically smallest vertex (its
+  // neighbours lie right of it or above it, and are not collinear with it: the edges
+  // would overlap), and that turn is the polygon's orientation.
+  const std::size_t m = order[0];
+  const int turn = pts.orient((m + n - 1) % n, m, (m + 1) % n);
+  if (turn == 0) return defect_found(PolygonDefect::kCollinear);
+  PolygonCheck ok;
+  ok.orientation = turn;
+  ok.hull = hull_chain(pts, order);
+  return ok;
 }
 
 Rational twice_signed_area(const std::vector<Vec2>& v) {
@@ -403,26 +445,7 @@ std::vector<Vec2> convex_hull(const std::vector<Vec2>& points) {
   order.erase(std::unique(order.begin(), order.end(),
                           [&](std::size_t i, std::size_t j) { return compare_lex(points, pts.a, i, j) == 0; }),
               order.end());
-  if (order.size() <= 2) {
-    std::vector<Vec2> out;
-    for (std::size_t i : order) out.push_back(points[i]);
-    return out;
-  }
-  // Andrew's monotone chain: the lower hull left to right, then the upper hull right
-  // to left, each keeping only strict left turns.
-  std::vector<std::size_t> chain;
-  chain.reserve(order.size() + 1);
-  for (std::size_t i : order) {
-    while (chain.size() >= 2 && pts.orient(chain[chain.size() - 2], chain.back(), i) <= 0) chain.pop_back();
-    chain.push_back(i);
-  }
-  const std::size_t lower = chain.size();
-  for (std::size_t r = order.size() - 1; r-- > 0;) {
-    const std::size_t i = order[r];
-    while (chain.size() > lower && pts.orient(chain[chain.size() - 2], chain.back(), i) <= 0) chain.pop_back();
-    chain.push_back(i);
-  }
-  chain.pop_back();  // the first point again
+  const std::vector<std::size_t> chain = hull_chain(pts, order);
   std::vector<Vec2> hull;
   hull.reserve(chain.size());
   for (std::size_t i : chain) hull.push_back(points[i]);
@@ -511,20 +534,29 @@ Location locate_in_polygon(const std::vector<Vec2>& vertices, const Vec2& p) {
   }
 }
 
-Location locate_in_hull(const std::vector<Vec2>& hull, const Vec2& p) {
-  if (hull.size() == 1) return hull[0] == p ? Location::kBoundary : Location::kOutside;
-  if (hull.size() == 2)
-    return on_segment(hull[0], hull[1], p) ? Location::kBoundary : Location::kOutside;
-  const std::vector<ApproxPoint> a = approximate_points(hull);
+Location locate_in_hull(const std::vector<Vec2>& points, const std::vector<std::size_t>& hull, const Vec2& p) {
+  const std::size_t h = hull.size();
+  if (h == 1) return points[hull[0]] == p ? Location::kBoundary : Location::kOutside;
+  if (h == 2) return on_segment(points[hull[0]], points[hull[1]], p) ? Location::kBoundary : Location::kOutside;
   const ApproxPoint ap = approximate(p);
+  const ApproxPoint first = approximate(points[hull[0]]);
+  ApproxPoint from = first;
   bool on_edge = false;
-  for (std::size_t i = 0; i < hull.size(); ++i) {
-    const std::size_t j = (i + 1) % hull.size();
-    const int o = orientation(hull[i], hull[j], p, a[i], a[j], ap);
+  for (std::size_t i = 0; i < h; ++i) {
+    const std::size_t j = (i + 1) % h;
+    const ApproxPoint to = j == 0 ? first : approximate(points[hull[j]]);
+    const int o = orientation(points[hull[i]], points[hull[j]], p, from, to, ap);
     if (o < 0) return Location::kOutside;
     if (o == 0) on_edge = true;
+    from = to;
   }
   return on_edge ? Location::kBoundary : Location::kInside;
+}
+
+Location locate_in_hull(const std::vector<Vec2>& hull, const Vec2& p) {
+  std::vector<std::size_t> all(hull.size());
+  std::iota(all.begin(), all.end(), std::size_t{0});
+  return locate_in_hull(hull, all, p);
 }
 
 Location locate_in_convex_hull(const std::vector<Vec2>& points, const Vec2& p) {

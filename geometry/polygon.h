@@ -25,11 +25,17 @@ enum class PolygonDefect {
   kSelfIntersecting,  ///< two non-adjacent edges meet, or adjacent edges overlap
 };
 
-/// The defect of a vertex list, with the indices involved (for messages).
+/// The defect of a vertex list, with the indices involved (for messages); for a simple
+/// polygon also what the check learnt on the way, so that callers need not sort again.
 struct PolygonCheck {
   PolygonDefect defect = PolygonDefect::kNone;
   int first = -1;   ///< a vertex (repeated) or edge (self-intersecting) index
   int second = -1;  ///< the other vertex or edge index
+  /// Simple polygons only: +1 if the vertices run counterclockwise, -1 if clockwise.
+  int orientation = 0;
+  /// Simple polygons only: the convex hull as indices of vertices, in convex_hull's
+  /// order (counterclockwise from the lexicographically smallest, no collinear points).
+  std::vector<std::size_t> hull;
   /// A sentence naming the defect and indices, e.g. "edges 0 and 2 cross".
   std::string describe() const;
 };
@@ -42,7 +48,8 @@ struct PolygonCheck {
 /// area. For a self-intersecting polygon the two edges reported (first < second)
 /// really meet; which meeting pair is reported when there are several is the sweep's
 /// choice. Exact; O(n log n): a sort and a sweep line (Shamos and Hoey) over the
-/// vertices in lexicographic order, with filtered predicates.
+/// vertices in lexicographic order, with filtered predicates; the hull and the
+/// orientation come from the same order in O(n).
 PolygonCheck check_simple_polygon(const std::vector<Vec2>& vertices);
 
 /// Twice the signed area (positive for counterclockwise order). Exact; O(n) integer
@@ -102,6 +109,8 @@ Location locate_in_convex_hull(const std::vector<Vec2>& points, const Vec2& p);
 /// Location of `p` relative to a convex polygon given as convex_hull returns it
 /// (counterclockwise, any size >= 1). Exact; O(h) filtered orientation tests.
 Location locate_in_hull(const std::vector<Vec2>& hull, const Vec2& p);
+/// The same for the hull given as indices of `points` (PolygonCheck::hull).
+Location locate_in_hull(const std::vector<Vec2>& points, const std::vector<std::size_t>& hull, const Vec2& p);
 
 /// Orientation of the triple (a, b, c): +1 left turn, -1 right turn, 0 collinear.
 /// Exact (filtered: doubles decide when their error bound allows).

@@ -1,5 +1,7 @@
 #include "geometry/slider.h"
 
+#include <gmp.h>
+
 #include <stdexcept>
 
 #include "geometry/polygon.h"
@@ -11,26 +13,54 @@ Slider::Slider(const std::vector<Vec2>& vertices_case, const std::optional<Vec2>
   const PolygonCheck check = check_simple_polygon(vertices_case);
   if (check.defect != PolygonDefect::kNone)
     throw std::invalid_argument("Slider: " + check.describe());
-  build(vertices_case, cof_case ? *cof_case : area_centroid(vertices_case), support_case, false);
+  build(vertices_case, cof_case ? *cof_case : area_centroid(vertices_case), support_case, nullptr);
 }
 
-Slider::Slider(Validated, const std::vector<Vec2>& vertices_case, const Vec2& cof_case,
-               const std::optional<SupportRegion>& support_case) {
-  build(vertices_case, cof_case, support_case, true);
+Slider::Slider(Validated, const PolygonCheck& check, const std::vector<Vec2>& vertices_case,
+               const Vec2& cof_case, const std::optional<SupportRegion>& support_case) {
+  if (check.defect != PolygonDefect::kNone || check.hull.empty())
+    throw std::invalid_argument("Slider: the polygon check given is not of a simple polygon");
+  build(vertices_case, cof_case, support_case, &check);
 }
+
+namespace {
+
+// The points moved by -offset, each coordinate one mpq_sub into its place.
+std::vector<Vec2> shifted(const std::vector<Vec2>& points, const Vec2& offset) {
+  std::vector<Vec2> out(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    mpq_sub(out[i].x.mpq(), points[i].x.mpq(), offset.x.mpq());
+    mpq_sub(out[i].y.mpq(), points[i].y.mpq(), offset.y.mpq());
+  }
+  return out;
+}
+
+}  // namespace
 
 void Slider::build(const std::vector<Vec2>& vertices_case, const Vec2& cof_case,
-                   const std::optional<SupportRegion>& support_case, bool checked) {
+                   const std::optional<SupportRegion>& support_case, const PolygonCheck* check) {
+  const bool checked = check != nullptr;
   cof_case_ = cof_case;
-  ccw_ = sign(twice_signed_area(vertices_case)) > 0;
-  vertices_.reserve(vertices_case.size());
-  for (const Vec2& p : vertices_case) vertices_.push_back(p - cof_case_);
-  vertices_approx_ = approximate_points(vertices_);
-  hull_ = convex_hull(vertices_);
-  hull_approx_ = approximate_points(hull_);
+  ccw_ = checked ? check->orientation > 0 : sign(twice_signed_area(vertices_case)) > 0;
+  support_is_slider_ = !support_case;
+  std::vector<Vec2>& vertices = support_is_slider_ ? support_.vertices : vertices_;
+  std::vector<ApproxPoint>& approx = support_is_slider_ ? support_approx_ : vertices_approx_;
+  vertices = shifted(vertices_case, cof_case_);
+  approx = approximate_points(vertices);
+  if (checked) {
+    hull_.reserve(check->hull.size());
+    hull_approx_.reserve(check->hull.size());
+    for (std::size_t i : check->hull) {
+      hull_.push_back(vertices[i]);
+      hull_approx_.push_back(approx[i]);
+    }
+  } else {
+    hull_ = convex_hull(vertices);
+    hull_approx_ = approximate_points(hull_);
+  }
   if (support_case) {
     support_.kind = support_case->kind;
-    for (const Vec2& p : support_case->vertices) support_.vertices.push_back(p - cof_case_);
+    support_.vertices = shifted(support_case->vertices, cof_case_);
     if (support_.vertices.empty()) throw std::invalid_argument("Slider: the support region is empty");
     if (support_.kind == SupportRegion::Kind::kPolygon && !checked) {
       const PolygonCheck sc = check_simple_polygon(support_.vertices);
@@ -40,8 +70,6 @@ void Slider::build(const std::vector<Vec2>& vertices_case, const Vec2& cof_case,
     support_approx_ = approximate_points(support_.vertices);
   } else {
     support_.kind = SupportRegion::Kind::kPolygon;
-    support_.vertices = vertices_;
-    support_approx_ = vertices_approx_;
   }
   // On the hull's boundary all support friction would act on one line (Theorem 6's
   // proof): a degenerate distribution Stable does not model.
@@ -81,16 +109,17 @@ Rational Slider::support_max(const Vec2& d) const {
   return dot(support_.vertices[support_extremes(d).max], d);
 }
 Rational Slider::slider_min(const Vec2& d) const {
-  return dot(vertices_[extreme_points(vertices_, vertices_approx_, d).min], d);
+  return dot(vertices()[extreme_points(vertices(), vertices_approx(), d).min], d);
 }
 Rational Slider::slider_max(const Vec2& d) const {
-  return dot(vertices_[extreme_points(vertices_, vertices_approx_, d).max], d);
+  return dot(vertices()[extreme_points(vertices(), vertices_approx(), d).max], d);
 }
 
 Vec2 Slider::edge_inward_normal(int i) const {
-  const int n = static_cast<int>(vertices_.size());
+  const std::vector<Vec2>& v = vertices();
+  const int n = static_cast<int>(v.size());
   if (i < 0 || i >= n) throw std::invalid_argument("Slider: edge index out of range");
-  const Vec2 e = vertices_[(i + 1) % n] - vertices_[i];
+  const Vec2 e = v[(i + 1) % n] - v[i];
   return ccw_ ? perp(e) : -perp(e);
 }
 

@@ -50,10 +50,12 @@ class Slider final {
   /// offending field in its messages): `check_simple_polygon` accepts the vertices and a
   /// support polygon, and the COF lies in the interior of the support's convex hull.
   struct Validated {};
-  /// The constructor above without repeating those checks (they cost two sorts and a
-  /// sweep of the vertices); `cof_case` is the resolved COF (given, or the area
-  /// centroid). The remaining checks (a support that is not the COF alone) still run.
-  Slider(Validated, const std::vector<Vec2>& vertices_case, const Vec2& cof_case,
+  /// The constructor above without repeating those checks (they cost a sort and a
+  /// sweep of the vertices): `check` is check_simple_polygon(vertices_case), which
+  /// found no defect (its orientation and hull are used); `cof_case` is the resolved
+  /// COF (given, or the area centroid). The remaining checks (a support that is not
+  /// the COF alone) still run. O(n) exact operations (the move to the slider frame).
+  Slider(Validated, const PolygonCheck& check, const std::vector<Vec2>& vertices_case, const Vec2& cof_case,
          const std::optional<SupportRegion>& support_case);
 
   /// A disk slider with center `circle_case.center` (case frame) and a positive radius;
@@ -69,7 +71,7 @@ class Slider final {
   const std::optional<Circle>& circle() const { return circle_; }
 
   /// Polygon vertices in input order, slider frame. Edge i joins vertices i and i+1.
-  const std::vector<Vec2>& vertices() const { return vertices_; }
+  const std::vector<Vec2>& vertices() const { return support_is_slider_ ? support_.vertices : vertices_; }
   /// Whether the input order is counterclockwise.
   bool counterclockwise() const { return ccw_; }
   /// Convex hull, counterclockwise, slider frame.
@@ -95,7 +97,9 @@ class Slider final {
 
   /// Double enclosures of vertices() and of support().vertices (same order), for
   /// filtered scans and for drawing (their values are to_double of the coordinates).
-  const std::vector<ApproxPoint>& vertices_approx() const { return vertices_approx_; }
+  const std::vector<ApproxPoint>& vertices_approx() const {
+    return support_is_slider_ ? support_approx_ : vertices_approx_;
+  }
   const std::vector<ApproxPoint>& support_approx() const { return support_approx_; }
 
   /// Inward normal (perp of the edge vector, oriented into the slider) of polygon
@@ -110,10 +114,12 @@ class Slider final {
   Vec2 to_slider_frame(const Vec2& p_case) const { return p_case - cof_case_; }
 
  private:
-  // The polygon constructors' common part; `checked`: the caller validated the polygons
-  // and the COF's place (Validated).
+  // The polygon constructors' common part; `check`: the vertices' check, when the
+  // caller validated the polygons and the COF's place (Validated).
   void build(const std::vector<Vec2>& vertices_case, const Vec2& cof_case,
-             const std::optional<SupportRegion>& support_case, bool checked);
+             const std::optional<SupportRegion>& support_case, const PolygonCheck* check);
+  // With the default support the polygon's vertices are kept once, in support_.
+  bool support_is_slider_ = false;
   std::vector<Vec2> vertices_;
   bool ccw_ = true;
   std::vector<Vec2> hull_;

@@ -2,14 +2,14 @@
 
 #include <gmp.h>
 
+#include <charconv>
 #include <cstring>
-#include <fstream>
 #include <optional>
 #include <set>
-#include <sstream>
 
 #include "geometry/polygon.h"
 #include "reports/json_document.h"
+#include "reports/output_files.h"
 #include "reports/rational_literal.h"
 #include "reports/sha256.h"
 
@@ -93,11 +93,12 @@ std::vector<Vec2> read_points(const JsonNode& n, const std::string& path) {
   return pts;
 }
 
-void check_polygon(const std::vector<Vec2>& v, const std::string& path) {
-  const PolygonCheck check = check_simple_polygon(v);
+PolygonCheck check_polygon(const std::vector<Vec2>& v, const std::string& path) {
+  PolygonCheck check = check_simple_polygon(v);
   if (check.defect == PolygonDefect::kTooFewVertices)
     throw CaseError(path, "a polygon needs at least 3 vertices (got " + std::to_string(v.size()) + ")");
   if (check.defect != PolygonDefect::kNone) throw CaseError(path, check.describe());
+  return check;
 }
 
 std::string read_string(const JsonNode& n, const std::string& path) {
@@ -115,9 +116,23 @@ std::string hex(const std::string& bytes) {
   return out;
 }
 
-// Appends to_string(q) (GMP's "p" or "p/q") without a temporary string per number.
+// Appends to_string(q) (GMP's "p" or "p/q") without a temporary string per number;
+// numerators and denominators of one limb through std::to_chars.
 void append(std::string* out, const Rational& q) {
   const mpz_srcptr num = mpq_numref(q.mpq()), den = mpq_denref(q.mpq());
+  if (mpz_size(num) <= 1 && mpz_size(den) == 1) {
+    char buf[48];
+    char* p = buf;
+    if (mpz_sgn(num) < 0) *p++ = '-';
+    p = std::to_chars(p, buf + sizeof buf, static_cast<unsigned long long>(mpz_getlimbn(num, 0))).ptr;
+    const mp_limb_t d = mpz_getlimbn(den, 0);
+    if (d != 1) {
+      *p++ = '/';
+      p = std::to_chars(p, buf + sizeof buf, static_cast<unsigned long long>(d)).ptr;
+    }
+    out->append(buf, p);
+    return;
+  }
   const std::size_t old = out->size();
   out->resize(old + mpz_sizeinbase(num, 10) + mpz_sizeinbase(den, 10) + 3);
   char* p = &(*out)[old];
@@ -150,6 +165,7 @@ struct SliderInput {
   std::optional<SupportRegion> support;
   std::optional<Circle> circle;  ///< a disk slider instead of vertices
   Vec2 cof_resolved;             ///< polygons: the COF given or the area centroid, validated
+  PolygonCheck check;            ///< polygons: the vertices' check (orientation, hull)
 };
 
 // A disk slider: {"circle": {"center": [x, y], "radius": r}} with an optional COF.
@@ -174,7 +190,11 @@ SliderInput read_circle_slider(const JsonNode& s) {
   return in;
 }
 
-SliderInput read_slider(const JsonNode& s) {
+// Frees the items of an array that has been read (a large slider's vertex list is
+// most of the document's memory; freed, it is reused by what is built next).
+void release(JsonNode* n) { std::vector<JsonNode>().swap(n->items); }
+
+SliderInput read_slider(JsonNode& s) {
   const std::string path = "slider";
   expect(s, Type::kObject, path);
   if (s.find("circle")) {
@@ -185,21 +205,23 @@ SliderInput read_slider(const JsonNode& s) {
   SliderInput in;
   const std::string vpath = child(path, "vertices");
   in.vertices = read_points(required(s, "vertices", path), vpath);
-  check_polygon(in.vertices, vpath);
+  release(s.find("vertices"));
+  in.check = check_polygon(in.vertices, vpath);
   if (const JsonNode* c = s.find("center_of_friction"))
     in.cof = read_point(*c, child(path, "center_of_friction"));
-  if (const JsonNode* sup = s.find("support")) {
+  if (JsonNode* sup = s.find("support")) {
     const std::string spath = child(path, "support");
     expect(*sup, Type::kObject, spath);
     only_keys(*sup, spath, {"polygon", "points"});
-    const JsonNode* poly = sup->find("polygon");
-    const JsonNode* pts = sup->find("points");
+    JsonNode* poly = sup->find("polygon");
+    JsonNode* pts = sup->find("points");
     if ((poly != nullptr) == (pts != nullptr))
       throw CaseError(spath, "give exactly one of \"polygon\" or \"points\"");
     SupportRegion region;
     const std::string ppath = child(spath, poly ? "polygon" : "points");
     region.kind = poly ? SupportRegion::Kind::kPolygon : SupportRegion::Kind::kPoints;
     region.vertices = read_points(poly ? *poly : *pts, ppath);
+    release(poly ? poly : pts);
     if (poly) check_polygon(region.vertices, ppath);
     if (region.vertices.empty()) throw CaseError(ppath, "at least one support point is required");
     for (std::size_t i = 0; i < region.vertices.size(); ++i)
@@ -207,10 +229,10 @@ SliderInput read_slider(const JsonNode& s) {
         throw CaseError(index(ppath, i), show(region.vertices[i]) + " lies outside the slider polygon");
     in.support = region;
   }
-  const std::vector<Vec2>& support_pts = in.support ? in.support->vertices : in.vertices;
   const Vec2 cof = in.cof ? *in.cof : area_centroid(in.vertices);
   in.cof_resolved = cof;
-  const Location where = locate_in_convex_hull(support_pts, cof);
+  const Location where = in.support ? locate_in_convex_hull(in.support->vertices, cof)
+                                    : locate_in_hull(in.vertices, in.check.hull, cof);
   if (where != Location::kInside)
     throw CaseError(in.cof ? "slider.center_of_friction" : "slider.support",
                     "the center of friction " + show(cof) +
@@ -369,13 +391,14 @@ Case read_case(const std::string& json_text) {
   if (name.empty()) throw CaseError("name", "the name must not be empty");
   std::string comment;
   if (const JsonNode* c = root.find("comment")) comment = read_string(*c, "comment");
-  SliderInput in = read_slider(required(root, "slider", ""));
+  if (!root.find("slider")) throw CaseError("slider", "required field is missing");
+  SliderInput in = read_slider(*root.find("slider"));
   std::optional<Slider> built;
   try {
     if (in.circle)
       built.emplace(*in.circle, in.cof);
     else
-      built.emplace(Slider::Validated{}, in.vertices, in.cof_resolved, in.support);  // checked by read_slider
+      built.emplace(Slider::Validated{}, in.check, in.vertices, in.cof_resolved, in.support);  // checked by read_slider
   } catch (const std::invalid_argument& e) {
     throw CaseError("slider", e.what());
   }
@@ -432,12 +455,16 @@ Case read_case(const std::string& json_text) {
 }
 
 Case read_case_file(const std::string& file_path) {
-  std::ifstream in(file_path, std::ios::binary);
-  if (!in) throw CaseError("", "cannot open the file");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  if (in.bad()) throw CaseError("", "cannot read the file");
-  return read_case(buf.str());
+  std::string text;
+  switch (read_file_whole(file_path, &text)) {
+    case ReadFailure::kCannotOpen:
+      throw CaseError("", "cannot open the file");
+    case ReadFailure::kCannotRead:
+      throw CaseError("", "cannot read the file");
+    case ReadFailure::kNone:
+      break;
+  }
+  return read_case(text);
 }
 
 }  // namespace pushcert

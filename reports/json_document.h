@@ -20,6 +20,7 @@ struct JsonNode {
 
   /// The member named `key`, or nullptr. Precondition: type == kObject.
   const JsonNode* find(const std::string& key) const;
+  JsonNode* find(const std::string& key);
 };
 
 /// "null", "a boolean", "a number", "a string", "an array" or "an object".
@@ -31,8 +32,14 @@ class JsonSyntaxError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Parses JSON text (RFC 8259; a duplicate key in one object is an error).
-/// Throws JsonSyntaxError.
+/// How deeply arrays and objects may nest in a document (a case file needs five
+/// levels); deeper text is refused rather than risking the stack.
+constexpr int kMaxJsonDepth = 512;
+
+/// Parses JSON text (RFC 8259, strings in well-formed UTF-8; a leading byte order mark
+/// is skipped). A duplicate key in one object and nesting beyond kMaxJsonDepth are
+/// errors. Throws JsonSyntaxError with the line, column and reason. O(length); each
+/// array and object is allocated once at its final size.
 JsonNode parse_json_document(const std::string& text);
 
 }  // namespace pushcert

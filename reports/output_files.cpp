@@ -1,6 +1,7 @@
 #include "reports/output_files.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -58,6 +59,38 @@ void write_file_atomically(const std::string& path, const std::string& contents)
     std::remove(tmp.c_str());
     throw std::runtime_error(path + ": cannot move into place");
   }
+}
+
+ReadFailure read_file_whole(const std::string& path, std::string* text) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return ReadFailure::kCannotOpen;
+  struct stat st {};
+  text->clear();
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0)
+    text->reserve(static_cast<std::size_t>(st.st_size));
+  char buf[1 << 16];
+  for (;;) {
+    // Straight into the string when its reserved room allows, else through the buffer.
+    const std::size_t room = text->capacity() - text->size();
+    ssize_t got;
+    if (room >= sizeof buf) {
+      const std::size_t old = text->size();
+      text->resize(old + room);
+      got = ::read(fd, &(*text)[old], room);
+      text->resize(old + (got > 0 ? static_cast<std::size_t>(got) : 0));
+    } else {
+      got = ::read(fd, buf, sizeof buf);
+      if (got > 0) text->append(buf, static_cast<std::size_t>(got));
+    }
+    if (got == 0) break;
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      ::close(fd);
+      return ReadFailure::kCannotRead;
+    }
+  }
+  ::close(fd);
+  return ReadFailure::kNone;
 }
 
 }  // namespace pushcert

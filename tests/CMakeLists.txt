@@ -52,6 +52,7 @@ pushcert_test(plan_test analysis/planning/plan_test.cpp pushcert_reports)
 
 # reports/
 pushcert_test(rational_literal_test reports/rational_literal_test.cpp pushcert_reports)
+pushcert_test(json_document_test reports/json_document_test.cpp pushcert_reports)
 pushcert_test(fingerprint_test reports/fingerprint_test.cpp pushcert_reports)
 pushcert_test(case_reader_test reports/case_reader_test.cpp pushcert_reports)
 pushcert_test(bundled_cases_test reports/bundled_cases_test.cpp pushcert_reports)

@@ -177,6 +177,23 @@ BOOST_AUTO_TEST_CASE(TheSweepAgreesWithTheQuadraticCheckOnRandomPolygons) {
       BOOST_TEST(fast.first < fast.second);
       BOOST_TEST(test::reference_edges_meet(v, fast.first, fast.second), "trial " << trial);
     }
+    if (slow.defect == PolygonDefect::kNone) {
+      BOOST_TEST(fast.orientation == slow.orientation, "trial " << trial);
+      // The hull by index: strictly convex, counterclockwise, every vertex on its
+      // inner side, and the same points as convex_hull.
+      const std::size_t h = fast.hull.size();
+      BOOST_TEST_REQUIRE(h >= 3u);
+      std::vector<Vec2> points;
+      for (std::size_t k = 0; k < h; ++k) {
+        const Vec2& a = v[fast.hull[k]];
+        const Vec2& b = v[fast.hull[(k + 1) % h]];
+        const Vec2& c = v[fast.hull[(k + 2) % h]];
+        BOOST_TEST(sign(cross(b - a, c - b)) > 0, "trial " << trial);
+        for (const Vec2& p : v) BOOST_TEST(sign(cross(b - a, p - a)) >= 0, "trial " << trial);
+        points.push_back(a);
+      }
+      BOOST_TEST((points == convex_hull(v)), "trial " << trial);
+    }
   }
   // Every kind of verdict occurred often (the comparison is not vacuous).
   BOOST_TEST(counts[static_cast<int>(PolygonDefect::kNone)] > 5000);

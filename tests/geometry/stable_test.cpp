@@ -211,10 +211,16 @@ BOOST_AUTO_TEST_CASE(AValidatedSliderIsTheCheckedOne) {
     std::vector<Vec2> v = random_convex_polygon(rng, 3 + trial % 20, 1000);
     if (trial % 2) std::reverse(v.begin(), v.end());  // both orientations
     const Slider checked(v, std::nullopt, std::nullopt);
-    const Slider trusted(Slider::Validated{}, v, checked.cof_case(), std::nullopt);
+    const Slider trusted(Slider::Validated{}, check_simple_polygon(v), v, checked.cof_case(), std::nullopt);
     BOOST_TEST((trusted.vertices() == checked.vertices()));
+    BOOST_TEST(trusted.counterclockwise() == checked.counterclockwise());
     BOOST_TEST((trusted.hull() == checked.hull()));
     BOOST_TEST((trusted.support().vertices == checked.support().vertices));
     BOOST_TEST((trusted.r2() == checked.r2()));
+    BOOST_TEST(trusted.vertices_approx().size() == v.size());
   }
+  // A check that found a defect is not a validation.
+  const std::vector<Vec2> bow = {P(0, 0), P(2, 2), P(2, 0), P(0, 2)};
+  BOOST_CHECK_THROW(Slider(Slider::Validated{}, check_simple_polygon(bow), bow, P(1, 1), std::nullopt),
+                    std::invalid_argument);
 }

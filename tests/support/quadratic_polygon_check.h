@@ -48,25 +48,36 @@ inline bool reference_edges_meet(const std::vector<Vec2>& v, int i, int j) {
   return reference_segments_meet(a, b, c, d);
 }
 
+inline PolygonCheck reference_defect(PolygonDefect defect, int first = -1, int second = -1) {
+  PolygonCheck c;
+  c.defect = defect;
+  c.first = first;
+  c.second = second;
+  return c;
+}
+
 /// The O(n^2) check: the same defects in the same order as check_simple_polygon, and
-/// for a self-intersection the lexicographically first meeting pair.
+/// for a self-intersection the lexicographically first meeting pair; for a simple
+/// polygon the orientation from the sign of its area (the hull is left empty).
 inline PolygonCheck quadratic_check_simple_polygon(const std::vector<Vec2>& v) {
   const int n = static_cast<int>(v.size());
-  if (n < 3) return {PolygonDefect::kTooFewVertices, -1, -1};
+  if (n < 3) return reference_defect(PolygonDefect::kTooFewVertices);
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
-      if (v[i] == v[j]) return {PolygonDefect::kRepeatedVertex, i, j};
+      if (v[i] == v[j]) return reference_defect(PolygonDefect::kRepeatedVertex, i, j);
   bool all_collinear = true;
   for (int i = 2; i < n && all_collinear; ++i)
     if (reference_orientation(v[0], v[1], v[i]) != 0) all_collinear = false;
-  if (all_collinear) return {PolygonDefect::kCollinear, -1, -1};
+  if (all_collinear) return reference_defect(PolygonDefect::kCollinear);
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
-      if (reference_edges_meet(v, i, j)) return {PolygonDefect::kSelfIntersecting, i, j};
+      if (reference_edges_meet(v, i, j)) return reference_defect(PolygonDefect::kSelfIntersecting, i, j);
   Rational area(0);
   for (int i = 0; i < n; ++i) area += cross(v[i], v[(i + 1) % n]);
-  if (sign(area) == 0) return {PolygonDefect::kCollinear, -1, -1};
-  return {};
+  if (sign(area) == 0) return reference_defect(PolygonDefect::kCollinear);
+  PolygonCheck ok;
+  ok.orientation = sign(area);
+  return ok;
 }
 
 }  // namespace pushcert::test
