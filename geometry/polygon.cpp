@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <numeric>
 #include <set>
 #include <stdexcept>
@@ -438,19 +440,40 @@ Vec2 area_centroid(const std::vector<Vec2>& v) {
   return {make_rational(sx.z, den.z), make_rational(sy.z, den.z)};
 }
 
-std::vector<Vec2> convex_hull(const std::vector<Vec2>& points) {
+std::vector<std::size_t> convex_hull_indices(const std::vector<Vec2>& points) {
   if (points.empty()) return {};
   const IndexedPoints pts(points);
   std::vector<std::size_t> order = lex_order(points, pts.a);
   order.erase(std::unique(order.begin(), order.end(),
                           [&](std::size_t i, std::size_t j) { return compare_lex(points, pts.a, i, j) == 0; }),
               order.end());
-  const std::vector<std::size_t> chain = hull_chain(pts, order);
+  return hull_chain(pts, order);
+}
+
+std::vector<Vec2> convex_hull(const std::vector<Vec2>& points) {
+  const std::vector<std::size_t> chain = convex_hull_indices(points);
   std::vector<Vec2> hull;
   hull.reserve(chain.size());
   for (std::size_t i : chain) hull.push_back(points[i]);
   return hull;
 }
+
+namespace {
+
+// The neighbouring doubles of a finite x towards -inf and +inf (std::nextafter
+// without its call and its checks; infinities and NaN stay as they are).
+double next_down(double x) {
+  if (!std::isfinite(x)) return x;
+  if (x == 0) return -DBL_TRUE_MIN;
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  bits += x > 0 ? -1 : 1;
+  std::memcpy(&x, &bits, sizeof bits);
+  return x;
+}
+double next_up(double x) { return -next_down(-x); }
+
+}  // namespace
 
 Extremes extreme_points(const std::vector<Vec2>& points, const std::vector<ApproxPoint>& approx,
                         const Vec2& d) {
@@ -463,8 +486,8 @@ Extremes extreme_points(const std::vector<Vec2>& points, const std::vector<Appro
   auto enclosure = [&](std::size_t i, double* lo, double* hi) {
     const Bounded b = ad.x * approx[i].x + ad.y * approx[i].y;
     // One ulp outwards covers the rounding of the two ends.
-    *lo = std::nextafter(b.value() - b.error(), -HUGE_VAL);
-    *hi = std::nextafter(b.value() + b.error(), HUGE_VAL);
+    *lo = next_down(b.value() - b.error());
+    *hi = next_up(b.value() + b.error());
   };
   double max_lo = -HUGE_VAL, min_hi = HUGE_VAL;
   bool finite = true;
@@ -504,8 +527,8 @@ std::size_t farthest_point(const std::vector<Vec2>& points, const std::vector<Ap
   bool finite = true;
   for (std::size_t i = 0; i < n; ++i) {
     const Bounded b = approx[i].x * approx[i].x + approx[i].y * approx[i].y;
-    lo[i] = std::nextafter(b.value() - b.error(), -HUGE_VAL);
-    hi[i] = std::nextafter(b.value() + b.error(), HUGE_VAL);
+    lo[i] = next_down(b.value() - b.error());
+    hi[i] = next_up(b.value() + b.error());
     if (!std::isfinite(lo[i]) || !std::isfinite(hi[i])) finite = false;
     max_lo = std::max(max_lo, lo[i]);
   }

@@ -64,6 +64,8 @@ Vec2 area_centroid(const std::vector<Vec2>& vertices);
 /// starting at the lexicographically smallest point. Exact; O(n log n) (Andrew's
 /// monotone chain with filtered predicates).
 std::vector<Vec2> convex_hull(const std::vector<Vec2>& points);
+/// The same hull as indices of `points` (of the first of equal points).
+std::vector<std::size_t> convex_hull_indices(const std::vector<Vec2>& points);
 
 /// Double enclosures of exact points, for the filtered scans below: a coordinate with
 /// numerator and denominator below 2^53 is their rounded quotient (within 2^-52 of its

@@ -3,6 +3,7 @@
 #include <gmp.h>
 
 #include <stdexcept>
+#include <utility>
 
 #include "geometry/polygon.h"
 
@@ -16,28 +17,32 @@ Slider::Slider(const std::vector<Vec2>& vertices_case, const std::optional<Vec2>
   build(vertices_case, cof_case ? *cof_case : area_centroid(vertices_case), support_case, nullptr);
 }
 
-Slider::Slider(Validated, const PolygonCheck& check, const std::vector<Vec2>& vertices_case,
-               const Vec2& cof_case, const std::optional<SupportRegion>& support_case) {
+Slider::Slider(Validated, const PolygonCheck& check, std::vector<Vec2> vertices_case, const Vec2& cof_case,
+               const std::optional<SupportRegion>& support_case) {
   if (check.defect != PolygonDefect::kNone || check.hull.empty())
     throw std::invalid_argument("Slider: the polygon check given is not of a simple polygon");
-  build(vertices_case, cof_case, support_case, &check);
+  build(std::move(vertices_case), cof_case, support_case, &check);
 }
 
 namespace {
 
-// The points moved by -offset, each coordinate one mpq_sub into its place.
-std::vector<Vec2> shifted(const std::vector<Vec2>& points, const Vec2& offset) {
-  std::vector<Vec2> out(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    mpq_sub(out[i].x.mpq(), points[i].x.mpq(), offset.x.mpq());
-    mpq_sub(out[i].y.mpq(), points[i].y.mpq(), offset.y.mpq());
+// The points moved by -offset, each coordinate one mpq_sub into a fresh Rational: a
+// Rational's storage may be shared with copies elsewhere (reference counted), so it
+// is never changed in place. The storage each old value frees is what the next new
+// one takes.
+void shift(std::vector<Vec2>* points, const Vec2& offset) {
+  for (Vec2& p : *points) {
+    Rational x, y;
+    mpq_sub(x.mpq(), p.x.mpq(), offset.x.mpq());
+    mpq_sub(y.mpq(), p.y.mpq(), offset.y.mpq());
+    p.x = std::move(x);
+    p.y = std::move(y);
   }
-  return out;
 }
 
 }  // namespace
 
-void Slider::build(const std::vector<Vec2>& vertices_case, const Vec2& cof_case,
+void Slider::build(std::vector<Vec2> vertices_case, const Vec2& cof_case,
                    const std::optional<SupportRegion>& support_case, const PolygonCheck* check) {
   const bool checked = check != nullptr;
   cof_case_ = cof_case;
@@ -45,22 +50,14 @@ void Slider::build(const std::vector<Vec2>& vertices_case, const Vec2& cof_case,
   support_is_slider_ = !support_case;
   std::vector<Vec2>& vertices = support_is_slider_ ? support_.vertices : vertices_;
   std::vector<ApproxPoint>& approx = support_is_slider_ ? support_approx_ : vertices_approx_;
-  vertices = shifted(vertices_case, cof_case_);
+  vertices = std::move(vertices_case);
+  shift(&vertices, cof_case_);
   approx = approximate_points(vertices);
-  if (checked) {
-    hull_.reserve(check->hull.size());
-    hull_approx_.reserve(check->hull.size());
-    for (std::size_t i : check->hull) {
-      hull_.push_back(vertices[i]);
-      hull_approx_.push_back(approx[i]);
-    }
-  } else {
-    hull_ = convex_hull(vertices);
-    hull_approx_ = approximate_points(hull_);
-  }
+  hull_ = checked ? check->hull : convex_hull_indices(vertices);
   if (support_case) {
     support_.kind = support_case->kind;
-    support_.vertices = shifted(support_case->vertices, cof_case_);
+    support_.vertices = support_case->vertices;
+    shift(&support_.vertices, cof_case_);
     if (support_.vertices.empty()) throw std::invalid_argument("Slider: the support region is empty");
     if (support_.kind == SupportRegion::Kind::kPolygon && !checked) {
       const PolygonCheck sc = check_simple_polygon(support_.vertices);
@@ -75,7 +72,7 @@ void Slider::build(const std::vector<Vec2>& vertices_case, const Vec2& cof_case,
   // proof): a degenerate distribution Stable does not model.
   if (!checked) {
     const Location cof_where =
-        support_case ? locate_in_convex_hull(support_.vertices, Vec2{}) : locate_in_hull(hull_, Vec2{});
+        support_case ? locate_in_convex_hull(support_.vertices, Vec2{}) : locate_in_hull(vertices, hull_, Vec2{});
     if (cof_where != Location::kInside)
       throw std::invalid_argument(
           "Slider: the center of friction must lie inside the support region's convex hull");
@@ -125,13 +122,15 @@ Vec2 Slider::edge_inward_normal(int i) const {
 
 std::optional<HullEdge> Slider::hull_edge_containing(const Vec2& p, const Vec2& q) const {
   const std::size_t n = hull_.size();
+  const std::vector<Vec2>& v = vertices();
+  const std::vector<ApproxPoint>& va = vertices_approx();
   const ApproxPoint ap{Bounded::From(p.x), Bounded::From(p.y)}, aq{Bounded::From(q.x), Bounded::From(q.y)};
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t j = (i + 1) % n;
-    const Vec2& a = hull_[i];
-    const Vec2& b = hull_[j];
-    if (orientation(a, b, p, hull_approx_[i], hull_approx_[j], ap) != 0 ||
-        orientation(a, b, q, hull_approx_[i], hull_approx_[j], aq) != 0)
+    const Vec2& a = v[hull_[i]];
+    const Vec2& b = v[hull_[j]];
+    if (orientation(a, b, p, va[hull_[i]], va[hull_[j]], ap) != 0 ||
+        orientation(a, b, q, va[hull_[i]], va[hull_[j]], aq) != 0)
       continue;
     if (sign(dot(p - a, p - b)) <= 0 && sign(dot(q - a, q - b)) <= 0) return HullEdge{a, b, perp(b - a)};
   }

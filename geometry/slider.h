@@ -55,7 +55,8 @@ class Slider final {
   /// found no defect (its orientation and hull are used); `cof_case` is the resolved
   /// COF (given, or the area centroid). The remaining checks (a support that is not
   /// the COF alone) still run. O(n) exact operations (the move to the slider frame).
-  Slider(Validated, const PolygonCheck& check, const std::vector<Vec2>& vertices_case, const Vec2& cof_case,
+  /// The vertices are taken over (moved to the slider frame in place).
+  Slider(Validated, const PolygonCheck& check, std::vector<Vec2> vertices_case, const Vec2& cof_case,
          const std::optional<SupportRegion>& support_case);
 
   /// A disk slider with center `circle_case.center` (case frame) and a positive radius;
@@ -74,8 +75,11 @@ class Slider final {
   const std::vector<Vec2>& vertices() const { return support_is_slider_ ? support_.vertices : vertices_; }
   /// Whether the input order is counterclockwise.
   bool counterclockwise() const { return ccw_; }
-  /// Convex hull, counterclockwise, slider frame.
-  const std::vector<Vec2>& hull() const { return hull_; }
+  /// The convex hull, counterclockwise, as indices of vertices() (the hull of a large
+  /// convex polygon is all of it: it is not copied).
+  const std::vector<std::size_t>& hull_indices() const { return hull_; }
+  /// Hull vertex k (0 <= k < hull_indices().size()), slider frame.
+  const Vec2& hull_vertex(std::size_t k) const { return vertices()[hull_[k]]; }
   /// The COF in the case frame (the slider frame's origin).
   const Vec2& cof_case() const { return cof_case_; }
   /// Support region, slider frame.
@@ -116,14 +120,14 @@ class Slider final {
  private:
   // The polygon constructors' common part; `check`: the vertices' check, when the
   // caller validated the polygons and the COF's place (Validated).
-  void build(const std::vector<Vec2>& vertices_case, const Vec2& cof_case,
+  void build(std::vector<Vec2> vertices_case, const Vec2& cof_case,
              const std::optional<SupportRegion>& support_case, const PolygonCheck* check);
   // With the default support the polygon's vertices are kept once, in support_.
   bool support_is_slider_ = false;
   std::vector<Vec2> vertices_;
   bool ccw_ = true;
-  std::vector<Vec2> hull_;
-  std::vector<ApproxPoint> vertices_approx_, support_approx_, hull_approx_;
+  std::vector<std::size_t> hull_;
+  std::vector<ApproxPoint> vertices_approx_, support_approx_;
   Vec2 cof_case_;
   SupportRegion support_;
   Rational r2_;

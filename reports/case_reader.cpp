@@ -393,12 +393,14 @@ Case read_case(const std::string& json_text) {
   if (const JsonNode* c = root.find("comment")) comment = read_string(*c, "comment");
   if (!root.find("slider")) throw CaseError("slider", "required field is missing");
   SliderInput in = read_slider(*root.find("slider"));
+  // The canonical text of the vertices before the slider takes them over.
+  const std::string vertices_text = in.circle ? "" : canon(in.vertices);
   std::optional<Slider> built;
   try {
     if (in.circle)
       built.emplace(*in.circle, in.cof);
-    else
-      built.emplace(Slider::Validated{}, in.check, in.vertices, in.cof_resolved, in.support);  // checked by read_slider
+    else  // checked by read_slider
+      built.emplace(Slider::Validated{}, in.check, std::move(in.vertices), in.cof_resolved, in.support);
   } catch (const std::invalid_argument& e) {
     throw CaseError("slider", e.what());
   }
@@ -408,7 +410,7 @@ Case read_case(const std::string& json_text) {
   // The canonical text of the input (docs/certificates.md), for the fingerprint.
   std::string canonical = "pushcert-case-v1\nname " + hex(name) + "\nmu " + to_string(mu) + "\n";
   canonical += in.circle ? "circle " + canon(in.circle->center) + " " + to_string(in.circle->radius) + "\n"
-                         : "vertices " + canon(in.vertices) + "\n";
+                         : "vertices " + vertices_text + "\n";
   canonical += in.cof ? "cof " + canon(*in.cof) + "\n" : "cof default\n";
   if (!in.support)
     canonical += "support default\n";

@@ -181,10 +181,10 @@ ordered_json point_set_verdicts_json(const Case& c, const PointSetVerdicts& v) {
 
 ordered_json theorem6_json(const Case& c) {
   ordered_json edges = ordered_json::array();
-  const std::vector<Vec2>& h = c.slider.hull();
+  const std::size_t h = c.slider.hull_indices().size();
   for (std::size_t i : theorem6_edges(c.slider, c.mu))
-    edges.push_back({{"from", exact_json(h[i])}, {"to", exact_json(h[(i + 1) % h.size()])}});
-  return {{"qualifying_hull_edges", edges}, {"hull_edges", h.size()}};
+    edges.push_back({{"from", exact_json(c.slider.hull_vertex(i))}, {"to", exact_json(c.slider.hull_vertex((i + 1) % h))}});
+  return {{"qualifying_hull_edges", edges}, {"hull_edges", h}};
 }
 
 namespace {

@@ -178,6 +178,14 @@ class Reader {
       }
       unexpected("',' or ']' in an array");
     }
+    if (base == 0 && items_.size() > 64) {
+      // An outermost long list (a slider's vertices) takes the stack itself rather
+      // than a copy of it: a fresh stack is reserved, and its untouched room is free.
+      const std::size_t room = items_.capacity();
+      out->items.swap(items_);
+      items_.reserve(room);
+      return;
+    }
     out->items.reserve(items_.size() - base);
     std::move(items_.begin() + static_cast<std::ptrdiff_t>(base), items_.end(), std::back_inserter(out->items));
     items_.resize(base);

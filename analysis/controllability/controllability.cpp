@@ -293,10 +293,10 @@ SetProperties direction_properties(std::vector<Vec3> g) {
 
 std::vector<std::size_t> theorem6_edges(const Slider& slider, const Rational& mu) {
   std::vector<std::size_t> edges;
-  const std::vector<Vec2>& h = slider.hull();
-  for (std::size_t i = 0; i < h.size(); ++i) {
-    const Vec2& p = h[i];
-    const Vec2& q = h[(i + 1) % h.size()];
+  const std::size_t h = slider.hull_indices().size();
+  for (std::size_t i = 0; i < h; ++i) {
+    const Vec2& p = slider.hull_vertex(i);
+    const Vec2& q = slider.hull_vertex((i + 1) % h);
     const LineContact edge = make_line_contact(p, q, perp(q - p));
     if (line_contact_pure_force(edge, mu) == PureForce::kInterior) edges.push_back(i);
   }

@@ -125,8 +125,9 @@ BOOST_AUTO_TEST_CASE(kernel_rays_in_rationals_are_stables_cone) {
     if (hull.size() < 3) continue;
     const Slider slider(hull, std::nullopt, std::nullopt);
     const Rational mu(mu_num(rng), 4);
-    for (std::size_t e = 0; e < slider.hull().size(); ++e) {
-      const Vec2 p = slider.hull()[e], q = slider.hull()[(e + 1) % slider.hull().size()];
+    const std::size_t h = slider.hull_indices().size();
+    for (std::size_t e = 0; e < h; ++e) {
+      const Vec2 p = slider.hull_vertex(e), q = slider.hull_vertex((e + 1) % h);
       const LineContact contact = make_line_contact(p, q, perp(q - p));
       const StableRegion region = stable(slider, contact, mu);
 

@@ -214,7 +214,10 @@ BOOST_AUTO_TEST_CASE(AValidatedSliderIsTheCheckedOne) {
     const Slider trusted(Slider::Validated{}, check_simple_polygon(v), v, checked.cof_case(), std::nullopt);
     BOOST_TEST((trusted.vertices() == checked.vertices()));
     BOOST_TEST(trusted.counterclockwise() == checked.counterclockwise());
-    BOOST_TEST((trusted.hull() == checked.hull()));
+    BOOST_TEST((trusted.hull_indices() == checked.hull_indices()));
+    std::vector<Vec2> hull_points;
+    for (std::size_t k = 0; k < trusted.hull_indices().size(); ++k) hull_points.push_back(trusted.hull_vertex(k));
+    BOOST_TEST((hull_points == convex_hull(trusted.vertices())));
     BOOST_TEST((trusted.support().vertices == checked.support().vertices));
     BOOST_TEST((trusted.r2() == checked.r2()));
     BOOST_TEST(trusted.vertices_approx().size() == v.size());

@@ -80,7 +80,7 @@ BOOST_AUTO_TEST_CASE(EveryGeneratedPartReadsAndHasTheDrawnShape) {
       std::optional<Case> parsed;
       BOOST_REQUIRE_NO_THROW(parsed.emplace(read_case(r.text)));
       const Case& c = *parsed;
-      BOOST_TEST(c.slider.hull().size() == r.hull_edges);
+      BOOST_TEST(c.slider.hull_indices().size() == r.hull_edges);
       BOOST_TEST(c.contacts.size() == r.hull_edges);
       BOOST_TEST((r.hull_edges >= 8u && r.hull_edges <= 64u));
       BOOST_TEST(c.slider.vertices().size() == r.vertices);

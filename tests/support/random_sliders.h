@@ -57,10 +57,10 @@ inline RandomInstance random_instance(std::mt19937& rng, int min_mu_index = 0) {
     cof = (w1 / total) * h[idx[0]] + (w2 / total) * h[idx[1]] + (w3 / total) * h[idx[2]];
   }
   Slider slider(poly, cof, std::nullopt);
-  const std::vector<Vec2>& hull = slider.hull();
-  std::uniform_int_distribution<std::size_t> edge(0, hull.size() - 1);
+  const std::size_t hull_size = slider.hull_indices().size();
+  std::uniform_int_distribution<std::size_t> edge(0, hull_size - 1);
   const std::size_t e = edge(rng);
-  const Vec2 p = hull[e], q = hull[(e + 1) % hull.size()];
+  const Vec2 p = slider.hull_vertex(e), q = slider.hull_vertex((e + 1) % hull_size);
   Vec2 from = p, to = q;
   if (coin(rng)) {
     std::uniform_int_distribution<int> t(0, 12);
