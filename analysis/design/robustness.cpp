@@ -1,11 +1,15 @@
 #include "analysis/design/robustness.h"
 
+#include <gmp.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 
+#include "geometry/cone_kernel.h"
 #include "geometry/polygon.h"
 #include "geometry/polyhedral_cone.h"
 
@@ -150,20 +154,108 @@ std::vector<StableConstraint> cof_robust_constraints(const StableRegion& r, cons
   return kept;
 }
 
-// Whether `property` holds for the set with the cones cut out by constraints(region)
-// for its contacts: only the cones' rays are computed, not the regions around them.
+// The half-space normals that constraints(region) cuts out for each contact of the set.
 template <class Constraints>
-bool robust_property_holds(const std::vector<ContactStable>& nominal, const std::vector<std::size_t>& contacts,
-                           DesignProperty property, Constraints&& constraints) {
-  std::vector<Vec3> directions;
+std::vector<std::vector<Vec3>> robust_normals(const std::vector<ContactStable>& nominal,
+                                              const std::vector<std::size_t>& contacts, Constraints&& constraints) {
+  std::vector<std::vector<Vec3>> out;
   for (std::size_t i : contacts) {
     std::vector<Vec3> normals;
     for (const StableConstraint& k : constraints(*nominal.at(i).region)) normals.push_back(k.normal);
-    const PolyhedralCone cone = PolyhedralCone::FromHalfspaces(normals);
+    out.push_back(std::move(normals));
+  }
+  return out;
+}
+
+// Whether `property` holds for the set with the cones {v : n . v >= 0}, one per
+// contact: only the cones' rays are computed, not the regions around them. Exact.
+bool property_holds(const std::vector<std::vector<Vec3>>& normals, DesignProperty property) {
+  std::vector<Vec3> directions;
+  for (const std::vector<Vec3>& n : normals) {
+    const PolyhedralCone cone = PolyhedralCone::FromHalfspaces(n);
     directions.insert(directions.end(), cone.rays().begin(), cone.rays().end());
   }
   const SetProperties p = direction_properties(std::move(directions));
   return property == DesignProperty::kControllable ? p.controllable : p.stlc;
+}
+
+// The same judged in doubles: each cone's rays as the unit crosses of pairs of its
+// normals that satisfy all of them within 1e-9, components below 1e-10 taken as zero
+// (the exact rays' translations have w = 0), then the span facts of those directions
+// in doubles. A guess that steers the margins' search, never a verdict: every answer
+// the search returns is decided exactly.
+bool property_probably_holds(const std::vector<std::vector<Vec3>>& normals, DesignProperty property) {
+  using V = Vec3T<double>;
+  auto unit = [](V v) {
+    const double len = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+    if (!(len > 0) || !std::isfinite(len)) return V{0, 0, 0};
+    v = {v.x / len, v.y / len, v.z / len};
+    for (double* c : {&v.x, &v.y, &v.z})
+      if (std::abs(*c) < 1e-10) *c = 0;
+    return v;
+  };
+  std::vector<V> directions;
+  for (const std::vector<Vec3>& cone : normals) {
+    std::vector<V> n;
+    for (const Vec3& k : cone) n.push_back(unit({to_double(k.x), to_double(k.y), to_double(k.z)}));
+    const std::size_t first = directions.size();
+    for (std::size_t i = 0; i < n.size(); ++i)
+      for (std::size_t j = i + 1; j < n.size(); ++j) {
+        const V r = unit({n[i].y * n[j].z - n[i].z * n[j].y, n[i].z * n[j].x - n[i].x * n[j].z,
+                          n[i].x * n[j].y - n[i].y * n[j].x});
+        if (r.x == 0 && r.y == 0 && r.z == 0) continue;
+        for (const double s : {1.0, -1.0}) {
+          const V d{s * r.x, s * r.y, s * r.z};
+          bool inside = true;
+          for (const V& m : n) inside = inside && m.x * d.x + m.y * d.y + m.z * d.z >= -1e-9;
+          if (!inside) continue;
+          bool known = false;
+          for (std::size_t k = first; k < directions.size() && !known; ++k) {
+            const V& e = directions[k];
+            known = std::abs(e.x - d.x) + std::abs(e.y - d.y) + std::abs(e.z - d.z) < 1e-9;
+          }
+          if (!known) directions.push_back(d);
+        }
+      }
+  }
+  if (directions.empty()) return false;
+  const SpanFacts f = span_facts(directions);
+  return property == DesignProperty::kControllable ? f.rotation_pair : f.spans_rotating_plane;
+}
+
+// The largest k < 2^bits with holds(k) for a predicate that holds at 0 and is
+// monotone (true up to some index, false beyond), as plain bisection finds it with
+// `bits` exact evaluations. The bisection runs on `guess` instead, and only its
+// answer is decided exactly: holds(k) and not holds(k + 1) (k + 1 = 2^bits needs no
+// test) settle k by monotonicity. When the guess was wrong the exact bisection runs.
+// Two exact evaluations instead of `bits` when the guess is right.
+template <class Exact, class Guess>
+std::uint64_t largest_holding(int bits, Exact&& holds, Guess&& guess) {
+  const std::uint64_t end = std::uint64_t{1} << bits;
+  std::uint64_t lo = 0, hi = end;
+  while (hi - lo > 1) {
+    const std::uint64_t mid = lo + (hi - lo) / 2;
+    (guess(mid) ? lo : hi) = mid;
+  }
+  if ((lo == 0 || holds(lo)) && (lo + 1 == end || !holds(lo + 1))) return lo;
+  lo = 0;
+  hi = end;
+  while (hi - lo > 1) {
+    const std::uint64_t mid = lo + (hi - lo) / 2;
+    (holds(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+// Bits up to which largest_holding's indices fit; beyond, plain exact bisection.
+constexpr int kGuidedBits = 62;
+
+// x k / 2^bits for the search index k.
+Rational grid_point(const Rational& x, std::uint64_t k, int bits) {
+  Rational q(static_cast<unsigned long>(k));
+  mpz_mul_2exp(mpq_denref(q.mpq()), mpq_denref(q.mpq()), static_cast<mp_bitcnt_t>(bits));
+  mpq_canonicalize(q.mpq());
+  return x * q;
 }
 
 std::vector<ContactStable> nominal_regions(const Case& c, const std::vector<std::size_t>& contacts) {
@@ -190,17 +282,27 @@ std::vector<ContactStable> robust_stable_cof(const Case& c, const Rational& eps,
 
 CofMargin cof_margin(const Case& c, const std::vector<std::size_t>& contacts, DesignProperty property, int bits) {
   const std::vector<ContactStable> nominal = nominal_regions(c, contacts);
-  auto holds = [&](const Rational& eps) {
-    if (sign(eps) == 0)
-      return robust_property_holds(nominal, contacts, property, [](const StableRegion& r) { return r.constraints; });
+  auto normals = [&](const Rational& eps) {
+    if (sign(eps) == 0) return robust_normals(nominal, contacts, [](const StableRegion& r) { return r.constraints; });
     const CofSquare square(c, eps);
-    return robust_property_holds(nominal, contacts, property,
-                                 [&](const StableRegion& r) { return cof_robust_constraints(r, square); });
+    return robust_normals(nominal, contacts, [&](const StableRegion& r) { return cof_robust_constraints(r, square); });
   };
+  auto holds = [&](const Rational& eps) { return property_holds(normals(eps), property); };
   if (!holds(Rational(0))) throw std::invalid_argument("cof_margin: the property does not hold at the nominal COF");
   const Rational limit = cof_square_limit(c);
-  // The robust set shrinks as the square grows, so the property is monotone in eps.
+  // The robust set shrinks as the square grows, so the property is monotone in eps:
+  // the margin is the largest eps = limit k / 2^bits where it holds, as bisection on
+  // [0, limit] finds it.
   CofMargin m{Rational(0), limit};
+  if (bits > 0 && bits <= kGuidedBits) {
+    auto at = [&](std::uint64_t k) { return grid_point(limit, k, bits); };
+    const std::uint64_t k = largest_holding(
+        bits, [&](std::uint64_t j) { return holds(at(j)); },
+        [&](std::uint64_t j) { return property_probably_holds(normals(at(j)), property); });
+    m.radius = at(k);
+    m.upper = k + 1 == (std::uint64_t{1} << bits) ? limit : at(k + 1);
+    return m;
+  }
   for (int k = 0; k < bits; ++k) {
     const Rational mid = (m.radius + m.upper) / Rational(2);
     (holds(mid) ? m.radius : m.upper) = mid;
@@ -212,15 +314,26 @@ FrictionMargin friction_margin(const Case& c, const std::vector<std::size_t>& co
                                int bits) {
   if (sign(c.mu) <= 0) throw std::invalid_argument("friction_margin: mu must be positive");
   const std::vector<ContactStable> nominal = nominal_regions(c, contacts);
-  auto holds = [&](const Rational& delta) {
-    return robust_property_holds(nominal, contacts, property,
-                                 [&](const StableRegion& r) { return friction_robust_constraints(c, r, delta); });
+  auto normals = [&](const Rational& delta) {
+    return robust_normals(nominal, contacts,
+                          [&](const StableRegion& r) { return friction_robust_constraints(c, r, delta); });
   };
+  auto holds = [&](const Rational& delta) { return property_holds(normals(delta), property); };
   if (!holds(Rational(0))) throw std::invalid_argument("friction_margin: the property does not hold at mu");
-  // The robust set shrinks as delta grows, so the property is monotone in delta.
+  // The robust set shrinks as delta grows, so the property is monotone in delta: the
+  // margin is the largest delta = mu k / 2^bits where it holds (bisection's answer).
   FrictionMargin m{Rational(0), c.mu};
   if (holds(c.mu)) {
     m.delta = c.mu;
+    return m;
+  }
+  if (bits > 0 && bits <= kGuidedBits) {
+    auto at = [&](std::uint64_t k) { return grid_point(c.mu, k, bits); };
+    const std::uint64_t k = largest_holding(
+        bits, [&](std::uint64_t j) { return holds(at(j)); },
+        [&](std::uint64_t j) { return property_probably_holds(normals(at(j)), property); });
+    m.delta = at(k);
+    m.upper = k + 1 == (std::uint64_t{1} << bits) ? c.mu : at(k + 1);
     return m;
   }
   for (int k = 0; k < bits; ++k) {

@@ -3,7 +3,9 @@
 
 #include <random>
 
+#include "analysis/design/minimal_sets.h"
 #include "analysis/design/robustness.h"
+#include "reports/random_case.h"
 #include "reports/case_reader.h"
 
 using namespace pushcert;
@@ -104,4 +106,58 @@ BOOST_AUTO_TEST_CASE(TheSquaresOpposingEdgesHaveAPositiveCofMargin) {
   BOOST_TEST(sign(m.radius) > 0);
   BOOST_TEST((m.upper - m.radius == cof_square_limit(c) / Rational(1024)));
   BOOST_CHECK_THROW(robust_stable_cof(c, Rational(1)), std::invalid_argument);
+}
+
+namespace {
+
+// Exact reference for the margins: plain bisection on the robust regions themselves
+// (robust_stable and robust_stable_cof), their cones' rays and the set's properties.
+bool reference_stlc(const std::vector<ContactStable>& regions, const std::vector<std::size_t>& set) {
+  std::vector<Vec3> g;
+  for (std::size_t i : set) g.insert(g.end(), regions[i].region->cone.rays().begin(), regions[i].region->cone.rays().end());
+  return direction_properties(std::move(g)).stlc;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(TheGuidedMarginsAreWhatExactBisectionFinds) {
+  // The margins' search is steered by a floating-point guess and settled by two exact
+  // evaluations; on generated parts of 8 to 24 edges its answers must be those of
+  // plain exact bisection, interval ends included.
+  RandomCaseOptions options;
+  options.max_edges = 24;
+  int compared = 0;
+  for (std::size_t index = 0; index < 40 && compared < 12; ++index) {
+    const Case c = read_case(random_case(20261217, index, options).text);
+    const MinimalSets minimal = minimal_sets(c);
+    if (minimal.stlc.empty()) continue;
+    const std::vector<std::size_t>& set = minimal.stlc.front();
+    const int bits = 6;
+    BOOST_TEST_CONTEXT("part " << index) {
+      const CofMargin e = cof_margin(c, set, DesignProperty::kStlc, bits);
+      Rational lo(0), hi = cof_square_limit(c);
+      for (int k = 0; k < bits; ++k) {
+        const Rational mid = (lo + hi) / Rational(2);
+        (reference_stlc(robust_stable_cof(c, mid, &set), set) ? lo : hi) = mid;
+      }
+      BOOST_TEST((e.radius == lo));
+      BOOST_TEST((e.upper == hi));
+      const FrictionMargin f = friction_margin(c, set, DesignProperty::kStlc, bits);
+      lo = Rational(0);
+      hi = c.mu;
+      if (reference_stlc(robust_stable(c, c.mu, &set), set)) {
+        lo = c.mu;
+      } else {
+        for (int k = 0; k < bits; ++k) {
+          const Rational mid = (lo + hi) / Rational(2);
+          (reference_stlc(robust_stable(c, mid, &set), set) ? lo : hi) = mid;
+        }
+      }
+      BOOST_TEST((f.delta == lo));
+      BOOST_TEST((f.upper == hi));
+      BOOST_TEST_MESSAGE("part " << index << ": epsilon " << to_string(e.radius) << ", delta " << to_string(f.delta));
+    }
+    ++compared;
+  }
+  BOOST_TEST(compared >= 8);
 }
