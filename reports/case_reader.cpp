@@ -75,6 +75,9 @@ bool is_scalar_number(const JsonNode& n) { return n.type == Type::kNumber || n.t
 // by read_point, which names the field in its error.
 std::vector<Vec2> read_points(const JsonNode& n, const std::string& path) {
   expect(n, Type::kArray, path);
+  if (n.items.size() > kMaxCaseVertices)
+    throw CaseError(path, "more than " + std::to_string(kMaxCaseVertices) + " points (got " +
+                              std::to_string(n.items.size()) + "): beyond the case format's limit");
   std::vector<Vec2> pts;
   pts.reserve(n.items.size());
   for (std::size_t i = 0; i < n.items.size(); ++i) {
@@ -422,6 +425,9 @@ Case read_case(const std::string& json_text) {
   const JsonNode& contacts = required(root, "contacts", "");
   expect(contacts, Type::kArray, "contacts");
   if (contacts.items.empty()) throw CaseError("contacts", "at least one contact is required");
+  if (contacts.items.size() > kMaxCaseContacts)
+    throw CaseError("contacts", "more than " + std::to_string(kMaxCaseContacts) + " contacts (got " +
+                                    std::to_string(contacts.items.size()) + "): beyond the case format's limit");
   std::vector<ContactSpec> specs;
   std::set<std::string> ids;
   for (std::size_t i = 0; i < contacts.items.size(); ++i) {
@@ -458,11 +464,14 @@ Case read_case(const std::string& json_text) {
 
 Case read_case_file(const std::string& file_path) {
   std::string text;
-  switch (read_file_whole(file_path, &text)) {
+  switch (read_file_whole(file_path, &text, kMaxCaseFileBytes)) {
     case ReadFailure::kCannotOpen:
       throw CaseError("", "cannot open the file");
     case ReadFailure::kCannotRead:
       throw CaseError("", "cannot read the file");
+    case ReadFailure::kTooLarge:
+      throw CaseError("", "the file is larger than " + std::to_string(kMaxCaseFileBytes >> 20) +
+                              " MiB, the case format's limit");
     case ReadFailure::kNone:
       break;
   }

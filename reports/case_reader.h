@@ -1,6 +1,7 @@
 #pragma once
 // Reader for case files, format v1 (docs/case-format.md).
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -22,6 +23,12 @@ class CaseError : public std::runtime_error {
   std::string reason_;
 };
 
+/// The case format's size limits (docs/case-format.md): beyond them a case is
+/// refused with a message rather than computed for minutes.
+inline constexpr std::size_t kMaxCaseVertices = 1000000;       ///< slider vertices, and support points
+inline constexpr std::size_t kMaxCaseContacts = 4096;          ///< entries of "contacts"
+inline constexpr std::size_t kMaxCaseFileBytes = 256u << 20;   ///< the case file (256 MiB)
+
 /// The case format's exact number reader, for other readers of the same conventions
 /// (claim files): a JSON number or a number in a string ("1/3"), exactly. Throws
 /// CaseError naming `path`.
@@ -36,7 +43,8 @@ Vec2 read_exact_point(const JsonNode& n, const std::string& path);
 /// located on the outline and per support point checked against the polygon.
 Case read_case(const std::string& json_text);
 
-/// Reads a case file from disk. Throws CaseError (path empty) if it cannot be read.
+/// Reads a case file from disk. Throws CaseError (path empty) if it cannot be read or
+/// is larger than kMaxCaseFileBytes.
 Case read_case_file(const std::string& file_path);
 
 }  // namespace pushcert

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -61,13 +62,18 @@ void write_file_atomically(const std::string& path, const std::string& contents)
   }
 }
 
-ReadFailure read_file_whole(const std::string& path, std::string* text) {
+ReadFailure read_file_whole(const std::string& path, std::string* text, std::size_t max_bytes) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return ReadFailure::kCannotOpen;
   struct stat st {};
   text->clear();
-  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0)
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+    if (static_cast<std::uintmax_t>(st.st_size) > max_bytes) {
+      ::close(fd);
+      return ReadFailure::kTooLarge;
+    }
     text->reserve(static_cast<std::size_t>(st.st_size));
+  }
   char buf[1 << 16];
   for (;;) {
     // Straight into the string when its reserved room allows, else through the buffer.
@@ -83,6 +89,10 @@ ReadFailure read_file_whole(const std::string& path, std::string* text) {
       if (got > 0) text->append(buf, static_cast<std::size_t>(got));
     }
     if (got == 0) break;
+    if (text->size() > max_bytes) {
+      ::close(fd);
+      return ReadFailure::kTooLarge;
+    }
     if (got < 0) {
       if (errno == EINTR) continue;
       ::close(fd);

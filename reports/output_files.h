@@ -1,6 +1,7 @@
 #pragma once
 // Reading input files whole; writing output files whole or not at all.
 
+#include <cstddef>
 #include <string>
 
 namespace pushcert {
@@ -12,11 +13,14 @@ namespace pushcert {
 void write_file_atomically(const std::string& path, const std::string& contents);
 
 /// What read_file_whole found when it fails.
-enum class ReadFailure { kNone, kCannotOpen, kCannotRead };
+enum class ReadFailure { kNone, kCannotOpen, kCannotRead, kTooLarge };
 
 /// Reads the whole file at `path` into *text (one allocation of the file's size and
-/// plain read calls). Returns kNone, or why it could not: the file does not open, or a
-/// read fails (a directory, an I/O error); *text is then unspecified.
-ReadFailure read_file_whole(const std::string& path, std::string* text);
+/// plain read calls). Returns kNone, or why it could not: the file does not open, a
+/// read fails (a directory, an I/O error), or it holds more than `max_bytes` (found
+/// before reading for a regular file, while reading for others); *text is then
+/// unspecified.
+ReadFailure read_file_whole(const std::string& path, std::string* text,
+                            std::size_t max_bytes = static_cast<std::size_t>(-1));
 
 }  // namespace pushcert

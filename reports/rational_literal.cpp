@@ -81,10 +81,37 @@ std::optional<Rational> parse_short_literal(const std::string& text) {
   return q;
 }
 
+// The text for a message: whole when short, else its start, an ellipsis and its length.
+std::string quoted(const std::string& text) {
+  if (text.size() <= 40) return "'" + text + "'";
+  return "'" + text.substr(0, 24) + "...' (" + std::to_string(text.size()) + " characters)";
+}
+
+std::optional<Rational> parse_long_literal(const std::string& text, std::string* why);
+
 }  // namespace
 
 std::optional<Rational> parse_rational_literal(const std::string& text, std::string* why) {
   if (std::optional<Rational> q = parse_short_literal(text)) return q;
+  if (text.size() > kMaxLiteralLength) {
+    if (why)
+      *why = quoted(text) + " is longer than " + std::to_string(kMaxLiteralLength) + " characters";
+    return std::nullopt;
+  }
+  std::optional<Rational> q = parse_long_literal(text, why);
+  if (q && (mpz_sizeinbase(mpq_numref(q->mpq()), 2) > kMaxLiteralBits ||
+            mpz_sizeinbase(mpq_denref(q->mpq()), 2) > kMaxLiteralBits)) {
+    if (why)
+      *why = quoted(text) + " is too large: its numerator or denominator has more than " +
+             std::to_string(kMaxLiteralBits) + " bits";
+    return std::nullopt;
+  }
+  return q;
+}
+
+namespace {
+
+std::optional<Rational> parse_long_literal(const std::string& text, std::string* why) {
   auto fail = [&](const std::string& reason) -> std::optional<Rational> {
     if (why) *why = reason;
     return std::nullopt;
@@ -102,9 +129,9 @@ std::optional<Rational> parse_rational_literal(const std::string& text, std::str
   if (slash != std::string::npos) {
     const std::string p = body.substr(0, slash), q = body.substr(slash + 1);
     if (!all_digits(p) || !all_digits(q))
-      return fail("'" + text + "' is not a number (a fraction is p/q with integers p and q)");
+      return fail(quoted(text) + " is not a number (a fraction is p/q with integers p and q)");
     const Rational den = integer_from_digits(q);
-    if (sign(den) == 0) return fail("'" + text + "' divides by zero");
+    if (sign(den) == 0) return fail(quoted(text) + " divides by zero");
     value = integer_from_digits(p) / den;
   } else {
     std::size_t e = body.find_first_of("eE");
@@ -114,7 +141,7 @@ std::optional<Rational> parse_rational_literal(const std::string& text, std::str
     const std::string frac_part = dot == std::string::npos ? "" : mantissa.substr(dot + 1);
     if ((int_part.empty() && frac_part.empty()) || (!int_part.empty() && !all_digits(int_part)) ||
         (!frac_part.empty() && !all_digits(frac_part)))
-      return fail("'" + text + "' is not a number");
+      return fail(quoted(text) + " is not a number");
     long exponent = 0;
     if (e != std::string::npos) {
       std::string ex = body.substr(e + 1);
@@ -123,9 +150,9 @@ std::optional<Rational> parse_rational_literal(const std::string& text, std::str
         ex_negative = ex[0] == '-';
         ex = ex.substr(1);
       }
-      if (!all_digits(ex)) return fail("'" + text + "' has a malformed exponent");
+      if (!all_digits(ex)) return fail(quoted(text) + " has a malformed exponent");
       if (ex.size() > 5 || std::stol(ex) > 10000)
-        return fail("'" + text + "' has an exponent beyond +-10000");
+        return fail(quoted(text) + " has an exponent beyond +-10000");
       exponent = ex_negative ? -std::stol(ex) : std::stol(ex);
     }
     exponent -= static_cast<long>(frac_part.size());
@@ -135,5 +162,7 @@ std::optional<Rational> parse_rational_literal(const std::string& text, std::str
   }
   return negative ? -value : value;
 }
+
+}  // namespace
 
 }  // namespace pushcert

@@ -204,11 +204,17 @@ bool property_probably_holds(const std::vector<std::vector<Vec3>>& normals, Desi
         const V r = unit({n[i].y * n[j].z - n[i].z * n[j].y, n[i].z * n[j].x - n[i].x * n[j].z,
                           n[i].x * n[j].y - n[i].y * n[j].x});
         if (r.x == 0 && r.y == 0 && r.z == 0) continue;
+        // +r is out when some normal has m . r < -1e-9, -r when some has m . r > 1e-9;
+        // most pairs are out both ways after a few normals.
+        bool plus = true, minus = true;
+        for (std::size_t k = 0; k < n.size() && (plus || minus); ++k) {
+          const double t = n[k].x * r.x + n[k].y * r.y + n[k].z * r.z;
+          if (t < -1e-9) plus = false;
+          if (t > 1e-9) minus = false;
+        }
         for (const double s : {1.0, -1.0}) {
+          if (!(s > 0 ? plus : minus)) continue;
           const V d{s * r.x, s * r.y, s * r.z};
-          bool inside = true;
-          for (const V& m : n) inside = inside && m.x * d.x + m.y * d.y + m.z * d.z >= -1e-9;
-          if (!inside) continue;
           bool known = false;
           for (std::size_t k = first; k < directions.size() && !known; ++k) {
             const V& e = directions[k];

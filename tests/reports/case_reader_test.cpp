@@ -105,3 +105,29 @@ BOOST_AUTO_TEST_CASE(ALargeSliderIsReadWithTheFieldOfItsOneBadPoint) {
   BOOST_TEST(to_string(c.slider.vertices()[3].y + c.slider.cof_case().y) ==
              "246913578024691357802469/2000000000000000000000000");
 }
+
+BOOST_AUTO_TEST_CASE(InputsBeyondTheFormatsLimitsAreRefusedNamingTheField) {
+  const std::string digits(6000, '7');
+  // A numerator of 6,000 digits (about 19,900 bits) is beyond kMaxLiteralBits.
+  BOOST_TEST(error_of(big_case(5, "\"" + digits + "\"")) ==
+             "slider.vertices[5][1]: '777777777777777777777777...' (6000 characters) is too large: its numerator "
+             "or denominator has more than 16384 bits");
+  // So is 10^5000 written with an exponent, and text beyond kMaxLiteralLength.
+  BOOST_TEST(error_of(big_case(5, "\"1e5000\"")).find("has more than 16384 bits") != std::string::npos);
+  BOOST_TEST(error_of(big_case(5, "\"1/" + std::string(20000, '3') + "\"")) ==
+             "slider.vertices[5][1]: '1/3333333333333333333333...' (20002 characters) is longer than 10000 characters");
+  // 4,000 digits are within the limits and read exactly.
+  const Case c = read_case(big_case(5, "\"1/" + std::string(4000, '9') + "\""));
+  BOOST_TEST(to_string(c.slider.vertices()[5].y + c.slider.cof_case().y) == "1/" + std::string(4000, '9'));
+  // More contacts than kMaxCaseContacts.
+  std::string many = R"({"name": "m", "slider": {"vertices": [[0,0],[1,0],[0,1]]}, "mu": 1, "contacts": [)";
+  for (std::size_t k = 0; k <= kMaxCaseContacts; ++k)
+    many += (k ? "," : "") + std::string(R"({"id": "c)") + std::to_string(k) + R"(", "type": "line", "edge": 0})";
+  BOOST_TEST(error_of(many + "]}") == "contacts: more than 4096 contacts (got 4097): beyond the case format's limit");
+  // More vertices than kMaxCaseVertices: refused before any geometry.
+  std::string huge = R"({"name": "h", "slider": {"vertices": [)";
+  huge.reserve(8 * kMaxCaseVertices);
+  for (std::size_t k = 0; k <= kMaxCaseVertices; ++k) huge += k ? ",[0,0]" : "[0,0]";
+  BOOST_TEST(error_of(huge + R"(]}, "mu": 1, "contacts": [{"id": "a", "type": "line", "edge": 0}]})") ==
+             "slider.vertices: more than 1000000 points (got 1000001): beyond the case format's limit");
+}

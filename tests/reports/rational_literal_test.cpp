@@ -41,3 +41,12 @@ BOOST_AUTO_TEST_CASE(NonNumbersAreRejectedWithAReason) {
   BOOST_TEST(parsed("1/0") == "error: '1/0' divides by zero");
   BOOST_TEST(parsed("NaN") == "error: 'NaN' is not a number");
 }
+
+BOOST_AUTO_TEST_CASE(HugeLiteralsAreRefusedAndQuotedShort) {
+  BOOST_TEST(parsed(std::string(100, 'x')) == "error: 'xxxxxxxxxxxxxxxxxxxxxxxx...' (100 characters) is not a number");
+  BOOST_TEST(parsed("1e4900").rfind("error: ", 0) != 0u);  // 16,278 bits: within the limit
+  BOOST_TEST(parsed("1e5000") == "error: '1e5000' is too large: its numerator or denominator has more than 16384 bits");
+  BOOST_TEST(parsed("1e-5000") == "error: '1e-5000' is too large: its numerator or denominator has more than 16384 bits");
+  BOOST_TEST(parsed(std::string(10001, '1')).find("is longer than 10000 characters") != std::string::npos);
+  BOOST_TEST(parsed(std::string(4900, '1')).rfind("error: ", 0) != 0u);
+}
