@@ -5,12 +5,18 @@
 // splits the library by index modulo N, and `pushcert merge` joins the shards into
 // exactly what one unsharded run writes (run by hand and by GNU parallel).
 
+#include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <random>
+#include <thread>
 
 #include "tests/support/process.h"
 
@@ -151,6 +157,57 @@ BOOST_AUTO_TEST_CASE(AShardResumes) {
   BOOST_TEST(again.out.find("12 certified (11 already done)") != std::string::npos, again.out);
   BOOST_TEST((fs::last_write_time(out / "c_shape" / "report.html") == stamp));
   BOOST_TEST(fs::exists(out / "corners_no_pure_force" / "summary.json"));
+}
+
+// SIGKILL at seeded moments of a run, five times, each time resuming what the last
+// one left: no completed part is lost, no half-written file stays behind, and the
+// finished tree is byte for byte the uninterrupted run's.
+BOOST_AUTO_TEST_CASE(AKilledBatchResumesToTheSameOutputs) {
+  const std::map<std::string, std::string>& whole = single_run();
+  const fs::path out = scratch() / "killed";
+  const std::string binary = PUSHCERT_BINARY;
+  // How long an uninterrupted run takes here, to spread the kills over it.
+  const auto t0 = std::chrono::steady_clock::now();
+  BOOST_TEST_REQUIRE(run("batch " + kLibrary + " -o " + (scratch() / "timed").string()).code == 0);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::mt19937 rng(20261217);
+  auto parts_done = [&] {
+    std::size_t n = 0;
+    if (fs::exists(out))
+      for (const auto& e : fs::directory_iterator(out)) n += fs::exists(e.path() / "summary.json");
+    return n;
+  };
+  int killed = 0, midway = 0;
+  for (int trial = 0; trial < 5; ++trial) {
+    const double left = 1.0 - static_cast<double>(parts_done()) / 24.0;
+    const pid_t pid = ::fork();
+    BOOST_TEST_REQUIRE(pid >= 0);
+    if (pid == 0) {
+      const int null = ::open("/dev/null", O_RDWR);
+      ::dup2(null, 0);
+      ::dup2(null, 1);
+      ::dup2(null, 2);
+      ::execl(binary.c_str(), binary.c_str(), "batch", kLibrary.c_str(), "-o", out.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    // Somewhere in the part of a whole run that is left to do.
+    const double at = std::uniform_real_distribution<double>(0.1, 0.8)(rng) * left * seconds;
+    std::this_thread::sleep_for(std::chrono::duration<double>(at));
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) ++killed;  // not finished before
+    const std::size_t done = parts_done();
+    if (done > 0 && done < 24) ++midway;
+  }
+  BOOST_TEST(killed >= 3);
+  BOOST_TEST(midway >= 1);  // some kill came with parts done and parts left
+  // Parts done before the last kill are kept; the rest are done now.
+  const Run last = run("batch " + kLibrary + " -o " + out.string());
+  BOOST_TEST_REQUIRE(last.code == 0, last.err);
+  BOOST_TEST(last.out.find("24 parts: 24 certified (") == 0u, last.out);
+  BOOST_TEST_MESSAGE("killed " << killed << " times, " << midway << " midway; the last run: " << last.out);
+  same_tree(whole, tree(out), "killed five times and resumed");
 }
 
 BOOST_AUTO_TEST_CASE(BadShardAndJobArgumentsAreRejected) {
