@@ -39,7 +39,7 @@ ClaimedRegion read_claim(const std::string& json_text) {
   try {
     doc = parse_json_document(json_text);
   } catch (const JsonSyntaxError& e) {
-    throw CaseError("", e.what());
+    throw CaseError("", std::string("malformed JSON: ") + e.what());
   }
   expect(doc, Type::kObject, "");
   ClaimedRegion claim;

@@ -1,0 +1,62 @@
+#!/bin/sh
+# Builds the libFuzzer targets of tests/fuzz/ with clang, AddressSanitizer and UBSan
+# into build-fuzz/, and runs each on its seed corpus for RUNS inputs (default 500000,
+# about a minute each on this machine; seed 1, so a run is repeatable). Exit code 1
+# when a target crashes, leaks, reports undefined behaviour or takes over 2 s on one
+# input; the input is then in build-fuzz/<target>/ as crash-*, leak-* or timeout-*.
+# docs/fuzzing.md says more.
+#   sh tests/fuzz/run.sh [RUNS]
+# Installs clang and its runtime (Debian clang, libclang-rt-14-dev) when missing.
+# Seed corpora: the bundled cases (cases/, cases/library/) for the case reader,
+# tests/fuzz/claims/ for the claim reader; tests/fuzz/case.dict lists their words.
+set -eu
+cd "$(dirname "$0")/../.."
+RUNS=${1:-500000}
+
+missing=""
+for p in clang libclang-rt-14-dev; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+  echo "installing:$missing"
+  sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo=sudo
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq $missing
+fi
+
+OUT=build-fuzz
+mkdir -p "$OUT/obj"
+FLAGS="-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined -I."
+# The readers and what they use of the geometry (no analysis, no solvers).
+SOURCES="geometry/exact.cpp geometry/cone_kernel.cpp geometry/polygon.cpp geometry/slider.cpp
+geometry/contact.cpp reports/case_reader.cpp reports/claim_reader.cpp reports/json_document.cpp
+reports/rational_literal.cpp reports/sha256.cpp reports/output_files.cpp"
+# Two compilers at a time (the machine has two cores).
+for src in $SOURCES; do echo "$src"; done |
+  xargs -P 2 -I SRC sh -c 'echo "compiling SRC"; clang++ '"$FLAGS"' -fsanitize=fuzzer-no-link -c SRC -o "'"$OUT"'/obj/$(echo SRC | tr / _).o"'
+objects=""
+for src in $SOURCES; do objects="$objects $OUT/obj/$(echo "$src" | tr / _).o"; done
+
+status=0
+for target in case_reader claim_reader; do
+  dir="$OUT/$target"
+  mkdir -p "$dir/corpus"
+  clang++ $FLAGS -fsanitize=fuzzer "tests/fuzz/${target}_fuzz.cpp" $objects -o "$dir/fuzz" -lgmpxx -lgmp -lmpfr
+  case $target in
+    case_reader) seeds="cases cases/library" ;;
+    claim_reader) seeds="tests/fuzz/claims" ;;
+  esac
+  echo "== $target: $RUNS inputs"
+  # The first corpus folder receives what the run finds; the seeds are only read.
+  if "$dir/fuzz" -seed=1 -runs="$RUNS" -timeout=2 -rss_limit_mb=2048 -max_len=8192 \
+      -dict=tests/fuzz/case.dict -artifact_prefix="$dir/" -print_final_stats=1 \
+      "$dir/corpus" $seeds > "$dir/log.txt" 2>&1; then
+    grep -E "^stat::number_of_executed_units|^stat::peak_rss_mb|^Done" "$dir/log.txt" || true
+  else
+    status=1
+    echo "$target FAILED:"
+    tail -40 "$dir/log.txt"
+  fi
+done
+exit $status
