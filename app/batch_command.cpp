@@ -13,9 +13,7 @@
 #include <set>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "analysis/controllability/controllability.h"
 #include "analysis/controllability/point_contact.h"
@@ -75,12 +73,10 @@ std::string joined_ids(const Case& c, const std::vector<std::size_t>& set) {
 
 // A finished part's summary, if present and made from this very case (same fingerprint).
 std::optional<IndexRow> load_summary(const fs::path& file, const std::string& fingerprint) {
-  std::ifstream in(file);
-  if (!in) return std::nullopt;
-  std::ostringstream text;
-  text << in.rdbuf();
+  std::string text;
+  if (read_file_whole(file.string(), &text) != ReadFailure::kNone) return std::nullopt;
   try {
-    const JsonNode doc = parse_json_document(text.str());
+    const JsonNode doc = parse_json_document(text);
     auto str = [&](const char* k) {
       const JsonNode* n = doc.find(k);
       return n && n->type == JsonNode::Type::kString ? n->text : std::string();
@@ -628,15 +624,14 @@ struct MergeError : std::runtime_error {
 };
 
 ShardRecord read_shard_record(const fs::path& dir, const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in) throw MergeError(file.string() + ": cannot read the file");
+  std::string text;
+  if (read_file_whole(file.string(), &text) != ReadFailure::kNone)
+    throw MergeError(file.string() + ": cannot read the file");
   ShardRecord r;
   r.dir = dir;
   r.file = file;
   try {
-    const nlohmann::json j = nlohmann::json::parse(text.str());
+    const nlohmann::json j = nlohmann::json::parse(text);
     if (j.at("format").get<std::string>() != kShardFormat)
       throw MergeError(file.string() + ": format: expected \"" + kShardFormat + "\"");
     r.source = j.at("source").get<std::string>();
@@ -664,11 +659,9 @@ void copy_part(const fs::path& from, const fs::path& to) {
     if (e.is_regular_file() && e.path().extension() != ".tmp") names.push_back(e.path());
   std::sort(names.begin(), names.end());
   for (const fs::path& f : names) {
-    std::ifstream in(f, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (!in) throw std::runtime_error(f.string() + ": cannot read");
-    write_file_atomically((to / f.filename()).string(), text.str());
+    std::string text;
+    if (read_file_whole(f.string(), &text) != ReadFailure::kNone) throw std::runtime_error(f.string() + ": cannot read");
+    write_file_atomically((to / f.filename()).string(), text);
   }
 }
 

@@ -11,22 +11,19 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
+
+#include "reports/output_files.h"
 
 namespace pushcert::cli {
 
 namespace {
 
 std::string slurp_and_remove(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::ostringstream text;
-  text << in.rdbuf();
-  in.close();
+  std::string s;
+  read_file_whole(p.string(), &s);  // a missing or unreadable file reads as empty
   std::error_code ec;
   std::filesystem::remove(p, ec);
-  std::string s = text.str();
   while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
   return s;
 }

@@ -13,17 +13,7 @@ cd "$(dirname "$0")/.."
 packages="cmake make g++ pkg-config libgmp-dev libmpfr-dev libcgal-dev libeigen3-dev \
 libnlopt-cxx-dev coinor-libipopt-dev libboost-test-dev nlohmann-json3-dev \
 gfortran liblapack-dev libblas-dev parallel chromium"
-missing=""
-for p in $packages; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
-done
-if [ -n "$missing" ]; then
-  echo "installing:$missing"
-  sudo=""
-  [ "$(id -u)" -ne 0 ] && sudo=sudo
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq $missing
-fi
+sh app/install_packages.sh $packages
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j2

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <optional>
 #include <set>
+#include <utility>
 
 #include "geometry/polygon.h"
 #include "reports/json_document.h"
@@ -41,6 +42,11 @@ const JsonNode& required(const JsonNode& obj, const std::string& key, const std:
   const JsonNode* n = obj.find(key);
   if (!n) throw CaseError(path.empty() ? key : path + "." + key, "required field is missing");
   return *n;
+}
+
+// The same for a document being consumed (read_slider frees what it has read).
+JsonNode& required(JsonNode& obj, const std::string& key, const std::string& path) {
+  return const_cast<JsonNode&>(required(std::as_const(obj), key, path));
 }
 
 std::string child(const std::string& path, const std::string& key) {
@@ -207,8 +213,9 @@ SliderInput read_slider(JsonNode& s) {
   only_keys(s, path, {"vertices", "center_of_friction", "support", "circle"});
   SliderInput in;
   const std::string vpath = child(path, "vertices");
-  in.vertices = read_points(required(s, "vertices", path), vpath);
-  release(s.find("vertices"));
+  JsonNode& vertices = required(s, "vertices", path);
+  in.vertices = read_points(vertices, vpath);
+  release(&vertices);
   in.check = check_polygon(in.vertices, vpath);
   if (const JsonNode* c = s.find("center_of_friction"))
     in.cof = read_point(*c, child(path, "center_of_friction"));
@@ -394,8 +401,7 @@ Case read_case(const std::string& json_text) {
   if (name.empty()) throw CaseError("name", "the name must not be empty");
   std::string comment;
   if (const JsonNode* c = root.find("comment")) comment = read_string(*c, "comment");
-  if (!root.find("slider")) throw CaseError("slider", "required field is missing");
-  SliderInput in = read_slider(*root.find("slider"));
+  SliderInput in = read_slider(required(root, "slider", ""));
   // The canonical text of the vertices before the slider takes them over.
   const std::string vertices_text = in.circle ? "" : canon(in.vertices);
   std::optional<Slider> built;

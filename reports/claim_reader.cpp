@@ -1,9 +1,8 @@
 #include "reports/claim_reader.h"
 
-#include <fstream>
-#include <sstream>
 
 #include "geometry/polygon.h"
+#include "reports/output_files.h"
 
 namespace pushcert {
 
@@ -90,11 +89,9 @@ ClaimedRegion read_claim(const std::string& json_text) {
 }
 
 ClaimedRegion read_claim_file(const std::string& file_path) {
-  std::ifstream in(file_path, std::ios::binary);
-  if (!in) throw CaseError("", "cannot read the file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return read_claim(s.str());
+  std::string text;
+  if (read_file_whole(file_path, &text) != ReadFailure::kNone) throw CaseError("", "cannot read the file");
+  return read_claim(text);
 }
 
 }  // namespace pushcert

@@ -63,13 +63,14 @@ void write_file_atomically(const std::string& path, const std::string& contents)
 }
 
 ReadFailure read_file_whole(const std::string& path, std::string* text, std::size_t max_bytes) {
+  text->clear();
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return ReadFailure::kCannotOpen;
   struct stat st {};
-  text->clear();
   if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
     if (static_cast<std::uintmax_t>(st.st_size) > max_bytes) {
       ::close(fd);
+      text->clear();
       return ReadFailure::kTooLarge;
     }
     text->reserve(static_cast<std::size_t>(st.st_size));
@@ -91,11 +92,13 @@ ReadFailure read_file_whole(const std::string& path, std::string* text, std::siz
     if (got == 0) break;
     if (text->size() > max_bytes) {
       ::close(fd);
+      text->clear();
       return ReadFailure::kTooLarge;
     }
     if (got < 0) {
       if (errno == EINTR) continue;
       ::close(fd);
+      text->clear();
       return ReadFailure::kCannotRead;
     }
   }

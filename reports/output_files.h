@@ -19,7 +19,7 @@ enum class ReadFailure { kNone, kCannotOpen, kCannotRead, kTooLarge };
 /// plain read calls). Returns kNone, or why it could not: the file does not open, a
 /// read fails (a directory, an I/O error), or it holds more than `max_bytes` (found
 /// before reading for a regular file, while reading for others); *text is then
-/// unspecified.
+/// empty.
 ReadFailure read_file_whole(const std::string& path, std::string* text,
                             std::size_t max_bytes = static_cast<std::size_t>(-1));
 

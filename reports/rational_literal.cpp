@@ -87,30 +87,8 @@ std::string quoted(const std::string& text) {
   return "'" + text.substr(0, 24) + "...' (" + std::to_string(text.size()) + " characters)";
 }
 
-std::optional<Rational> parse_long_literal(const std::string& text, std::string* why);
-
-}  // namespace
-
-std::optional<Rational> parse_rational_literal(const std::string& text, std::string* why) {
-  if (std::optional<Rational> q = parse_short_literal(text)) return q;
-  if (text.size() > kMaxLiteralLength) {
-    if (why)
-      *why = quoted(text) + " is longer than " + std::to_string(kMaxLiteralLength) + " characters";
-    return std::nullopt;
-  }
-  std::optional<Rational> q = parse_long_literal(text, why);
-  if (q && (mpz_sizeinbase(mpq_numref(q->mpq()), 2) > kMaxLiteralBits ||
-            mpz_sizeinbase(mpq_denref(q->mpq()), 2) > kMaxLiteralBits)) {
-    if (why)
-      *why = quoted(text) + " is too large: its numerator or denominator has more than " +
-             std::to_string(kMaxLiteralBits) + " bits";
-    return std::nullopt;
-  }
-  return q;
-}
-
-namespace {
-
+// The general reader: signs, exponents, long digit strings, and the reasons for
+// refusing malformed text.
 std::optional<Rational> parse_long_literal(const std::string& text, std::string* why) {
   auto fail = [&](const std::string& reason) -> std::optional<Rational> {
     if (why) *why = reason;
@@ -164,5 +142,23 @@ std::optional<Rational> parse_long_literal(const std::string& text, std::string*
 }
 
 }  // namespace
+
+std::optional<Rational> parse_rational_literal(const std::string& text, std::string* why) {
+  if (std::optional<Rational> q = parse_short_literal(text)) return q;
+  if (text.size() > kMaxLiteralLength) {
+    if (why)
+      *why = quoted(text) + " is longer than " + std::to_string(kMaxLiteralLength) + " characters";
+    return std::nullopt;
+  }
+  std::optional<Rational> q = parse_long_literal(text, why);
+  if (q && (mpz_sizeinbase(mpq_numref(q->mpq()), 2) > kMaxLiteralBits ||
+            mpz_sizeinbase(mpq_denref(q->mpq()), 2) > kMaxLiteralBits)) {
+    if (why)
+      *why = quoted(text) + " is too large: its numerator or denominator has more than " +
+             std::to_string(kMaxLiteralBits) + " bits";
+    return std::nullopt;
+  }
+  return q;
+}
 
 }  // namespace pushcert

@@ -2,13 +2,12 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <set>
-#include <sstream>
 
 #include "geometry/polygon.h"
 #include "reports/json_document.h"
+#include "reports/output_files.h"
 #include "reports/rational_literal.h"
 
 namespace pushcert {
@@ -252,12 +251,17 @@ Scene read_scene(const std::string& json_text, const std::string& base_dir) {
 }
 
 Scene read_scene_file(const std::string& file_path) {
-  std::ifstream in(file_path, std::ios::binary);
-  if (!in) throw SceneError("", "cannot open the file");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  if (in.bad()) throw SceneError("", "cannot read the file");
-  return read_scene(buf.str(), std::filesystem::path(file_path).parent_path().string());
+  std::string text;
+  switch (read_file_whole(file_path, &text)) {
+    case ReadFailure::kCannotOpen:
+      throw SceneError("", "cannot open the file");
+    case ReadFailure::kCannotRead:
+    case ReadFailure::kTooLarge:
+      throw SceneError("", "cannot read the file");
+    case ReadFailure::kNone:
+      break;
+  }
+  return read_scene(text, std::filesystem::path(file_path).parent_path().string());
 }
 
 }  // namespace pushcert

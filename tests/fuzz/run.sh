@@ -13,17 +13,7 @@ set -eu
 cd "$(dirname "$0")/../.."
 RUNS=${1:-500000}
 
-missing=""
-for p in clang libclang-rt-14-dev; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
-done
-if [ -n "$missing" ]; then
-  echo "installing:$missing"
-  sudo=""
-  [ "$(id -u)" -ne 0 ] && sudo=sudo
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq $missing
-fi
+sh app/install_packages.sh clang libclang-rt-14-dev
 
 OUT=build-fuzz
 mkdir -p "$OUT/obj"
