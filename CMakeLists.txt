@@ -45,7 +45,7 @@ target_link_libraries(pushcert_design PUBLIC pushcert_controllability)
 target_link_libraries(pushcert_adversary PUBLIC pushcert_geometry)
 target_link_libraries(pushcert_planning PUBLIC pushcert_analysis)
 target_link_libraries(pushcert_reports PUBLIC pushcert_design pushcert_adversary pushcert_planning)
-target_link_libraries(pushcert PRIVATE pushcert_reports)
+target_link_libraries(pushcert PRIVATE pushcert_reports pushcert_gmp_pool)
 set(PUSHCERT_LIBRARIES pushcert_geometry pushcert_analysis pushcert_controllability pushcert_design
   pushcert_adversary pushcert_planning pushcert_reports)
 

@@ -1,3 +1,6 @@
+# GMP's allocation on free lists, for both programs below.
+add_subdirectory(alloc)
+
 # The pushcert command line: parses flags, calls the library, writes files, sets exit codes.
 add_executable(pushcert main.cpp stable_command.cpp certify_command.cpp steer_command.cpp
   batch_command.cpp design_command.cpp checker_process.cpp progress_bar.cpp plan_command.cpp
@@ -7,7 +10,7 @@ add_executable(pushcert main.cpp stable_command.cpp certify_command.cpp steer_co
 set_target_properties(pushcert PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # pushcert-check: the independent certificate checker (docs/certificates.md). It shares no
-# code with the libraries above and links GMP only.
+# code with the libraries above and links GMP only (with the allocation lists above).
 add_executable(pushcert-check check/main.cpp check/case.cpp check/json.cpp check/sha256.cpp)
-target_link_libraries(pushcert-check PRIVATE gmpxx gmp)
+target_link_libraries(pushcert-check PRIVATE pushcert_gmp_pool gmpxx gmp)
 set_target_properties(pushcert-check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

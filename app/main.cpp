@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/alloc/gmp_pool.h"
 #include "app/large_pages.h"
 
 namespace {
@@ -40,6 +41,7 @@ const char* kUsage =
 int main(int argc, char** argv) {
   using namespace pushcert::cli;
   pushcert::cli::use_large_pages();
+  pushcert::cli::use_gmp_pool();
   std::vector<std::string> args(argv + 1, argv + argc);
   try {
     if (args.empty()) {

@@ -39,6 +39,7 @@
 #include <set>
 #include <sstream>
 
+#include "app/alloc/gmp_pool.h"
 #include "case.h"
 #include "json.h"
 #include "sha256.h"
@@ -1040,6 +1041,7 @@ int run(int argc, char** argv) {
 }  // namespace check
 
 int main(int argc, char** argv) {
+  pushcert::cli::use_gmp_pool();
   try {
     return check::run(argc, argv);
   } catch (...) {
