@@ -184,7 +184,7 @@ bool property_holds(const std::vector<std::vector<Vec3>>& normals, DesignPropert
 // (the exact rays' translations have w = 0), then the span facts of those directions
 // in doubles. A guess that steers the margins' search, never a verdict: every answer
 // the search returns is decided exactly.
-bool property_probably_holds(const std::vector<std::vector<Vec3>>& normals, DesignProperty property) {
+bool property_probably_holds(const std::vector<std::vector<Vec3T<double>>>& normals, DesignProperty property) {
   using V = Vec3T<double>;
   auto unit = [](V v) {
     const double len = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
@@ -195,9 +195,9 @@ bool property_probably_holds(const std::vector<std::vector<Vec3>>& normals, Desi
     return v;
   };
   std::vector<V> directions;
-  for (const std::vector<Vec3>& cone : normals) {
+  for (const std::vector<V>& cone : normals) {
     std::vector<V> n;
-    for (const Vec3& k : cone) n.push_back(unit({to_double(k.x), to_double(k.y), to_double(k.z)}));
+    for (const V& k : cone) n.push_back(unit(k));
     const std::size_t first = directions.size();
     for (std::size_t i = 0; i < n.size(); ++i)
       for (std::size_t j = i + 1; j < n.size(); ++j) {
@@ -228,6 +228,93 @@ bool property_probably_holds(const std::vector<std::vector<Vec3>>& normals, Desi
   const SpanFacts f = span_facts(directions);
   return property == DesignProperty::kControllable ? f.rotation_pair : f.spans_rotating_plane;
 }
+
+std::vector<std::vector<Vec3T<double>>> in_doubles(const std::vector<std::vector<Vec3>>& normals) {
+  std::vector<std::vector<Vec3T<double>>> out;
+  for (const std::vector<Vec3>& cone : normals) {
+    out.emplace_back();
+    for (const Vec3& n : cone) out.back().push_back({to_double(n.x), to_double(n.y), to_double(n.z)});
+  }
+  return out;
+}
+
+// cof_robust_constraints' normals for every contact of the set, computed in doubles
+// from the nominal regions for squares of any half-width: the COF margin's guess,
+// which would otherwise build every trial square's constraints exactly.
+class CofNormalsInDoubles {
+ public:
+  CofNormalsInDoubles(const Case& c, const std::vector<ContactStable>& nominal, const std::vector<std::size_t>& contacts) {
+    for (const Vec2& x : c.slider.support().vertices) {
+      const double px = to_double(x.x), py = to_double(x.y);
+      support_.push_back({px, py});
+      const double q = px * px + py * py;
+      if (q > far2_) {
+        far2_ = q;
+        far_ = {px, py};
+      }
+    }
+    for (std::size_t i : contacts) {
+      Contact k;
+      const StableRegion& r = *nominal.at(i).region;
+      for (const StableConstraint& con : r.constraints)
+        if (friction_source(con.source)) k.friction.push_back({to_double(con.normal.x), to_double(con.normal.y), to_double(con.normal.z)});
+      for (const StableBand& band : r.bands)
+        if (!friction_source(band.source))
+          k.ends.push_back({{to_double(band.normal.x), to_double(band.normal.y)}, band.ccw_on_high_side ? 1.0 : -1.0});
+      contacts_.push_back(std::move(k));
+    }
+  }
+
+  // The normals for the square of half-width eps, in the order of cof_robust_constraints.
+  std::vector<std::vector<Vec3T<double>>> operator()(double eps) const {
+    const std::array<Vec2T<double>, 4> corners{{{eps, eps}, {-eps, eps}, {-eps, -eps}, {eps, -eps}}};
+    std::array<double, 4> tip_max, e2, far_dot_e;
+    for (std::size_t k = 0; k < 4; ++k) {
+      const Vec2T<double>& e = corners[k];
+      double best = -HUGE_VAL;
+      for (const Vec2T<double>& x : support_) best = std::max(best, x.x * x.x + x.y * x.y - 2 * (x.x * e.x + x.y * e.y));
+      tip_max[k] = best;
+      e2[k] = e.x * e.x + e.y * e.y;
+      far_dot_e[k] = far_.x * e.x + far_.y * e.y;
+    }
+    std::vector<std::vector<Vec3T<double>>> out;
+    for (const Contact& k : contacts_) {
+      std::vector<Vec3T<double>> n = k.friction;
+      for (const End& end : k.ends) {
+        const Vec2T<double>& p = end.p;
+        const double half_p2 = (p.x * p.x + p.y * p.y) / 2;
+        std::array<double, 4> p_dot_e;
+        for (std::size_t j = 0; j < 4; ++j) p_dot_e[j] = p.x * corners[j].x + p.y * corners[j].y;
+        for (bool bisector : {true, false}) {
+          double high = -HUGE_VAL;
+          for (std::size_t j = 0; j < 4; ++j)
+            high = std::max(high, bisector ? -half_p2 + e2[j] / 2 : tip_max[j] + 2 * e2[j] - p_dot_e[j]);
+          for (std::size_t j = 0; j < 4; ++j) {
+            const double dx = p.x - corners[j].x, dy = p.y - corners[j].y;
+            const double minorant = bisector ? -half_p2 : far2_ - 2 * far_dot_e[j] - p_dot_e[j];
+            for (double w : {minorant, high}) n.push_back({end.s * dy, -end.s * dx, end.s * w});
+          }
+        }
+      }
+      out.push_back(std::move(n));
+    }
+    return out;
+  }
+
+ private:
+  struct End {
+    Vec2T<double> p;
+    double s;
+  };
+  struct Contact {
+    std::vector<Vec3T<double>> friction;
+    std::vector<End> ends;
+  };
+  std::vector<Vec2T<double>> support_;
+  Vec2T<double> far_{0, 0};
+  double far2_ = -1;
+  std::vector<Contact> contacts_;
+};
 
 // The largest k < 2^bits with holds(k) for a predicate that holds at 0 and is
 // monotone (true up to some index, false beyond), as plain bisection finds it with
@@ -302,9 +389,10 @@ CofMargin cof_margin(const Case& c, const std::vector<std::size_t>& contacts, De
   CofMargin m{Rational(0), limit};
   if (bits > 0 && bits <= kGuidedBits) {
     auto at = [&](std::uint64_t k) { return grid_point(limit, k, bits); };
+    const CofNormalsInDoubles guess_normals(c, nominal, contacts);
     const std::uint64_t k = largest_holding(
         bits, [&](std::uint64_t j) { return holds(at(j)); },
-        [&](std::uint64_t j) { return property_probably_holds(normals(at(j)), property); });
+        [&](std::uint64_t j) { return property_probably_holds(guess_normals(to_double(at(j))), property); });
     m.radius = at(k);
     m.upper = k + 1 == (std::uint64_t{1} << bits) ? limit : at(k + 1);
     return m;
@@ -337,7 +425,7 @@ FrictionMargin friction_margin(const Case& c, const std::vector<std::size_t>& co
     auto at = [&](std::uint64_t k) { return grid_point(c.mu, k, bits); };
     const std::uint64_t k = largest_holding(
         bits, [&](std::uint64_t j) { return holds(at(j)); },
-        [&](std::uint64_t j) { return property_probably_holds(normals(at(j)), property); });
+        [&](std::uint64_t j) { return property_probably_holds(in_doubles(normals(at(j))), property); });
     m.delta = at(k);
     m.upper = k + 1 == (std::uint64_t{1} << bits) ? c.mu : at(k + 1);
     return m;
