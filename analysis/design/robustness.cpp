@@ -229,15 +229,6 @@ bool property_probably_holds(const std::vector<std::vector<Vec3T<double>>>& norm
   return property == DesignProperty::kControllable ? f.rotation_pair : f.spans_rotating_plane;
 }
 
-std::vector<std::vector<Vec3T<double>>> in_doubles(const std::vector<std::vector<Vec3>>& normals) {
-  std::vector<std::vector<Vec3T<double>>> out;
-  for (const std::vector<Vec3>& cone : normals) {
-    out.emplace_back();
-    for (const Vec3& n : cone) out.back().push_back({to_double(n.x), to_double(n.y), to_double(n.z)});
-  }
-  return out;
-}
-
 // cof_robust_constraints' normals for every contact of the set, computed in doubles
 // from the nominal regions for squares of any half-width: the COF margin's guess,
 // which would otherwise build every trial square's constraints exactly.
@@ -313,6 +304,54 @@ class CofNormalsInDoubles {
   std::vector<Vec2T<double>> support_;
   Vec2T<double> far_{0, 0};
   double far2_ = -1;
+  std::vector<Contact> contacts_;
+};
+
+// friction_robust_constraints' normals for every contact of the set, in doubles, for
+// any delta: the friction margin's guess. The friction bands at mu - delta come from
+// the same kernel in doubles (geometry/cone_kernel.h).
+class FrictionNormalsInDoubles {
+ public:
+  FrictionNormalsInDoubles(const Case& c, const std::vector<ContactStable>& nominal,
+                           const std::vector<std::size_t>& contacts)
+      : mu_(to_double(c.mu)) {
+    for (const Vec2& x : c.slider.support().vertices) support_.push_back(from_rational<double>(x));
+    for (std::size_t i : contacts) {
+      const StableRegion& r = *nominal.at(i).region;
+      Contact k;
+      for (const StableConstraint& con : r.constraints) k.nominal.push_back(from_rational<double>(con.normal));
+      k.in.support = &support_;
+      k.in.r2 = to_double(r.r2);
+      k.in.a = from_rational<double>(r.contact.a);
+      k.in.b = from_rational<double>(r.contact.b);
+      k.in.normal = from_rational<double>(r.contact.normal);
+      contacts_.push_back(std::move(k));
+    }
+  }
+
+  std::vector<std::vector<Vec3T<double>>> operator()(double delta) const {
+    std::vector<std::vector<Vec3T<double>>> out;
+    for (const Contact& k : contacts_) {
+      std::vector<Vec3T<double>> n = k.nominal;
+      if (delta != 0) {
+        StableInputT<double> in = k.in;
+        in.mu = mu_ - delta;
+        const std::array<BandT<double>, 4> bands = stable_bands(in);
+        for (std::size_t b = 0; b < 2; ++b)  // friction right and left
+          for (const Vec3T<double>& h : band_halfspace_normals(bands[b])) n.push_back(h);
+      }
+      out.push_back(std::move(n));
+    }
+    return out;
+  }
+
+ private:
+  struct Contact {
+    std::vector<Vec3T<double>> nominal;
+    StableInputT<double> in;
+  };
+  double mu_;
+  std::vector<Vec2T<double>> support_;
   std::vector<Contact> contacts_;
 };
 
@@ -423,9 +462,10 @@ FrictionMargin friction_margin(const Case& c, const std::vector<std::size_t>& co
   }
   if (bits > 0 && bits <= kGuidedBits) {
     auto at = [&](std::uint64_t k) { return grid_point(c.mu, k, bits); };
+    const FrictionNormalsInDoubles guess_normals(c, nominal, contacts);
     const std::uint64_t k = largest_holding(
         bits, [&](std::uint64_t j) { return holds(at(j)); },
-        [&](std::uint64_t j) { return property_probably_holds(in_doubles(normals(at(j))), property); });
+        [&](std::uint64_t j) { return property_probably_holds(guess_normals(to_double(at(j))), property); });
     m.delta = at(k);
     m.upper = k + 1 == (std::uint64_t{1} << bits) ? c.mu : at(k + 1);
     return m;
