@@ -1,5 +1,7 @@
 #include "reports/stable_json.h"
 
+#include <charconv>
+#include <cstdint>
 #include <sstream>
 
 namespace pushcert {
@@ -104,31 +106,69 @@ bool is_scalar_array(const ordered_json& j) {
   return true;
 }
 
+// A string as dump() writes it: printable ASCII without quote or backslash is copied
+// between quotes, anything else goes through dump() (escapes, UTF-8 checks).
+void append_string(const std::string& s, std::string* out) {
+  for (const char ch : s) {
+    const unsigned char u = static_cast<unsigned char>(ch);
+    if (u < 0x20 || u >= 0x7f || ch == '"' || ch == '\\') {
+      *out += ordered_json(s).dump();
+      return;
+    }
+  }
+  *out += '"';
+  *out += s;
+  *out += '"';
+}
+
+// A scalar as dump() writes it, without building a string for each.
+void append_scalar(const ordered_json& j, std::string* out) {
+  if (j.is_string()) {
+    append_string(j.get_ref<const std::string&>(), out);
+  } else if (j.is_boolean()) {
+    *out += j.get<bool>() ? "true" : "false";
+  } else if (j.is_number_integer()) {
+    char digits[24];
+    const auto r = j.is_number_unsigned() ? std::to_chars(digits, digits + sizeof digits, j.get<std::uint64_t>())
+                                          : std::to_chars(digits, digits + sizeof digits, j.get<std::int64_t>());
+    out->append(digits, r.ptr);
+  } else {
+    *out += j.dump();  // null, floating point (dump's shortest form), empty containers
+  }
+}
+
 void format_into(const ordered_json& j, int indent, std::string* out) {
-  const std::string pad(static_cast<std::size_t>(indent) + 2, ' ');
+  const std::size_t pad = static_cast<std::size_t>(indent) + 2;
   if (j.is_object() && !j.empty()) {
     *out += "{\n";
     std::size_t k = 0;
     for (const auto& item : j.items()) {
-      *out += pad + ordered_json(item.key()).dump() + ": ";
+      out->append(pad, ' ');
+      append_string(item.key(), out);
+      *out += ": ";
       format_into(item.value(), indent + 2, out);
       *out += ++k < j.size() ? ",\n" : "\n";
     }
-    *out += std::string(static_cast<std::size_t>(indent), ' ') + "}";
+    out->append(static_cast<std::size_t>(indent), ' ');
+    *out += '}';
   } else if (j.is_array() && !j.empty() && !is_scalar_array(j)) {
     *out += "[\n";
     for (std::size_t k = 0; k < j.size(); ++k) {
-      *out += pad;
+      out->append(pad, ' ');
       format_into(j[k], indent + 2, out);
       *out += k + 1 < j.size() ? ",\n" : "\n";
     }
-    *out += std::string(static_cast<std::size_t>(indent), ' ') + "]";
+    out->append(static_cast<std::size_t>(indent), ' ');
+    *out += ']';
   } else if (j.is_array()) {
-    *out += "[";
-    for (std::size_t k = 0; k < j.size(); ++k) *out += (k ? ", " : "") + j[k].dump();
-    *out += "]";
+    *out += '[';
+    for (std::size_t k = 0; k < j.size(); ++k) {
+      if (k) *out += ", ";
+      append_scalar(j[k], out);
+    }
+    *out += ']';
   } else {
-    *out += j.dump();
+    append_scalar(j, out);
   }
 }
 
