@@ -28,6 +28,7 @@
 // the COF.
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -651,22 +652,34 @@ class PointVerifier {
 
 // The whole file, by plain reads: --batch reads two files per certificate, and a stream's
 // buffers cost more than the reading.
-std::string slurp(const std::string& path) {
+void slurp_into(const std::string& path, std::string* text) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw Failure(kMalformed, "malformed: " + path + ": cannot open the file");
-  std::string text;
-  char buf[1 << 16];
+  // Read straight into the string, sized by fstat (and grown if the file is longer).
+  struct stat st {};
+  std::size_t size = 0;
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) size = static_cast<std::size_t>(st.st_size);
+  text->resize(size + 1);
+  std::size_t have = 0;
   for (;;) {
-    const ssize_t got = ::read(fd, buf, sizeof buf);
+    if (have == text->size()) text->resize(2 * text->size() + 4096);
+    const ssize_t got = ::read(fd, &(*text)[have], text->size() - have);
     if (got < 0 && errno == EINTR) continue;
     if (got < 0) {
       ::close(fd);
+      text->clear();
       throw Failure(kMalformed, "malformed: " + path + ": cannot read the file");
     }
     if (got == 0) break;
-    text.append(buf, static_cast<std::size_t>(got));
+    have += static_cast<std::size_t>(got);
   }
   ::close(fd);
+  text->resize(have);
+}
+
+std::string slurp(const std::string& path) {
+  std::string text;
+  slurp_into(path, &text);
   return text;
 }
 
@@ -824,6 +837,7 @@ int check_refutation(const Json& root, const Case& c, std::ostream& out) {
 // one reading of their case and one computation of each contact's half-spaces.
 struct CaseMemo {
   std::string text;
+  std::string buffer;  // the case file just read, its storage reused from one read to the next
   std::optional<Case> c;
   std::optional<std::string> fingerprint;
   LineGeometryCache lines;
@@ -837,13 +851,14 @@ int check(const std::string& cert_path, const std::string& case_path, std::ostre
   const Json root = in_file(cert_path, [&] { return parse_json(cert_text); });
   CaseMemo fresh;
   CaseMemo& m = memo ? *memo : fresh;
-  std::string case_text = slurp(case_path);
+  std::string& case_text = m.buffer;
+  slurp_into(case_path, &case_text);
   if (!m.c || m.text != case_text) {
     m.c.reset();
     m.fingerprint.reset();
     m.lines.clear();
     m.c = in_file(case_path, [&] { return read_case(parse_json(case_text)); });
-    m.text = std::move(case_text);
+    m.text.swap(case_text);
   }
   const Case& c = *m.c;
   const std::string fingerprint = in_file(cert_path, [&] {
