@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <utility>
 #include <stdexcept>
 
@@ -419,28 +420,98 @@ std::vector<std::size_t> irredundant_halfspaces(const std::vector<Vec3>& normals
   return facets;
 }
 
+namespace {
+
+// The extreme rays of {v : a_i . v >= 0, i in a subset} for many subsets of one list of
+// normals, as pairwise_feasible_crosses finds them for each subset: every determinant
+// sign det(a_k, a_i, a_j) is computed once, and each pair's primitive cross once.
+class SubsetRays {
+ public:
+  explicit SubsetRays(const std::vector<Vec3>& a) : a_(a), n_(a.size()), sign_(n_ * n_ * n_, 0), cross_(n_ * n_) {
+    std::vector<Approx> d;
+    std::vector<WideVec> w;
+    for (const Vec3& v : a) {
+      d.push_back(approx(v));
+      integer_.push_back(primitive(v));
+      w.push_back(wide(integer_.back()));
+    }
+    for (std::size_t i = 0; i < n_; ++i)
+      for (std::size_t j = i + 1; j < n_; ++j)
+        for (std::size_t k = 0; k < n_; ++k) {
+          if (k == i || k == j) continue;
+          sign_[(k * n_ + i) * n_ + j] = (w[k].usable && w[i].usable && w[j].usable)
+                                             ? wide_det_sign(w[k], w[i], w[j])
+                                             : det_sign(d[k], d[i], d[j], a[k], a[i], a[j]);
+        }
+  }
+
+  // Rank 3 of the subset: some triple of it with a nonzero determinant.
+  bool pointed(const std::vector<std::size_t>& idx) const {
+    for (std::size_t x = 0; x < idx.size(); ++x)
+      for (std::size_t y = x + 1; y < idx.size(); ++y)
+        for (std::size_t z = 0; z < idx.size(); ++z)
+          if (z != x && z != y && sign_[(idx[z] * n_ + idx[x]) * n_ + idx[y]] != 0) return true;
+    return false;
+  }
+
+  // pairwise_feasible_crosses of the subset (idx ascending).
+  std::vector<Vec3> rays(const std::vector<std::size_t>& idx) {
+    std::vector<Vec3> out;
+    for (std::size_t x = 0; x < idx.size(); ++x)
+      for (std::size_t y = x + 1; y < idx.size(); ++y) {
+        const std::size_t i = idx[x], j = idx[y];
+        bool any_pos = false, any_neg = false;
+        for (std::size_t z = 0; z < idx.size() && !(any_pos && any_neg); ++z) {
+          const std::size_t k = idx[z];
+          if (k == i || k == j) continue;
+          const int sgn = sign_[(k * n_ + i) * n_ + j];
+          any_pos |= sgn > 0;
+          any_neg |= sgn < 0;
+        }
+        if (any_pos && any_neg) continue;
+        std::optional<Vec3>& u = cross_[i * n_ + j];
+        if (!u) u = primitive_cross(integer_[i], integer_[j]);
+        if (is_zero(*u)) continue;
+        if (!any_neg) out.push_back(*u);
+        if (!any_pos) out.push_back(-*u);
+      }
+    sort_unique(&out);
+    return out;
+  }
+
+ private:
+  const std::vector<Vec3>& a_;
+  std::size_t n_;
+  std::vector<Vec3> integer_;
+  std::vector<signed char> sign_;
+  std::vector<std::optional<Vec3>> cross_;
+};
+
+}  // namespace
+
 std::vector<std::size_t> irredundant_halfspaces(const std::vector<Vec3>& normals) {
   std::vector<std::size_t> keep;
   for (std::size_t i = 0; i < normals.size(); ++i)
     if (!is_zero(normals[i])) keep.push_back(i);
-  auto rays_of = [&](const std::vector<std::size_t>& idx, bool* pointed) {
-    std::vector<Vec3> a;
-    for (std::size_t i : idx) a.push_back(normals[i]);
-    *pointed = rank(a) == 3;
-    return *pointed ? rays_of_pointed(a) : std::vector<Vec3>{};
-  };
-  bool pointed = false;
-  const std::vector<Vec3> target = rays_of(keep, &pointed);
-  if (!pointed) throw std::invalid_argument("irredundant_halfspaces: the cone is not pointed");
+  // Positions in `nonzero` are positions in `keep`.
+  std::vector<Vec3> nonzero_normals;
+  for (std::size_t i : keep) nonzero_normals.push_back(normals[i]);
+  SubsetRays subsets(nonzero_normals);
+  std::vector<std::size_t> all(keep.size());
+  for (std::size_t p = 0; p < all.size(); ++p) all[p] = p;
+  if (!subsets.pointed(all)) throw std::invalid_argument("irredundant_halfspaces: the cone is not pointed");
+  const std::vector<Vec3> target = subsets.rays(all);
   if (rank(target) == 3) return facet_indices(normals, keep, target);
-  for (std::size_t k = keep.size(); k-- > 0;) {
-    std::vector<std::size_t> trial = keep;
+  // Greedy removal from the last: a normal goes when the others cut out the same cone.
+  std::vector<std::size_t> kept = all;
+  for (std::size_t k = kept.size(); k-- > 0;) {
+    std::vector<std::size_t> trial = kept;
     trial.erase(trial.begin() + static_cast<std::ptrdiff_t>(k));
-    bool trial_pointed = false;
-    const std::vector<Vec3> rays = rays_of(trial, &trial_pointed);
-    if (trial_pointed && rays == target) keep = std::move(trial);
+    if (subsets.pointed(trial) && subsets.rays(trial) == target) kept = std::move(trial);
   }
-  return keep;
+  std::vector<std::size_t> out;
+  for (std::size_t p : kept) out.push_back(keep[p]);
+  return out;
 }
 
 }  // namespace pushcert

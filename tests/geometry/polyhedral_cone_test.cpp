@@ -231,3 +231,60 @@ BOOST_AUTO_TEST_CASE(GeneratorsOnFacetsAreNotExtreme) {
     BOOST_TEST(same_set(cone.halfspaces(), facets));
   }
 }
+
+namespace {
+
+// irredundant_halfspaces as first written: drop normals one at a time from the last,
+// recomputing the cone of the others from scratch each time.
+std::vector<std::size_t> irredundant_by_recomputing(const std::vector<Vec3>& normals) {
+  std::vector<std::size_t> keep;
+  for (std::size_t i = 0; i < normals.size(); ++i)
+    if (!is_zero(normals[i])) keep.push_back(i);
+  auto rays_of = [&](const std::vector<std::size_t>& idx, bool* pointed) {
+    std::vector<Vec3> a;
+    for (std::size_t i : idx) a.push_back(normals[i]);
+    *pointed = rank(a) == 3;
+    return *pointed ? pairwise_feasible_crosses(a) : std::vector<Vec3>{};
+  };
+  bool pointed = false;
+  const std::vector<Vec3> target = rays_of(keep, &pointed);
+  BOOST_REQUIRE(pointed);
+  if (rank(target) == 3) return irredundant_halfspaces(normals, PolyhedralCone::FromHalfspaces(normals));
+  for (std::size_t k = keep.size(); k-- > 0;) {
+    std::vector<std::size_t> trial = keep;
+    trial.erase(trial.begin() + static_cast<std::ptrdiff_t>(k));
+    bool trial_pointed = false;
+    const std::vector<Vec3> rays = rays_of(trial, &trial_pointed);
+    if (trial_pointed && rays == target) keep = std::move(trial);
+  }
+  return keep;
+}
+
+}  // namespace
+
+// Small integer normals make cones of every dimension (a ray, a wedge, the origin alone)
+// and repeated and parallel normals; the irredundant normals are those of the
+// recomputing method, in every case.
+BOOST_AUTO_TEST_CASE(IrredundantHalfspacesOfLowDimensionalConesAsByRecomputing) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> small(-2, 2);
+  int low_dimensional = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::vector<Vec3> normals;
+    const int n = 3 + static_cast<int>(rng() % 7);
+    for (int i = 0; i < n; ++i) {
+      if (i > 0 && rng() % 5 == 0) {  // a repeated or opposite normal
+        const Vec3& u = normals[rng() % normals.size()];
+        normals.push_back(rng() % 2 ? u : -u);
+        continue;
+      }
+      normals.push_back({Rational(small(rng)), Rational(small(rng)), Rational(small(rng), 1 + static_cast<int>(rng() % 3))});
+    }
+    if (rank(normals) < 3) continue;
+    const PolyhedralCone cone = PolyhedralCone::FromHalfspaces(normals);
+    if (cone.dimension() < 3) ++low_dimensional;
+    BOOST_TEST_REQUIRE(irredundant_halfspaces(normals) == irredundant_by_recomputing(normals), "trial " << trial);
+    BOOST_TEST_REQUIRE(irredundant_halfspaces(normals, cone) == irredundant_by_recomputing(normals), "trial " << trial);
+  }
+  BOOST_TEST(low_dimensional > 300);  // the cases this is about were drawn
+}
