@@ -552,6 +552,28 @@ std::optional<std::vector<Rational>> solve_on_support(const std::vector<Vec3>& g
 }
 
 
+// The sign of (a x b) . (c x e) when the doubles decide it, else kFilterUndecided.
+// Inputs are within 2^-52 relative of the exact vectors, and the degree-4 expression is
+// evaluated in a few roundings, so the error is a few 2^-52 of the sum S of the
+// magnitudes of its expanded terms; 1e-13 S is far beyond it. Components outside
+// [1e-50, 1e50] (where products of four could underflow) leave it undecided.
+int filtered_cross_dot_sign(const Approx& a, const Approx& b, const Approx& c, const Approx& e) {
+  for (const Approx* v : {&a, &b, &c, &e})
+    for (const double x : {v->x, v->y, v->z})
+      if (x != 0 && !(std::abs(x) >= 1e-50 && std::abs(x) <= 1e50)) return kFilterUndecided;
+  const double px = a.y * b.z - a.z * b.y, py = a.z * b.x - a.x * b.z, pz = a.x * b.y - a.y * b.x;
+  const double qx = c.y * e.z - c.z * e.y, qy = c.z * e.x - c.x * e.z, qz = c.x * e.y - c.y * e.x;
+  const double ax = std::abs(a.y * b.z) + std::abs(a.z * b.y), ay = std::abs(a.z * b.x) + std::abs(a.x * b.z),
+               az = std::abs(a.x * b.y) + std::abs(a.y * b.x);
+  const double cx = std::abs(c.y * e.z) + std::abs(c.z * e.y), cy = std::abs(c.z * e.x) + std::abs(c.x * e.z),
+               cz = std::abs(c.x * e.y) + std::abs(c.y * e.x);
+  const double d = px * qx + py * qy + pz * qz;
+  const double bound = 1e-13 * (ax * cx + ay * cy + az * cz);
+  if (d > bound) return 1;
+  if (d < -bound) return -1;
+  return kFilterUndecided;
+}
+
 }  // namespace
 
 std::optional<std::vector<Rational>> conic_combination(const std::vector<Vec3>& generators,
@@ -576,6 +598,10 @@ std::optional<std::vector<Rational>> conic_combination(const std::vector<Vec3>& 
     for (std::size_t j = i + 1; j < k; ++j) {
       const int s = filtered_det_sign(a[i], a[j], at);
       if (s == 1 || s == -1) continue;  // target off the plane of the pair
+      // On the plane, the coefficients have the signs of (t x a_j) . (a_i x a_j) and
+      // (a_i x t) . (a_i x a_j): a proven negative one rules the pair out.
+      if (filtered_cross_dot_sign(at, a[j], a[i], a[j]) == -1 || filtered_cross_dot_sign(a[i], at, a[i], a[j]) == -1)
+        continue;
       if (auto x = solve_on_support(generators, {i, j}, target)) return fill({i, j}, *x);
     }
   for (std::size_t i = 0; i < k; ++i)
