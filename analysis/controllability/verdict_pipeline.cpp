@@ -206,36 +206,46 @@ PipelineVerdicts run_plain(const Case& c, const std::vector<std::vector<std::siz
 // same decisions on the same pairs.
 class FilteredRun {
  public:
-  FilteredRun(const Case& c, const std::vector<std::vector<std::size_t>>& sets)
-      : c_(c), k_(c), plane_ids_(constraint_planes(c)), rays_(c.contacts.size()), exact_(c.contacts.size()) {
-    const std::vector<bool> used = used_contacts(c, sets);
-    for (std::size_t i = 0; i < c.contacts.size(); ++i) {
-      if (!used[i]) continue;
-      ++out_.contacts;
-      if (contact_rays(k_, c.contacts[i].line, plane_ids_[i], &rays_[i])) continue;
-      ++out_.contacts_exact;
-      const ContactRays<Rational>& e = exact_rays(i);
-      rays_[i] = ContactRays<Bounded>{{}, e.vertex, e.negated, e.planes};
-      for (const Vec3T<Rational>& r : e.rays)
-        rays_[i].rays.push_back({Bounded::From(r.x), Bounded::From(r.y), Bounded::From(r.z)});
-    }
-  }
+  explicit FilteredRun(const Case& c)
+      : c_(c), k_(c), plane_ids_(constraint_planes(c)), rays_(c.contacts.size()), exact_(c.contacts.size()),
+        ready_(c.contacts.size(), false), undecided_(c.contacts.size(), false) {}
 
+  // The verdicts of one request; contacts are prepared when a request first uses them.
   PipelineVerdicts run(const std::vector<std::vector<std::size_t>>& sets) {
+    PipelineVerdicts out;
+    const std::vector<bool> used = used_contacts(c_, sets);
+    for (std::size_t i = 0; i < c_.contacts.size(); ++i) {
+      if (!used[i]) continue;
+      ++out.contacts;
+      prepare(i);
+      if (undecided_[i]) ++out.contacts_exact;
+    }
     std::vector<Vec3T<Bounded>> g;
     std::vector<GeneratorPlanes> planes;
-    decide_sets(sets, &out_, [&](const std::vector<std::size_t>& s) {
+    decide_sets(sets, &out, [&](const std::vector<std::size_t>& s) {
       SetGenerators exact(this);
       set_generators(s, rays_, &g, &exact.index, &planes);
       const SpanFacts f = span_facts(g, &exact, &planes);
       if (!f.decided) throw std::logic_error("pipeline_verdicts: undecided with exact refinement");
-      out_.sets_exact += exact.asked;
+      out.sets_exact += exact.asked;
       return properties(f);
     });
-    return std::move(out_);
+    return out;
   }
 
  private:
+  // Contact i's rays in the filter, or converted from rationals where it cannot decide.
+  void prepare(std::size_t i) {
+    if (ready_[i]) return;
+    ready_[i] = true;
+    if (contact_rays(k_, c_.contacts[i].line, plane_ids_[i], &rays_[i])) return;
+    undecided_[i] = true;
+    const ContactRays<Rational>& e = exact_rays(i);
+    rays_[i] = ContactRays<Bounded>{{}, e.vertex, e.negated, e.planes};
+    for (const Vec3T<Rational>& r : e.rays)
+      rays_[i].rays.push_back({Bounded::From(r.x), Bounded::From(r.y), Bounded::From(r.z)});
+  }
+
   // The exact generators of one set: (contact, ray) per generator.
   struct SetGenerators final : ExactGenerators {
     explicit SetGenerators(FilteredRun* run) : run(run) {}
@@ -263,14 +273,28 @@ class FilteredRun {
   std::optional<KernelInputs<Rational>> exact_inputs_;
   std::vector<ContactRays<Bounded>> rays_;
   std::vector<std::optional<ContactRays<Rational>>> exact_;
-  PipelineVerdicts out_;
+  std::vector<bool> ready_, undecided_;
 };
 
 PipelineVerdicts run_filtered(const Case& c, const std::vector<std::vector<std::size_t>>& sets) {
-  return FilteredRun(c, sets).run(sets);
+  return FilteredRun(c).run(sets);
 }
 
 }  // namespace
+
+struct PipelineSession::Impl {
+  explicit Impl(const Case& c) : run(c) {}
+  FilteredRun run;
+};
+
+PipelineSession::PipelineSession(const Case& c) : c_(c), impl_(std::make_unique<Impl>(c)) {}
+
+PipelineSession::~PipelineSession() = default;
+
+PipelineVerdicts PipelineSession::verdicts(const std::vector<std::vector<std::size_t>>& sets) {
+  check_sets(c_, sets);
+  return impl_->run.run(sets);
+}
 
 PipelineVerdicts pipeline_verdicts(const Case& c, const std::vector<std::vector<std::size_t>>& sets,
                                    Arithmetic arithmetic) {

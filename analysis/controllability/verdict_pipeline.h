@@ -11,6 +11,7 @@
 // certify_set (analysis/controllability/controllability.h).
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "analysis/case.h"
@@ -37,6 +38,24 @@ struct PipelineVerdicts {
 /// disk slider). Exact unless `arithmetic` is kDouble.
 PipelineVerdicts pipeline_verdicts(const Case& c, const std::vector<std::vector<std::size_t>>& sets,
                                    Arithmetic arithmetic = Arithmetic::kFiltered);
+
+/// The filtered pipeline kept for one case across requests: each line contact's Stable
+/// cone is computed when a request first uses it and kept for the next ones. Each
+/// request's verdicts (and counts) are those of pipeline_verdicts(c, sets). The case
+/// must outlive the session.
+class PipelineSession {
+ public:
+  explicit PipelineSession(const Case& c);
+  ~PipelineSession();
+  PipelineSession(const PipelineSession&) = delete;
+  PipelineSession& operator=(const PipelineSession&) = delete;
+  PipelineVerdicts verdicts(const std::vector<std::vector<std::size_t>>& sets);
+
+ private:
+  struct Impl;
+  const Case& c_;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// Indices of the line contacts of a case, in case order.
 std::vector<std::size_t> line_contact_indices(const Case& c);

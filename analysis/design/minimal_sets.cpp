@@ -41,12 +41,12 @@ void for_each_subset_chunk(const std::vector<std::size_t>& items, std::size_t k,
 
 // The minimum size (up to `bound`) at which `holds` has a set, all sets of that size
 // counted and the first `cap` kept.
-void search(const Case& c, const std::vector<std::size_t>& lines, std::size_t bound, bool stlc, std::size_t cap,
-            std::vector<std::vector<std::size_t>>* found, std::size_t* size, std::size_t* count) {
+void search(PipelineSession& pipeline, const std::vector<std::size_t>& lines, std::size_t bound, bool stlc,
+            std::size_t cap, std::vector<std::vector<std::size_t>>* found, std::size_t* size, std::size_t* count) {
   for (std::size_t k = 1; k <= bound && k <= lines.size(); ++k) {
     std::size_t hits = 0;
     for_each_subset_chunk(lines, k, [&](const std::vector<std::vector<std::size_t>>& sets) {
-      const PipelineVerdicts v = pipeline_verdicts(c, sets);
+      const PipelineVerdicts v = pipeline.verdicts(sets);
       for (std::size_t i = 0; i < sets.size(); ++i) {
         if (!(stlc ? v.sets[i].stlc : v.sets[i].controllable)) continue;
         ++hits;
@@ -80,14 +80,16 @@ MinimalSets minimal_sets(const Case& c, const SetVerdicts& all, std::size_t cap)
   const std::vector<std::size_t> lines = line_contact_indices(c);
   if (lines.empty() || c.slider.circle()) return m;
   if (all.contacts != lines) throw std::invalid_argument("minimal_sets: the verdicts are not the whole set's");
-  if (all.controllable) search(c, lines, 2, false, cap, &m.controllable, &m.controllable_size, &m.controllable_count);
+  PipelineSession pipeline(c);  // each contact's cone once, for every size and chunk
+  if (all.controllable)
+    search(pipeline, lines, 2, false, cap, &m.controllable, &m.controllable_size, &m.controllable_count);
   if (all.stlc) {
     // The contacts of the whole set's witness are an STLC set: the search stops there.
     std::vector<std::size_t> witness;
     for (const SetDirection& d : all.stlc_witness.directions) witness.push_back(d.contact);
     std::sort(witness.begin(), witness.end());
     witness.erase(std::unique(witness.begin(), witness.end()), witness.end());
-    search(c, lines, witness.size(), true, cap, &m.stlc, &m.stlc_size, &m.stlc_count);
+    search(pipeline, lines, witness.size(), true, cap, &m.stlc, &m.stlc_size, &m.stlc_count);
   }
   return m;
 }

@@ -122,3 +122,47 @@ BOOST_AUTO_TEST_CASE(bad_requests_are_refused) {
   const Case points = read_case_file(std::string(PUSHCERT_CASES_DIR) + "/disk.json");
   BOOST_CHECK_THROW(pipeline_verdicts(points, {{0}}), std::invalid_argument);
 }
+
+// A session answers each of several requests as pipeline_verdicts does alone, with the
+// same counts, whatever the requests before it prepared: requests in sizes, one set at a
+// time, repeated, and on the fallback cases (the rectangle's tight rays).
+BOOST_AUTO_TEST_CASE(a_session_answers_each_request_as_alone) {
+  std::vector<Case> cases;
+  cases.push_back(polygon_case({{Rational(0), Rational(0)}, {Rational(4), Rational(0)},
+                                {Rational(4), Rational(2)}, {Rational(0), Rational(2)}}, "1/2"));
+  std::mt19937 rng(77);
+  std::uniform_int_distribution<int> count(5, 12), coord(-30, 30), mu_num(1, 8);
+  while (cases.size() < 20) {
+    std::vector<Vec2> pts;
+    for (int k = 0, n = count(rng); k < n; ++k) pts.push_back({Rational(coord(rng)), Rational(coord(rng))});
+    const std::vector<Vec2> hull = convex_hull(pts);
+    if (hull.size() >= 4) cases.push_back(polygon_case(hull, to_string(Rational(mu_num(rng), 8))));
+  }
+  for (const Case& c : cases) {
+    std::vector<std::vector<std::vector<std::size_t>>> requests;
+    const std::vector<std::size_t> lines = line_contact_indices(c);
+    requests.push_back({{lines[1], lines[2]}});  // a few contacts first
+    std::vector<std::vector<std::size_t>> by_size[4];
+    for (const std::vector<std::size_t>& s : nonempty_subsets(lines))
+      if (s.size() <= 3) by_size[s.size()].push_back(s);
+    for (std::size_t k = 1; k <= 3; ++k) requests.push_back(by_size[k]);
+    requests.push_back(singles_pairs_and_all(c));
+    requests.push_back(by_size[2]);  // again
+    PipelineSession session(c);
+    for (const auto& sets : requests) {
+      const PipelineVerdicts alone = pipeline_verdicts(c, sets);
+      const PipelineVerdicts kept = session.verdicts(sets);
+      BOOST_TEST_REQUIRE(kept.sets.size() == alone.sets.size());
+      for (std::size_t s = 0; s < sets.size(); ++s) {
+        BOOST_TEST_REQUIRE(kept.sets[s].controllable == alone.sets[s].controllable);
+        BOOST_TEST_REQUIRE(kept.sets[s].stlc == alone.sets[s].stlc);
+      }
+      BOOST_TEST(kept.contacts == alone.contacts);
+      BOOST_TEST(kept.contacts_exact == alone.contacts_exact);
+      BOOST_TEST(kept.sets_exact == alone.sets_exact);
+      BOOST_TEST(kept.sets_inferred == alone.sets_inferred);
+    }
+  }
+  PipelineSession bad(cases.front());
+  BOOST_CHECK_THROW(bad.verdicts({{99}}), std::invalid_argument);
+}
