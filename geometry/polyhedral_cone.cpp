@@ -328,16 +328,28 @@ void PolyhedralCone::SetRays(std::vector<Vec3> rays) {
     // Half of the turn around s that a ray lies in, measured from r0: 0 for r0 itself,
     // 1 for angles in (0, pi), 2 for pi, 3 for (pi, 2pi).
     const Approx as = approx(s), a0 = approx(r0);
-    auto half = [&](const Vec3& r) {
-      if (r == r0) return 0;
-      const int o = det_sign(as, a0, approx(r), s, r0, r);
-      return o > 0 ? 1 : (o == 0 ? 2 : 3);
-    };
-    std::sort(rays.begin(), rays.end(), [&](const Vec3& a, const Vec3& b) {
-      const int ha = half(a), hb = half(b);
-      if (ha != hb) return ha < hb;
-      return det_sign(as, approx(a), approx(b), s, a, b) > 0;
+    // Each ray's doubles and half computed once, then the rays sorted by index.
+    std::vector<Approx> ar;
+    std::vector<int> half;
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      ar.push_back(approx(rays[i]));
+      if (i == 0) {
+        half.push_back(0);  // r0 itself
+        continue;
+      }
+      const int o = det_sign(as, a0, ar[i], s, r0, rays[i]);
+      half.push_back(o > 0 ? 1 : (o == 0 ? 2 : 3));
+    }
+    std::vector<std::size_t> order(rays.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      if (half[a] != half[b]) return half[a] < half[b];
+      return det_sign(as, ar[a], ar[b], s, rays[a], rays[b]) > 0;
     });
+    std::vector<Vec3> sorted;
+    sorted.reserve(rays.size());
+    for (std::size_t i : order) sorted.push_back(std::move(rays[i]));
+    rays = std::move(sorted);
     for (std::size_t i = 0; i < rays.size(); ++i)
       halfspaces_.push_back(primitive_cross(rays[i], rays[(i + 1) % rays.size()]));
   } else if (dimension_ == 2) {

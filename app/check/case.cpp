@@ -567,21 +567,23 @@ LineGeometry line_geometry(const Case& c, const CaseContact& k) {
     if (neg) std::swap(p, q);
   }
   // The segment must lie within the hull edge: between the extreme vertices on its line.
+  // An edge contact's ends are two of those vertices (at 0 and |u|^2 along u), so only
+  // a segment given by its ends needs the scan.
   const Vec2 u = sub(q, p);
-  bool first = true;
-  Q tmin, tmax;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2& v = c.vertices[i];
-    const bool on_line = on_edge ? orient(c.vertices_z[edge_p], c.vertices_z[edge_q], c.vertices_z[i]) == 0
-                                 : sgn(dot(sub(v, p), perp(u))) == 0;
-    if (!on_line) continue;
-    const Q t = dot(sub(v, p), u);
-    if (first || t < tmin) tmin = t;
-    if (first || t > tmax) tmax = t;
-    first = false;
+  if (!on_edge) {
+    bool first = true;
+    Q tmin, tmax;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2& v = c.vertices[i];
+      if (sgn(dot(sub(v, p), perp(u))) != 0) continue;
+      const Q t = dot(sub(v, p), u);
+      if (first || t < tmin) tmin = t;
+      if (first || t > tmax) tmax = t;
+      first = false;
+    }
+    if (first || sgn(tmin) > 0 || tmax < dot(u, u))
+      refuted("contact \"" + k.id + "\" does not lie within an edge of the convex hull of the slider");
   }
-  if (first || sgn(tmin) > 0 || tmax < dot(u, u))
-    refuted("contact \"" + k.id + "\" does not lie within an edge of the convex hull of the slider");
 
   LineGeometry g;
   g.a = sub(p, c.cof);
