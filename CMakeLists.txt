@@ -29,6 +29,10 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Boost 1.71 REQUIRED COMPONENTS unit_test_framework)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# The two programs keep freed small blocks on per-thread free lists (app/alloc/): GMP's
+# numbers and operator new's blocks. Off for sanitizer builds, whose allocators must see
+# every allocation and free.
+option(PUSHCERT_FREE_LISTS "pushcert and pushcert-check allocate small blocks from free lists" ON)
 include(GNUInstallDirs)
 
 add_subdirectory(geometry)
@@ -46,6 +50,10 @@ target_link_libraries(pushcert_adversary PUBLIC pushcert_geometry)
 target_link_libraries(pushcert_planning PUBLIC pushcert_analysis)
 target_link_libraries(pushcert_reports PUBLIC pushcert_design pushcert_adversary pushcert_planning)
 target_link_libraries(pushcert PRIVATE pushcert_reports pushcert_gmp_pool)
+if(PUSHCERT_FREE_LISTS)
+  target_link_libraries(pushcert PRIVATE pushcert_new_delete)
+  target_link_libraries(pushcert-check PRIVATE pushcert_new_delete)
+endif()
 set(PUSHCERT_LIBRARIES pushcert_geometry pushcert_analysis pushcert_controllability pushcert_design
   pushcert_adversary pushcert_planning pushcert_reports)
 

@@ -80,8 +80,11 @@ add_dependencies(report_browser_test pushcert pushcert-check)
 pushcert_test(plan_cli_test app/plan_cli_test.cpp pushcert_reports)
 add_dependencies(plan_cli_test pushcert)
 pushcert_test(adversary_cli_test app/adversary_cli_test.cpp pushcert_reports)
-# app/alloc/
-pushcert_test(gmp_pool_test app/alloc/gmp_pool_test.cpp pushcert_gmp_pool)
+# app/alloc/ (the free lists; not in a build without them)
+if(PUSHCERT_FREE_LISTS)
+  pushcert_test(gmp_pool_test app/alloc/gmp_pool_test.cpp pushcert_gmp_pool)
+  pushcert_test(new_delete_test app/alloc/new_delete_test.cpp pushcert_new_delete)
+endif()
 add_dependencies(adversary_cli_test pushcert pushcert-check)
 
 # The layout: every #include of the sources resolves, respects the order between the
@@ -89,7 +92,7 @@ add_dependencies(adversary_cli_test pushcert pushcert-check)
 # libraries, their folders and their direct dependencies come from the targets
 # themselves, so the test checks the tree against what CMake links.
 set(library_graph "")
-foreach(target IN LISTS PUSHCERT_LIBRARIES ITEMS pushcert pushcert-check pushcert_gmp_pool)
+foreach(target IN LISTS PUSHCERT_LIBRARIES ITEMS pushcert pushcert-check pushcert_gmp_pool pushcert_new_delete)
   string(APPEND library_graph "${target}|$<TARGET_PROPERTY:${target},SOURCE_DIR>|"
     "$<JOIN:$<TARGET_PROPERTY:${target},SOURCES>,;>|"
     "$<JOIN:$<FILTER:$<TARGET_PROPERTY:${target},LINK_LIBRARIES>,INCLUDE,^pushcert_>,;>\n")

@@ -65,6 +65,9 @@ void* reallocate(void* p, std::size_t old_size, std::size_t new_size) {
 }  // namespace
 
 void use_gmp_pool() {
+#ifdef PUSHCERT_NO_FREE_LISTS
+  return;  // a sanitizer build: GMP keeps its own functions
+#endif
   mp_get_memory_functions(&previous_allocate, &previous_reallocate, &previous_free);
   mp_set_memory_functions(allocate, reallocate, release);
 }

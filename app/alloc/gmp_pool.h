@@ -10,7 +10,8 @@ namespace pushcert::cli {
 /// cost a fraction of malloc and free. Blocks on the lists are kept for reuse, never
 /// returned. Memory that GMP allocated before the call is freed correctly afterwards
 /// (each block on a list is a malloc'd block of at least its list's size). Call once,
-/// first thing in main, before any thread starts.
+/// first thing in main, before any thread starts. Does nothing in a build with
+/// PUSHCERT_FREE_LISTS off (sanitizers).
 void use_gmp_pool();
 
 }  // namespace pushcert::cli
