@@ -1,6 +1,8 @@
 #include "analysis/controllability/verdict_pipeline.h"
 
 #include <algorithm>
+#include <map>
+#include <set>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -139,20 +141,39 @@ class KnownSets {
  public:
   // The verdicts implied for `set` (sorted) by the sets recorded so far.
   SetProperties implied(const std::vector<std::size_t>& set) const {
-    return {contains_one(controllable_, set), contains_one(stlc_, set)};
+    return {controllable_.contains_one(set), stlc_.contains_one(set)};
   }
+
   void record(const std::vector<std::size_t>& set, const SetProperties& p, const SetProperties& known) {
-    if (p.controllable && !known.controllable) controllable_.push_back(set);
-    if (p.stlc && !known.stlc) stlc_.push_back(set);
+    if (p.controllable && !known.controllable) controllable_.add(set);
+    if (p.stlc && !known.stlc) stlc_.add(set);
   }
 
  private:
-  static bool contains_one(const std::vector<std::vector<std::size_t>>& found, const std::vector<std::size_t>& set) {
-    for (const std::vector<std::size_t>& f : found)
-      if (std::includes(set.begin(), set.end(), f.begin(), f.end())) return true;
-    return false;
-  }
-  std::vector<std::vector<std::size_t>> controllable_, stlc_;
+  // Recorded sets by size: a set can contain only smaller ones, or an equal one (of
+  // its own size, containment is equality), so a request of sets of one size (the
+  // minimal-set search) costs a lookup per set, not a scan of all recorded.
+  class Found {
+   public:
+    void add(const std::vector<std::size_t>& set) {
+      by_size_[set.size()].push_back(set);
+      all_.insert(set);
+    }
+    bool contains_one(const std::vector<std::size_t>& set) const {
+      if (all_.count(set)) return true;
+      for (const auto& [size, sets] : by_size_) {
+        if (size >= set.size()) break;
+        for (const std::vector<std::size_t>& f : sets)
+          if (std::includes(set.begin(), set.end(), f.begin(), f.end())) return true;
+      }
+      return false;
+    }
+
+   private:
+    std::map<std::size_t, std::vector<std::vector<std::size_t>>> by_size_;
+    std::set<std::vector<std::size_t>> all_;
+  };
+  Found controllable_, stlc_;
 };
 
 // Runs `decide` on each set unless monotonicity already settles it.

@@ -166,3 +166,20 @@ BOOST_AUTO_TEST_CASE(a_session_answers_each_request_as_alone) {
   PipelineSession bad(cases.front());
   BOOST_CHECK_THROW(bad.verdicts({{99}}), std::invalid_argument);
 }
+
+// Sets whose verdicts follow from a smaller or equal set decided earlier in the request
+// are inferred, never recomputed, and get that set's verdicts; a set of the same size
+// that is not equal, or an earlier larger set, implies nothing.
+BOOST_AUTO_TEST_CASE(verdicts_implied_by_earlier_sets_are_inferred) {
+  const Case rect = polygon_case({{Rational(0), Rational(0)}, {Rational(4), Rational(0)},
+                                  {Rational(4), Rational(2)}, {Rational(0), Rational(2)}}, "1/2");
+  // Opposite edges 0 and 2 of a rectangle are STLC (Theorem 7).
+  const PipelineVerdicts whole = pipeline_verdicts(rect, {{0, 2}});
+  BOOST_TEST_REQUIRE(whole.sets[0].stlc);
+  const PipelineVerdicts v = pipeline_verdicts(rect, {{0, 1, 2, 3}, {0, 2}, {0, 2}, {2, 0}, {0, 1, 2}, {1, 3}, {0, 2, 3}});
+  BOOST_TEST(v.sets_inferred == 4u);  // the repeats of {0, 2}, in either order, and its two supersets after it
+  for (std::size_t s : {0u, 1u, 2u, 3u, 4u, 6u}) BOOST_TEST(v.sets[s].stlc);
+  const PipelineVerdicts alone = pipeline_verdicts(rect, {{1, 3}});
+  BOOST_TEST(v.sets[5].stlc == alone.sets[0].stlc);
+  BOOST_TEST(v.sets[5].controllable == alone.sets[0].controllable);
+}
