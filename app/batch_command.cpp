@@ -192,10 +192,9 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
       point_checks.push_back(CheckerResult{name, -1, ""});
     }
   }
-  if (!lines.empty()) {
-    const SetProperties all = set_properties(stable, lines);
-    row.controllable = all.controllable;
-    row.stlc = all.stlc;
+  if (whole) {  // the whole set's verdicts are its properties (set_properties)
+    row.controllable = whole->controllable;
+    row.stlc = whole->stlc;
   }
   if (!minimal.stlc.empty()) {
     const std::vector<std::size_t>& best = minimal.stlc.front();
