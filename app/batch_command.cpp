@@ -199,8 +199,8 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
   if (!minimal.stlc.empty()) {
     const std::vector<std::size_t>& best = minimal.stlc.front();
     row.minimal_stlc = joined_ids(c, best);
-    const FrictionMargin f = friction_margin(c, best, DesignProperty::kStlc, 10);
-    const CofMargin e = cof_margin(c, best, DesignProperty::kStlc, 10);
+    const FrictionMargin f = friction_margin(c, stable, best, DesignProperty::kStlc, 10);
+    const CofMargin e = cof_margin(c, stable, best, DesignProperty::kStlc, 10);
     char text[160];
     std::snprintf(text, sizeof text, "delta %.4g (mu %.4g), epsilon %.4g", to_double(f.delta), to_double(c.mu),
                   to_double(e.radius));

@@ -35,7 +35,10 @@ struct Ranked {
 
 std::vector<Ranked> rank(const Case& c, const std::vector<std::vector<std::size_t>>& sets, DesignProperty p, int bits) {
   std::vector<Ranked> out;
-  for (const auto& s : sets) out.push_back({s, friction_margin(c, s, p, bits), cof_margin(c, s, p, bits)});
+  if (sets.empty()) return out;
+  const std::vector<ContactStable> stable = analyze_stable(c);  // once for every set's margins
+  for (const auto& s : sets)
+    out.push_back({s, friction_margin(c, stable, s, p, bits), cof_margin(c, stable, s, p, bits)});
   std::stable_sort(out.begin(), out.end(), [](const Ranked& a, const Ranked& b) {
     if (a.margin.delta != b.margin.delta) return a.margin.delta > b.margin.delta;
     if (a.cof.radius != b.cof.radius) return a.cof.radius > b.cof.radius;

@@ -390,11 +390,14 @@ Rational grid_point(const Rational& x, std::uint64_t k, int bits) {
   return x * q;
 }
 
-std::vector<ContactStable> nominal_regions(const Case& c, const std::vector<std::size_t>& contacts) {
-  std::vector<ContactStable> nominal = analyze_stable(c, contacts);
+// The set's contacts' regions, checked to be line contacts'.
+const std::vector<ContactStable>& checked_regions(const Case& c, const std::vector<ContactStable>& stable,
+                                                 const std::vector<std::size_t>& contacts) {
   for (std::size_t i : contacts)
-    if (!nominal[i].region) throw std::invalid_argument("margin: contact '" + c.contacts[i].id + "' is not a line contact");
-  return nominal;
+    if (i >= stable.size() || !stable[i].region)
+      throw std::invalid_argument("margin: contact '" + (i < c.contacts.size() ? c.contacts[i].id : std::to_string(i)) +
+                                  "' is not a line contact");
+  return stable;
 }
 
 }  // namespace
@@ -413,7 +416,12 @@ std::vector<ContactStable> robust_stable_cof(const Case& c, const Rational& eps,
 }
 
 CofMargin cof_margin(const Case& c, const std::vector<std::size_t>& contacts, DesignProperty property, int bits) {
-  const std::vector<ContactStable> nominal = nominal_regions(c, contacts);
+  return cof_margin(c, analyze_stable(c, contacts), contacts, property, bits);
+}
+
+CofMargin cof_margin(const Case& c, const std::vector<ContactStable>& stable, const std::vector<std::size_t>& contacts,
+                     DesignProperty property, int bits) {
+  const std::vector<ContactStable>& nominal = checked_regions(c, stable, contacts);
   auto normals = [&](const Rational& eps) {
     if (sign(eps) == 0) return robust_normals(nominal, contacts, [](const StableRegion& r) { return r.constraints; });
     const CofSquare square(c, eps);
@@ -446,7 +454,13 @@ CofMargin cof_margin(const Case& c, const std::vector<std::size_t>& contacts, De
 FrictionMargin friction_margin(const Case& c, const std::vector<std::size_t>& contacts, DesignProperty property,
                                int bits) {
   if (sign(c.mu) <= 0) throw std::invalid_argument("friction_margin: mu must be positive");
-  const std::vector<ContactStable> nominal = nominal_regions(c, contacts);
+  return friction_margin(c, analyze_stable(c, contacts), contacts, property, bits);
+}
+
+FrictionMargin friction_margin(const Case& c, const std::vector<ContactStable>& stable,
+                               const std::vector<std::size_t>& contacts, DesignProperty property, int bits) {
+  if (sign(c.mu) <= 0) throw std::invalid_argument("friction_margin: mu must be positive");
+  const std::vector<ContactStable>& nominal = checked_regions(c, stable, contacts);
   auto normals = [&](const Rational& delta) {
     return robust_normals(nominal, contacts,
                           [&](const StableRegion& r) { return friction_robust_constraints(c, r, delta); });

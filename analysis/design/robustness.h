@@ -70,4 +70,11 @@ CofMargin cof_margin(const Case& c, const std::vector<std::size_t>& contacts, De
 FrictionMargin friction_margin(const Case& c, const std::vector<std::size_t>& contacts, DesignProperty property,
                                int bits);
 
+/// The same two margins given the case's Stable regions (analyze_stable(c), at least
+/// for the set's contacts), which they would otherwise compute again.
+CofMargin cof_margin(const Case& c, const std::vector<ContactStable>& stable, const std::vector<std::size_t>& contacts,
+                     DesignProperty property, int bits);
+FrictionMargin friction_margin(const Case& c, const std::vector<ContactStable>& stable,
+                               const std::vector<std::size_t>& contacts, DesignProperty property, int bits);
+
 }  // namespace pushcert
