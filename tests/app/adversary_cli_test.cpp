@@ -131,6 +131,30 @@ BOOST_AUTO_TEST_CASE(MapWritesTheHeatMapAndItsNumbers) {
   BOOST_TEST(svg.find("Stable directions refuted: 0") != std::string::npos);
 }
 
+// The same map for any number of threads and on every run: map.svg byte for byte, and
+// map.json but for its "seconds" (the measured times).
+BOOST_AUTO_TEST_CASE(MapIsTheSameForAnyNumberOfThreads) {
+  std::string first_json, first_svg;
+  int runs = 0;
+  for (const char* threads : {"1", "2", "3", "2"}) {
+    const fs::path dir = scratch() / (std::string("map_threads_") + threads + "_" + std::to_string(runs));
+    const Run r = run("map " + std::string(PUSHCERT_CASES_DIR) + "/offset_cof.json --contact bottom -o " +
+                      dir.string() + " --grid 20 --samples 500 --translations 24 --threads " + threads);
+    BOOST_TEST_REQUIRE(r.code == 0, r.err);
+    nlohmann::ordered_json doc = nlohmann::ordered_json::parse(pushcert::test::slurp(dir / "map.json"));
+    BOOST_TEST_REQUIRE(doc.contains("seconds"));
+    doc.erase("seconds");
+    const std::string json = doc.dump(), svg = pushcert::test::slurp(dir / "map.svg");
+    if (runs++ == 0) {
+      first_json = json;
+      first_svg = svg;
+      continue;
+    }
+    BOOST_TEST(json == first_json, "--threads " << threads);
+    BOOST_TEST(svg == first_svg, "--threads " << threads);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(MapBadInputWritesNothing) {
   const fs::path dir = scratch() / "map_bad";
   const std::vector<std::pair<std::string, std::string>> bad = {
