@@ -107,3 +107,25 @@ BOOST_AUTO_TEST_CASE(exact_goal_flag) {
   BOOST_TEST_REQUIRE(car.code == 0, car.err);
   BOOST_TEST(nlohmann::json::parse(car.out)["exact_goal"]["refined"] == false);
 }
+
+// The same scene planned twice: the same document (but for the measured "time_ms") and
+// the same drawing, byte for byte.
+BOOST_AUTO_TEST_CASE(the_same_scene_gives_the_same_plan) {
+  const auto dir = scratch("plan_cli_again");
+  std::string first_doc, first_svg;
+  for (int k = 0; k < 2; ++k) {
+    const std::string svg = (dir / ("gap" + std::to_string(k) + ".svg")).string();
+    const Run r = run(kBin, "plan " + kScenes + "gap.json --json --svg " + svg, dir);
+    BOOST_TEST_REQUIRE(r.code == 0, r.err);
+    nlohmann::ordered_json doc = nlohmann::ordered_json::parse(r.out);
+    BOOST_TEST_REQUIRE(doc.contains("time_ms"));
+    doc.erase("time_ms");
+    if (k == 0) {
+      first_doc = doc.dump();
+      first_svg = slurp(svg);
+    } else {
+      BOOST_TEST(doc.dump() == first_doc);
+      BOOST_TEST(slurp(svg) == first_svg);
+    }
+  }
+}
