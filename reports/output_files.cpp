@@ -64,8 +64,16 @@ void write_file_atomically(const std::string& path, const std::string& contents)
 
 ReadFailure read_file_whole(const std::string& path, std::string* text, std::size_t max_bytes) {
   text->clear();
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  // Opened without waiting: a named pipe that no program writes to would otherwise
+  // block the open forever. Reads then wait as usual (a pipe with a writer, a
+  // terminal), and a pipe without one reads as empty.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) return ReadFailure::kCannotOpen;
+  const int flags = ::fcntl(fd, F_GETFL);
+  if (flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) < 0) {
+    ::close(fd);
+    return ReadFailure::kCannotRead;
+  }
   struct stat st {};
   if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
     if (static_cast<std::uintmax_t>(st.st_size) > max_bytes) {

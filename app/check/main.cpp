@@ -653,8 +653,15 @@ class PointVerifier {
 // The whole file, by plain reads: --batch reads two files per certificate, and a stream's
 // buffers cost more than the reading.
 void slurp_into(const std::string& path, std::string* text) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  // Opened without waiting (a named pipe with no writer would block the open), then
+  // read as usual.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) throw Failure(kMalformed, "malformed: " + path + ": cannot open the file");
+  const int flags = ::fcntl(fd, F_GETFL);
+  if (flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) < 0) {
+    ::close(fd);
+    throw Failure(kMalformed, "malformed: " + path + ": cannot read the file");
+  }
   // Read straight into the string, sized by fstat (and grown if the file is longer).
   struct stat st {};
   std::size_t size = 0;

@@ -4,6 +4,8 @@
 // The pushcert command line, run as a user runs it: exit codes, messages naming the
 // JSON path and the reason, and no output file after bad input.
 
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -134,6 +136,19 @@ BOOST_AUTO_TEST_CASE(AMissingFileIsBadInput) {
   const Run r = run("stable " + (scratch() / "no_such_case.json").string());
   BOOST_TEST(r.code == 2);
   BOOST_TEST(r.err.find("cannot open the file") != std::string::npos);
+}
+
+// A named pipe that no program writes to: read as an empty file at once (bad input),
+// not waited on forever.
+BOOST_AUTO_TEST_CASE(ANamedPipeWithoutAWriterIsBadInputNotAHang, *boost::unit_test::timeout(60)) {
+  const fs::path pipe = scratch() / "no_writer.json";
+  fs::remove(pipe);
+  BOOST_TEST_REQUIRE(::mkfifo(pipe.c_str(), 0600) == 0);
+  const Run r = run("stable " + pipe.string());
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(r.err.find(pipe.string()) != std::string::npos, r.err);
+  BOOST_TEST(r.out.empty());
+  fs::remove(pipe);
 }
 
 BOOST_AUTO_TEST_CASE(BadUsageIsRejectedWithTheUsage) {
