@@ -439,7 +439,7 @@ namespace {
 // sign det(a_k, a_i, a_j) is computed once, and each pair's primitive cross once.
 class SubsetRays {
  public:
-  explicit SubsetRays(const std::vector<Vec3>& a) : a_(a), n_(a.size()), sign_(n_ * n_ * n_, 0), cross_(n_ * n_) {
+  explicit SubsetRays(const std::vector<Vec3>& a) : n_(a.size()), sign_(n_ * n_ * n_, 0), cross_(n_ * n_) {
     std::vector<Approx> d;
     std::vector<WideVec> w;
     for (const Vec3& v : a) {
@@ -492,7 +492,6 @@ class SubsetRays {
   }
 
  private:
-  const std::vector<Vec3>& a_;
   std::size_t n_;
   std::vector<Vec3> integer_;
   std::vector<signed char> sign_;

@@ -120,6 +120,36 @@ struct CofSquare {
   }
 };
 
+// The COF-robust normals of one end-point band: end point p (nominal slider frame),
+// s = +1 or -1 for its ccw side, and the square's corners e with |e|^2, the support's
+// maximum of |x|^2 - 2 x . e, and far . e for a farthest support point at |far|^2.
+// Calls emit(normal_x, normal_y, normal_w, bisector), two normals per corner, the
+// bisector's first. One formula for the exact constraints (T = Rational) and for the
+// COF margin's guess (T = double).
+template <class T, class Corners, class Values, class Emit>
+void cof_end_point_normals(const T& px, const T& py, const T& s, const Corners& corners, const Values& tip_max,
+                           const Values& e2, const T& far2, const Values& far_dot_e, Emit&& emit) {
+  const T two(2);
+  const T half_p2 = (px * px + py * py) / two;
+  std::vector<T> p_dot_e;
+  for (std::size_t k = 0; k < corners.size(); ++k) p_dot_e.push_back(px * corners[k].x + py * corners[k].y);
+  for (bool bisector : {true, false}) {
+    // c(e) = -|p|^2/2 + |e|^2/2 (bisector) or max_S(|x|^2 - 2 x.e) + 2|e|^2 - p.e (tip);
+    // c is convex in e, so its maximum over the square is at a corner.
+    std::optional<T> high;
+    for (std::size_t k = 0; k < corners.size(); ++k) {
+      const T value = bisector ? -half_p2 + e2[k] / two : tip_max[k] + two * e2[k] - p_dot_e[k];
+      if (!high || *high < value) high = value;
+    }
+    for (std::size_t k = 0; k < corners.size(); ++k) {
+      const T dx = px - corners[k].x, dy = py - corners[k].y;
+      // An affine minorant of c, and the maximum.
+      const T minorant = bisector ? -half_p2 : far2 - two * far_dot_e[k] - p_dot_e[k];
+      for (const T& w : {minorant, *high}) emit(s * dy, s * -dx, s * w, bisector);
+    }
+  }
+}
+
 // The nominal region's friction constraints (they do not depend on the COF) and, for
 // each end-point band, two half-spaces per corner of the square.
 std::vector<StableConstraint> cof_robust_constraints(const StableRegion& r, const CofSquare& square) {
@@ -128,28 +158,11 @@ std::vector<StableConstraint> cof_robust_constraints(const StableRegion& r, cons
     if (friction_source(k.source)) kept.push_back(k);  // friction bands do not depend on the COF
   for (const StableBand& band : r.bands) {
     if (friction_source(band.source)) continue;
-    const Vec2& p = band.normal;  // the end point, nominal slider frame
-    const Rational s = band.ccw_on_high_side ? Rational(1) : Rational(-1);
-    const Rational half_p2 = squared_length(p) / Rational(2);
-    std::vector<Rational> p_dot_e;
-    for (const Vec2& e : square.corners) p_dot_e.push_back(dot(p, e));
-    for (bool bisector : {true, false}) {
-      // c(e) = -|p|^2/2 + |e|^2/2 (bisector) or max_S(|x|^2 - 2 x.e) + 2|e|^2 - p.e (tip).
-      std::vector<Rational> value;
-      for (std::size_t k = 0; k < square.corners.size(); ++k)
-        value.push_back(bisector ? -half_p2 + square.e2[k] / Rational(2)
-                                 : square.tip_max[k] + Rational(2) * square.e2[k] - p_dot_e[k]);
-      auto minorant = [&](std::size_t k) {  // affine in e, <= c(e)
-        if (bisector) return -half_p2;
-        return square.far2 - Rational(2) * square.far_dot_e[k] - p_dot_e[k];
-      };
-      const Rational high = *std::max_element(value.begin(), value.end());  // convex: the maximum is at a corner
-      for (std::size_t k = 0; k < square.corners.size(); ++k) {
-        const Vec2 d = p - square.corners[k];
-        for (const Rational& w_coefficient : {minorant(k), high})
-          kept.push_back({s * Vec3{d.y, -d.x, w_coefficient}, band.source, bisector});
-      }
-    }
+    cof_end_point_normals(band.normal.x, band.normal.y, band.ccw_on_high_side ? Rational(1) : Rational(-1),
+                          square.corners, square.tip_max, square.e2, square.far2, square.far_dot_e,
+                          [&](const Rational& x, const Rational& y, const Rational& w, bool bisector) {
+                            kept.push_back({Vec3{x, y, w}, band.source, bisector});
+                          });
   }
   return kept;
 }
@@ -271,22 +284,9 @@ class CofNormalsInDoubles {
     std::vector<std::vector<Vec3T<double>>> out;
     for (const Contact& k : contacts_) {
       std::vector<Vec3T<double>> n = k.friction;
-      for (const End& end : k.ends) {
-        const Vec2T<double>& p = end.p;
-        const double half_p2 = (p.x * p.x + p.y * p.y) / 2;
-        std::array<double, 4> p_dot_e;
-        for (std::size_t j = 0; j < 4; ++j) p_dot_e[j] = p.x * corners[j].x + p.y * corners[j].y;
-        for (bool bisector : {true, false}) {
-          double high = -HUGE_VAL;
-          for (std::size_t j = 0; j < 4; ++j)
-            high = std::max(high, bisector ? -half_p2 + e2[j] / 2 : tip_max[j] + 2 * e2[j] - p_dot_e[j]);
-          for (std::size_t j = 0; j < 4; ++j) {
-            const double dx = p.x - corners[j].x, dy = p.y - corners[j].y;
-            const double minorant = bisector ? -half_p2 : far2_ - 2 * far_dot_e[j] - p_dot_e[j];
-            for (double w : {minorant, high}) n.push_back({end.s * dy, -end.s * dx, end.s * w});
-          }
-        }
-      }
+      for (const End& end : k.ends)
+        cof_end_point_normals(end.p.x, end.p.y, end.s, corners, tip_max, e2, far2_, far_dot_e,
+                              [&](double x, double y, double w, bool) { n.push_back({x, y, w}); });
       out.push_back(std::move(n));
     }
     return out;
