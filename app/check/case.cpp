@@ -84,6 +84,14 @@ std::string str(const Vec2& v) { return "(" + str(v.x) + ", " + str(v.y) + ")"; 
 
 // ---------------------------------------------------------------- plane geometry
 
+void set_small(Z2& z) {
+  // |v| < 2^62: the bit length of |v| is at most 62 (mpz_sizeinbase gives 1 for zero).
+  const auto fits = [](const mpz_class& v) { return mpz_sizeinbase(v.get_mpz_t(), 2) <= 62; };
+  z.small = fits(z.x) && fits(z.y);
+  z.sx = z.small ? static_cast<std::int64_t>(z.x.get_si()) : 0;
+  z.sy = z.small ? static_cast<std::int64_t>(z.y.get_si()) : 0;
+}
+
 std::vector<Z2> scaled_to_integers(const std::vector<Vec2>& points) {
   mpz_class l = 1;
   for (const Vec2& p : points) {
@@ -97,11 +105,14 @@ std::vector<Z2> scaled_to_integers(const std::vector<Vec2>& points) {
     out[i].x *= points[i].x.get_num();
     mpz_divexact(out[i].y.get_mpz_t(), l.get_mpz_t(), points[i].y.get_den_mpz_t());
     out[i].y *= points[i].y.get_num();
+    set_small(out[i]);
   }
   return out;
 }
 
 namespace {
+
+__extension__ using Wide = __int128;  // GCC and Clang
 
 Vec2 sub(const Vec2& a, const Vec2& b) { return {a.x - b.x, a.y - b.y}; }
 Q dot(const Vec2& a, const Vec2& b) { return a.x * b.x + a.y * b.y; }
@@ -119,6 +130,11 @@ bool within(const Vec2& a, const Vec2& b, const Vec2& c) { return sgn(dot(sub(c,
 // of many vertices, and these run over all pairs of their edges.
 // (p1 - p0) x (q1 - q0) (cross) or (p1 - p0) . (q1 - q0) (dot), its sign.
 int product_sign(const Z2& p0, const Z2& p1, const Z2& q0, const Z2& q1, bool cross) {
+  if (p0.small && p1.small && q0.small && q1.small) {
+    const Wide a = p1.sx - p0.sx, b = p1.sy - p0.sy, c = q1.sx - q0.sx, d = q1.sy - q0.sy;
+    const Wide v = cross ? a * d - b * c : a * c + b * d;
+    return (v > 0) - (v < 0);
+  }
   static mpz_class t[4];
   mpz_sub(t[0].get_mpz_t(), p1.x.get_mpz_t(), p0.x.get_mpz_t());
   mpz_sub(t[1].get_mpz_t(), p1.y.get_mpz_t(), p0.y.get_mpz_t());
@@ -137,7 +153,10 @@ int orient(const Z2& a, const Z2& b, const Z2& c) { return product_sign(a, b, a,
 bool within(const Z2& a, const Z2& b, const Z2& c) { return product_sign(a, c, b, c, false) <= 0; }
 // (b - a) . (c - b) < 0: the path a, b, c turns back at b.
 bool turns_back(const Z2& a, const Z2& b, const Z2& c) { return product_sign(a, b, b, c, false) < 0; }
-bool same(const Z2& a, const Z2& b) { return a.x == b.x && a.y == b.y; }
+bool same(const Z2& a, const Z2& b) {
+  if (a.small && b.small) return a.sx == b.sx && a.sy == b.sy;
+  return a.x == b.x && a.y == b.y;
+}
 
 bool segments_meet(const Z2& a, const Z2& b, const Z2& c, const Z2& d) {
   const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
@@ -518,8 +537,27 @@ void orient_edge(const Case& c, const CaseContact& k, std::size_t* ip, std::size
 // The indices of the least and the greatest of d . s over the support points s, for the
 // integer direction dz = a positive multiple of d (the order is that of the rationals).
 std::pair<std::size_t, std::size_t> extreme_support(const Case& c, const Z2& dz) {
-  mpz_class t, lo, hi;
   std::size_t imin = 0, imax = 0;
+  // Small direction and points: each product below 2^124, their sum below 2^125.
+  bool small = dz.small;
+  for (const Z2& s : c.support_z) small = small && s.small;
+  if (small) {
+    Wide lo = 0, hi = 0;
+    for (std::size_t i = 0; i < c.support_z.size(); ++i) {
+      const Z2& s = c.support_z[i];
+      const Wide t = static_cast<Wide>(dz.sx) * s.sx + static_cast<Wide>(dz.sy) * s.sy;
+      if (i == 0 || t < lo) {
+        lo = t;
+        imin = i;
+      }
+      if (i == 0 || t > hi) {
+        hi = t;
+        imax = i;
+      }
+    }
+    return {imin, imax};
+  }
+  mpz_class t, lo, hi;
   for (std::size_t i = 0; i < c.support_z.size(); ++i) {
     const Z2& s = c.support_z[i];
     mpz_mul(t.get_mpz_t(), dz.x.get_mpz_t(), s.x.get_mpz_t());
@@ -609,7 +647,8 @@ LineGeometry line_geometry(const Case& c, const CaseContact& k) {
     const Z2 &zp = c.vertices_z[edge_p], &zq = c.vertices_z[edge_q];
     const mpz_class nx = zp.y - zq.y, ny = zq.x - zp.x;  // perp(Q - P)
     const mpz_class &m = c.mu.get_num(), &e = c.mu.get_den();
-    const Z2 dz{e * nx + side * m * ny, e * ny - side * m * nx};  // perp_cw(N) = (N.y, -N.x)
+    Z2 dz{e * nx + side * m * ny, e * ny - side * m * nx};  // perp_cw(N) = (N.y, -N.x)
+    set_small(dz);
     const std::pair<std::size_t, std::size_t> ext = extreme_support(c, dz);
     return Band{source, d, dot(d, c.support[ext.first]), dot(d, c.support[ext.second]), ccw_low};
   };

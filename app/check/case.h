@@ -12,6 +12,7 @@
 #include <gmpxx.h>
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -26,10 +27,18 @@ struct Vec2 {
   Q x, y;
 };
 using Vec3 = std::array<Q, 3>;
-// A point of a list scaled to integers (scaled_to_integers).
+// A point of a list scaled to integers (scaled_to_integers). When both coordinates are
+// below 2^62 in magnitude (`small`), sx and sy hold them as machine integers: then every
+// difference of two such coordinates fits in 64 bits, and a sum of two products of
+// differences in 128 bits, so the orientation and dot-product signs of small points are
+// computed exactly without GMP (decimal parts scale to small integers).
 struct Z2 {
   mpz_class x, y;
+  bool small = false;
+  std::int64_t sx = 0, sy = 0;
 };
+// Sets z.small, z.sx and z.sy from z.x and z.y.
+void set_small(Z2& z);
 
 // Exit codes of the checker (docs/certificates.md) and the failure that carries one.
 enum Code { kOk = 0, kUsage = 1, kMalformed = 2, kRefuted = 3, kWrongCase = 4 };

@@ -55,6 +55,17 @@ Vec3 cross(const Vec3& a, const Vec3& b) {
   return {Q(a[1] * b[2] - a[2] * b[1]), Q(a[2] * b[0] - a[0] * b[2]), Q(a[0] * b[1] - a[1] * b[0])};
 }
 Vec3 neg(const Vec3& a) { return {Q(-a[0]), Q(-a[1]), Q(-a[2])}; }
+// The sign of a . b; integer vectors (the half-spaces and the directions of a
+// certificate) without the rationals' gcds.
+int dot_sign(const Vec3& a, const Vec3& b) {
+  for (int k = 0; k < 3; ++k)
+    if (mpz_cmp_ui(a[k].get_den_mpz_t(), 1) != 0 || mpz_cmp_ui(b[k].get_den_mpz_t(), 1) != 0) return sgn(dot(a, b));
+  static mpz_class t;
+  mpz_mul(t.get_mpz_t(), a[0].get_num_mpz_t(), b[0].get_num_mpz_t());
+  mpz_addmul(t.get_mpz_t(), a[1].get_num_mpz_t(), b[1].get_num_mpz_t());
+  mpz_addmul(t.get_mpz_t(), a[2].get_num_mpz_t(), b[2].get_num_mpz_t());
+  return mpz_sgn(t.get_mpz_t());
+}
 bool is_zero(const Vec3& a) { return sgn(a[0]) == 0 && sgn(a[1]) == 0 && sgn(a[2]) == 0; }
 bool equal(const Vec3& a, const Vec3& b) { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2]; }
 
@@ -321,7 +332,7 @@ class Verifier {
     const LineGeometry& g = of(section, d.path, d.contact);
     if (is_zero(d.v)) refuted(where(section, d.path) + ": the direction is zero");
     for (std::size_t k = 0; k < 8; ++k)
-      if (sgn(dot(g.halfspaces[k], d.v)) < 0)
+      if (dot_sign(g.halfspaces[k], d.v) < 0)
         refuted(where(section, d.path) + ": " + str(d.v) + " violates " + kLabels[k] + " " + str(g.halfspaces[k]) +
                 " of Stable(" + d.contact + ")");
   }
@@ -654,18 +665,22 @@ class PointVerifier {
 // buffers cost more than the reading.
 void slurp_into(const std::string& path, std::string* text) {
   // Opened without waiting (a named pipe with no writer would block the open), then
-  // read as usual.
+  // read as usual (a regular file reads the same either way, so only other files have the
+  // flag cleared).
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) throw Failure(kMalformed, "malformed: " + path + ": cannot open the file");
-  const int flags = ::fcntl(fd, F_GETFL);
-  if (flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) < 0) {
-    ::close(fd);
-    throw Failure(kMalformed, "malformed: " + path + ": cannot read the file");
+  struct stat st {};
+  const bool regular = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode);
+  if (!regular) {
+    const int flags = ::fcntl(fd, F_GETFL);
+    if (flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) < 0) {
+      ::close(fd);
+      throw Failure(kMalformed, "malformed: " + path + ": cannot read the file");
+    }
   }
   // Read straight into the string, sized by fstat (and grown if the file is longer).
-  struct stat st {};
   std::size_t size = 0;
-  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) size = static_cast<std::size_t>(st.st_size);
+  if (regular && st.st_size > 0) size = static_cast<std::size_t>(st.st_size);
   text->resize(size + 1);
   std::size_t have = 0;
   for (;;) {

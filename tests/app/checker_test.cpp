@@ -18,6 +18,9 @@
 #include <sstream>
 #include <thread>
 
+#include "geometry/exact.h"
+#include "geometry/random_polygon.h"
+#include "geometry/seeded_random.h"
 #include "reports/json_document.h"
 #include "tests/support/process.h"
 
@@ -185,71 +188,166 @@ BOOST_AUTO_TEST_CASE(CanonicalTextUsesValuesAsGivenInLowestTerms) {
 // The checker's bands and half-spaces agree with pushcert stable --json for every line
 // contact of every bundled case (two independent derivations of docs/stable.md), and
 // pushcert's extremal directions satisfy the checker's eight half-spaces.
+namespace {
+
+// An exact number from its literal ("-3/4", "12").
+pushcert::Rational exact(const std::string& text) { return pushcert::Rational(text); }
+pushcert::Rational magnitude(const pushcert::Rational& x) { return pushcert::sign(x) < 0 ? -x : x; }
+
+// The checker's --halfspaces hook against `pushcert stable --json` on one case: the same
+// bands, end points, normals and primitive half-spaces for every line contact, and every
+// extremal direction of pushcert inside the checker's half-spaces. Returns how many bands
+// and half-spaces were compared.
+int compare_halfspaces(const std::string& case_file) {
+  int compared = 0;
+  const Run mine = checker("--halfspaces " + case_file);
+  BOOST_REQUIRE_MESSAGE(mine.code == 0, mine.err);
+  std::map<std::string, std::vector<std::string>> lines;  // "kind id label" -> numbers
+  std::istringstream in(mine.out);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string kind, id, label, w;
+    words >> kind >> id;
+    if (kind != "contact") words >> label;
+    std::vector<std::string> rest;
+    while (words >> w) rest.push_back(w);
+    lines[kind + " " + id + (kind == "contact" ? "" : " " + label)] = rest;
+  }
+  const Run theirs = run_binary(PUSHCERT_BINARY, "stable " + case_file + " --json");
+  BOOST_REQUIRE_MESSAGE(theirs.code == 0, theirs.err);
+  const pushcert::JsonNode doc = pushcert::parse_json_document(theirs.out);
+  for (const auto& c : doc.find("contacts")->items) {
+    if (c.find("type")->text != "line") continue;
+    const std::string id = c.find("id")->text;
+    auto texts = [](const pushcert::JsonNode& arr) {
+      std::vector<std::string> out;
+      for (const auto& x : arr.items) out.push_back(x.text);
+      return out;
+    };
+    for (const auto& b : c.find("bands")->items) {
+      std::vector<std::string> expected = texts(*b.find("normal"));
+      for (const char* k : {"low", "high", "ccw_side"}) expected.push_back(b.find(k)->text);
+      BOOST_TEST(lines["band " + id + " " + b.find("source")->text] == expected, id);
+      ++compared;
+    }
+    const auto& hs = c.find("halfspaces")->items;
+    const auto& sources = c.find("halfspace_sources")->items;
+    BOOST_REQUIRE(hs.size() == sources.size());
+    for (std::size_t i = 0; i < hs.size(); ++i) {
+      BOOST_TEST(lines["halfspace " + id + " " + sources[i].text] == texts(hs[i]), id << " " << sources[i].text);
+      ++compared;
+    }
+    const auto& ends = c.find("endpoints")->items;
+    const std::vector<std::string> mine_ends = lines["contact " + id];
+    BOOST_REQUIRE(mine_ends.size() == 9u);
+    BOOST_TEST(std::vector<std::string>({mine_ends[1], mine_ends[2], mine_ends[4], mine_ends[5], mine_ends[7],
+                                         mine_ends[8]}) ==
+               std::vector<std::string>({ends[0].items[0].text, ends[0].items[1].text, ends[1].items[0].text,
+                                         ends[1].items[1].text, c.find("normal")->items[0].text,
+                                         c.find("normal")->items[1].text}));
+    // Every extremal direction of pushcert is a direction of the set for the checker:
+    // a one-direction certificate would be checked the same way, so use the hook data.
+    for (const auto& e : c.find("extremal_directions")->items) {
+      const std::vector<std::string> v = texts(*e.find("v"));
+      for (const auto& kv : lines) {
+        if (kv.first.rfind("halfspace " + id + " ", 0) != 0) continue;
+        pushcert::Rational s = 0;
+        for (int k = 0; k < 3; ++k) s += exact(kv.second[k]) * exact(v[k]);
+        BOOST_TEST(pushcert::sign(s) >= 0, id << " " << kv.first);
+      }
+    }
+  }
+  return compared;
+}
+
+}  // namespace
+
 BOOST_AUTO_TEST_CASE(HalfSpacesAgreeWithPushcertStable) {
   int compared = 0;
   for (const auto& entry : fs::directory_iterator(PUSHCERT_CASES_DIR)) {
     if (entry.path().extension() != ".json") continue;
-    BOOST_TEST_CONTEXT(entry.path().filename()) {
-      const Run mine = checker("--halfspaces " + entry.path().string());
-      BOOST_REQUIRE(mine.code == 0);
-      std::map<std::string, std::vector<std::string>> lines;  // "kind id label" -> numbers
-      std::istringstream in(mine.out);
-      for (std::string line; std::getline(in, line);) {
-        std::istringstream words(line);
-        std::string kind, id, label, w;
-        words >> kind >> id;
-        if (kind != "contact") words >> label;
-        std::vector<std::string> rest;
-        while (words >> w) rest.push_back(w);
-        lines[kind + " " + id + (kind == "contact" ? "" : " " + label)] = rest;
-      }
-      const Run theirs = run_binary(PUSHCERT_BINARY, "stable " + entry.path().string() + " --json");
-      BOOST_REQUIRE(theirs.code == 0);
-      const pushcert::JsonNode doc = pushcert::parse_json_document(theirs.out);
-      for (const auto& c : doc.find("contacts")->items) {
-        if (c.find("type")->text != "line") continue;
-        const std::string id = c.find("id")->text;
-        auto texts = [](const pushcert::JsonNode& arr) {
-          std::vector<std::string> out;
-          for (const auto& x : arr.items) out.push_back(x.text);
-          return out;
-        };
-        for (const auto& b : c.find("bands")->items) {
-          std::vector<std::string> expected = texts(*b.find("normal"));
-          for (const char* k : {"low", "high", "ccw_side"}) expected.push_back(b.find(k)->text);
-          BOOST_TEST(lines["band " + id + " " + b.find("source")->text] == expected, id);
-          ++compared;
-        }
-        const auto& hs = c.find("halfspaces")->items;
-        const auto& sources = c.find("halfspace_sources")->items;
-        BOOST_REQUIRE(hs.size() == sources.size());
-        for (std::size_t i = 0; i < hs.size(); ++i) {
-          BOOST_TEST(lines["halfspace " + id + " " + sources[i].text] == texts(hs[i]), id << " " << sources[i].text);
-          ++compared;
-        }
-        const auto& ends = c.find("endpoints")->items;
-        const std::vector<std::string> mine_ends = lines["contact " + id];
-        BOOST_REQUIRE(mine_ends.size() == 9u);
-        BOOST_TEST(std::vector<std::string>({mine_ends[1], mine_ends[2], mine_ends[4], mine_ends[5], mine_ends[7],
-                                             mine_ends[8]}) ==
-                   std::vector<std::string>({ends[0].items[0].text, ends[0].items[1].text, ends[1].items[0].text,
-                                             ends[1].items[1].text, c.find("normal")->items[0].text,
-                                             c.find("normal")->items[1].text}));
-        // Every extremal direction of pushcert is a direction of the set for the checker:
-        // a one-direction certificate would be checked the same way, so use the hook data.
-        for (const auto& e : c.find("extremal_directions")->items) {
-          const std::vector<std::string> v = texts(*e.find("v"));
-          for (const auto& kv : lines) {
-            if (kv.first.rfind("halfspace " + id + " ", 0) != 0) continue;
-            long long s = 0;  // bundled numbers are small integers
-            for (int k = 0; k < 3; ++k) s += std::stoll(kv.second[k]) * std::stoll(v[k]);
-            BOOST_TEST(s >= 0, id << " " << kv.first);
-          }
-        }
+    BOOST_TEST_CONTEXT(entry.path().filename()) { compared += compare_halfspaces(entry.path().string()); }
+  }
+  BOOST_TEST(compared > 100);
+}
+
+// The checker decides orientations and extreme support points on machine integers when
+// the scaled coordinates are below 2^62 in magnitude, and in GMP otherwise. Random convex
+// parts blown up so that their vertices fall on both sides of that limit (and, for a
+// control, the same parts unscaled): the half-spaces still agree with pushcert's, and a
+// polygon made non-simple by swapping two vertices is still refused by both programs.
+BOOST_AUTO_TEST_CASE(MachineIntegersAndGmpAgreeAcrossTheLimit) {
+  pushcert::SeededRandom rng(62);
+  int compared = 0, straddling = 0;
+  for (int part = 0; part < 12; ++part) {
+    const int n = 5 + static_cast<int>(rng.below(20));
+    const std::vector<pushcert::Vec2> convex = pushcert::random_convex_polygon(rng, n, 100000000);
+    // x 2^36: |x| up to about 2^62.6, so vertices beyond 2^26 ~ 6.7e7 leave the machine range.
+    const bool scaled = part % 3 != 0;
+    const std::string factor = scaled ? "68719476736" : "1";
+    auto scaled_text = [&](const pushcert::Rational& x) {
+      return pushcert::to_string(x * exact(factor));
+    };
+    bool small = false, big = false;
+    std::string contacts;
+    for (std::size_t i = 0; i < convex.size(); ++i) {
+      const pushcert::Rational limit = exact("4611686018427387904");  // 2^62
+      const bool fits = magnitude(convex[i].x * exact(factor)) < limit &&
+                        magnitude(convex[i].y * exact(factor)) < limit;
+      (fits ? small : big) = true;
+      contacts += std::string(i ? ", " : "") + "{\"id\": \"e" + std::to_string(i) + "\", \"type\": \"line\", \"edge\": " +
+                  std::to_string(i) + "}";
+    }
+    straddling += small && big;
+    auto case_text = [&](const std::vector<pushcert::Vec2>& v) {
+      std::string list;
+      for (std::size_t i = 0; i < v.size(); ++i)
+        list += std::string(i ? ", " : "") + "[\"" + scaled_text(v[i].x) + "\", \"" + scaled_text(v[i].y) + "\"]";
+      return "{\"name\": \"limit" + std::to_string(part) + "\", \"mu\": \"1/3\", \"slider\": {\"vertices\": [" +
+             list + "]}, \"contacts\": [" + contacts + "]}";
+    };
+    BOOST_TEST_CONTEXT("part " << part << (scaled ? " scaled" : "")) {
+      compared += compare_halfspaces(write_file("limit.json", case_text(convex)).string());
+      // The midpoint of edge 0 as a vertex of its own: collinear, still simple (the
+      // contacts keep their edge numbers, edge 0 now ends at the midpoint).
+      const pushcert::Vec2 mid = pushcert::Rational(1, 2) * (convex[0] + convex[1]);
+      std::vector<pushcert::Vec2> straight = convex;
+      straight.insert(straight.begin() + 1, mid);
+      compared += compare_halfspaces(write_file("straight.json", case_text(straight)).string());
+      // Refused by both programs: vertices 0 and 2 swapped (edges 0 -> 1 and 2 -> 3
+      // cross), and the midpoint after vertex 1 (the boundary folds back at vertex 1).
+      std::vector<pushcert::Vec2> crossed = convex, folded = convex;
+      std::swap(crossed[0], crossed[2]);
+      folded.insert(folded.begin() + 2, mid);
+      for (const auto& [bad, reason] : {std::pair{crossed, "intersect"}, std::pair{folded, "folds back"}}) {
+        const fs::path bad_file = write_file("bad.json", case_text(bad));
+        const Run mine = checker("--canonical " + bad_file.string());
+        BOOST_TEST(mine.code == 2);
+        BOOST_TEST(mine.err.find(reason) != std::string::npos, mine.err);
+        BOOST_TEST(run_binary(PUSHCERT_BINARY, "stable " + bad_file.string()).code == 2);
       }
     }
   }
-  BOOST_TEST(compared > 100);
+  BOOST_TEST(straddling >= 4);
+  BOOST_TEST(compared > 500);
+  // Squares just inside and just outside the machine range, and across it (vertices that
+  // share a coordinate are not the same vertex); a repeated vertex is refused.
+  for (const auto& [lo, hi] : {std::pair{"4611686018427387903", "4611686018427387903"},
+                               std::pair{"4611686018427387904", "4611686018427387904"},
+                               std::pair{"4611686018427387903", "4611686018427387905"}}) {
+    BOOST_TEST_CONTEXT("square " << lo << " " << hi) {
+      const std::string square = std::string("{\"name\": \"square\", \"mu\": \"1/2\", \"slider\": {\"vertices\": [") +
+                                 "[\"-" + lo + "\", \"-" + lo + "\"], [\"" + hi + "\", \"-" + lo + "\"], [\"" + hi +
+                                 "\", \"" + hi + "\"], [\"-" + lo + "\", \"" + hi + "\"]";
+      const std::string tail = "]}, \"contacts\": [{\"id\": \"bottom\", \"type\": \"line\", \"edge\": 0}, "
+                               "{\"id\": \"right\", \"type\": \"line\", \"edge\": 1}]}";
+      BOOST_TEST(compare_halfspaces(write_file("square.json", square + tail).string()) >= 8);  // 4 bands a contact
+      const Run repeated = checker("--canonical " +
+                                   write_file("repeated.json", square + ", [\"-" + lo + "\", \"" + hi + "\"]" + tail).string());
+      BOOST_TEST(repeated.code == 2);
+      BOOST_TEST(repeated.err.find("coincide") != std::string::npos, repeated.err);
+    }
+  }
 }
 
 BOOST_AUTO_TEST_CASE(ValidCertificatesAreEstablished) {
