@@ -11,6 +11,6 @@ set_target_properties(pushcert PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BIN
 
 # pushcert-check: the independent certificate checker (docs/certificates.md). It shares no
 # code with the libraries above and links GMP only (with the allocation lists above).
-add_executable(pushcert-check check/main.cpp check/case.cpp check/json.cpp check/sha256.cpp)
+add_executable(pushcert-check check/main.cpp check/checker.cpp check/case.cpp check/json.cpp check/sha256.cpp)
 target_link_libraries(pushcert-check PRIVATE pushcert_gmp_pool gmpxx gmp)
 set_target_properties(pushcert-check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,5 +1,6 @@
 #include "case.h"
 
+#include <algorithm>
 #include <set>
 
 namespace check {
@@ -71,6 +72,16 @@ bool parse_rational(const std::string& text, Q* out) {
   value.canonicalize();
   *out = negative ? Q(-value) : value;
   return true;
+}
+
+Q exact_number(const std::string& text, const std::string& path) {
+  const std::string shown = text.size() <= 60 ? text : text.substr(0, 40) + "...";
+  if (text.size() > kMaxNumberChars)
+    malformed(path + ": the number '" + shown + "' has " + std::to_string(text.size()) + " characters, more than the " +
+              std::to_string(kMaxNumberChars) + " of the checker's limit");
+  Q q;
+  if (!parse_rational(text, &q)) malformed(path + ": '" + shown + "' is not an exact rational");
+  return q;
 }
 
 std::string str(const Q& q) {
@@ -172,50 +183,112 @@ Q area2(const std::vector<Vec2>& v) {
   return s;
 }
 
+// The order of two points' x (axis 0) or y (axis 1) coordinates: -1, 0 or 1.
+int compare(const Z2& a, const Z2& b, int axis) {
+  if (a.small && b.small) {
+    const std::int64_t p = axis == 0 ? a.sx : a.sy, q = axis == 0 ? b.sx : b.sy;
+    return (p > q) - (p < q);
+  }
+  const int c = axis == 0 ? mpz_cmp(a.x.get_mpz_t(), b.x.get_mpz_t()) : mpz_cmp(a.y.get_mpz_t(), b.y.get_mpz_t());
+  return (c > 0) - (c < 0);
+}
+
+// a before b in the order by x, then y.
+bool lex_less(const Z2& a, const Z2& b) {
+  const int cx = compare(a, b, 0);
+  return cx != 0 ? cx < 0 : compare(a, b, 1) < 0;
+}
+
 // At least 3 distinct vertices, nonzero area, no two edges meeting except adjacent ones
 // at their shared vertex (an edge may not fold back onto the previous one).
+//
+// O(n log n + k) for n vertices, k the number of pairs of edges whose bounding boxes
+// overlap (about n for the outline of a part; only a polygon of many long edges stacked
+// across each other, such as a comb, makes it large): the vertices are sorted to find
+// repeats, and the edges are swept in the order of their boxes' left ends, each tested
+// exactly against the edges whose boxes it overlaps.
 void check_polygon(const std::vector<Vec2>& vertices, const std::string& path) {
   const std::size_t n = vertices.size();
   if (n < 3) malformed(path + ": a polygon needs at least 3 vertices");
   const std::vector<Z2> v = scaled_to_integers(vertices);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j)
-      if (same(v[i], v[j]))
-        malformed(path + ": vertices " + std::to_string(i) + " and " + std::to_string(j) + " coincide");
+  // Repeats are neighbours once sorted (stably: a run of equal points keeps its indices in
+  // order); the pair named is the one of smallest indices.
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return lex_less(v[a], v[b]); });
+  std::size_t first = n, second = n;
+  for (std::size_t k = 1; k < n; ++k)
+    if (same(v[order[k - 1]], v[order[k]]) && order[k - 1] < first) {
+      first = order[k - 1];
+      second = order[k];
+    }
+  // A run of three or more equal points: its first two indices are order[k - 1], order[k]
+  // at the run's start, and later neighbours in the run have larger first indices.
+  if (first < n) malformed(path + ": vertices " + std::to_string(first) + " and " + std::to_string(second) + " coincide");
   if (sgn(area2(vertices)) == 0) malformed(path + ": the polygon has zero area");
   for (std::size_t i = 0; i < n; ++i) {
     const Z2 &a = v[i], &b = v[(i + 1) % n], &c = v[(i + 2) % n];
     if (orient(a, b, c) == 0 && turns_back(a, b, c))
       malformed(path + ": the polygon folds back at vertex " + std::to_string((i + 1) % n));
-    for (std::size_t j = i + 2; j < n; ++j) {
-      if (i == 0 && j == n - 1) continue;  // adjacent through vertex 0
-      if (segments_meet(a, b, v[j], v[(j + 1) % n]))
+  }
+  // Edge i runs from v[i] to v[i + 1]; its box is [lo_x, hi_x] x [lo_y, hi_y] (the
+  // points holding those coordinates).
+  struct Box {
+    std::size_t edge;
+    const Z2 *lo_x, *hi_x, *lo_y, *hi_y;
+  };
+  std::vector<Box> boxes(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Z2 &a = v[i], &b = v[(i + 1) % n];
+    const bool ax = compare(a, b, 0) <= 0, ay = compare(a, b, 1) <= 0;
+    boxes[i] = {i, ax ? &a : &b, ax ? &b : &a, ay ? &a : &b, ay ? &b : &a};
+  }
+  std::sort(boxes.begin(), boxes.end(), [](const Box& p, const Box& q) {
+    const int c = compare(*p.lo_x, *q.lo_x, 0);
+    return c != 0 ? c < 0 : p.edge < q.edge;
+  });
+  std::vector<const Box*> active;  // boxes that reach the current box's left end
+  for (const Box& b : boxes) {
+    active.erase(std::remove_if(active.begin(), active.end(),
+                                [&](const Box* o) { return compare(*o->hi_x, *b.lo_x, 0) < 0; }),
+                 active.end());
+    for (const Box* o : active) {
+      const std::size_t i = std::min(o->edge, b.edge), j = std::max(o->edge, b.edge);
+      if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // adjacent: they share a vertex
+      if (compare(*o->hi_y, *b.lo_y, 1) < 0 || compare(*b.hi_y, *o->lo_y, 1) < 0) continue;
+      if (segments_meet(v[i], v[(i + 1) % n], v[j], v[(j + 1) % n]))
         malformed(path + ": edges " + std::to_string(i) + " and " + std::to_string(j) + " intersect");
     }
+    active.push_back(&b);
   }
 }
 
-// c strictly inside conv(s): no line through c has all of s on one closed side. If such a
-// line exists it can be turned about c until it passes through some s_i != c.
+// c strictly inside conv(s): strictly left of every edge of the hull of s, counterclockwise
+// (Andrew's monotone chain on the integer points, collinear points dropped; no hull of
+// positive area, no interior). O(n log n).
 bool strictly_inside_hull(const std::vector<Vec2>& points, const Vec2& center) {
   std::vector<Vec2> all = points;
   all.push_back(center);
   std::vector<Z2> s = scaled_to_integers(all);  // one factor for the points and c
   const Z2 c = s.back();
   s.pop_back();
-  bool any = false;
-  for (const Z2& si : s) {
-    if (same(si, c)) continue;
-    any = true;
-    bool left = false, right = false;
-    for (const Z2& sj : s) {
-      const int o = orient(c, si, sj);
-      left = left || o > 0;
-      right = right || o < 0;
+  std::sort(s.begin(), s.end(), lex_less);
+  s.erase(std::unique(s.begin(), s.end(), [](const Z2& a, const Z2& b) { return same(a, b); }), s.end());
+  if (s.size() < 3) return false;
+  std::vector<const Z2*> hull;  // lower chain left to right, then upper chain right to left
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t base = hull.size();
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      const Z2& p = pass == 0 ? s[k] : s[s.size() - 1 - k];
+      while (hull.size() >= base + 2 && orient(*hull[hull.size() - 2], *hull.back(), p) <= 0) hull.pop_back();
+      hull.push_back(&p);
     }
-    if (!left || !right) return false;
+    hull.pop_back();  // the chain's last point starts the other chain
   }
-  return any;
+  if (hull.size() < 3) return false;  // all points on one line
+  for (std::size_t k = 0; k < hull.size(); ++k)
+    if (orient(*hull[k], *hull[(k + 1) % hull.size()], c) <= 0) return false;
+  return true;
 }
 
 // ---------------------------------------------------------------- case reading
@@ -242,9 +315,7 @@ const Json& required(const Json& obj, const std::string& key, const std::string&
 Q number(const Json& j, const std::string& path) {
   if (j.type != Json::Type::kNumber && j.type != Json::Type::kString)
     malformed(path + ": expected a number, got " + describe(j.type));
-  Q q;
-  if (!parse_rational(j.text, &q)) malformed(path + ": '" + j.text + "' is not an exact rational");
-  return q;
+  return exact_number(j.text, path);
 }
 
 Vec2 point(const Json& j, const std::string& path) {

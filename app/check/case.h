@@ -12,6 +12,7 @@
 #include <gmpxx.h>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -53,6 +54,19 @@ struct Failure : std::runtime_error {
 // [+-]digits[.digits][(e|E)[+-]digits] with at least one mantissa digit and an exponent
 // of at most 10000 in magnitude. Returns false on anything else.
 bool parse_rational(const std::string& text, Q* out);
+// The checker's limits (docs/certificates.md): a number's literal, and the two files.
+// Beyond them an input is malformed, so that no input makes the checker run for minutes
+// or exhaust memory. Everything pushcert writes for a case within the case format's
+// limits is far within these.
+inline constexpr std::size_t kMaxNumberChars = 1000000;
+inline constexpr std::size_t kMaxCaseFileBytes = 256u << 20;         // 256 MiB
+inline constexpr std::size_t kMaxCertificateFileBytes = 64u << 20;   // 64 MiB
+
+// The number at JSON path `path` whose literal is `text`, exactly (parse_rational);
+// malformed, naming the path and showing at most the start of a long literal, when it is
+// not one or is longer than kMaxNumberChars.
+Q exact_number(const std::string& text, const std::string& path);
+
 // Lowest terms, sign on the numerator: "3", "-3/4", "0".
 std::string str(const Q& q);
 std::string str(const Vec3& v);  // "(a, b, c)"

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -350,6 +351,63 @@ BOOST_AUTO_TEST_CASE(MachineIntegersAndGmpAgreeAcrossTheLimit) {
   }
 }
 
+// The checker validates a slider polygon by a sweep over the edges' boxes and the COF
+// against the hull by the monotone chain. Random small polygons of small integer
+// coordinates (many collinear and touching vertices, most of them not simple) are
+// accepted or refused by the checker exactly when pushcert's own reader (CGAL's
+// simplicity test) accepts or refuses them.
+BOOST_AUTO_TEST_CASE(ThePolygonChecksAgreeWithPushcertsReader) {
+  pushcert::SeededRandom rng(2027);
+  int accepted = 0, refused = 0;
+  for (int k = 0; k < 150; ++k) {
+    const int n = 3 + static_cast<int>(rng.below(8));
+    std::string vertices;
+    for (int i = 0; i < n; ++i)
+      vertices += std::string(i ? ", " : "") + "[" + std::to_string(rng.below(7)) + ", " + std::to_string(rng.below(7)) + "]";
+    const std::string text = "{\"name\": \"random\", \"mu\": \"1/2\", \"slider\": {\"vertices\": [" + vertices +
+                             "]}, \"contacts\": [{\"id\": \"p\", \"type\": \"boundary\"}]}";
+    const fs::path file = write_file("random_polygon.json", text);
+    const Run mine = checker("--canonical " + file.string());
+    const Run theirs = run_binary(PUSHCERT_BINARY, "stable " + file.string() + " --json");
+    BOOST_TEST_CONTEXT(vertices) {
+      BOOST_TEST((mine.code == 0) == (theirs.code == 0), mine.err << " | " << theirs.err);
+      BOOST_TEST((mine.code == 0 || mine.code == 2));
+    }
+    (mine.code == 0 ? accepted : refused) += 1;
+  }
+  BOOST_TEST(accepted >= 10);
+  BOOST_TEST(refused >= 10);
+}
+
+// Large sliders: a 20,000-gon is accepted, and one change refuses it, named: two edges
+// made to cross far apart in the vertex order, a repeated vertex, the COF outside.
+BOOST_AUTO_TEST_CASE(LargePolygonsAreChecked) {
+  const int n = 20000;
+  std::vector<std::pair<long long, long long>> ring;
+  for (int i = 0; i < n; ++i) {  // integer points near a circle, strictly convex
+    const double t = 2 * M_PI * i / n;
+    ring.push_back({std::llround(1e9 * std::cos(t)), std::llround(1e9 * std::sin(t))});
+  }
+  auto case_text = [&](const std::vector<std::pair<long long, long long>>& v, const std::string& extra) {
+    std::string list;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      list += std::string(i ? ", " : "") + "[" + std::to_string(v[i].first) + ", " + std::to_string(v[i].second) + "]";
+    return "{\"name\": \"ring\", \"mu\": \"1/2\", \"slider\": {\"vertices\": [" + list + "]" + extra +
+           "}, \"contacts\": [{\"id\": \"e0\", \"type\": \"line\", \"edge\": 0}]}";
+  };
+  BOOST_TEST(checker("--canonical " + write_file("ring.json", case_text(ring, "")).string()).code == 0);
+  std::vector<std::pair<long long, long long>> crossed = ring;
+  std::swap(crossed[100], crossed[10100]);
+  expect_code(checker("--canonical " + write_file("crossed_ring.json", case_text(crossed, "")).string()), 2, "intersect");
+  std::vector<std::pair<long long, long long>> repeated = ring;
+  repeated[n - 2] = repeated[5];
+  expect_code(checker("--canonical " + write_file("repeated_ring.json", case_text(repeated, "")).string()), 2,
+              "vertices 5 and " + std::to_string(n - 2) + " coincide");
+  expect_code(checker("--canonical " +
+                      write_file("outside_ring.json", case_text(ring, ", \"center_of_friction\": [2000000000, 0]")).string()),
+              2, "center of friction is not strictly inside");
+}
+
 BOOST_AUTO_TEST_CASE(ValidCertificatesAreEstablished) {
   Run r = check(square_true());
   BOOST_TEST(r.code == 0, r.err);
@@ -621,6 +679,19 @@ BOOST_AUTO_TEST_CASE(HugeNumbersAndBadUsage) {
   BOOST_TEST(r.code == 0, r.err);
   expect_code(check(mutate(square_true(), kV2, v2("1e100000", "2"))), 2,
               "not an exact rational");
+  // The checker's limits: a number's literal of 1,000,000 characters at most (the message
+  // shows only its start), a certificate file of 64 MiB and a case file of 256 MiB
+  // (sparse files here: the size alone refuses them, before any reading).
+  r = check(mutate(square_true(), kV2, v2("1" + std::string(1000000, '0'), "2")));
+  expect_code(r, 2, "has 1000001 characters, more than the 1000000 of the checker's limit");
+  BOOST_TEST(r.err.size() < 400u);
+  const fs::path huge_cert = write_file("huge.cert.json", square_true());
+  fs::resize_file(huge_cert, (64u << 20) + 1);
+  expect_code(checker(huge_cert.string() + " " + bundled("square")), 2, "larger than 64 MiB, the checker's limit");
+  const fs::path huge_case = write_file("huge.case.json", slurp(bundled("square")));
+  fs::resize_file(huge_case, (256u << 20) + 1);
+  expect_code(checker(write_file("cert.json", square_true()).string() + " " + huge_case.string()), 2,
+              "larger than 256 MiB, the checker's limit");
   // Usage.
   BOOST_TEST(checker("").code == 1);
   BOOST_TEST(checker("one.json").code == 1);
