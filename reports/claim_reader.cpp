@@ -1,6 +1,5 @@
 #include "reports/claim_reader.h"
 
-
 #include "geometry/polygon.h"
 #include "reports/output_files.h"
 
@@ -16,9 +15,15 @@ void expect(const JsonNode& n, Type t, const std::string& path) {
 
 std::string at(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
+[[noreturn]] void too_many(const JsonNode& n, const std::string& path) {
+  throw CaseError(path, "more than " + std::to_string(kMaxClaimItems) + " entries (got " +
+                            std::to_string(n.items.size()) + "): beyond the claim format's limit");
+}
+
 std::vector<Vec2> read_points(const JsonNode& n, const std::string& path) {
   expect(n, Type::kArray, path);
   std::vector<Vec2> out;
+  if (n.items.size() > kMaxClaimItems) too_many(n, path);
   for (std::size_t i = 0; i < n.items.size(); ++i) out.push_back(read_exact_point(n.items[i], at(path, i)));
   return out;
 }
@@ -49,6 +54,7 @@ ClaimedRegion read_claim(const std::string& json_text) {
     } else if (key == "halfspaces") {
       expect(node, Type::kArray, key);
       if (node.items.empty()) throw CaseError(key, "no half-spaces given");
+      if (node.items.size() > kMaxClaimItems) too_many(node, key);
       std::vector<Vec3> hs;
       for (std::size_t i = 0; i < node.items.size(); ++i) {
         const JsonNode& h = node.items[i];
@@ -90,7 +96,15 @@ ClaimedRegion read_claim(const std::string& json_text) {
 
 ClaimedRegion read_claim_file(const std::string& file_path) {
   std::string text;
-  if (read_file_whole(file_path, &text) != ReadFailure::kNone) throw CaseError("", "cannot read the file");
+  switch (read_file_whole(file_path, &text, kMaxClaimFileBytes)) {
+    case ReadFailure::kNone:
+      break;
+    case ReadFailure::kTooLarge:
+      throw CaseError("", "the file is larger than " + std::to_string(kMaxClaimFileBytes >> 20) +
+                              " MiB, the claim format's limit");
+    default:
+      throw CaseError("", "cannot read the file");
+  }
   return read_claim(text);
 }
 

@@ -5,12 +5,17 @@
 // {"rotation_centers": {"ccw": [[x, y], ...], "cw": [...]}, "translations": [[dx, dy], ...]},
 // slider frame, numbers exact (JSON numbers or strings such as "1/3").
 
+#include <cstddef>
 #include <string>
 
 #include "analysis/adversary/audit.h"
 #include "reports/case_reader.h"
 
 namespace pushcert {
+
+/// The claim format's limits: beyond them a claim is refused, naming the field.
+inline constexpr std::size_t kMaxClaimFileBytes = 64u << 20;  ///< the claim file (64 MiB)
+inline constexpr std::size_t kMaxClaimItems = 100000;         ///< half-spaces, translations, or one sense's centers
 
 /// Parses and validates a claim. Throws CaseError naming the JSON path (e.g.
 /// "halfspaces[2][1]") and the reason.

@@ -132,6 +132,17 @@ Scene read_scene(const std::string& json_text, const std::string& base_dir) {
 
   if (const JsonNode* obs = root.find("obstacles")) {
     expect(*obs, Type::kArray, "obstacles");
+    if (obs->items.size() > kMaxSceneObstacles)
+      throw SceneError("obstacles", "more than " + std::to_string(kMaxSceneObstacles) + " obstacles (got " +
+                                        std::to_string(obs->items.size()) + "): beyond the scene format's limit");
+    std::size_t vertices = 0;
+    for (std::size_t i = 0; i < obs->items.size(); ++i) {
+      if (obs->items[i].type == Type::kArray) vertices += obs->items[i].items.size();
+      if (vertices > kMaxSceneObstacleVertices)
+        throw SceneError(index("obstacles", i), "the obstacles have more than " +
+                                                     std::to_string(kMaxSceneObstacleVertices) +
+                                                     " vertices in all: beyond the scene format's limit");
+    }
     for (std::size_t i = 0; i < obs->items.size(); ++i) {
       sc.obstacles.push_back(polygon(obs->items[i], index("obstacles", i)));
       for (std::size_t k = 0; k < sc.obstacles.back().size(); ++k) {
@@ -201,6 +212,9 @@ Scene read_scene(const std::string& json_text, const std::string& base_dir) {
     if (heading) throw SceneError("pusher.heading", "only the \"car\" pusher has a heading");
   }
   if (const JsonNode* poly = pu.find("polygon")) {
+    if (poly->type == Type::kArray && poly->items.size() > kMaxScenePusherVertices)
+      throw SceneError("pusher.polygon", "more than " + std::to_string(kMaxScenePusherVertices) + " vertices (got " +
+                                             std::to_string(poly->items.size()) + "): beyond the scene format's limit");
     if (sc.pusher.kind == PusherKind::kArm)
       throw SceneError("pusher.polygon", "the arm's extent is negligible (Section 4.4); give a polygon for omni or car only");
     for (const Vec2& p : polygon(*poly, "pusher.polygon")) sc.pusher.polygon.push_back(cs.slider.to_slider_frame(p));
@@ -252,12 +266,14 @@ Scene read_scene(const std::string& json_text, const std::string& base_dir) {
 
 Scene read_scene_file(const std::string& file_path) {
   std::string text;
-  switch (read_file_whole(file_path, &text)) {
+  switch (read_file_whole(file_path, &text, kMaxSceneFileBytes)) {
     case ReadFailure::kCannotOpen:
       throw SceneError("", "cannot open the file");
     case ReadFailure::kCannotRead:
-    case ReadFailure::kTooLarge:
       throw SceneError("", "cannot read the file");
+    case ReadFailure::kTooLarge:
+      throw SceneError("", "the file is larger than " + std::to_string(kMaxSceneFileBytes >> 20) +
+                               " MiB, the scene format's limit");
     case ReadFailure::kNone:
       break;
   }

@@ -30,6 +30,13 @@ pushcert::Rational exact(const nlohmann::json& s) {
   return *q;
 }
 
+// prefix, then `count` copies of `item` separated by commas, then suffix.
+std::string many(const std::string& prefix, const std::string& item, std::size_t count, const std::string& suffix) {
+  std::string out = prefix;
+  for (std::size_t i = 0; i < count; ++i) out += (i ? "," : "") + item;
+  return out + suffix;
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(ProbeRefutesATranslationOutsideTheFrictionCone) {
@@ -232,6 +239,11 @@ BOOST_AUTO_TEST_CASE(AuditBadClaimsExitTwoNamingTheField) {
       {R"({})", "a claim needs"},
       {R"({"halfspaces": [[1,0,0]], "translations": [[0,1]]})", "not both"},
       {R"({"halfspaces": )", "pushcert: error"},
+      // One more half-space, translation, or center than the claim format allows.
+      {many("{\"halfspaces\": [", "[1,0,0]", 100001, "]}"), "halfspaces: more than 100000 entries (got 100001)"},
+      {many("{\"translations\": [", "[0,1]", 100001, "]}"), "translations: more than 100000 entries (got 100001)"},
+      {many("{\"rotation_centers\": {\"ccw\": [", "[0,5]", 100001, "]}}"),
+       "rotation_centers.ccw: more than 100000 entries (got 100001)"},
   };
   int k = 0;
   for (const auto& [text, message] : bad) {

@@ -117,6 +117,27 @@ BOOST_AUTO_TEST_CASE(bad_fields_are_named) {
   expect_error([](json& j) { j["search"]["near_goal"] = {{"radius", 1}, {"divisor", 100}}; }, "search.near_goal.divisor", "must lie in");
 }
 
+BOOST_AUTO_TEST_CASE(sizes_beyond_the_limits_are_refused) {
+  const json triangle = {{20, 20}, {22, 20}, {21, 22}};
+  // One obstacle more than the limit; each is small, so only their number is too many.
+  expect_error([&](json& j) { j["obstacles"] = json::array(); for (std::size_t i = 0; i <= kMaxSceneObstacles; ++i) j["obstacles"].push_back(triangle); },
+               "obstacles", "more than 10000 obstacles (got 10001)");
+  // Fewer obstacles, but more vertices in all than the limit: named at the first one
+  // that crosses it, before any polygon is validated.
+  json big = json::array();
+  for (std::size_t k = 0; k < kMaxSceneObstacleVertices / 2; ++k) big.push_back({20 + k % 7, 20});
+  expect_error([&](json& j) { j["obstacles"] = {big, big, triangle}; }, "obstacles[2]", "more than 100000 vertices in all");
+  json pusher = json::array();
+  for (std::size_t k = 0; k <= kMaxScenePusherVertices; ++k) pusher.push_back({k, 0});
+  expect_error([&](json& j) { j["pusher"]["polygon"] = pusher; }, "pusher.polygon", "more than 1000 vertices (got 1001)");
+  // At the limits exactly, the counts alone are accepted (what fails is the polygons).
+  json many = json::array();
+  for (std::size_t i = 0; i < kMaxSceneObstacles; ++i) many.push_back(triangle);
+  json j = good();
+  j["obstacles"] = many;
+  BOOST_TEST(read_scene(j.dump(), kCases).obstacles.size() == kMaxSceneObstacles);
+}
+
 BOOST_AUTO_TEST_CASE(malformed_json_and_missing_files) {
   try {
     read_scene("{\"name\": ", kCases);
