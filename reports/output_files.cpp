@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
@@ -29,7 +30,7 @@ int open_for_writing(const std::string& path, const std::string& tmp) {
     if (ec) throw std::runtime_error(path + ": cannot create its folder: " + ec.message());
     fd = ::open(tmp.c_str(), flags, 0666);
   }
-  if (fd < 0) throw std::runtime_error(path + ": cannot write");
+  if (fd < 0) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
   return fd;
 }
 
@@ -40,25 +41,26 @@ void write_file_atomically(const std::string& path, const std::string& contents)
   const int fd = open_for_writing(path, tmp);
   const char* data = contents.data();
   std::size_t left = contents.size();
-  bool ok = true;
+  int error = 0;  // the first failure's errno
   while (left > 0) {
     const ssize_t wrote = ::write(fd, data, left);
     if (wrote < 0 && errno == EINTR) continue;
     if (wrote <= 0) {
-      ok = false;
+      error = wrote < 0 ? errno : ENOSPC;  // a write of nothing: the device took no more
       break;
     }
     data += wrote;
     left -= static_cast<std::size_t>(wrote);
   }
-  ok = (::close(fd) == 0) && ok;
-  if (!ok) {
+  if (::close(fd) != 0 && error == 0) error = errno;
+  if (error != 0) {
     std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": write failed");
+    throw std::runtime_error(path + ": write failed: " + std::strerror(error));
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    error = errno;
     std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot move into place");
+    throw std::runtime_error(path + ": cannot move into place: " + std::strerror(error));
   }
 }
 
