@@ -5,38 +5,50 @@
 # when a target crashes, leaks, reports undefined behaviour or takes over 2 s on one
 # input; the input is then in build-fuzz/<target>/ as crash-*, leak-* or timeout-*.
 # docs/fuzzing.md says more.
-#   sh tests/fuzz/run.sh [RUNS]
+#   sh tests/fuzz/run.sh [RUNS] [TARGET...]
+# TARGETs (default all): case_reader, scene_reader, claim_reader, checker.
 # Installs clang and its runtime (Debian clang, libclang-rt-14-dev) when missing.
-# Seed corpora: the bundled cases (cases/, cases/library/) for the case reader,
-# tests/fuzz/claims/ for the claim reader; tests/fuzz/case.dict lists their words.
+# Seed corpora: the bundled cases (cases/, cases/library/) for the case reader, the
+# bundled scenes (cases/scenes/) for the scene reader, tests/fuzz/claims/ for the claim
+# reader, tests/fuzz/certificates/ (a case, a NUL byte, a certificate) for the checker;
+# tests/fuzz/case.dict lists their words.
 set -eu
 cd "$(dirname "$0")/../.."
 RUNS=${1:-500000}
+[ $# -gt 0 ] && shift
+TARGETS=${*:-case_reader scene_reader claim_reader checker}
 
 sh app/install_packages.sh clang libclang-rt-14-dev
 
 OUT=build-fuzz
 mkdir -p "$OUT/obj"
 FLAGS="-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined -I."
-# The readers and what they use of the geometry (no analysis, no solvers).
-SOURCES="geometry/exact.cpp geometry/cone_kernel.cpp geometry/polygon.cpp geometry/slider.cpp
-geometry/contact.cpp reports/case_reader.cpp reports/claim_reader.cpp reports/json_document.cpp
-reports/rational_literal.cpp reports/sha256.cpp reports/output_files.cpp"
+# The readers and what they use of the geometry (no analysis, no solvers), and the
+# checker, which shares nothing with them.
+READERS="geometry/exact.cpp geometry/cone_kernel.cpp geometry/polygon.cpp geometry/slider.cpp
+geometry/contact.cpp reports/case_reader.cpp reports/claim_reader.cpp reports/scene_reader.cpp
+reports/json_document.cpp reports/rational_literal.cpp reports/sha256.cpp reports/output_files.cpp"
+CHECKER="app/check/checker.cpp app/check/case.cpp app/check/json.cpp app/check/sha256.cpp"
+SOURCES="$READERS $CHECKER"
 # Two compilers at a time (the machine has two cores).
 for src in $SOURCES; do echo "$src"; done |
   xargs -P 2 -I SRC sh -c 'echo "compiling SRC"; clang++ '"$FLAGS"' -fsanitize=fuzzer-no-link -c SRC -o "'"$OUT"'/obj/$(echo SRC | tr / _).o"'
-objects=""
-for src in $SOURCES; do objects="$objects $OUT/obj/$(echo "$src" | tr / _).o"; done
+objects() {
+  for src in "$@"; do printf ' %s' "$OUT/obj/$(echo "$src" | tr / _).o"; done
+}
 
 status=0
-for target in case_reader claim_reader; do
+for target in $TARGETS; do
   dir="$OUT/$target"
   mkdir -p "$dir/corpus"
-  clang++ $FLAGS -fsanitize=fuzzer "tests/fuzz/${target}_fuzz.cpp" $objects -o "$dir/fuzz" -lgmpxx -lgmp -lmpfr
   case $target in
-    case_reader) seeds="cases cases/library" ;;
-    claim_reader) seeds="tests/fuzz/claims" ;;
+    case_reader) seeds="cases cases/library" ; linked=$(objects $READERS) ;;
+    scene_reader) seeds="cases/scenes" ; linked=$(objects $READERS) ;;
+    claim_reader) seeds="tests/fuzz/claims" ; linked=$(objects $READERS) ;;
+    checker) seeds="tests/fuzz/certificates" ; linked=$(objects $CHECKER) ;;
+    *) echo "run.sh: no target $target" >&2; exit 2 ;;
   esac
+  clang++ $FLAGS -fsanitize=fuzzer "tests/fuzz/${target}_fuzz.cpp" $linked -o "$dir/fuzz" -lgmpxx -lgmp -lmpfr
   echo "== $target: $RUNS inputs"
   # The first corpus folder receives what the run finds; the seeds are only read.
   if "$dir/fuzz" -seed=1 -runs="$RUNS" -timeout=2 -rss_limit_mb=2048 -max_len=8192 \
