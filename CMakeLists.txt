@@ -33,6 +33,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # numbers and operator new's blocks. Off for sanitizer builds, whose allocators must see
 # every allocation and free.
 option(PUSHCERT_FREE_LISTS "pushcert and pushcert-check allocate small blocks from free lists" ON)
+option(PUSHCERT_BENCHMARKS "build the benchmarks of tests/bench/" ON)
 include(GNUInstallDirs)
 
 add_subdirectory(geometry)

@@ -110,16 +110,19 @@ add_test(NAME include_graph_test COMMAND include_graph_test)
 # cmake --install and find_package(pushcert) from a program outside the tree.
 add_test(NAME install_consumer_test
   COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
-          -DWORK=${PROJECT_BINARY_DIR}/install_consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
+          -DWORK=${PROJECT_BINARY_DIR}/install_consumer "-DFLAGS=${CMAKE_CXX_FLAGS}"
+          "-DLINK_FLAGS=${CMAKE_EXE_LINKER_FLAGS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
 
-# Benchmarks: built, run by hand, never timed as tests.
-add_executable(pipeline_bench bench/pipeline_bench.cpp)
-target_link_libraries(pipeline_bench PRIVATE pushcert_reports)
-add_executable(plan_bench bench/plan_bench.cpp)
-target_link_libraries(plan_bench PRIVATE pushcert_reports)
-target_compile_definitions(plan_bench PRIVATE PUSHCERT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
-add_executable(adversary_bench bench/adversary_bench.cpp)
-target_link_libraries(adversary_bench PRIVATE pushcert_adversary)
+# Benchmarks: built, run by hand, never timed as tests (left out of the sanitizer builds).
+if(PUSHCERT_BENCHMARKS)
+  add_executable(pipeline_bench bench/pipeline_bench.cpp)
+  target_link_libraries(pipeline_bench PRIVATE pushcert_reports)
+  add_executable(plan_bench bench/plan_bench.cpp)
+  target_link_libraries(plan_bench PRIVATE pushcert_reports)
+  target_compile_definitions(plan_bench PRIVATE PUSHCERT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+  add_executable(adversary_bench bench/adversary_bench.cpp)
+  target_link_libraries(adversary_bench PRIVATE pushcert_adversary)
+endif()
 
 # The part-library generator (pushcert generate).
 pushcert_test(random_polygon_test geometry/random_polygon_test.cpp pushcert_geometry)
