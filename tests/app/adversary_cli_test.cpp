@@ -239,6 +239,9 @@ BOOST_AUTO_TEST_CASE(AuditBadClaimsExitTwoNamingTheField) {
       {R"({})", "a claim needs"},
       {R"({"halfspaces": [[1,0,0]], "translations": [[0,1]]})", "not both"},
       {R"({"halfspaces": )", "pushcert: error"},
+      {std::string(100000, '[') + std::string(100000, ']'), "nested more than 512 levels deep"},
+      {R"({"halfspaces": [[1,0,"NaN"]]})", "halfspaces[0][2]"},
+      {R"({"translations": [["Infinity",1]]})", "translations[0][0]"},
       // One more half-space, translation, or center than the claim format allows.
       {many("{\"halfspaces\": [", "[1,0,0]", 100001, "]}"), "halfspaces: more than 100000 entries (got 100001)"},
       {many("{\"translations\": [", "[0,1]", 100001, "]}"), "translations: more than 100000 entries (got 100001)"},

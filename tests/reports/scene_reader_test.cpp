@@ -138,6 +138,20 @@ BOOST_AUTO_TEST_CASE(sizes_beyond_the_limits_are_refused) {
   BOOST_TEST(read_scene(j.dump(), kCases).obstacles.size() == kMaxSceneObstacles);
 }
 
+BOOST_AUTO_TEST_CASE(deep_nesting_and_non_numbers_are_refused) {
+  // 100,000 levels of arrays: refused by the JSON reader at its depth limit, at once.
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  try {
+    read_scene(deep, kCases);
+    BOOST_ERROR("accepted 100,000 levels of nesting");
+  } catch (const SceneError& e) {
+    BOOST_TEST(e.reason().find("nested more than 512 levels deep") != std::string::npos, e.what());
+  }
+  expect_error([](json& j) { j["start"][0] = "NaN"; }, "start[0]", "");
+  expect_error([](json& j) { j["goal"][1] = "Infinity"; }, "goal[1]", "");
+  expect_error([](json& j) { j["workspace"]["max"][0] = "1e100000"; }, "workspace.max[0]", "");
+}
+
 BOOST_AUTO_TEST_CASE(malformed_json_and_missing_files) {
   try {
     read_scene("{\"name\": ", kCases);
