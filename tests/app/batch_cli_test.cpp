@@ -98,8 +98,10 @@ BOOST_AUTO_TEST_CASE(ACheckerThatDiesOrHangsStopsTheBatch) {
     std::string what, checker, message;
   };
   const std::vector<Case> cases = {
-      {"dies", fake_checker("dies.sh", "read line; exit 7").string(), "died (it exited with code 7) while checking "},
-      {"killed", fake_checker("killed.sh", "read line; kill -9 $$").string(), "died (it was killed by signal 9"},
+      // The script is gone either before the batch writes its next request ("stopped reading
+      // requests") or after ("died"): both are right, so only the exit status is pinned.
+      {"dies", fake_checker("dies.sh", "read line; exit 7").string(), " (it exited with code 7) while checking "},
+      {"killed", fake_checker("killed.sh", "read line; kill -9 $$").string(), " (it was killed by signal 9"},
       {"hangs", fake_checker("hangs.sh", "exec sleep 30").string() + " --check-timeout 0.5",
        "gave no verdict within 0.5 s (killed) while checking "},
       {"garbles", fake_checker("garbles.sh", "while read line; do echo nonsense; done").string(),
@@ -111,6 +113,10 @@ BOOST_AUTO_TEST_CASE(ACheckerThatDiesOrHangsStopsTheBatch) {
     BOOST_TEST(r.code == 1, c.what << ": " << r.err);
     BOOST_TEST(r.err.find("pushcert: error: the checker ") != std::string::npos, c.what << ": " << r.err);
     BOOST_TEST(r.err.find(c.message) != std::string::npos, c.what << ": " << r.err);
+    if (c.what == "dies" || c.what == "killed")
+      BOOST_TEST((r.err.find("the checker " + c.checker + " died") != std::string::npos ||
+                  r.err.find("the checker " + c.checker + " stopped reading requests") != std::string::npos),
+                 c.what << ": " << r.err);
     BOOST_TEST(r.err.find("the batch stopped") != std::string::npos, c.what << ": " << r.err);
     nothing_half_written(out);
     for (const char* part : {"frictionless", "offset_cof", "square"})

@@ -190,9 +190,24 @@ BOOST_AUTO_TEST_CASE(AKilledBatchResumesToTheSameOutputs) {
       ::execl(binary.c_str(), binary.c_str(), "batch", kLibrary.c_str(), "-o", out.c_str(), static_cast<char*>(nullptr));
       ::_exit(127);
     }
-    // Somewhere in the part of a whole run that is left to do.
-    const double at = std::uniform_real_distribution<double>(0.1, 0.8)(rng) * left * seconds;
-    std::this_thread::sleep_for(std::chrono::duration<double>(at));
+    if (trial % 2 == 0) {
+      // Right after the run has finished one more part, so that some kills come with
+      // parts done and parts left however fast or slow the machine is at the moment.
+      const std::size_t before = parts_done();
+      const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(10 * seconds + 10);
+      auto running = [&] {  // without reaping it, so that the kill below cannot hit another process
+        siginfo_t info{};
+        return ::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == 0;
+      };
+      while (parts_done() == before && running() && std::chrono::steady_clock::now() < give_up)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      const double at = std::uniform_real_distribution<double>(0.0, 0.5)(rng) * seconds / 24.0;
+      std::this_thread::sleep_for(std::chrono::duration<double>(at));
+    } else {
+      // Somewhere in the part of a whole run that is left to do.
+      const double at = std::uniform_real_distribution<double>(0.1, 0.8)(rng) * left * seconds;
+      std::this_thread::sleep_for(std::chrono::duration<double>(at));
+    }
     ::kill(pid, SIGKILL);
     int status = 0;
     ::waitpid(pid, &status, 0);
