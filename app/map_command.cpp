@@ -10,6 +10,7 @@
 #include "analysis/stable_analysis.h"
 #include "app/adversary_cli.h"
 #include "app/commands.h"
+#include "app/map_checkpoint.h"
 #include "app/progress_bar.h"
 #include "reports/case_reader.h"
 #include "reports/map_svg.h"
@@ -127,11 +128,38 @@ int run_map(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     return kExitBadInput;
   }
   if (isatty(STDERR_FILENO) != 0)  // progress on a terminal only, one line redrawn
-    o->map.progress = [&err](const char* phase, std::size_t done, std::size_t total) {
-      draw_progress_bar(err, std::string(phase) == "lp" ? "double LPs           " : "exact classification ", done,
-                        total, "");
+    o->map.progress = [&err](const char*, std::size_t done, std::size_t total) {
+      draw_progress_bar(err, "directions", done, total, "");
     };
-  const ConservatismMap map = conservatism_map(c.slider, region, o->map);
+  // Finished runs of directions are kept in DIR/map.partial/ until the outputs are
+  // written: a map stopped at any moment goes on where it was when run again.
+  std::optional<MapCheckpoint> checkpoint;
+  std::string case_text;
+  if (read_file_whole(o->case_file, &case_text) != ReadFailure::kNone) {
+    err << "pushcert map: error: " << o->case_file << ": cannot be read again\n";
+    return kExitFailure;
+  }
+  try {
+    checkpoint.emplace(o->out_dir, map_checkpoint_inputs(case_text, o->contact, o->map));
+  } catch (const std::runtime_error& e) {
+    err << "pushcert: error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  o->map.restore = [&checkpoint](std::size_t run, const std::vector<MapCell*>& cells) {
+    return checkpoint->restore(run, cells);
+  };
+  o->map.save = [&checkpoint](std::size_t run, const std::vector<const MapCell*>& cells) {
+    checkpoint->save(run, cells);
+  };
+  ConservatismMap map;
+  try {
+    map = conservatism_map(c.slider, region, o->map);
+  } catch (const std::runtime_error& e) {
+    err << "pushcert: error: " << e.what() << "\n";
+    err << "pushcert: the map stopped; its finished runs are kept in " << checkpoint->folder()
+        << " and are not computed again when it is run again\n";
+    return kExitFailure;
+  }
 
   nlohmann::ordered_json doc;
   doc["case"] = c.name;
@@ -181,6 +209,7 @@ int run_map(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   try {
     write_file_atomically((dir / "map.json").string(), json);
     write_file_atomically((dir / "map.svg").string(), svg);
+    checkpoint->remove();
   } catch (const std::runtime_error& e) {
     err << "pushcert: error: " << e.what() << "\n";
     return kExitFailure;
@@ -195,7 +224,9 @@ int run_map(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   for (const StableRefutation& f : map.stable_refuted)
     out << "    FINDING: (" << to_string(f.v.x) << ", " << to_string(f.v.y) << ", " << to_string(f.v.z)
         << ") slack " << f.result.slack << " (refutation certificate in map.json, checked by pushcert-check)\n";
-  out << "  time: LPs " << map.seconds_lp << " s, exact classification " << map.seconds_exact << " s\n";
+  if (map.runs_restored > 0)
+    out << "  resumed: " << map.runs_restored << " of " << map.runs << " runs of directions from the checkpoint\n";
+  out << "  thread time: LPs " << map.seconds_lp << " s, exact classification " << map.seconds_exact << " s\n";
   out << "  wrote " << (dir / "map.svg").string() << " and " << (dir / "map.json").string() << "\n";
   return kExitOk;
 }

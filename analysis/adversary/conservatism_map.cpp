@@ -122,8 +122,6 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
     map.translations.push_back(c);
   }
 
-  // The double LPs: rows split over the workers, each with its own warm-started copy.
-  const auto t0 = Clock::now();
   // Serpentine order (odd rows right to left), so that consecutive directions are
   // neighbouring cells and each warm start comes from the previous cell.
   std::vector<MapCell*> all;
@@ -132,8 +130,6 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
       for (int jj = 0; jj < n; ++jj)
         all.push_back(&(*half)[static_cast<std::size_t>(i) * n + (i % 2 == 0 ? jj : n - 1 - jj)]);
   for (MapCell& c : map.translations) all.push_back(&c);
-  std::vector<std::array<double, 3>> dv(all.size());
-  for (std::size_t k = 0; k < all.size(); ++k) dv[k] = {to_double(all[k]->v.x), to_double(all[k]->v.y), to_double(all[k]->v.z)};
   const int threads = std::max(1, options.threads);
   // Each worker has its own adversary whose exact sample and facets have storage of
   // their own (unshared): the exact classification below copies and compares sample
@@ -148,40 +144,6 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
     for (Vec3& n : own_facets.normals) n = Vec3{unshared(n.x), unshared(n.y), unshared(n.z)};
     copies.emplace_back(std::move(own), std::move(own_facets));
   }
-  std::vector<DiscreteAdversary::Result> results(all.size());
-  std::vector<std::thread> workers;
-  Phase lp("lp", all.size(), threads);
-  // Fixed runs of consecutive directions, taken by whichever worker is free (balanced
-  // load), each from a restarted adversary: a cell's LP result depends only on its run,
-  // never on the number of threads or on which worker took the run.
-  constexpr std::size_t kRun = 512;
-  const std::size_t runs = (all.size() + kRun - 1) / kRun;
-  std::atomic<std::size_t> next_run{0};
-  for (int t = 0; t < threads; ++t) {
-    workers.emplace_back([&, t] {
-      DiscreteAdversary& adversary = copies[static_cast<std::size_t>(t)];
-      for (std::size_t r = next_run++; r < runs; r = next_run++) {
-        adversary.restart();
-        const std::size_t lo = r * kRun, hi = std::min(all.size(), lo + kRun);
-        for (std::size_t k = lo; k < hi; ++k) {
-          results[k] = adversary.solve(dv[k][0], dv[k][1], dv[k][2]);
-          all[k]->slack = results[k].slack;
-        }
-        lp.add(hi - lo);
-      }
-      lp.ended();
-    });
-  }
-  lp.wait(workers, options);
-  map.seconds_lp = seconds_since(t0);
-
-  // The exact classification, on the same worker threads: each decides its own cells
-  // (in Stable exactly; refuted only with an exactly verified witness). Shared exact
-  // objects (the sample, the region, the directions) are only read; GMP rationals are
-  // reference counted atomically once threads run (CGAL's Handle_for), and MPFR keeps
-  // its state per thread (built with TLS). The tallies are then counted on this thread
-  // in the cells' order, so the result does not depend on the split.
-  const auto t1 = Clock::now();
   // Each sample point is located in the support region once, not once per cell.
   const std::vector<char> in_region = sample_in_region(prototype.sample(), slider.support());
   // Stable's half-spaces as Bounded doubles: membership is decided by the certified
@@ -199,35 +161,84 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
     }
     return certain ? true : region.cone.contains(v);
   };
+
+  // Fixed runs of consecutive directions, taken by whichever worker is free (balanced
+  // load). A run is solved by the double LPs from a restarted adversary, then classified
+  // exactly (in Stable exactly; refuted only with an exactly verified witness), so its
+  // outcome depends only on the run, never on the number of threads or on which worker
+  // took it, and a finished run can be saved and restored as a whole. Shared exact
+  // objects (the sample, the region, the directions) are only read; GMP rationals are
+  // reference counted atomically once threads run (CGAL's Handle_for), and MPFR keeps
+  // its state per thread (built with TLS). The tallies are counted on this thread in
+  // the cells' order at the end, so the result does not depend on the split.
+  const std::size_t runs = (all.size() + kMapRun - 1) / kMapRun;
+  map.runs = runs;
+  std::atomic<std::size_t> next_run{0};
   std::vector<std::vector<std::pair<std::size_t, StableRefutation>>> found(static_cast<std::size_t>(threads));
   std::vector<std::string> errors(static_cast<std::size_t>(threads));
-  Phase exact("exact", all.size(), threads);
+  std::vector<double> lp_seconds(static_cast<std::size_t>(threads), 0.0), exact_seconds(lp_seconds);
+  std::vector<std::size_t> restored(static_cast<std::size_t>(threads), 0);
+  std::vector<std::thread> workers;
+  Phase phase("directions", all.size(), threads);
   for (int t = 0; t < threads; ++t) {
     workers.emplace_back([&, t] {
-      std::size_t mine = 0;
+      const std::size_t me = static_cast<std::size_t>(t);
+      DiscreteAdversary& adversary = copies[me];
+      std::vector<DiscreteAdversary::Result> results;
       try {
-        for (std::size_t k = static_cast<std::size_t>(t); k < all.size(); k += static_cast<std::size_t>(threads)) {
-          if (++mine % 256 == 0) exact.add(256);
-          MapCell* c = all[k];
-          c->in_stable = in_stable(c->v);
-          if (c->slack <= kClearlyPositive) {
-            const ProbeResult r =
-                verify_discrete(copies[static_cast<std::size_t>(t)], slider.support(), c->v, results[k], &in_region);
-            c->refuted = r.refuted;
-            if (r.refuted && c->in_stable)
-              found[static_cast<std::size_t>(t)].push_back({k, StableRefutation{c->v, r}});
+        for (std::size_t r = next_run++; r < runs; r = next_run++) {
+          const std::size_t lo = r * kMapRun, hi = std::min(all.size(), lo + kMapRun);
+          const std::vector<MapCell*> cells(all.begin() + static_cast<std::ptrdiff_t>(lo),
+                                            all.begin() + static_cast<std::ptrdiff_t>(hi));
+          if (options.restore && options.restore(r, cells)) {
+            ++restored[me];
+            phase.add(hi - lo);
+            continue;
           }
+          const auto t_lp = Clock::now();
+          adversary.restart();
+          results.resize(cells.size());
+          for (std::size_t k = 0; k < cells.size(); ++k) {
+            const Vec3& v = cells[k]->v;
+            results[k] = adversary.solve(to_double(v.x), to_double(v.y), to_double(v.z));
+            cells[k]->slack = results[k].slack;
+          }
+          const auto t_exact = Clock::now();
+          lp_seconds[me] += std::chrono::duration<double>(t_exact - t_lp).count();
+          bool refutes_stable = false;
+          for (std::size_t k = 0; k < cells.size(); ++k) {
+            MapCell* c = cells[k];
+            c->in_stable = in_stable(c->v);
+            c->refuted = false;
+            if (c->slack <= kClearlyPositive) {
+              const ProbeResult pr = verify_discrete(adversary, slider.support(), c->v, results[k], &in_region);
+              c->refuted = pr.refuted;
+              if (pr.refuted && c->in_stable) {
+                found[me].push_back({lo + k, StableRefutation{c->v, pr}});
+                refutes_stable = true;
+              }
+            }
+          }
+          exact_seconds[me] += seconds_since(t_exact);
+          if (options.save && !refutes_stable)
+            options.save(r, std::vector<const MapCell*>(cells.begin(), cells.end()));
+          phase.add(hi - lo);
         }
       } catch (const std::exception& e) {
-        errors[static_cast<std::size_t>(t)] = e.what();
+        errors[me] = e.what();
+        next_run = runs;  // the others stop after their current run
       }
-      exact.add(mine % 256);
-      exact.ended();
+      phase.ended();
     });
   }
-  exact.wait(workers, options);
+  phase.wait(workers, options);
   for (const std::string& e : errors)
-    if (!e.empty()) throw std::runtime_error("conservatism_map: exact classification failed: " + e);
+    if (!e.empty()) throw std::runtime_error("conservatism_map: " + e);
+  for (int t = 0; t < threads; ++t) {
+    map.seconds_lp += lp_seconds[static_cast<std::size_t>(t)];
+    map.seconds_exact += exact_seconds[static_cast<std::size_t>(t)];
+    map.runs_restored += restored[static_cast<std::size_t>(t)];
+  }
   std::vector<std::pair<std::size_t, StableRefutation>> merged;
   for (auto& f : found)
     for (auto& item : f) merged.push_back(std::move(item));
@@ -252,7 +263,6 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
         ++map.guaranteed_missed_outside_strip;
     }
   }
-  map.seconds_exact = seconds_since(t1);
   return map;
 }
 

@@ -19,6 +19,14 @@
 
 namespace pushcert {
 
+/// One classified direction.
+struct MapCell {
+  Vec3 v;                 ///< the direction (exact)
+  double slack = 0;       ///< the discrete LP's value (smallest slack over the sample)
+  bool in_stable = false; ///< in Stable's region (exact)
+  bool refuted = false;   ///< refuted with an exactly verified witness
+};
+
 /// Settings of a map.
 struct MapOptions {
   int grid = 200;               ///< cells per side of the window
@@ -30,18 +38,25 @@ struct MapOptions {
   /// centers within six slider radii, twice their extent.
   Rational xmin{0}, ymin{0}, side{0};
   /// Called on the calling thread (never on a worker), about five times a second and
-  /// once at the end of each phase, with the phase ("lp", then "exact"), the directions
-  /// done and their total. Empty: no reports.
+  /// once at the end, with the phase ("directions"), the directions done and their
+  /// total. Empty: no reports.
   std::function<void(const char* phase, std::size_t done, std::size_t total)> progress;
+  /// Resuming an interrupted map. The directions are classified in runs of kMapRun
+  /// consecutive directions of a fixed order (the ccw cells row by row, odd rows right
+  /// to left, then the cw cells likewise, then the translations); a run's outcome
+  /// depends only on the run. If `restore` is set it is asked before run `run` is
+  /// computed: returning true means it has set slack, in_stable and refuted of every
+  /// cell of the run (saved by an earlier computation of the same map) and the run is
+  /// not computed again. `save`, if set, is given each computed run, except a run with
+  /// a refuted Stable direction, whose witness is not saved: such a run is always
+  /// computed. Both are called on worker threads, concurrently; an exception from
+  /// either stops the map, which then throws std::runtime_error with its message.
+  std::function<bool(std::size_t run, const std::vector<MapCell*>& cells)> restore;
+  std::function<void(std::size_t run, const std::vector<const MapCell*>& cells)> save;
 };
 
-/// One classified direction.
-struct MapCell {
-  Vec3 v;                 ///< the direction (exact)
-  double slack = 0;       ///< the discrete LP's value (smallest slack over the sample)
-  bool in_stable = false; ///< in Stable's region (exact)
-  bool refuted = false;   ///< refuted with an exactly verified witness
-};
+/// The number of consecutive directions of a run (see MapOptions::restore).
+constexpr std::size_t kMapRun = 512;
 
 /// A refutation of one of Stable's own directions: a research finding. `result` holds
 /// the exactly verified witness (result.witness, result.facet), as pushcert probe would
@@ -75,8 +90,12 @@ struct ConservatismMap {
   double share_found_by_stable() const {
     return guaranteed == 0 ? 0.0 : static_cast<double>(guaranteed_in_stable) / static_cast<double>(guaranteed);
   }
-  double seconds_lp = 0;     ///< wall time of the double LPs
-  double seconds_exact = 0;  ///< wall time of the exact classification
+  /// Thread time (the workers' wall time, summed over them) spent in the double LPs and
+  /// in the exact classification; runs restored from a checkpoint count nothing.
+  double seconds_lp = 0;
+  double seconds_exact = 0;
+  std::size_t runs = 0;           ///< runs of kMapRun directions
+  std::size_t runs_restored = 0;  ///< of which restored (MapOptions::restore)
 };
 
 /// Computes the map of `region` (Stable's result for a line contact of `slider`).

@@ -2,11 +2,21 @@
 #include <boost/test/unit_test.hpp>
 
 // The adversary commands run as a user runs them: output formats, the two flag
-// spellings, exact witnesses in the output, and bad input (exit code 2, a message
-// naming the flag or field, no output written).
+// spellings, exact witnesses in the output, bad input (exit code 2, a message naming
+// the flag or field, no output written), and a map killed and resumed.
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -160,6 +170,109 @@ BOOST_AUTO_TEST_CASE(MapIsTheSameForAnyNumberOfThreads) {
     BOOST_TEST(json == first_json, "--threads " << threads);
     BOOST_TEST(svg == first_svg, "--threads " << threads);
   }
+}
+
+namespace {
+
+// A map's outputs as a test compares them: map.json without "seconds", and map.svg.
+std::string map_outputs(const fs::path& dir) {
+  nlohmann::ordered_json doc = nlohmann::ordered_json::parse(pushcert::test::slurp(dir / "map.json"));
+  BOOST_TEST(doc.contains("seconds"));
+  doc.erase("seconds");
+  return doc.dump(1) + "\n" + pushcert::test::slurp(dir / "map.svg");
+}
+
+std::size_t files_in(const fs::path& dir) {
+  std::size_t n = 0;
+  if (fs::exists(dir))
+    for (const auto& e : fs::directory_iterator(dir)) n += e.path().filename().string().rfind("run-", 0) == 0;
+  return n;
+}
+
+}  // namespace
+
+// SIGKILL at seeded moments, five times, each run resuming what the last one left in
+// map.partial/: the finished map equals an uninterrupted one's (but for "seconds"), and
+// leaves no checkpoint and no temporary file. A cut-off or foreign run file is computed
+// again, and another map's checkpoint is cleared.
+BOOST_AUTO_TEST_CASE(AKilledMapResumesToTheSameOutputs) {
+  const std::string offset = std::string(PUSHCERT_CASES_DIR) + "/offset_cof.json";
+  const std::string options = " --contact bottom --grid 160 --samples 3000 --translations 360";
+  const fs::path whole_dir = scratch() / "map_whole", out = scratch() / "map_killed";
+  const auto t0 = std::chrono::steady_clock::now();
+  const Run whole = run("map " + offset + options + " -o " + whole_dir.string());
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  BOOST_TEST_REQUIRE(whole.code == 0, whole.err);
+  BOOST_TEST(!fs::exists(whole_dir / "map.partial"));
+  BOOST_TEST(whole.out.find("resumed") == std::string::npos, whole.out);
+  const std::string expected = map_outputs(whole_dir);
+  constexpr std::size_t kRuns = (2 * 160 * 160 + 360 + 511) / 512;  // 101
+
+  const std::string binary = PUSHCERT_BINARY;
+  const std::vector<std::string> argv = {binary, "map", offset, "--contact", "bottom", "--grid", "160",
+                                        "--samples", "3000", "--translations", "360", "-o", out.string()};
+  std::mt19937 rng(20261219);
+  int killed = 0, midway = 0;
+  for (int trial = 0; trial < 5; ++trial) {
+    const pid_t pid = pushcert::test::spawn_quietly(argv);
+    BOOST_TEST_REQUIRE(pid > 0);
+    if (trial % 2 == 0) {
+      // Soon after the run has saved one more run of directions, however fast or slow
+      // the machine is at the moment.
+      const std::size_t before = files_in(out / "map.partial");
+      const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(10 * seconds + 10);
+      while (files_in(out / "map.partial") == before && pushcert::test::still_running(pid) &&
+             std::chrono::steady_clock::now() < give_up)
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+      std::this_thread::sleep_for(
+          std::chrono::duration<double>(std::uniform_real_distribution<double>(0.0, 0.05)(rng) * seconds));
+    } else {
+      const double left = 1.0 - static_cast<double>(files_in(out / "map.partial")) / kRuns;
+      std::this_thread::sleep_for(
+          std::chrono::duration<double>(std::uniform_real_distribution<double>(0.1, 0.8)(rng) * left * seconds));
+    }
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) ++killed;
+    const std::size_t saved = files_in(out / "map.partial");
+    if (saved > 0 && saved < kRuns) ++midway;
+  }
+  BOOST_TEST(killed >= 3);
+  BOOST_TEST(midway >= 1);
+  BOOST_TEST_MESSAGE("killed " << killed << " times, " << midway << " midway");
+
+  // A run file cut short, and one whose key is another map's: both computed again.
+  const fs::path partial = out / "map.partial";
+  std::vector<fs::path> runs;
+  for (const auto& e : fs::directory_iterator(partial))
+    if (e.path().filename().string().rfind("run-", 0) == 0) runs.push_back(e.path());
+  std::sort(runs.begin(), runs.end());
+  BOOST_TEST_REQUIRE(runs.size() >= 1u);
+  const std::string first = pushcert::test::slurp(runs.front());
+  std::ofstream(runs.front(), std::ios::trunc) << first.substr(0, first.size() / 2);
+  if (runs.size() >= 2) {
+    std::string other = pushcert::test::slurp(runs.back());
+    other[0] = other[0] == '0' ? '1' : '0';  // the key line, changed
+    std::ofstream(runs.back(), std::ios::trunc) << other;
+  }
+  const Run last = run("map " + offset + options + " -o " + out.string());
+  BOOST_TEST_REQUIRE(last.code == 0, last.err);
+  BOOST_TEST(last.out.find("resumed: ") != std::string::npos, last.out);
+  BOOST_TEST(map_outputs(out) == expected);
+  BOOST_TEST(!fs::exists(partial));
+  for (const auto& e : fs::recursive_directory_iterator(out)) BOOST_TEST(e.path().extension() != ".tmp", e.path());
+
+  // Another map's checkpoint left in the folder is cleared, not used.
+  const fs::path other_dir = scratch() / "map_other";
+  fs::create_directories(other_dir / "map.partial");
+  std::ofstream(other_dir / "map.partial" / "key") << "not this map\n";
+  std::ofstream(other_dir / "map.partial" / "run-000000") << "not this map\nrun 0 cells 512\n";
+  const Run fresh = run("map " + offset + options + " -o " + other_dir.string());
+  BOOST_TEST_REQUIRE(fresh.code == 0, fresh.err);
+  BOOST_TEST(fresh.out.find("resumed") == std::string::npos, fresh.out);
+  BOOST_TEST(map_outputs(other_dir) == expected);
+  BOOST_TEST(!fs::exists(other_dir / "map.partial"));
 }
 
 BOOST_AUTO_TEST_CASE(MapBadInputWritesNothing) {

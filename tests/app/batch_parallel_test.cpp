@@ -5,7 +5,6 @@
 // splits the library by index modulo N, and `pushcert merge` joins the shards into
 // exactly what one unsharded run writes (run by hand and by GNU parallel).
 
-#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -180,26 +179,15 @@ BOOST_AUTO_TEST_CASE(AKilledBatchResumesToTheSameOutputs) {
   int killed = 0, midway = 0;
   for (int trial = 0; trial < 5; ++trial) {
     const double left = 1.0 - static_cast<double>(parts_done()) / 24.0;
-    const pid_t pid = ::fork();
-    BOOST_TEST_REQUIRE(pid >= 0);
-    if (pid == 0) {
-      const int null = ::open("/dev/null", O_RDWR);
-      ::dup2(null, 0);
-      ::dup2(null, 1);
-      ::dup2(null, 2);
-      ::execl(binary.c_str(), binary.c_str(), "batch", kLibrary.c_str(), "-o", out.c_str(), static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
+    const pid_t pid = pushcert::test::spawn_quietly({binary, "batch", kLibrary, "-o", out.string()});
+    BOOST_TEST_REQUIRE(pid > 0);
     if (trial % 2 == 0) {
       // Right after the run has finished one more part, so that some kills come with
       // parts done and parts left however fast or slow the machine is at the moment.
       const std::size_t before = parts_done();
       const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(10 * seconds + 10);
-      auto running = [&] {  // without reaping it, so that the kill below cannot hit another process
-        siginfo_t info{};
-        return ::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == 0;
-      };
-      while (parts_done() == before && running() && std::chrono::steady_clock::now() < give_up)
+      while (parts_done() == before && pushcert::test::still_running(pid) &&
+             std::chrono::steady_clock::now() < give_up)
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
       const double at = std::uniform_real_distribution<double>(0.0, 0.5)(rng) * seconds / 24.0;
       std::this_thread::sleep_for(std::chrono::duration<double>(at));

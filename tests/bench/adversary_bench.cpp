@@ -55,10 +55,12 @@ int main(int argc, char** argv) {
   std::printf("map: %d x %d centers x 2 senses = %.0f directions, %zu support samples, %d threads\n", grid, grid,
               directions, map.samples, threads);
   std::printf("  vector kernels: %s clone\n", kernels::variant());
-  std::printf("  double LPs (all facets of F): %.3f s  (%.2f us per direction)\n", map.seconds_lp,
+  // The map reports thread time (summed over its workers); per thread, as wall time:
+  const double lp_wall = map.seconds_lp / threads, exact_wall = map.seconds_exact / threads;
+  std::printf("  double LPs (all facets of F): %.3f s  (%.2f us of thread time per direction)\n", lp_wall,
               1e6 * map.seconds_lp / directions);
   std::printf("  exact classification:         %.3f s  (in Stable %zu, refuted %zu, Stable refuted %zu)\n",
-              map.seconds_exact, map.stable, map.refuted, map.stable_refuted.size());
+              exact_wall, map.stable, map.refuted, map.stable_refuted.size());
   std::printf("  total:                        %.3f s\n", total);
 
   // The same optimum as the plain LP over the whole sample (no working set, no box
@@ -115,7 +117,7 @@ int main(int argc, char** argv) {
   }
   const double floor = since(t1);
   std::printf("floor (evaluate all %.3g wrenches once): %.3f s; the map's LPs take %.1fx the floor (checksum %.3f)\n",
-              directions * static_cast<double>(sample.size()), floor, map.seconds_lp / floor,
+              directions * static_cast<double>(sample.size()), floor, lp_wall / floor,
               checksum[0]);
 
   // Pivots per direction, warm-started along the rows (one thread, the ccw half).

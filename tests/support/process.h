@@ -3,6 +3,8 @@
 // case files of a folder, and a command run as a user runs it, with its exit code and
 // captured output.
 
+#include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -58,6 +60,30 @@ inline Run run(const std::string& binary, const std::string& args, const std::fi
   const std::string cmd = binary + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+/// Starts `argv` (argv[0] the program's path) as a child process with its standard
+/// input, output and error on /dev/null, without a shell; returns its pid (-1 if the
+/// fork failed). For tests that stop a command at some moment.
+inline pid_t spawn_quietly(std::vector<std::string> argv) {
+  const pid_t pid = ::fork();
+  if (pid != 0) return pid;
+  const int null = ::open("/dev/null", O_RDWR);
+  ::dup2(null, 0);
+  ::dup2(null, 1);
+  ::dup2(null, 2);
+  std::vector<char*> args;
+  for (std::string& a : argv) args.push_back(a.data());
+  args.push_back(nullptr);
+  ::execv(args[0], args.data());
+  ::_exit(127);
+}
+
+/// Whether the child `pid` has not ended yet, asked without reaping it, so that a kill
+/// that follows cannot reach another process that took its pid.
+inline bool still_running(pid_t pid) {
+  siginfo_t info{};
+  return ::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == 0;
 }
 
 }  // namespace pushcert::test

@@ -10,6 +10,11 @@
 // each with a witness the exact check accepts.
 
 #include <algorithm>
+#include <atomic>
+#include <map>
+#include <mutex>
+#include <set>
+#include <stdexcept>
 #include <cmath>
 #include <iostream>
 #include <string>
@@ -168,29 +173,124 @@ BOOST_AUTO_TEST_CASE(ProgressIsReportedOnTheCallingThreadAndEndsAtTheTotal) {
   };
   const ConservatismMap map = conservatism_map(r.slider, region, o);
   BOOST_TEST(!other_thread);
-  BOOST_REQUIRE(calls.size() >= 2u);
-  // "lp" reports, then "exact" reports; each phase's counts never decrease and its last
-  // report is total / total.
-  std::string phase = "lp";
+  BOOST_REQUIRE(calls.size() >= 1u);
+  // One phase; its counts never decrease and its last report is total / total.
   std::size_t last = 0;
-  bool lp_ended = false, exact_ended = false;
   for (const auto& [p, done, total] : calls) {
+    BOOST_TEST(p == "directions");
     BOOST_TEST(total == map.directions);
     BOOST_TEST(done <= total);
-    if (p != phase) {
-      BOOST_TEST(phase == "lp");
-      BOOST_TEST(p == "exact");
-      BOOST_TEST(lp_ended);
-      phase = p;
-      last = 0;
-    }
     BOOST_TEST(done >= last);
     last = done;
-    if (done == total) (p == "lp" ? lp_ended : exact_ended) = true;
   }
-  BOOST_TEST(lp_ended);
-  BOOST_TEST(exact_ended);
-  BOOST_TEST(std::get<0>(calls.back()) == "exact");
+  BOOST_TEST(std::get<1>(calls.back()) == map.directions);
+  BOOST_TEST(map.seconds_lp > 0);
+  BOOST_TEST(map.seconds_exact > 0);
+}
+
+namespace {
+
+// What a checkpoint keeps of a run: each cell's slack and classes.
+struct SavedCell {
+  double slack;
+  bool in_stable, refuted;
+};
+
+bool same_cells(const ConservatismMap& a, const ConservatismMap& b) {
+  bool same = a.ccw.size() == b.ccw.size() && a.translations.size() == b.translations.size();
+  for (std::size_t k = 0; same && k < a.ccw.size(); ++k)
+    same = a.ccw[k].slack == b.ccw[k].slack && a.ccw[k].refuted == b.ccw[k].refuted &&
+           a.ccw[k].in_stable == b.ccw[k].in_stable && a.cw[k].slack == b.cw[k].slack &&
+           a.cw[k].refuted == b.cw[k].refuted && a.cw[k].in_stable == b.cw[k].in_stable;
+  for (std::size_t k = 0; same && k < a.translations.size(); ++k)
+    same = a.translations[k].slack == b.translations[k].slack && a.translations[k].refuted == b.translations[k].refuted;
+  return same && a.directions == b.directions && a.stable == b.stable && a.refuted == b.refuted &&
+         a.guaranteed == b.guaranteed && a.guaranteed_in_stable == b.guaranteed_in_stable &&
+         a.guaranteed_missed_outside_strip == b.guaranteed_missed_outside_strip;
+}
+
+}  // namespace
+
+// Runs saved by one map and restored by the next give the same map as one computed
+// whole, whichever runs were saved; a run restored is not computed (its cells are the
+// restored ones, even if they are wrong, which shows that restore is what is used).
+BOOST_AUTO_TEST_CASE(SavedRunsRestoreToTheSameMap) {
+  const OffsetRectangle r;
+  const StableRegion region = stable(r.slider, r.contact, q(1));
+  MapOptions o = small(2, 1500);
+  o.grid = 40;  // 3204 directions: 7 runs of 512
+  const ConservatismMap whole = conservatism_map(r.slider, region, o);
+  BOOST_TEST(whole.runs == 7u);
+  BOOST_TEST(whole.runs_restored == 0u);
+
+  std::mutex mutex;
+  std::map<std::size_t, std::vector<SavedCell>> saved;
+  MapOptions saving = o;
+  saving.save = [&](std::size_t run, const std::vector<const MapCell*>& cells) {
+    std::vector<SavedCell> keep;
+    for (const MapCell* c : cells) keep.push_back({c->slack, c->in_stable, c->refuted});
+    const std::lock_guard<std::mutex> lock(mutex);
+    saved[run] = keep;
+  };
+  BOOST_TEST(same_cells(conservatism_map(r.slider, region, saving), whole));
+  BOOST_TEST(saved.size() == 7u);  // no run refutes a Stable direction here
+  BOOST_TEST(saved.at(6).size() == 3204u - 6 * kMapRun);
+
+  // Restore runs 1, 4 and 6 only; the others are computed again.
+  for (const int threads : {1, 2, 3}) {
+    MapOptions resuming = o;
+    resuming.threads = threads;
+    std::set<std::size_t> asked;
+    resuming.restore = [&](std::size_t run, const std::vector<MapCell*>& cells) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      asked.insert(run);
+      if (run != 1 && run != 4 && run != 6) return false;
+      const std::vector<SavedCell>& keep = saved.at(run);
+      BOOST_TEST(keep.size() == cells.size());
+      for (std::size_t k = 0; k < cells.size(); ++k) {
+        cells[k]->slack = keep[k].slack;
+        cells[k]->in_stable = keep[k].in_stable;
+        cells[k]->refuted = keep[k].refuted;
+      }
+      return true;
+    };
+    const ConservatismMap resumed = conservatism_map(r.slider, region, resuming);
+    BOOST_TEST(same_cells(resumed, whole), threads << " threads");
+    BOOST_TEST(resumed.runs_restored == 3u);
+    BOOST_TEST(asked.size() == 7u);
+  }
+
+  // Negative control: a restored run with every cell marked refuted shows in the map.
+  MapOptions lying = o;
+  lying.restore = [&](std::size_t run, const std::vector<MapCell*>& cells) {
+    if (run != 0) return false;
+    for (MapCell* c : cells) c->refuted = true;
+    return true;
+  };
+  const ConservatismMap lied = conservatism_map(r.slider, region, lying);
+  BOOST_TEST(!same_cells(lied, whole));
+  BOOST_TEST(lied.refuted >= kMapRun);
+}
+
+// A save that throws (a full disk, say) stops the map with its message.
+BOOST_AUTO_TEST_CASE(AFailingSaveStopsTheMap) {
+  const OffsetRectangle r;
+  const StableRegion region = stable(r.slider, r.contact, q(1));
+  MapOptions o = small(2, 1500);
+  o.grid = 40;
+  std::atomic<int> calls{0};
+  o.save = [&](std::size_t, const std::vector<const MapCell*>&) {
+    ++calls;
+    throw std::runtime_error("no space left on the checkpoint's device");
+  };
+  try {
+    conservatism_map(r.slider, region, o);
+    BOOST_FAIL("no exception");
+  } catch (const std::runtime_error& e) {
+    BOOST_TEST(std::string(e.what()).find("no space left on the checkpoint's device") != std::string::npos, e.what());
+  }
+  BOOST_TEST(calls.load() >= 1);
+  BOOST_TEST(calls.load() <= 2);  // each worker stops at its first failure, and takes no other run
 }
 
 BOOST_AUTO_TEST_CASE(BadOptionsThrow) {
