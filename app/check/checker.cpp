@@ -900,11 +900,12 @@ int check_read(const std::string& cert_path, const Json& root, const std::string
   if (!m.fingerprint) m.fingerprint = sha256_hex(canonical_text(c));
   const std::string& expected = *m.fingerprint;
   if (fingerprint != expected)
-    throw Failure(kWrongCase, "wrong case: the certificate's case_fingerprint " + fingerprint + " is not " + expected +
-                                  ", the fingerprint of " + case_path);
+    throw Failure(kWrongCase, "wrong case: " + cert_path + ": the certificate's case_fingerprint " + fingerprint +
+                                  " is not " + expected + ", the fingerprint of " + case_path);
   const std::string name = in_file(cert_path, [&] { return string_at(root, "case", ""); });
   if (name != c.name)
-    throw Failure(kWrongCase, "wrong case: the certificate names case \"" + name + "\", " + case_path + " is \"" + c.name + "\"");
+    throw Failure(kWrongCase, "wrong case: " + cert_path + ": the certificate names case \"" + name + "\", " + case_path +
+                                  " is \"" + c.name + "\"");
   const std::string kind = in_file(cert_path, [&] {
     const Json* k = root.find("kind");
     if (!k) return std::string("line");

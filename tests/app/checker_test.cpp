@@ -598,7 +598,7 @@ BOOST_AUTO_TEST_CASE(ALineContactOffTheHullIsRefuted) {
 
 BOOST_AUTO_TEST_CASE(TheWrongCaseIsReportedFirst) {
   // A valid square certificate against legs.json (which also has a "bottom").
-  expect_code(check(square_true(), bundled("legs")), 4, "wrong case: the certificate's case_fingerprint");
+  expect_code(check(square_true(), bundled("legs")), 4, "the certificate's case_fingerprint");
   // Another case's fingerprint in the certificate, against square.json.
   const std::string other = mutate(square_true(), kSquareFingerprint, fingerprint_of(bundled("legs")));
   expect_code(check(other), 4, "wrong case");
@@ -609,7 +609,7 @@ BOOST_AUTO_TEST_CASE(TheWrongCaseIsReportedFirst) {
   expect_code(check(square_true(), changed.string()), 4, "wrong case");
   // The right fingerprint but another name in "case".
   expect_code(check(mutate(square_true(), R"("case": "square")", R"("case": "squar")")), 4,
-              "wrong case: the certificate names case \"squar\"");
+              "the certificate names case \"squar\"");
 }
 
 BOOST_AUTO_TEST_CASE(MalformedCertificatesAndCases) {
@@ -1342,13 +1342,13 @@ BOOST_AUTO_TEST_CASE(PointCertificatesNeedABoundedSupport) {
 
 BOOST_AUTO_TEST_CASE(APointCertificateForTheWrongCaseIsReportedFirst) {
   const std::string good = qe_cert();
-  expect_code(check(good, points0().string()), 4, "wrong case: the certificate's case_fingerprint");
+  expect_code(check(good, points0().string()), 4, "the certificate's case_fingerprint");
   // Wrong case wins over malformed and refuted bodies.
   expect_code(check(mutate(good, R"("kind": "force_pair")", R"("kind": "pair")"), points0().string()), 4, "wrong case");
   expect_code(check(mutate(good, R"("kind": "point")", R"("kind": "points")"), points0().string()), 4, "wrong case");
   expect_code(check(mutate(good, R"("stlc": true)", R"("stlc": false)"), points0().string()), 4, "wrong case");
   expect_code(check(mutate(good, R"("case": "points")", R"("case": "point")"), points().string()), 4,
-              "wrong case: the certificate names case \"point\"");
+              "the certificate names case \"point\"");
 }
 
 BOOST_AUTO_TEST_CASE(ClockwiseAndNonconvexSliders) {
@@ -1703,10 +1703,10 @@ BOOST_AUTO_TEST_CASE(DiskCertificateMutantsAreRefuted) {
 BOOST_AUTO_TEST_CASE(ADiskCertificateForTheWrongCaseIsReportedFirst) {
   const std::string off = offset_cert();
   // Against another disk, and with another disk's fingerprint.
-  expect_code(check(off, bundled("disk")), 4, "wrong case: the certificate's case_fingerprint " + kDiskOffsetFingerprint);
+  expect_code(check(off, bundled("disk")), 4, "the certificate's case_fingerprint " + kDiskOffsetFingerprint);
   expect_code(check(off, bundled("disk_friction")), 4, "wrong case");
   expect_code(check(mutate(off, kDiskOffsetFingerprint, kDiskFingerprint), bundled("disk_offset")), 4,
-              "wrong case: the certificate's case_fingerprint " + kDiskFingerprint + " is not " + kDiskOffsetFingerprint);
+              "the certificate's case_fingerprint " + kDiskFingerprint + " is not " + kDiskOffsetFingerprint);
   // A fingerprint with one digit changed; wrong case wins over a refuted body.
   const std::string flipped_digit = mutate(off, kDiskOffsetFingerprint, "e" + kDiskOffsetFingerprint.substr(1));
   expect_code(check(flipped_digit, bundled("disk_offset")), 4, "wrong case");
