@@ -10,12 +10,14 @@
 #include "analysis/stable_analysis.h"
 #include "geometry/polygon.h"
 #include "reports/case_reader.h"
+#include "tests/support/degenerate_cases.h"
 #include "tests/support/process.h"
 
 // The fast pipeline (filtered, with exact refinement) against the same kernel in
 // rationals and against the independent exact implementation (set_properties:
 // PolyhedralCone and the lineality space), on the bundled cases and on random and
-// deliberately symmetric polygons, where the filter must fall back.
+// deliberately symmetric polygons, where the filter must fall back, and on the
+// near-degenerate families of the differential campaign (tests/bench/differential_bench).
 
 using namespace pushcert;
 
@@ -106,6 +108,40 @@ BOOST_AUTO_TEST_CASE(random_polygons_agree, *boost::unit_test::timeout(120)) {
     ++parts;
   }
   BOOST_TEST(sets > 2500);
+}
+
+// Twelve instances of each near-degenerate family (collinear vertices, tiny edges,
+// huge and tiny coordinates, mu near 0, the COF near the hull): every one reads, both
+// exact arithmetics give set_properties' verdicts, the filter falls back to GMP in every
+// family but the mixed one, and plain doubles get some verdicts wrong (these instances
+// are hard for rounding: a campaign that found no double error would prove nothing).
+BOOST_AUTO_TEST_CASE(near_degenerate_families_agree, *boost::unit_test::timeout(300)) {
+  constexpr std::size_t kPerFamily = 12;
+  std::size_t fallbacks[test::kDegenerateFamilies] = {}, double_wrong = 0, sets = 0;
+  for (std::size_t i = 0; i < kPerFamily * test::kDegenerateFamilies; ++i) {
+    const test::DegenerateCase d = test::degenerate_case(7, i);
+    BOOST_TEST_CONTEXT(test::degenerate_family_name(d.family) << " instance " << i << ": " << d.text) {
+      Case c = [&] {
+        try {
+          return read_case(d.text);
+        } catch (const std::exception& e) {
+          BOOST_FAIL("does not read: " << e.what());
+          throw;
+        }
+      }();
+      const std::vector<std::vector<std::size_t>> s = singles_pairs_and_all(c);
+      const PipelineVerdicts f = check_case(c, s);
+      fallbacks[d.family] += f.contacts_exact + f.sets_exact;
+      const PipelineVerdicts dbl = pipeline_verdicts(c, s, Arithmetic::kDouble);
+      for (std::size_t k = 0; k < s.size(); ++k)
+        double_wrong += dbl.sets[k].stlc != f.sets[k].stlc || dbl.sets[k].controllable != f.sets[k].controllable;
+      sets += s.size();
+    }
+  }
+  for (std::size_t family = 0; family + 1 < test::kDegenerateFamilies; ++family)
+    BOOST_TEST(fallbacks[family] > 0u, test::degenerate_family_name(family));
+  BOOST_TEST(double_wrong > 0u);
+  BOOST_TEST_MESSAGE(sets << " sets; plain doubles wrong on " << double_wrong);
 }
 
 BOOST_AUTO_TEST_CASE(the_benchmark_sets_are_singles_pairs_and_all) {
