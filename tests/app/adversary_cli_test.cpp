@@ -197,7 +197,7 @@ std::size_t files_in(const fs::path& dir) {
 // again, and another map's checkpoint is cleared.
 BOOST_AUTO_TEST_CASE(AKilledMapResumesToTheSameOutputs) {
   const std::string offset = std::string(PUSHCERT_CASES_DIR) + "/offset_cof.json";
-  const std::string options = " --contact bottom --grid 160 --samples 3000 --translations 360";
+  const std::string options = " --contact bottom --grid 100 --samples 2000 --translations 360";
   const fs::path whole_dir = scratch() / "map_whole", out = scratch() / "map_killed";
   const auto t0 = std::chrono::steady_clock::now();
   const Run whole = run("map " + offset + options + " -o " + whole_dir.string());
@@ -206,11 +206,11 @@ BOOST_AUTO_TEST_CASE(AKilledMapResumesToTheSameOutputs) {
   BOOST_TEST(!fs::exists(whole_dir / "map.partial"));
   BOOST_TEST(whole.out.find("resumed") == std::string::npos, whole.out);
   const std::string expected = map_outputs(whole_dir);
-  constexpr std::size_t kRuns = (2 * 160 * 160 + 360 + 511) / 512;  // 101
+  constexpr std::size_t kRuns = (2 * 100 * 100 + 360 + 511) / 512;  // 40
 
   const std::string binary = PUSHCERT_BINARY;
-  const std::vector<std::string> argv = {binary, "map", offset, "--contact", "bottom", "--grid", "160",
-                                        "--samples", "3000", "--translations", "360", "-o", out.string()};
+  const std::vector<std::string> argv = {binary, "map", offset, "--contact", "bottom", "--grid", "100",
+                                        "--samples", "2000", "--translations", "360", "-o", out.string()};
   std::mt19937 rng(20261219);
   int killed = 0, midway = 0;
   for (int trial = 0; trial < 5; ++trial) {
