@@ -6,11 +6,13 @@
 //   rational  GMP rationals throughout: the reference;
 //   filtered  error-bounded doubles, GMP where the bound cannot decide: must agree always;
 //   double    plain doubles, no guarantee: its disagreements are counted.
-// Every disagreement is one of the double path's, since the two exact paths are compared
-// on their own. Prints, per family, instances, sets, how often the filter fell back to
+// Every set the double path gets wrong is decided a third time by the independent exact
+// analysis (Stable's regions with PolyhedralCone and set_properties, sharing no kernel
+// code with the pipeline), which must side with the rational verdicts: so each
+// disagreement is traced to the double path. Prints, per family, instances, sets, how often the filter fell back to
 // GMP, the filtered and double disagreements (and double runs that threw), and the
 // first few double disagreements in full. Exit code 1 if the filtered path disagrees
-// once or an instance does not read. Not a test: run it by hand,
+// once, the independent analysis does, or an instance does not read. Not a test: run it by hand,
 //   build/tests/differential_bench [instances] [seed] [threads]
 // (default 100000 instances, seed 1, 2 threads; progress on a terminal).
 
@@ -30,7 +32,9 @@
 #include <utility>
 #include <vector>
 
+#include "analysis/controllability/controllability.h"
 #include "analysis/controllability/verdict_pipeline.h"
+#include "analysis/stable_analysis.h"
 #include "reports/case_reader.h"
 #include "tests/support/degenerate_cases.h"
 
@@ -45,6 +49,9 @@ struct Tally {
   std::size_t double_wrong = 0;    // sets whose double verdicts differ
   std::size_t double_threw = 0;    // instances whose double run threw
   std::size_t instances_double_wrong = 0;
+  // Sets where the double path is wrong and the independent exact analysis (Stable's
+  // regions and set_properties, no shared kernel code) gives the rational verdicts too.
+  std::size_t double_wrong_confirmed = 0;
   void add(const Tally& o) {
     instances += o.instances;
     refused += o.refused;
@@ -56,6 +63,7 @@ struct Tally {
     double_wrong += o.double_wrong;
     double_threw += o.double_threw;
     instances_double_wrong += o.instances_double_wrong;
+    double_wrong_confirmed += o.double_wrong_confirmed;
   }
 };
 
@@ -113,6 +121,7 @@ int main(int argc, char** argv) {
         tally.sets_exact += f.sets_exact;
         tally.double_threw += threw;
         bool any_double_wrong = threw;
+        std::optional<std::vector<ContactStable>> independent;  // computed for instances the double path gets wrong
         for (std::size_t s = 0; s < sets.size(); ++s) {
           const SetProperties& want = q.sets[s];
           if (f.sets[s].controllable != want.controllable || f.sets[s].stlc != want.stlc) {
@@ -124,6 +133,17 @@ int main(int argc, char** argv) {
           if (threw) continue;
           if (dbl.sets[s].controllable != want.controllable || dbl.sets[s].stlc != want.stlc) {
             ++tally.double_wrong;
+            // The third opinion: the full exact analysis that certify starts from.
+            if (!independent) independent = analyze_stable(c);
+            const SetProperties third = set_properties(*independent, sets[s]);
+            if (third.controllable == want.controllable && third.stlc == want.stlc) {
+              ++tally.double_wrong_confirmed;
+            } else {
+              const std::lock_guard<std::mutex> lock(report_mutex);
+              failures.push_back("instance " + std::to_string(i) + " set " + std::to_string(s) +
+                                 ": the independent exact analysis gives " + verdict(third) + ", rational " +
+                                 verdict(want));
+            }
             if (!any_double_wrong) {
               const std::lock_guard<std::mutex> lock(report_mutex);
               examples.emplace_back(i, std::string(test::degenerate_family_name(d.family)) + " instance " +
@@ -164,9 +184,14 @@ int main(int argc, char** argv) {
               total.refused, total.sets, total.contacts_exact, total.contacts, total.sets_exact, total.sets,
               total.filtered_wrong, total.double_wrong, total.instances_double_wrong, total.double_threw);
   std::printf("filtered vs rational: %zu disagreements in %zu sets; double vs rational: %zu sets wrong in %zu "
-              "instances, %zu runs threw (every disagreement is the double path's)\n",
+              "instances, %zu runs threw\n",
               total.filtered_wrong, total.sets, total.double_wrong, total.instances_double_wrong,
               total.double_threw);
+  std::printf("of the %zu sets the double path got wrong, the independent exact analysis (analyze_stable + "
+              "set_properties) gives the rational verdicts on %zu: %s\n",
+              total.double_wrong, total.double_wrong_confirmed,
+              total.double_wrong_confirmed == total.double_wrong ? "every disagreement is the double path's"
+                                                                 : "SOME DISAGREEMENTS ARE NOT THE DOUBLE PATH'S");
   std::sort(examples.begin(), examples.end());
   for (std::size_t k = 0; k < std::min<std::size_t>(examples.size(), 8); ++k)
     std::printf("  double wrong: %s\n", examples[k].second.c_str());
