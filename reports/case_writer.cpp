@@ -4,6 +4,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
 namespace pushcert {
 
 namespace {
@@ -76,6 +80,115 @@ std::string case_document_json(const CaseDocument& doc) {
   }
   s += "\n  ]\n}\n";
   return s;
+}
+
+namespace {
+
+[[noreturn]] void not_canonical(const std::string& line) {
+  throw std::invalid_argument("not a canonical case text: '" + line.substr(0, 80) + "'");
+}
+
+std::string unhex(const std::string& h, const std::string& line) {
+  if (h.size() % 2 != 0) not_canonical(line);
+  std::string out;
+  for (std::size_t i = 0; i < h.size(); i += 2) {
+    unsigned v = 0;
+    for (std::size_t k = i; k < i + 2; ++k) {
+      const char c = h[k];
+      const int d = c >= '0' && c <= '9' ? c - '0' : (c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1);
+      if (d < 0) not_canonical(line);
+      v = v * 16 + static_cast<unsigned>(d);
+    }
+    out += static_cast<char>(v);
+  }
+  return out;
+}
+
+// The tokens of one canonical line.
+std::vector<std::string> tokens(const std::string& line) {
+  std::vector<std::string> t;
+  std::istringstream in(line);
+  for (std::string w; in >> w;) t.push_back(w);
+  return t;
+}
+
+// Points from tokens [from, from + 2n), as case-format strings.
+nlohmann::ordered_json points(const std::vector<std::string>& t, std::size_t from, std::size_t n,
+                              const std::string& line) {
+  if (t.size() != from + 2 * n) not_canonical(line);
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < n; ++k) list.push_back({t[from + 2 * k], t[from + 2 * k + 1]});
+  return list;
+}
+
+std::size_t count(const std::string& s, const std::string& line) {
+  if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos) not_canonical(line);
+  return static_cast<std::size_t>(std::stoul(s));
+}
+
+}  // namespace
+
+std::string case_json_from_canonical(const std::string& canonical) {
+  std::istringstream in(canonical);
+  std::string line;
+  if (!std::getline(in, line) || line != "pushcert-case-v1") not_canonical(line);
+  nlohmann::ordered_json doc, slider = nlohmann::ordered_json::object();
+  nlohmann::ordered_json contacts = nlohmann::ordered_json::array();
+  std::string mu;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> t = tokens(line);
+    if (t.empty()) not_canonical(line);
+    const std::string& key = t[0];
+    if (key == "name" && t.size() <= 2) {
+      doc["name"] = unhex(t.size() == 2 ? t[1] : "", line);
+    } else if (key == "mu" && t.size() == 2) {
+      mu = t[1];
+    } else if (key == "vertices" && t.size() >= 2) {
+      slider["vertices"] = points(t, 2, count(t[1], line), line);
+    } else if (key == "circle" && t.size() == 4) {
+      slider["circle"] = {{"center", {t[1], t[2]}}, {"radius", t[3]}};
+    } else if (key == "cof") {
+      if (t.size() == 3)
+        slider["center_of_friction"] = {t[1], t[2]};
+      else if (t.size() != 2 || t[1] != "default")
+        not_canonical(line);
+    } else if (key == "support") {
+      if (t.size() >= 3 && (t[1] == "polygon" || t[1] == "points"))
+        slider["support"] = {{t[1], points(t, 3, count(t[2], line), line)}};
+      else if (t.size() != 2 || t[1] != "default")
+        not_canonical(line);
+    } else if (key == "contact" && t.size() >= 3) {
+      nlohmann::ordered_json c;
+      c["id"] = unhex(t[1], line);
+      if (t[2] == "line" && t.size() == 5 && t[3] == "edge") {
+        c["type"] = "line";
+        c["edge"] = count(t[4], line);
+      } else if (t[2] == "line" && t.size() == 8 && t[3] == "segment") {
+        c["type"] = "line";
+        c["from"] = {t[4], t[5]};
+        c["to"] = {t[6], t[7]};
+      } else if (t[2] == "point" && t.size() == 5 && t[3] == "edge") {
+        c["type"] = "point";
+        c["edge"] = count(t[4], line);
+      } else if (t[2] == "point" && (t.size() == 5 || (t.size() == 8 && t[5] == "normal"))) {
+        c["type"] = "point";
+        c["at"] = {t[3], t[4]};
+        if (t.size() == 8) c["normal"] = {t[6], t[7]};
+      } else if (t[2] == "boundary" && t.size() == 3) {
+        c["type"] = "boundary";
+      } else {
+        not_canonical(line);
+      }
+      contacts.push_back(std::move(c));
+    } else {
+      not_canonical(line);
+    }
+  }
+  if (!doc.contains("name") || mu.empty()) not_canonical("(no name or mu)");
+  doc["slider"] = slider;
+  doc["mu"] = mu;
+  doc["contacts"] = contacts;
+  return doc.dump(1) + "\n";
 }
 
 }  // namespace pushcert

@@ -40,4 +40,14 @@ std::string case_number_literal(const Rational& q);
 /// equal documents give equal bytes. O(size of the document).
 std::string case_document_json(const CaseDocument& doc);
 
+/// A case file (format v1) holding exactly the values of a case's canonical text
+/// (Case::canonical, docs/certificates.md): name, mu, the polygon or circle, the COF and
+/// the support as given (or omitted where the canonical text says "default"), and every
+/// contact in its given form; `comment` and `expected`, which the canonical text leaves
+/// out, are not written. Reading the result gives back the same canonical text, so the
+/// same fingerprint: the reader and this printer are each other's inverse on what a
+/// certificate depends on. Throws std::invalid_argument if `canonical` is not such a
+/// text. O(size of the text).
+std::string case_json_from_canonical(const std::string& canonical);
+
 }  // namespace pushcert

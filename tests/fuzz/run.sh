@@ -27,7 +27,8 @@ FLAGS="-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -f
 # checker, which shares nothing with them.
 READERS="geometry/exact.cpp geometry/cone_kernel.cpp geometry/polygon.cpp geometry/slider.cpp
 geometry/contact.cpp reports/case_reader.cpp reports/claim_reader.cpp reports/scene_reader.cpp
-reports/json_document.cpp reports/rational_literal.cpp reports/sha256.cpp reports/output_files.cpp"
+reports/json_document.cpp reports/rational_literal.cpp reports/sha256.cpp reports/output_files.cpp
+reports/case_writer.cpp"
 CHECKER="app/check/checker.cpp app/check/case.cpp app/check/json.cpp app/check/sha256.cpp"
 SOURCES="$READERS $CHECKER"
 # Two compilers at a time (the machine has two cores).

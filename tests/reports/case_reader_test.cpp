@@ -2,11 +2,14 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "reports/case_reader.h"
+#include "reports/case_writer.h"
+#include "tests/support/process.h"
 
 using namespace pushcert;
 
@@ -130,4 +133,33 @@ BOOST_AUTO_TEST_CASE(InputsBeyondTheFormatsLimitsAreRefusedNamingTheField) {
   for (std::size_t k = 0; k <= kMaxCaseVertices; ++k) huge += k ? ",[0,0]" : "[0,0]";
   BOOST_TEST(error_of(huge + R"(]}, "mu": 1, "contacts": [{"id": "a", "type": "line", "edge": 0}]})") ==
              "slider.vertices: more than 1000000 points (got 1000001): beyond the case format's limit");
+}
+
+// Parse, print, parse: every bundled case (polygons, legs, disks, point and boundary
+// contacts, segments, given and default COFs) printed from its canonical text reads
+// back to the same canonical text and fingerprint, and printing that is a fixed point.
+// Negative controls: a canonical text with a line changed or unknown is refused, and a
+// printed case with mu changed reads to another fingerprint.
+BOOST_AUTO_TEST_CASE(EveryBundledCasePrintsAndReadsBackToTheSameCanonicalText) {
+  int cases = 0;
+  for (const std::string& dir : {std::string(PUSHCERT_CASES_DIR), std::string(PUSHCERT_CASES_DIR) + "/library"})
+    for (const auto& file : pushcert::test::json_files(dir)) {
+      const Case c = read_case_file(file.string());
+      const std::string printed = case_json_from_canonical(c.canonical);
+      const Case again = read_case(printed);
+      BOOST_TEST(again.canonical == c.canonical, file);
+      BOOST_TEST(again.fingerprint == c.fingerprint, file);
+      BOOST_TEST(case_json_from_canonical(again.canonical) == printed, file);
+      ++cases;
+    }
+  BOOST_TEST(cases >= 30);
+  const Case square = read_case_file(std::string(PUSHCERT_CASES_DIR) + "/square.json");
+  std::string other = case_json_from_canonical(square.canonical);
+  other.replace(other.find("\"1/2\""), 5, "\"1/3\"");
+  BOOST_TEST(read_case(other).fingerprint != square.fingerprint);
+  std::string bad = square.canonical;
+  bad.replace(bad.find("mu "), 3, "nu ");
+  BOOST_CHECK_THROW(case_json_from_canonical(bad), std::invalid_argument);
+  BOOST_CHECK_THROW(case_json_from_canonical("pushcert-case-v2\n"), std::invalid_argument);
+  BOOST_CHECK_THROW(case_json_from_canonical(square.canonical + "contact 61 line edge x\n"), std::invalid_argument);
 }
