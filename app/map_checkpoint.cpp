@@ -5,7 +5,6 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
@@ -31,9 +30,10 @@ std::string hex_double(double v) {
 
 }  // namespace
 
-std::string map_checkpoint_inputs(const std::string& case_text, const std::string& contact, const MapOptions& o) {
+std::string map_checkpoint_inputs(const std::string& case_fingerprint, const std::string& contact,
+                                  const MapOptions& o) {
   std::ostringstream s;
-  s << kFormat << "\ncase sha256 " << sha256_hex(case_text) << "\ncontact " << contact << "\ngrid " << o.grid
+  s << kFormat << "\ncase " << case_fingerprint << "\ncontact " << contact << "\ngrid " << o.grid
     << "\nsamples " << o.samples << "\ntranslations " << o.translations << "\nwindow " << to_string(o.xmin) << " "
     << to_string(o.ymin) << " " << to_string(o.side) << "\nrun " << kMapRun << "\n";
   // The program: a rebuilt pushcert may compute other slacks, so its checkpoints are not

@@ -3,7 +3,7 @@
 // in DIR/map.partial/ so that a map stopped at any moment (killed, out of power) goes on
 // where it was when it is run again with the same case and options.
 //
-// DIR/map.partial/key holds what the map is of (a digest of the case file's bytes, the
+// DIR/map.partial/key holds what the map is of (a digest of the case's fingerprint, the
 // contact, the grid, the window, the sample and translation counts, and the program
 // that computes it); each finished run is one file, run-NNNNNN, written whole or not at
 // all, holding that key, its run index, and per direction its LP slack (a hexadecimal
@@ -39,9 +39,11 @@ class MapCheckpoint {
   std::string folder_, key_;
 };
 
-/// The text a checkpoint key of a map is made from: the case file's bytes, the contact
-/// and the options that decide the result (not the thread count, which does not), and
-/// the size and modification time of the running program.
-std::string map_checkpoint_inputs(const std::string& case_text, const std::string& contact, const MapOptions& o);
+/// The text a checkpoint key of a map is made from: the case's fingerprint (the SHA-256
+/// of its canonical text, which holds every value the map depends on), the contact and
+/// the options that decide the result (not the thread count, which does not), and the
+/// size and modification time of the running program.
+std::string map_checkpoint_inputs(const std::string& case_fingerprint, const std::string& contact,
+                                  const MapOptions& o);
 
 }  // namespace pushcert::cli

@@ -134,13 +134,8 @@ int run_map(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   // Finished runs of directions are kept in DIR/map.partial/ until the outputs are
   // written: a map stopped at any moment goes on where it was when run again.
   std::optional<MapCheckpoint> checkpoint;
-  std::string case_text;
-  if (read_file_whole(o->case_file, &case_text) != ReadFailure::kNone) {
-    err << "pushcert map: error: " << o->case_file << ": cannot be read again\n";
-    return kExitFailure;
-  }
   try {
-    checkpoint.emplace(o->out_dir, map_checkpoint_inputs(case_text, o->contact, o->map));
+    checkpoint.emplace(o->out_dir, map_checkpoint_inputs(c.fingerprint, o->contact, o->map));
   } catch (const std::runtime_error& e) {
     err << "pushcert: error: " << e.what() << "\n";
     return kExitFailure;
