@@ -49,14 +49,16 @@ target_link_libraries(pushcert_controllability PUBLIC pushcert_analysis)
 target_link_libraries(pushcert_design PUBLIC pushcert_controllability)
 target_link_libraries(pushcert_adversary PUBLIC pushcert_geometry)
 target_link_libraries(pushcert_planning PUBLIC pushcert_analysis)
-target_link_libraries(pushcert_reports PUBLIC pushcert_design pushcert_adversary pushcert_planning)
+target_link_libraries(pushcert_reproduction PUBLIC pushcert_design pushcert_adversary pushcert_planning)
+target_link_libraries(pushcert_reports PUBLIC pushcert_design pushcert_adversary pushcert_planning
+  pushcert_reproduction)
 target_link_libraries(pushcert PRIVATE pushcert_reports pushcert_gmp_pool)
 if(PUSHCERT_FREE_LISTS)
   target_link_libraries(pushcert PRIVATE pushcert_new_delete)
   target_link_libraries(pushcert-check PRIVATE pushcert_new_delete)
 endif()
 set(PUSHCERT_LIBRARIES pushcert_geometry pushcert_analysis pushcert_controllability pushcert_design
-  pushcert_adversary pushcert_planning pushcert_reports)
+  pushcert_adversary pushcert_planning pushcert_reproduction pushcert_reports)
 
 # Installation: headers, libraries, the two executables and a CMake package, so that
 # find_package(pushcert) gives pushcert::pushcert_geometry, _analysis, _controllability,

@@ -1,0 +1,44 @@
+#pragma once
+// The experiments of analysis/reproduction/reproduction.h by theme, one source file
+// each, and what they share: generated cases and small formatting helpers.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/case.h"
+#include "analysis/reproduction/reproduction.h"
+#include "geometry/seeded_random.h"
+
+namespace pushcert::reproduction {
+
+/// prop1, prop2, cor1, prop3, thm1, prop4, cor2: the control system of Section 2.
+std::vector<Experiment> control_system_experiments();
+/// prop5, thm2, thm3: pushing with point contact (Section 3.2).
+std::vector<Experiment> point_contact_experiments();
+/// prop6, thm4: what the support distribution decides (Section 3.3.1).
+std::vector<Experiment> line_contact_mechanics_experiments();
+/// thm5, thm6, thm7: controllability by Stable's pushes (Section 3.3.2).
+std::vector<Experiment> stable_controllability_experiments();
+/// sec4: the planning experiments of Section 4.4.
+std::vector<Experiment> planning_experiments();
+/// Findings beyond the paper.
+std::vector<Experiment> finding_experiments();
+
+/// A case with the given slider polygon (case frame, either orientation), COF
+/// (nullopt: the area centroid) and friction coefficient, whose contacts are line
+/// contacts on every convex-hull edge, named "e0", "e1", ... in hull order.
+Case hull_edge_case(const std::string& name, const std::vector<Vec2>& vertices, const std::optional<Vec2>& cof,
+                    const Rational& mu);
+
+/// A uniform double in [lo, hi) from the seeded generator (figures and sampling only).
+double uniform(SeededRandom& rng, double lo, double hi);
+
+/// A rational in [lo, hi] with denominator `den`, drawn uniformly from that grid.
+Rational grid_rational(SeededRandom& rng, long long lo_num, long long hi_num, long long den);
+
+/// Short printing: "%.3g" of a double, and an integer with thousands separators.
+std::string fmt(double x);
+std::string count(long long n);
+
+}  // namespace pushcert::reproduction
