@@ -48,4 +48,8 @@ int run_map(const std::vector<std::string>& args, std::ostream& out, std::ostrea
 /// searched for counterexamples.
 int run_audit(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
+/// `pushcert reproduce [-o DIR] [--item IDS] [--json] [--seed S] [--cases DIR]`: every
+/// claim of the paper as an experiment, in one report.
+int run_reproduce(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
 }  // namespace pushcert::cli

@@ -33,6 +33,7 @@ const char* kUsage =
     "  map CASE.json --contact ID -o DIR           conservatism map of Stable (SVG heat map, numbers)\n"
     "  audit CASE.json --contact ID --claim CLAIM.json [--json]\n"
     "                                              search a claimed region for counterexamples\n"
+    "  reproduce [-o DIR] [--item ID] [--json]     every claim of the paper as an experiment, one report\n"
     "\n"
     "See docs/cli.md. Exit codes: 0 success, 1 internal or output failure, 2 bad input.\n";
 
@@ -65,6 +66,7 @@ int main(int argc, char** argv) {
     if (command == "probe") return run_probe(args, std::cout, std::cerr);
     if (command == "map") return run_map(args, std::cout, std::cerr);
     if (command == "audit") return run_audit(args, std::cout, std::cerr);
+    if (command == "reproduce") return run_reproduce(args, std::cout, std::cerr);
     std::cerr << "pushcert: unknown command '" << command << "'\n\n" << kUsage;
     return kExitBadInput;
   } catch (const std::exception& e) {

@@ -17,7 +17,8 @@ add_library(pushcert_reports
   map_svg.cpp
   claim_reader.cpp
   case_writer.cpp
-  random_case.cpp)
+  random_case.cpp
+  reproduction_report.cpp)
 target_include_directories(pushcert_reports PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pushcert>)
 target_link_libraries(pushcert_reports PUBLIC nlohmann_json::nlohmann_json)

@@ -29,13 +29,19 @@ class PlanBuilder {
  public:
   explicit PlanBuilder(const Twist (&t)[2]) : t_(t) {}
   // Turns by the signed angle delta (mod 2 pi) with rotation control k.
-  void rotate(std::size_t k, double delta) { add(k, turn(delta, t_[k].sense()) / std::abs(t_[k].w)); }
-  void translate(std::size_t k, double distance) { add(k, distance / std::hypot(t_[k].vx, t_[k].vy)); }
+  void rotate(std::size_t k, double delta) {
+    const double angle = turn(delta, t_[k].sense());
+    add(k, angle, angle / std::abs(t_[k].w));
+  }
+  void translate(std::size_t k, double distance) { add(k, distance, distance / std::hypot(t_[k].vx, t_[k].vy)); }
   std::vector<PushSegment> take() { return std::move(plan_); }
 
  private:
-  void add(std::size_t k, double t) {
-    if (!(t > 1e-12)) return;
+  // A push that turns or moves the slider by a negligible `amount` (an angle or a
+  // distance) is left out. Its time is no measure of that: directions are not
+  // normalised, and a twist with large components covers a whole turn in a tiny time.
+  void add(std::size_t k, double amount, double t) {
+    if (!(amount > 1e-12)) return;
     if (!plan_.empty() && plan_.back().control == k) {
       plan_.back().t += t;
       return;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "analysis/case.h"
+#include "analysis/controllability/controllability.h"
 #include "analysis/reproduction/reproduction.h"
 #include "geometry/seeded_random.h"
 
@@ -30,6 +31,20 @@ std::vector<Experiment> finding_experiments();
 /// contacts on every convex-hull edge, named "e0", "e1", ... in hull order.
 Case hull_edge_case(const std::string& name, const std::vector<Vec2>& vertices, const std::optional<Vec2>& cof,
                     const Rational& mu);
+
+/// A case with no contacts yet (add them to `contacts`).
+Case bare_case(const std::string& name, Slider slider, const Rational& mu);
+
+/// n / d exactly. Precondition: d != 0.
+Rational ratio(long long n, long long d);
+
+/// Whether v lies in the contact's Stable cone (every constraint, exactly).
+bool in_stable_cone(const ContactStable& s, const Vec3& v);
+
+/// Whether an STLC witness holds exactly: its directions in their contacts' Stable
+/// cones, two opposite pairs p and -p, q and -q as conic combinations of them, p and q
+/// independent, one of them rotating (a great circle that is not w = 0).
+bool stlc_witness_holds(const std::vector<ContactStable>& stable, const StlcWitness& w);
 
 /// A uniform double in [lo, hi) from the seeded generator (figures and sampling only).
 double uniform(SeededRandom& rng, double lo, double hi);

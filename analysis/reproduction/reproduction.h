@@ -112,13 +112,6 @@ struct Experiment {
   std::function<void(const Inputs&, ItemResult&)> run;
 };
 
-/// Every experiment, in the order of the paper: prop1, prop2, cor1, prop3, thm1, prop4,
-/// cor2, prop5, thm2, thm3, prop6, thm4, thm5, thm6, thm7, sec4, then the findings.
-const std::vector<Experiment>& experiments();
-
-/// The experiment with that id, or nullptr.
-const Experiment* find_experiment(const std::string& id);
-
 /// Runs one experiment and times it. An exception thrown by the experiment makes the
 /// item failed, with the exception's message in `detail`: nothing is hidden.
 ItemResult run_item(const Experiment& e, const Inputs& in);

@@ -52,3 +52,18 @@ BOOST_AUTO_TEST_CASE(DirectionsThatCannotSteerAreRejected) {
   BOOST_CHECK_THROW(steer(V(1, 2, 0), V(-1, 2, 0), Pose{}, Pose{1, 1, 1}), std::invalid_argument);
   BOOST_CHECK_THROW(steer(V(0, 3, 1), V(0, -3, -1), Pose{}, Pose{1, 1, 1}), std::invalid_argument);
 }
+
+BOOST_AUTO_TEST_CASE(LargeComponentsSteerAsTheirRays) {
+  // Witness directions are primitive integer vectors and can have huge components: a
+  // whole turn then takes a tiny time, and must not be dropped as a push of no length.
+  // The same rays scaled down give the same motion.
+  const Vec3 v1{Rational("-270998195690975419"), Rational("66865881743549492"), Rational("-4224962105569236")};
+  const Vec3 v2{Rational(-539051), Rational(10998), Rational(0)};
+  const Pose start{-4.2354412378815631, -3.2638634414743417, 1.5541049547123427};
+  const Pose goal{-0.66004441246193757, -3.90148178261156, 0.64620997985738171};
+  const std::vector<PushSegment> plan = steer(v1, v2, start, goal);
+  BOOST_TEST(plan.size() == 3u);
+  BOOST_TEST(pose_error(integrate(start, plan), goal) < 1e-8);
+  const Vec3 small = Rational(1) / Rational("4224962105569236") * v1;
+  BOOST_TEST(pose_error(integrate(start, steer(small, v2, start, goal)), goal) < 1e-8);
+}
