@@ -125,28 +125,61 @@ void draw_series(std::ostringstream& o, const Series& s, const std::vector<std::
     o << "<polygon points=\"" << points << "\" fill=\"" << c << "\" fill-opacity=\"0.15\" stroke=\"" << c
       << "\" stroke-width=\"1.2\"/>\n";
   } else {
-    o << "<polyline points=\"" << points << "\" fill=\"none\" stroke=\"" << c << "\" stroke-width=\"1.6\""
+    o << "<polyline points=\"" << points << "\" fill=\"none\" stroke=\"" << c << "\" stroke-width=\""
+      << (s.style == Series::Style::kBold ? "4" : "1.6") << "\" stroke-linecap=\"round\""
       << (s.style == Series::Style::kDashed ? " stroke-dasharray=\"5,4\"" : "") << "/>\n";
   }
 }
 
-void draw_legend(std::ostringstream& o, const Figure& f, double right, double top) {
+/// The legend's entries laid out in rows under the drawing: (x, row) per labelled
+/// series, with widths estimated from the label's length.
+struct LegendLayout {
+  std::vector<std::array<double, 2>> at;  // per series: x and row (-1: not listed)
+  int rows = 0;
+};
+
+LegendLayout layout_legend(const Figure& f, double left, double width) {
+  LegendLayout l;
+  double x = left;
   int row = 0;
+  bool any = false;
   for (const Series& s : f.series) {
-    if (s.label.empty()) continue;
-    const double y = top + 14 * row++;
-    o << "<rect x=\"" << svg_px(right - 130) << "\" y=\"" << svg_px(y - 8) << "\" width=\"10\" height=\"10\" fill=\""
-      << color(s.color) << "\"/><text x=\"" << svg_px(right - 115) << "\" y=\"" << svg_px(y + 1)
-      << "\" font-size=\"11\">" << markup_escape(s.label) << "</text>\n";
+    if (s.label.empty()) {
+      l.at.push_back({0, -1});
+      continue;
+    }
+    const double w = 24 + 6.2 * static_cast<double>(s.label.size());
+    if (any && x + w > left + width) {
+      x = left;
+      ++row;
+    }
+    l.at.push_back({x, static_cast<double>(row)});
+    x += w;
+    any = true;
+  }
+  l.rows = any ? row + 1 : 0;
+  return l;
+}
+
+void draw_legend(std::ostringstream& o, const Figure& f, const LegendLayout& l, double top) {
+  for (std::size_t k = 0; k < f.series.size(); ++k) {
+    if (l.at[k][1] < 0) continue;
+    const Series& s = f.series[k];
+    const double x = l.at[k][0], y = top + 16 * l.at[k][1];
+    o << "<rect x=\"" << svg_px(x) << "\" y=\"" << svg_px(y - 9) << "\" width=\"12\" height=\"10\" fill=\""
+      << color(s.color) << "\"/><text x=\"" << svg_px(x + 16) << "\" y=\"" << svg_px(y) << "\" font-size=\"11\">"
+      << markup_escape(s.label) << "</text>\n";
   }
 }
 
 }  // namespace
 
 std::string reproduction_figure_svg(const Figure& f) {
-  const double W = 560, H = f.kind == Figure::Kind::kPlot ? 340 : 400;
+  const double W = 560, plot_h = f.kind == Figure::Kind::kPlot ? 340 : 380;
   const double left = f.kind == Figure::Kind::kPlot ? 70 : 20, right = 20, top = 34,
                bottom = f.kind == Figure::Kind::kPlot ? 50 : 20;
+  const LegendLayout legend = layout_legend(f, left, W - left - right);
+  const double H = plot_h + 16 * legend.rows + (legend.rows ? 6 : 0);
   const auto pts = transformed(f);
   Box box;
   for (const auto& s : pts)
@@ -154,14 +187,15 @@ std::string reproduction_figure_svg(const Figure& f) {
   if (box.empty()) box = Box{0, 0, 1, 1};
   if (box.x1 - box.x0 <= 0) box.x0 -= 0.5, box.x1 += 0.5;
   if (box.y1 - box.y0 <= 0) box.y0 -= 0.5, box.y1 += 0.5;
-  const double px = 0.05 * (box.x1 - box.x0), py = 0.05 * (box.y1 - box.y0);
+  const double pad = f.kind == Figure::Kind::kPlot ? 0.05 : 0.1;
+  const double px = pad * (box.x1 - box.x0), py = pad * (box.y1 - box.y0);
   box.x0 -= px, box.x1 += px, box.y0 -= py, box.y1 += py;
-  double sx = (W - left - right) / (box.x1 - box.x0), sy = (H - top - bottom) / (box.y1 - box.y0);
+  double sx = (W - left - right) / (box.x1 - box.x0), sy = (plot_h - top - bottom) / (box.y1 - box.y0);
   double ox = left, oy = top;
   if (f.kind == Figure::Kind::kPlane) {  // equal scales, centred
     const double s = std::min(sx, sy);
     ox += ((W - left - right) - s * (box.x1 - box.x0)) / 2;
-    oy += ((H - top - bottom) - s * (box.y1 - box.y0)) / 2;
+    oy += ((plot_h - top - bottom) - s * (box.y1 - box.y0)) / 2;
     sx = sy = s;
   }
   const auto map = [&](const std::array<double, 2>& p) -> std::array<double, 2> {
@@ -174,7 +208,7 @@ std::string reproduction_figure_svg(const Figure& f) {
   o << "<text x=\"" << svg_px(W / 2) << "\" y=\"20\" font-size=\"13\" text-anchor=\"middle\">"
     << markup_escape(f.title) << "</text>\n";
   if (f.kind == Figure::Kind::kPlot) {
-    const double x_end = W - right, y_end = H - bottom;
+    const double x_end = W - right, y_end = plot_h - bottom;
     o << "<rect x=\"" << svg_px(left) << "\" y=\"" << svg_px(top) << "\" width=\"" << svg_px(x_end - left)
       << "\" height=\"" << svg_px(y_end - top) << "\" fill=\"none\" stroke=\"#999\"/>\n";
     for (double t : f.log_x ? log_ticks(box.x0, box.x1) : linear_ticks(box.x0, box.x1)) {
@@ -189,13 +223,13 @@ std::string reproduction_figure_svg(const Figure& f) {
         << svg_px(y) << "\" stroke=\"#999\"/><text x=\"" << svg_px(left - 8) << "\" y=\"" << svg_px(y + 3)
         << "\" font-size=\"10\" text-anchor=\"end\">" << markup_escape(tick_label(t, f.log_y)) << "</text>\n";
     }
-    o << "<text x=\"" << svg_px((left + x_end) / 2) << "\" y=\"" << svg_px(H - 10)
+    o << "<text x=\"" << svg_px((left + x_end) / 2) << "\" y=\"" << svg_px(plot_h - 12)
       << "\" font-size=\"11\" text-anchor=\"middle\">" << markup_escape(f.x_label) << "</text>\n";
     o << "<text transform=\"translate(14," << svg_px((top + y_end) / 2)
       << ") rotate(-90)\" font-size=\"11\" text-anchor=\"middle\">" << markup_escape(f.y_label) << "</text>\n";
   }
   for (std::size_t k = 0; k < f.series.size(); ++k) draw_series(o, f.series[k], pts[k], map);
-  draw_legend(o, f, W - right, top + 12);
+  draw_legend(o, f, legend, plot_h + 10);
   o << "</svg>\n";
   return o.str();
 }

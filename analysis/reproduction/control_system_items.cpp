@@ -282,6 +282,7 @@ void run_prop2(const Inputs& in, ItemResult& r) {
   const int kPerKind = 300;
   const char* kKinds[] = {"a rotation and a translation (Fig. 4)", "two rotations of opposite senses (Fig. 5)",
                           "two rotations of the same sense (Fig. 5)"};
+  const char* kLabels[] = {"rotation and translation", "opposite senses", "same sense"};
   SteerStats stats[3];
   long refused = 0, refusals = 0;
   Figure f;
@@ -306,7 +307,7 @@ void run_prop2(const Inputs& in, ItemResult& r) {
       const Pose start = random_pose(rng, 5), goal = random_pose(rng, 5);
       steer_and_measure(v1, v2, start, goal, stats[kind]);
       if (k == 0) {
-        Series path{kKinds[kind], Series::Style::kLine, kind, plan_trace(start, steer(v1, v2, start, goal))};
+        Series path{kLabels[kind], Series::Style::kLine, kind, plan_trace(start, steer(v1, v2, start, goal))};
         f.series.push_back(path);
         f.series.push_back(pose_marker(start, "", kind));
         f.series.push_back(pose_marker(goal, "", kind));
@@ -647,7 +648,8 @@ void run_prop4(const Inputs& in, ItemResult& r) {
     Figure f;
     f.kind = Figure::Kind::kPlane;
     f.title = std::string("Fig. 7 ") + e.name;
-    f.caption = std::string(e.what) + ": counterclockwise centers in blue, clockwise in red.";
+    f.caption = std::string(e.what) + ": counterclockwise centers in blue, clockwise in red, the line y = 0 of "
+                "centers dashed (a great circle of the velocity sphere).";
     f.x_label = "x";
     f.y_label = "y";
     Series ccw{"ccw", Series::Style::kMarkers, 0, {}}, cw{"cw", Series::Style::kMarkers, 3, {}};
@@ -655,7 +657,15 @@ void run_prop4(const Inputs& in, ItemResult& r) {
       dirs.push_back(rotation_about(center, Rational(sense)));
       (sense > 0 ? ccw : cw).points.push_back({to_double(center.x), to_double(center.y)});
     }
-    f.series = {ccw, cw};
+    // The line y = 0 of rotation centers that the examples' great circles share.
+    double lo = 0, hi = 0;
+    for (const auto& c : e.centers) {
+      lo = std::min(lo, to_double(c.first.x));
+      hi = std::max(hi, to_double(c.first.x));
+    }
+    Series line{"line of centers", Series::Style::kDashed, 7, {{lo - 1, 0}, {hi + 1, 0}}};
+    f.series = {line, ccw, cw};
+    if (std::string(e.name) == "D") f.series.erase(f.series.begin());
     const PositiveSpan span(dirs);
     const bool ok = span.lineality_dimension() == e.lineality && span.rank() == e.rank &&
                     direction_properties(dirs).stlc;

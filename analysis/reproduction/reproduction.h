@@ -31,7 +31,7 @@ const char* to_string(Status s);
 /// A drawn set of points: a polyline, a closed polygon or markers. Doubles: figures
 /// only.
 struct Series {
-  enum class Style { kLine, kPolygon, kMarkers, kDashed };
+  enum class Style { kLine, kPolygon, kMarkers, kDashed, kBold };
   std::string label;  ///< shown in the legend (empty: not listed)
   Style style = Style::kLine;
   int color = 0;      ///< index into the report's palette

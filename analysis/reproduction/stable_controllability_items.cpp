@@ -46,7 +46,7 @@ Series polygon_series(const Slider& s, int color) {
 }
 
 Series segment_series(const LineContact& l, const std::string& label, int color) {
-  return {label, Series::Style::kLine, color, {{to_double(l.a.x), to_double(l.a.y)}, {to_double(l.b.x), to_double(l.b.y)}}};
+  return {label, Series::Style::kBold, color, {{to_double(l.a.x), to_double(l.a.y)}, {to_double(l.b.x), to_double(l.b.y)}}};
 }
 
 // ---------------------------------------------------------------------------------
