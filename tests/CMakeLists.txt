@@ -50,6 +50,9 @@ pushcert_test(quasistatic_test analysis/adversary/quasistatic_test.cpp pushcert_
 # analysis/planning/
 pushcert_test(plan_test analysis/planning/plan_test.cpp pushcert_reports)
 
+# analysis/reproduction/ (the readers of pushcert_reports give it the bundled inputs)
+pushcert_test(reproduction_test analysis/reproduction/reproduction_test.cpp pushcert_reports)
+
 # reports/
 pushcert_test(rational_literal_test reports/rational_literal_test.cpp pushcert_reports)
 pushcert_test(json_document_test reports/json_document_test.cpp pushcert_reports)

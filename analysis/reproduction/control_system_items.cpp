@@ -499,13 +499,13 @@ void run_prop3(const Inputs& in, ItemResult& r) {
                  "periods h = 1/4 down to 1/1024. The error is the final pose error; its rate is the slope of a "
                  "least-squares line through log error against log h.";
   r.result = "The chattering path converges to the interior direction's path as the period shrinks, at the rate "
-             "h^1: fitted slopes from " + fmt(lo) + " to " + fmt(hi) + " (median " + fmt(median) +
+             "h^1: fitted slopes from " + fixed(lo, 3) + " to " + fixed(hi, 3) + " (median " + fixed(median, 3) +
              "), and the error at h = 1/1024 is at most " + fmt(worst_final) + ".";
-  r.detail = "rate h^" + fmt(median) + " (slopes " + fmt(lo) + " to " + fmt(hi) + "), error at h = 1/1024 <= " +
+  r.detail = "rate h^" + fixed(median, 3) + " (slopes " + fixed(lo, 3) + " to " + fixed(hi, 3) + "), error at h = 1/1024 <= " +
              fmt(worst_final);
   r.facts = {{"pairs", count(kPairs)},
-             {"fitted rate, median", fmt(median)},
-             {"fitted rate, range", fmt(lo) + " to " + fmt(hi)},
+             {"fitted rate, median", fixed(median, 3)},
+             {"fitted rate, range", fixed(lo, 3) + " to " + fixed(hi, 3)},
              {"largest final error at h = 1/1024", fmt(worst_final)}};
   r.figures.push_back(f);
 }

@@ -68,6 +68,12 @@ std::string fmt(double x) {
   return buf;
 }
 
+std::string fixed(double x, int decimals) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+  return buf;
+}
+
 std::string count(long long n) {
   std::string digits = std::to_string(n < 0 ? -n : n);
   std::string out;

@@ -55,5 +55,7 @@ Rational grid_rational(SeededRandom& rng, long long lo_num, long long hi_num, lo
 /// Short printing: "%.3g" of a double, and an integer with thousands separators.
 std::string fmt(double x);
 std::string count(long long n);
+/// A double with `decimals` digits after the point.
+std::string fixed(double x, int decimals);
 
 }  // namespace pushcert::reproduction
