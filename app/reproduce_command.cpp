@@ -120,19 +120,19 @@ bool read_inputs(const std::string& dir, reproduction::Inputs& in, std::ostream&
         << "' is not the folder of the bundled cases (it needs *.json, library/ and scenes/)\n";
     return false;
   }
-  const fs::path* current = nullptr;
+  fs::path current;  // the file being read, for the message
   try {
     for (const fs::path& sub : {root, root / "library"})
       for (const fs::path& f : json_files(sub)) {
-        current = &f;
+        current = f;
         in.cases.push_back({f.stem().string(), read_case_file(f.string())});
       }
     for (const fs::path& f : json_files(root / "scenes")) {
-      current = &f;
+      current = f;
       in.scenes.push_back({f.stem().string(), read_scene_file(f.string())});
     }
   } catch (const std::exception& e) {
-    err << "pushcert reproduce: " << (current ? current->string() : dir) << ": " << e.what() << "\n";
+    err << "pushcert reproduce: " << (current.empty() ? dir : current.string()) << ": " << e.what() << "\n";
     return false;
   }
   return true;
