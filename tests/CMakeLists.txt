@@ -52,6 +52,7 @@ pushcert_test(plan_test analysis/planning/plan_test.cpp pushcert_reports)
 
 # analysis/reproduction/ (the readers of pushcert_reports give it the bundled inputs)
 pushcert_test(reproduction_test analysis/reproduction/reproduction_test.cpp pushcert_reports)
+pushcert_test(mechanics_items_test analysis/reproduction/mechanics_items_test.cpp pushcert_reports)
 
 # reports/
 pushcert_test(rational_literal_test reports/rational_literal_test.cpp pushcert_reports)

@@ -51,7 +51,7 @@ BOOST_AUTO_TEST_CASE(OneItemRunsAndTheOthersAreListedAsNotRun) {
       BOOST_TEST(i["status"] == "not_run", i["id"]);
     }
   }
-  for (const char* id : {"prop1", "prop2", "prop3", "prop4", "prop5", "thm1", "thm2", "thm3", "thm5", "thm6", "thm7",
+  for (const char* id : {"prop1", "prop2", "prop3", "prop4", "prop5", "prop6", "thm1", "thm2", "thm3", "thm4", "thm5", "thm6", "thm7",
                          "cor1", "cor2", "sec4"})
     BOOST_TEST(ids.count(id) == 1u, id);
   // --json alone writes no report.

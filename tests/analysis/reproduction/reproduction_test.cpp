@@ -71,7 +71,7 @@ BOOST_AUTO_TEST_CASE(TheItemsAreThePapersClaimsInItsOrder) {
   std::vector<std::string> order;
   for (const Experiment& e : experiments()) order.push_back(e.id);
   const std::vector<std::string> paper = {"prop1", "prop2", "cor1", "prop3", "thm1", "prop4", "cor2",
-                                          "prop5", "thm2",  "thm3", "thm5",  "thm6", "thm7"};
+                                          "prop5", "thm2",  "thm3", "prop6", "thm4", "thm5", "thm6", "thm7"};
   // The paper's items appear in its order (others, such as sec4 and the findings, may
   // sit between and after them).
   std::size_t k = 0;
