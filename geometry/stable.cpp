@@ -124,4 +124,16 @@ StableRegion stable(const Slider& slider, const LineContact& contact, const Rati
   return region;
 }
 
+StableRegion with_tip_radius_shrunk(const StableRegion& region, const Rational& shrink) {
+  StableRegion out = region;
+  std::vector<StableConstraint> constraints;
+  for (StableBand& b : out.bands) {
+    if (b.source == StableBand::Source::kEndpointA || b.source == StableBand::Source::kEndpointB)
+      b.low = b.low / shrink;
+    for (const StableConstraint& c : band_constraints(b)) constraints.push_back(c);
+  }
+  set_constraints(&out, constraints);
+  return out;
+}
+
 }  // namespace pushcert

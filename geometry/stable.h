@@ -100,6 +100,12 @@ std::vector<StableBand> stable_bands_for(const Slider& slider, const LineContact
 /// variants that intersect more half-spaces (analysis/design/robustness.h).
 void set_constraints(StableRegion* region, std::vector<StableConstraint> constraints);
 
+/// Stable's region with both tip lines drawn for the squared radius r2 / shrink instead
+/// of r2 (shrink > 1): the end-point bands reach closer to the COF and the region grows.
+/// Not a stable region: a deliberately too-large claim, for the adversary's campaigns
+/// and the reproduction's findings to refute. Exact.
+StableRegion with_tip_radius_shrunk(const StableRegion& region, const Rational& shrink);
+
 /// The two velocity-space half-space normals (n . v >= 0) of the band
 /// {c : low <= d . c <= high} whose ccw side is the given one (see the file comment),
 /// the low line's first.

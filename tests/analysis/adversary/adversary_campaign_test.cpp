@@ -29,20 +29,6 @@ ProbeOptions lp_only() {
   return o;
 }
 
-// Stable's region with both tip lines drawn for the squared radius r2 / shrink
-// instead of r2: the end-point bands reach closer to the COF, the region grows.
-StableRegion with_tip_radius_shrunk(const StableRegion& region, const Rational& shrink) {
-  StableRegion out = region;
-  std::vector<StableConstraint> constraints;
-  for (StableBand& b : out.bands) {
-    if (b.source == StableBand::Source::kEndpointA || b.source == StableBand::Source::kEndpointB)
-      b.low = b.low / shrink;
-    for (const StableConstraint& c : band_constraints(b)) constraints.push_back(c);
-  }
-  set_constraints(&out, constraints);
-  return out;
-}
-
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(StableDirectionsAreNeverRefuted) {
