@@ -19,9 +19,12 @@ case $kind in
     dir=build-asan
     flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined"
     lists=OFF
-    # Every test but the one that drives a real browser over the reports.
+    # Every test but the one that drives a real browser over the reports, and the two
+    # that rerun the reproduction's adversary experiments whole (the currency check of
+    # docs/reproduction/ and the line-contact items): about 70 s in Release, ten times
+    # that here, for code that the adversary's own tests cover under the sanitizers.
     targets=all
-    tests_exclude=report_browser_test
+    tests_exclude="report_browser_test|reproduction_current_test|mechanics_items_test"
     tests_only=
     ;;
   thread)
