@@ -62,7 +62,7 @@ set(PUSHCERT_LIBRARIES pushcert_geometry pushcert_analysis pushcert_controllabil
 
 # Installation: headers, libraries, the two executables and a CMake package, so that
 # find_package(pushcert) gives pushcert::pushcert_geometry, _analysis, _controllability,
-# _design, _adversary, _planning and _reports.
+# _design, _adversary, _planning, _reproduction and _reports.
 include(CMakePackageConfigHelpers)
 install(TARGETS ${PUSHCERT_LIBRARIES} EXPORT pushcertTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
