@@ -648,8 +648,10 @@ void run_prop4(const Inputs& in, ItemResult& r) {
     Figure f;
     f.kind = Figure::Kind::kPlane;
     f.title = std::string("Fig. 7 ") + e.name;
-    f.caption = std::string(e.what) + ": counterclockwise centers in blue, clockwise in red, the line y = 0 of "
-                "centers dashed (a great circle of the velocity sphere).";
+    f.caption = std::string(e.what) + ": counterclockwise centers in blue, clockwise in red" +
+                (std::string(e.name) == "D" ? std::string(".")
+                                            : std::string(", the line y = 0 of centers dashed (a great circle of the "
+                                                          "velocity sphere)."));
     f.x_label = "x";
     f.y_label = "y";
     Series ccw{"ccw", Series::Style::kMarkers, 0, {}}, cw{"cw", Series::Style::kMarkers, 3, {}};
@@ -782,19 +784,19 @@ std::vector<Experiment> control_system_experiments() {
       {"prop3",
        "Any path using directions in the convex hull of a direction set on the velocity sphere can be followed "
        "arbitrarily closely using only directions of the set.",
-       "Section 2.4, Proposition 3", run_prop3},
+       "Section 2.3, Proposition 3", run_prop3},
       {"thm1",
        "Sussmann's condition: 0 inside the convex hull of the fields (with the brackets of the fields in Z when 0 is "
        "on its boundary) gives STLC, 0 outside it rules it out; for this system the condition is also necessary.",
-       "Section 2.4, Theorem 1", run_thm1},
+       "Section 2.3, Theorem 1", run_thm1},
       {"prop4",
        "The system is small-time locally controllable if and only if its directions positively span a great circle "
        "of the velocity sphere that does not lie in the w = 0 plane (Fig. 7).",
-       "Section 2.4, Proposition 4", run_prop4},
+       "Section 2.3, Proposition 4", run_prop4},
       {"cor2",
        "At least three controls are needed for small-time local controllability, and from any STLC set at most four "
        "are needed.",
-       "Section 2.4, Corollary 2", run_cor2},
+       "Section 2.3, Corollary 2", run_cor2},
   };
 }
 

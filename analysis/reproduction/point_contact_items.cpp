@@ -199,12 +199,13 @@ void run_prop5(const Inputs& in, ItemResult& r) {
       "per triangle, 36 where Ipopt's power minimisation does not converge on 9), and the two directions are checked to be distinct and not both "
       "translations.";
   r.result = count(controllable) + " of " + count(sets) + " sets are controllable; every verdict's witness holds (" +
-             count(witness_ok) + " of " + count(sets) + "). On the uniform distribution the forces of " +
-             count(mapped_ok) + " of " + count(mapped - not_inverted) +
-             " witness pairs that the inverse solved (" + count(not_inverted) + " of " + count(mapped) +
-             " it could not, counted apart) give distinct velocity directions (smallest |v1 x v2| " + fmt(smallest_separation) +
-             ", largest angle between f(v) and the force " + fmt(worst_angle) + " rad), and the " + count(pure) +
-             " pure forces among them give translations (largest |w| " + fmt(largest_pure_w) + ").";
+             count(witness_ok) + " of " + count(sets) + "). On the uniform distribution the inverse of the limit "
+             "surface solved " + count(mapped - not_inverted) + " of " + count(mapped) +
+             " witness pairs (a pair it cannot solve is counted apart, not for or against the claim), and all " +
+             count(mapped_ok) + " of them give distinct velocity directions that are not both translations "
+             "(smallest |v1 x v2| " + fmt(smallest_separation) + ", largest angle between f(v) and the force " +
+             fmt(worst_angle) + " rad); the " + count(pure) + " pure forces among them give translations (largest |w| " +
+             fmt(largest_pure_w) + ").";
   r.detail = count(witness_ok) + "/" + count(sets) + " witnesses hold (" + count(controllable) +
              " controllable); limit surface: " + count(mapped_ok) + "/" + count(mapped - not_inverted) +
              " pairs distinct (" + count(not_inverted) + " not inverted)";
@@ -375,15 +376,15 @@ std::vector<Experiment> point_contact_experiments() {
       {"prop5",
        "With a bounded support distribution, the slider is controllable by point pushing if and only if the pusher "
        "can apply two force directions that do not both pass through the COF and are not opposite.",
-       "Section 3.2, Proposition 5", run_prop5},
+       "Section 3.2.2, Proposition 5", run_prop5},
       {"thm2",
        "A polygonal slider is controllable by point pushing on any edge, and from any vertex with nonzero friction "
        "that is not at the COF.",
-       "Section 3.2, Theorem 2", run_thm2},
+       "Section 3.2.2, Theorem 2", run_thm2},
       {"thm3",
        "A slider whose whole boundary can be pushed is small-time locally controllable by point pushing, unless the "
        "contact is frictionless and the boundary is a circle centered at the COF.",
-       "Section 3.2, Theorem 3", run_thm3},
+       "Section 3.2.2, Theorem 3", run_thm3},
   };
 }
 

@@ -102,14 +102,15 @@ void run_thm5(const Inputs& in, ItemResult& r) {
              "them is controllable alone by Stable's pushes with a witness that holds (" + count(interior_ok) +
              "). The verdict's list of Theorem 5 contacts matches the condition on " + count(listed) + " of " +
              count(contacts) + ". Of the " + count(other) + " other contacts, " + count(other_controllable) +
-             " are controllable all the same (the theorem is only sufficient). Bundled: " + bundled + ".";
+             " are controllable by Stable's pushes (with a pure force only on F's boundary Stable finds at most one "
+             "translation, and with none it finds nothing). Bundled: " + bundled + ".";
   r.detail = count(interior_ok) + "/" + count(interior) + " contacts with an interior pure force controllable; " +
              count(other_controllable) + "/" + count(other) + " others controllable";
   r.facts = {{"line contacts", count(contacts)},
              {"with a pure force in the interior of F", count(interior)},
              {"... controllable with a witness that holds", count(interior_ok)},
              {"Theorem 5 list = condition", count(listed) + " / " + count(contacts)},
-             {"other contacts controllable all the same", count(other_controllable) + " / " + count(other)},
+             {"other contacts controllable by Stable's pushes", count(other_controllable) + " / " + count(other)},
              {"bundled", bundled}};
 }
 
@@ -153,7 +154,7 @@ void run_thm6(const Inputs& in, ItemResult& r) {
              count(polygons) + "), " + fmt(static_cast<double>(edges) / std::max(1L, polygons)) +
              " on average, and every listed edge is controllable by Stable's pushes (" + count(edges_ok) + " of " +
              count(edges) + "). Without friction the list is empty for " + count(frictionless_empty) + " of " +
-             count(frictionless) + " polygons (a pure force on an edge's normal alone is never interior).";
+             count(frictionless) + " polygons (without friction F is a flat cone: it has no interior).";
   r.detail = count(with_edge) + "/" + count(polygons) + " polygons have a controllable edge; " + count(edges_ok) +
              "/" + count(edges) + " listed edges certified";
   r.facts = {{"polygons with friction", count(polygons)},
