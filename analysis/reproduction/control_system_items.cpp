@@ -277,6 +277,32 @@ void steer_and_measure(const Vec3& v1, const Vec3& v2, const Pose& start, const 
   ++st.plans;
 }
 
+/// The time for which v turns the slider by the signed angle a (mod 2 pi), forward.
+double turn_time(const Vec3& v, double a) {
+  const double w = to_double(v.z);
+  double t = std::fmod(w > 0 ? a : -a, 2 * kPi);
+  if (t < 0) t += 2 * kPi;
+  return t / std::abs(w);
+}
+
+/// Fig. 5's loci: turning by the signed angle a about the first direction's rotation
+/// center R1 and then about the second's R2 until the heading is back translates the
+/// slider origin by d(a) = u - R(a) u, u = R1 - R2 (heading 0): a point of the circle of
+/// radius |u| about u (the reverse order gives the circle about -u). Returns the
+/// integrated end point and adds the relative distance from that circle, and the
+/// heading left over, to the running maxima.
+std::array<double, 2> locus_point(const Vec3& first, const Vec3& second, double a, double& worst_radius,
+                                  double& worst_heading) {
+  Pose p = integrate(Pose{0, 0, 0}, first, turn_time(first, a));
+  p = integrate(p, second, turn_time(second, -a));
+  const Vec2 c1 = rotation_center(first), c2 = rotation_center(second);
+  const double ux = to_double(c1.x) - to_double(c2.x), uy = to_double(c1.y) - to_double(c2.y);
+  const double radius = std::hypot(ux, uy);
+  worst_radius = std::max(worst_radius, std::abs(std::hypot(p.x - ux, p.y - uy) - radius) / radius);
+  worst_heading = std::max(worst_heading, std::abs(wrapped_angle(p.theta)));
+  return {p.x, p.y};
+}
+
 void run_prop2(const Inputs& in, ItemResult& r) {
   SeededRandom rng(derived_seed(in.seed, 102));
   const int kPerKind = 300;
@@ -327,35 +353,77 @@ void run_prop2(const Inputs& in, ItemResult& r) {
       ++refused;
     }
   }
+  // Fig. 5's circles, for random pairs of rotations in both orders.
+  const int kLocusPairs = 200, kAngles = 64;
+  double locus_radius = 0, locus_heading = 0;
+  for (int k = 0; k < kLocusPairs; ++k) {
+    Vec3 v1 = random_rotation(rng, 4), v2;
+    do v2 = random_rotation(rng, 4);
+    while (parallel(v1, v2));
+    for (int j = 0; j < kAngles; ++j) {
+      const double a = 2 * kPi * (j + 0.5) / kAngles;
+      locus_point(v1, v2, a, locus_radius, locus_heading);
+      locus_point(v2, v1, a, locus_radius, locus_heading);
+    }
+  }
+  Figure loci;
+  loci.kind = Figure::Kind::kPlane;
+  loci.title = "Fig. 5: where one control change translates the slider";
+  loci.caption = "Rotation centers R1 = (1, 1) (ccw) and R2 = (-1, 0) (cw), slider frame at the origin (black). Each dot "
+                 "is the integrated end point of turning about R1 by an angle and then about R2 until the heading is "
+                 "back (blue), or the reverse order (orange): the two circles of radius |R1 - R2| of Fig. 5.";
+  loci.x_label = "x";
+  loci.y_label = "y";
+  {
+    const Vec3 a = rotation_about({1, 1}, Rational(1)), b = rotation_about({-1, 0}, Rational(-1));
+    Series one{"R1 then R2", Series::Style::kMarkers, 0, {}}, two{"R2 then R1", Series::Style::kMarkers, 1, {}};
+    double unused_r = 0, unused_h = 0;
+    for (int j = 0; j < 48; ++j) {
+      const double t = 2 * kPi * (j + 0.5) / 48;
+      one.points.push_back(locus_point(a, b, t, unused_r, unused_h));
+      two.points.push_back(locus_point(b, a, t, unused_r, unused_h));
+    }
+    loci.series = {one, two, {"R1, R2", Series::Style::kMarkers, 3, {{1, 1}, {-1, 0}}},
+                   {"origin", Series::Style::kMarkers, 8, {{0, 0}}}};
+  }
   double worst = 0;
   long plans = 0;
   for (const SteerStats& s : stats) {
     worst = std::max(worst, s.worst);
     plans += s.plans;
   }
-  const bool ok = worst < 1e-8 && refused == refusals;
+  const bool ok = worst < 1e-8 && refused == refusals && locus_radius < 1e-9 && locus_heading < 1e-9;
   r.status = ok ? Status::kReproduced : Status::kFailed;
-  r.instances = plans + refusals;
+  r.instances = plans + refusals + 2L * kLocusPairs * kAngles;
   r.experiment = "For " + count(kPerKind) +
                  " random start and goal poses (positions in [-5, 5]^2, any heading) per kind of pair — " +
                  kKinds[0] + ", " + kKinds[1] + ", " + kKinds[2] +
                  " — the constructive proof's push sequence (pushcert steer) is computed and integrated in closed "
                  "form, and its final pose compared with the goal. For 200 pairs without Prop. 2's condition (two "
-                 "translations, or a direction and its reverse) the construction must refuse.";
+                 "translations, or a direction and its reverse) the construction must refuse. Fig. 5's loci: for " +
+                 count(kLocusPairs) + " random pairs of rotations, in both orders, " + count(kAngles) +
+                 " turning angles each, the integrated end point of one control change is compared with the circle "
+                 "of radius |R1 - R2| about R1 - R2.";
   r.result = "Every plan lands on its goal: the largest final pose error is " + fmt(worst) + " (" +
              fmt(stats[0].worst) + ", " + fmt(stats[1].worst) + ", " + fmt(stats[2].worst) +
              " by kind), with " + fmt(static_cast<double>(stats[0].segments + stats[1].segments + stats[2].segments) /
                                       plans) +
              " pushes per plan on average. The construction refused " + count(refused) + " of " + count(refusals) +
-             " pairs that do not satisfy the condition.";
+             " pairs that do not satisfy the condition. The end points of one control change lie on Fig. 5's circles to a "
+             "relative error of " + fmt(locus_radius) + ", with the heading back to within " + fmt(locus_heading) +
+             " rad.";
   r.detail = count(plans) + " plans, largest goal error " + fmt(worst) + "; " + count(refused) + "/" +
-             count(refusals) + " non-accessible pairs refused";
+             count(refusals) + " non-accessible pairs refused; Fig. 5's circles to " + fmt(locus_radius);
   r.facts = {{"plans", count(plans)},
              {"largest goal error, rotation and translation", fmt(stats[0].worst)},
              {"largest goal error, opposite senses", fmt(stats[1].worst)},
              {"largest goal error, same sense", fmt(stats[2].worst)},
-             {"pairs without the condition refused", count(refused) + " / " + count(refusals)}};
+             {"pairs without the condition refused", count(refused) + " / " + count(refusals)},
+             {"Fig. 5: one control change, points measured", count(2L * kLocusPairs * kAngles)},
+             {"... largest relative distance from the circle", fmt(locus_radius)},
+             {"... largest heading left over (rad)", fmt(locus_heading)}};
   r.figures.push_back(f);
+  r.figures.push_back(loci);
 }
 
 // ---------------------------------------------------------------------------------
@@ -744,17 +812,42 @@ void run_cor2(const Inputs& in, ItemResult& r) {
     none += m == 0;
     if (k % 150 == 0) in.report(static_cast<double>(k) / kSets);
   }
-  const bool ok = pairs_stlc == 0 && fewer == 0 && none == 0 && stlc_sets > 0;
+  // The certificates: an STLC witness of certify_set names up to five directions
+  // (docs/certificates.md); four of them always suffice.
+  const int kCases = 100;
+  long witnesses = 0, witness_sizes[6] = {0, 0, 0, 0, 0, 0}, witness_reduced = 0;
+  for (int k = 0; k < kCases; ++k) {
+    const Case c = random_case(rng, k);
+    const std::vector<ContactStable> stable = analyze_stable(c);
+    for (int t = 0; t < 5; ++t) {
+      const SetVerdicts v = certify_set(c, stable, random_contact_set(rng, c.contacts.size(), 4));
+      if (!v.stlc) continue;
+      ++witnesses;
+      std::vector<Vec3> dirs;
+      for (const SetDirection& d : v.stlc_witness.directions) dirs.push_back(d.v);
+      ++witness_sizes[std::min<std::size_t>(5, dirs.size())];
+      const std::size_t m = smallest_stlc_subset(dirs);
+      witness_reduced += m >= 3 && m <= 4;
+    }
+  }
+  const bool ok = pairs_stlc == 0 && fewer == 0 && none == 0 && stlc_sets > 0 && witness_reduced == witnesses &&
+                  witnesses > 0;
   r.status = ok ? Status::kReproduced : Status::kFailed;
-  r.instances = kPairs + stlc_sets;
+  r.instances = kPairs + stlc_sets + witnesses;
   r.experiment = count(kPairs) + " random pairs of directions (one in four a direction and its reverse) are decided; "
                  "then, for " + count(stlc_sets) +
                  " random STLC sets of 5 to 10 directions, every subset of one to four directions is tried, by "
-                 "increasing size, for the smallest one that is still STLC.";
+                 "increasing size, for the smallest one that is still STLC. The same for the directions of the "
+                 "STLC witnesses that certify_set returns for random contact sets of " + count(kCases) +
+                 " random convex polygons.";
   r.result = "No pair is STLC (" + count(pairs_stlc) + " of " + count(kPairs) +
              "): at least three controls are needed. Every STLC set keeps an STLC subset of at most four: three "
              "directions suffice for " + count(by3) + " sets and four are needed for " + count(by4) + "; " +
-             count(none) + " sets needed more than four and " + count(fewer) + " fewer than three.";
+             count(none) + " sets needed more than four and " + count(fewer) + " fewer than three. Of " +
+             count(witnesses) + " STLC witnesses, " + count(witness_sizes[3]) + " name three directions, " +
+             count(witness_sizes[4]) + " four and " + count(witness_sizes[5]) +
+             " five (the certificate format allows five), and " + count(witness_reduced) + " of " + count(witnesses) +
+             " have an STLC subset of at most four of their directions.";
   r.detail = count(pairs_stlc) + "/" + count(kPairs) + " pairs STLC; smallest STLC subset 3 for " + count(by3) +
              ", 4 for " + count(by4) + ", more for " + count(none);
   r.facts = {{"pairs", count(kPairs)},
@@ -763,7 +856,10 @@ void run_cor2(const Inputs& in, ItemResult& r) {
              {"smallest STLC subset of three", count(by3)},
              {"smallest STLC subset of four", count(by4)},
              {"needing more than four", count(none)},
-             {"STLC with fewer than three", count(fewer)}};
+             {"STLC with fewer than three", count(fewer)},
+             {"STLC witnesses of certify_set (3 / 4 / 5 directions)",
+              count(witness_sizes[3]) + " / " + count(witness_sizes[4]) + " / " + count(witness_sizes[5])},
+             {"... reduced to an STLC subset of at most four", count(witness_reduced) + " / " + count(witnesses)}};
 }
 
 }  // namespace
