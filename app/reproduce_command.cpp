@@ -169,16 +169,19 @@ int run_reproduce(const std::vector<std::string>& args, std::ostream& out, std::
     if (o->items.empty() || std::find(o->items.begin(), o->items.end(), e.id) != o->items.end())
       selected.push_back(&e);
 
+  // On a terminal: items done of those selected, and how far the current one is.
   const bool tty = isatty(STDERR_FILENO) != 0;
   std::size_t done = 0;
-  const std::size_t kTicks = 100;
   std::string current;
+  int shown = -1;
   in.progress = [&](double fraction) {
     if (!tty) return;
-    const double f = std::clamp(fraction, 0.0, 1.0);
-    const std::size_t ticks = static_cast<std::size_t>((static_cast<double>(done) + f) * kTicks);
-    if (ticks < selected.size() * kTicks)
-      draw_progress_bar(err, "", ticks, selected.size() * kTicks, current + std::string(20 - std::min<std::size_t>(20, current.size()), ' '));
+    const int percent = static_cast<int>(100 * std::clamp(fraction, 0.0, 1.0));
+    if (percent == shown) return;
+    shown = percent;
+    std::string after = current + " " + std::to_string(percent) + "%";
+    after.resize(std::max<std::size_t>(after.size(), 28), ' ');
+    if (done < selected.size()) draw_progress_bar(err, "", done, selected.size(), after);
   };
 
   std::vector<ItemResult> items;
@@ -189,6 +192,7 @@ int run_reproduce(const std::vector<std::string>& args, std::ostream& out, std::
       continue;
     }
     current = e.id;
+    shown = -1;
     in.report(0);
     items.push_back(reproduction::run_item(e, in));
     ++done;
@@ -196,7 +200,7 @@ int run_reproduce(const std::vector<std::string>& args, std::ostream& out, std::
       err << "pushcert reproduce: " << e.id << ": " << reproduction::to_string(items.back().status) << " ("
           << items.back().detail << ")\n";
   }
-  if (tty) draw_progress_bar(err, "", 1, 1, std::string(20, ' '));
+  if (tty) draw_progress_bar(err, "", selected.size(), selected.size(), std::string(28, ' '));
   ReproductionRun run;
   run.seed = o->seed;
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
