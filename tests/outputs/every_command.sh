@@ -7,7 +7,8 @@
 #   diff -r -I '"time_ms"' -I '"lp": ' -I '"exact": ' -I ' ms$' -I 'time: LPs' /tmp/old /tmp/new
 # The checkout's own path and OUT are replaced by SRC and OUT in the outputs. Measured
 # times (a plan's time_ms and "... ms" line, a map's "seconds" and "time:" line) differ
-# from run to run; the -I patterns above leave them out. Takes about a minute.
+# from run to run; the -I patterns above leave them out (the reproduction's times too
+# need -I 'seconds' -I ' ms'). Takes about a minute and a half.
 set -u
 SRC=$(cd "$1" && pwd)
 OUT=$(mkdir -p "$2" && cd "$2" && pwd)
@@ -56,6 +57,9 @@ run audit_centers "$P" audit "$C/square.json" --contact bottom --claim "$OUT/cla
 run audit_bad "$P" audit "$C/square.json" --contact bottom --claim "$OUT/claim_bad.json" --json
 run map_two_threads "$P" map "$C/square.json" --contact bottom -o "$OUT/map_square" --grid 60 --threads 2
 run map_one_thread "$P" map "$C/triangle.json" --contact bottom -o "$OUT/map_triangle" --grid 40 --threads 1 --samples 3000
+# The reproduction: its records are seeded and exact, but its times (an item's
+# "seconds", the planning times in sec4's facts and text) differ from run to run.
+run reproduce "$P" reproduce --cases "$C" -o "$OUT/reproduce" --json
 run bad_file "$P" stable "$C/nonexistent.json"
 run bad_set "$P" certify "$C/square.json" --set nope
 grep -rlI . "$OUT" | xargs sed -i "s#$SRC#SRC#g; s#$OUT#OUT#g"
