@@ -294,6 +294,7 @@ std::string reproduction_html(const std::vector<ItemResult>& items, const Reprod
        "body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;line-height:1.45;color:#222}\n"
        "table{border-collapse:collapse;margin:0.6em 0}td,th{border:1px solid #ccc;padding:3px 8px;text-align:left;"
        "vertical-align:top}\nth{background:#f3f3f3}code{background:#f5f5f5;padding:1px 4px}\n"
+       "td.nowrap,td.nowrap code{white-space:nowrap}\n"
        ".reproduced{color:#1a7f37;font-weight:bold}.failed{color:#c62828;font-weight:bold}"
        ".not_run{color:#777}\nfigure{display:inline-block;margin:0.5em 1em 0.5em 0;max-width:560px;"
        "vertical-align:top}\nfigcaption{font-size:0.88em;color:#444}section{border-top:1px solid #ddd;"
@@ -306,8 +307,8 @@ std::string reproduction_html(const std::vector<ItemResult>& items, const Reprod
     const char* st = reproduction::to_string(i.status);
     o << "<tr><td><a href=\"#" << markup_escape(i.id) << "\">" << markup_escape(i.id) << "</a></td><td>"
       << markup_escape(i.claim) << "</td><td class=\"" << st << "\">" << st << "</td><td>" << i.instances
-      << "</td><td>" << (i.status == Status::kNotRun ? "" : seconds_text(i.seconds)) << "</td><td><code>"
-      << markup_escape(command_for(i)) << "</code></td></tr>\n";
+      << "</td><td class=\"nowrap\">" << (i.status == Status::kNotRun ? "" : seconds_text(i.seconds))
+      << "</td><td class=\"nowrap\"><code>" << markup_escape(command_for(i)) << "</code></td></tr>\n";
   }
   o << "</table>\n";
   for (const ItemResult& i : items) {

@@ -19,12 +19,14 @@ case $kind in
     dir=build-asan
     flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined"
     lists=OFF
-    # Every test but the one that drives a real browser over the reports, and the two
-    # that rerun the reproduction's adversary experiments whole (the currency check of
-    # docs/reproduction/ and the line-contact items): about 70 s in Release, ten times
-    # that here, for code that the adversary's own tests cover under the sanitizers.
-    targets=all
-    tests_exclude="report_browser_test|reproduction_current_test|mechanics_items_test"
+    # Every test but the one that drives a real browser over the reports, and the three
+    # that rerun the reproduction's experiments whole (the currency check of
+    # docs/reproduction/, the line-contact items and the others): about 90 s in
+    # Release, fifteen times that here, for code that the subsystems' own tests cover
+    # under the sanitizers; reproduce_cli_test still runs four items here. The excluded
+    # tests are not built.
+    targets=tests
+    tests_exclude="report_browser_test|reproduction_current_test|mechanics_items_test|reproduction_test"
     tests_only=
     ;;
   thread)
@@ -49,8 +51,17 @@ cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Sanitize -DPUSHCERT_FREE_LISTS=$lists -D
   -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="$flags" > "$dir.configure.log" 2>&1 ||
   { cat "$dir.configure.log"; exit 1; }
 start=$(date +%s)
-if [ "$targets" = all ]; then
-  cmake --build "$dir" -j2
+if [ "$targets" = tests ]; then
+  # The executables of the tests that run (a test whose name is no target, such as the
+  # install check, needs only what the others build) and the two programs.
+  names=$(ctest --test-dir "$dir" -N | sed -n 's/^ *Test *#[0-9]*: //p' | grep -Ev "^($tests_exclude)\$")
+  known=$(cmake --build "$dir" --target help | sed -n 's/^\.\.\. \([^ ]*\).*/\1/p')
+  targets="pushcert pushcert-check"
+  for n in $names; do
+    if echo "$known" | grep -qx "$n"; then targets="$targets $n"; fi
+  done
+  # shellcheck disable=SC2086
+  cmake --build "$dir" -j2 --target $targets
 else
   # shellcheck disable=SC2086
   cmake --build "$dir" -j2 --target $targets
