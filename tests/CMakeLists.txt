@@ -51,8 +51,13 @@ pushcert_test(quasistatic_test analysis/adversary/quasistatic_test.cpp pushcert_
 pushcert_test(plan_test analysis/planning/plan_test.cpp pushcert_reports)
 
 # analysis/reproduction/ (the readers of pushcert_reports give it the bundled inputs)
-pushcert_test(reproduction_test analysis/reproduction/reproduction_test.cpp pushcert_reports)
-pushcert_test(mechanics_items_test analysis/reproduction/mechanics_items_test.cpp pushcert_reports)
+# The three tests that rerun the reproduction's experiments whole (about 90 s in
+# Release) can be left out of a tree, as the sanitizer run does (fifteen times slower there).
+option(PUSHCERT_WHOLE_REPRODUCTION_TESTS "build and run the tests that rerun the reproduction whole" ON)
+if(PUSHCERT_WHOLE_REPRODUCTION_TESTS)
+  pushcert_test(reproduction_test analysis/reproduction/reproduction_test.cpp pushcert_reports)
+  pushcert_test(mechanics_items_test analysis/reproduction/mechanics_items_test.cpp pushcert_reports)
+endif()
 
 # reports/
 pushcert_test(rational_literal_test reports/rational_literal_test.cpp pushcert_reports)
@@ -90,9 +95,11 @@ pushcert_test(adversary_cli_test app/adversary_cli_test.cpp pushcert_reports)
 pushcert_test(full_disk_test app/full_disk_test.cpp pushcert_reports)
 pushcert_test(reproduce_cli_test app/reproduce_cli_test.cpp pushcert_reports)
 add_dependencies(reproduce_cli_test pushcert)
-pushcert_test(reproduction_current_test app/reproduction_current_test.cpp pushcert_reports)
-target_compile_definitions(reproduction_current_test PRIVATE PUSHCERT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(reproduction_current_test pushcert)
+if(PUSHCERT_WHOLE_REPRODUCTION_TESTS)
+  pushcert_test(reproduction_current_test app/reproduction_current_test.cpp pushcert_reports)
+  target_compile_definitions(reproduction_current_test PRIVATE PUSHCERT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(reproduction_current_test pushcert)
+endif()
 add_dependencies(full_disk_test pushcert pushcert-check)
 # app/alloc/ (the free lists; not in a build without them)
 if(PUSHCERT_FREE_LISTS)

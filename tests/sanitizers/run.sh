@@ -21,12 +21,13 @@ case $kind in
     lists=OFF
     # Every test but the one that drives a real browser over the reports, and the three
     # that rerun the reproduction's experiments whole (the currency check of
-    # docs/reproduction/, the line-contact items and the others): about 90 s in
-    # Release, fifteen times that here, for code that the subsystems' own tests cover
-    # under the sanitizers; reproduce_cli_test still runs four items here. The excluded
-    # tests are not built.
-    targets=tests
-    tests_exclude="report_browser_test|reproduction_current_test|mechanics_items_test|reproduction_test"
+    # docs/reproduction/, the line-contact items and the others), which this tree does
+    # not build (PUSHCERT_WHOLE_REPRODUCTION_TESTS=OFF): about 90 s in Release, fifteen
+    # times that here, for code that the subsystems' own tests cover under the
+    # sanitizers; reproduce_cli_test still runs four items here.
+    targets=all
+    tests_exclude=report_browser_test
+    whole=OFF
     tests_only=
     ;;
   thread)
@@ -39,6 +40,7 @@ case $kind in
       gmp_pool_test new_delete_test"
     tests_exclude=
     tests_only="conservatism_map_test|adversary_cli_test|batch_parallel_test|batch_cli_test|gmp_pool_test|new_delete_test"
+    whole=ON
     ;;
   *)
     echo "usage: sh tests/sanitizers/run.sh address|thread" >&2
@@ -47,21 +49,13 @@ case $kind in
 esac
 
 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Sanitize -DPUSHCERT_FREE_LISTS=$lists -DPUSHCERT_BENCHMARKS=OFF \
+  -DPUSHCERT_WHOLE_REPRODUCTION_TESTS=$whole \
   -DCMAKE_CXX_FLAGS="-O1 -g1 -fno-omit-frame-pointer $flags" \
   -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="$flags" > "$dir.configure.log" 2>&1 ||
   { cat "$dir.configure.log"; exit 1; }
 start=$(date +%s)
-if [ "$targets" = tests ]; then
-  # The executables of the tests that run (a test whose name is no target, such as the
-  # install check, needs only what the others build) and the two programs.
-  names=$(ctest --test-dir "$dir" -N | sed -n 's/^ *Test *#[0-9]*: //p' | grep -Ev "^($tests_exclude)\$")
-  known=$(cmake --build "$dir" --target help | sed -n 's/^\.\.\. \([^ ]*\).*/\1/p')
-  targets="pushcert pushcert-check"
-  for n in $names; do
-    if echo "$known" | grep -qx "$n"; then targets="$targets $n"; fi
-  done
-  # shellcheck disable=SC2086
-  cmake --build "$dir" -j2 --target $targets
+if [ "$targets" = all ]; then
+  cmake --build "$dir" -j2
 else
   # shellcheck disable=SC2086
   cmake --build "$dir" -j2 --target $targets
