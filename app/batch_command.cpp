@@ -42,8 +42,8 @@ const char* kBatchUsage =
     "Certifies every part (case file) in DIR: for each part OUT/<part>/ gets the\n"
     "certificates of each line contact alone, all together and the minimal STLC sets,\n"
     "each re-checked by pushcert-check, and report.html; OUT/index.html links them.\n"
-    "A bad part is listed with its error and the batch goes on. Files are written\n"
-    "atomically and a part is done when its summary.json is written, so a batch that\n"
+    "A bad part is listed with its error and the batch goes on. A part is done when\n"
+    "its summary.json is written (atomically, after its other files), so a batch that\n"
     "was stopped resumes where it stopped.\n"
     "\n"
     "  --jobs N              parts certified in parallel by N worker processes, each\n"
@@ -170,7 +170,7 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
     verdicts.push_back(set == lines ? *whole : certify_set(c, stable, set));
     const std::string name = set_label(c, set) + ".cert.json";
     const fs::path cert = dir / name;
-    write_file_atomically(cert.string(), format_json(certificate_json(c, stable, verdicts.back())) + "\n");
+    write_file_in_place(cert.string(), format_json(certificate_json(c, stable, verdicts.back())) + "\n");
     checker.submit(cert.string(), case_file);  // checked while the next one is computed
     checks.push_back(CheckerResult{name, -1, ""});
   }
@@ -187,7 +187,7 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
       point_verdicts.push_back(certify_point_set(c, set));
       const std::string name = set_label(c, set) + ".cert.json";
       const fs::path cert = dir / name;
-      write_file_atomically(cert.string(), format_json(point_certificate_json(c, point_verdicts.back())) + "\n");
+      write_file_in_place(cert.string(), format_json(point_certificate_json(c, point_verdicts.back())) + "\n");
       checker.submit(cert.string(), case_file);
       point_checks.push_back(CheckerResult{name, -1, ""});
     }
@@ -212,15 +212,16 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
       check.exit_code = checker.receive(&check.message);
       row.all_checked = row.all_checked && check.exit_code == 0;
     }
-  write_file_atomically((dir / "report.html").string(),
-                        part_report_html(c, stable, verdicts, checks, minimal, point_verdicts, point_checks));
+  write_file_in_place((dir / "report.html").string(),
+                      part_report_html(c, stable, verdicts, checks, minimal, point_verdicts, point_checks));
   nlohmann::ordered_json summary{{"format", kSummaryFormat},     {"part", part},
                                  {"case_fingerprint", c.fingerprint}, {"report", row.report_link},
                                  {"line_contacts", row.line_contacts}, {"controllable", row.controllable},
                                  {"stlc", row.stlc},                 {"minimal_stlc", row.minimal_stlc},
                                  {"margins", row.margins},
                                  {"all_checked", row.all_checked}};
-  // Written last: its presence marks the part as done.
+  // Written last, atomically: its presence marks the part as done, and the files above
+  // (written in place, a rename cheaper) complete.
   write_file_atomically((dir / "summary.json").string(), format_json(summary) + "\n");
   return row;
 }

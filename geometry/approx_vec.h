@@ -3,6 +3,8 @@
 // decide a sign when the computed value is farther from zero than a proven error bound
 // and leave the rest to the exact computation.
 
+#include <gmp.h>
+
 #include <cmath>
 
 #include "geometry/exact.h"
@@ -10,14 +12,31 @@
 namespace pushcert {
 
 /// A vector's nearest doubles. Each component is within a relative 2^-52 of the exact
-/// value (GMP's conversion truncates).
+/// value (filter_double).
 struct ApproxVec {
   double x = 0, y = 0, z = 0;
   bool usable = false;  ///< every nonzero component within [1e-100, 1e100]: no underflow or overflow
 };
 
+/// q's value as a double within a relative 2^-52: a numerator and denominator below 2^53
+/// are converted exactly and divided once (correctly rounded, so within 2^-53), others
+/// by GMP (truncated).
+inline double filter_double(const Rational& q) {
+  mpq_srcptr r = q.mpq();
+  mpz_srcptr num = mpq_numref(r), den = mpq_denref(r);
+  constexpr mp_limb_t kExact = mp_limb_t(1) << 53;
+  if (mpz_size(num) <= 1 && mpz_size(den) == 1) {
+    const mp_limb_t n = mpz_size(num) == 0 ? 0 : mpz_getlimbn(num, 0), d = mpz_getlimbn(den, 0);
+    if (n < kExact && d < kExact) {
+      const double x = static_cast<double>(n) / static_cast<double>(d);
+      return mpz_sgn(num) < 0 ? -x : x;
+    }
+  }
+  return mpq_get_d(r);
+}
+
 inline ApproxVec approx_vec(const Vec3& v) {
-  ApproxVec a{to_double(v.x), to_double(v.y), to_double(v.z), true};
+  ApproxVec a{filter_double(v.x), filter_double(v.y), filter_double(v.z), true};
   const double m[3] = {std::abs(a.x), std::abs(a.y), std::abs(a.z)};
   const int s[3] = {sign(v.x), sign(v.y), sign(v.z)};
   for (int k = 0; k < 3; ++k)

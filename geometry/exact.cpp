@@ -2,6 +2,8 @@
 
 #include <gmp.h>
 
+#include <charconv>
+#include <cstdint>
 #include <memory>
 #include <utility>
 #include <stdexcept>
@@ -11,8 +13,32 @@ namespace pushcert {
 
 int sign(const Rational& q) { return mpq_sgn(q.mpq()); }
 
+namespace {
+
+// Appends the decimal digits of |z| when it fits in one limb; false (nothing appended)
+// when it does not.
+bool append_small(mpz_srcptr z, char** at) {
+  if (mpz_size(z) > 1) return false;
+  const std::uint64_t m = mpz_size(z) == 0 ? 0 : mpz_getlimbn(z, 0);
+  if (mpz_sgn(z) < 0) *(*at)++ = '-';
+  *at = std::to_chars(*at, *at + 20, m).ptr;
+  return true;
+}
+
+}  // namespace
+
 std::string to_string(const Rational& q) {
-  // mpq_get_str prints lowest terms ("p" or "p/q") because Gmpq is canonical.
+  // Lowest terms ("p" or "p/q"), because Gmpq is canonical. A numerator and denominator of
+  // one limb each (nearly every number the reports print) are written without GMP's
+  // allocation; the digits are the same as mpq_get_str's.
+  char buffer[2 * 21 + 2];
+  char* at = buffer;
+  if (append_small(mpq_numref(q.mpq()), &at)) {
+    const bool integer = mpz_cmp_ui(mpq_denref(q.mpq()), 1) == 0;
+    if (integer) return std::string(buffer, at);
+    *at++ = '/';
+    if (append_small(mpq_denref(q.mpq()), &at)) return std::string(buffer, at);
+  }
   std::unique_ptr<char, void (*)(void*)> text(mpq_get_str(nullptr, 10, q.mpq()), free);
   return std::string(text.get());
 }

@@ -16,9 +16,9 @@ namespace pushcert {
 
 namespace {
 
-// Opens `tmp` for writing, creating the target's missing folders when the first try
-// finds none (a batch writes dozens of files into each folder: the common case costs
-// one system call).
+// Opens `tmp` (the target itself, or a temporary file beside it) for writing, creating
+// the target's missing folders when the first try finds none (a batch writes dozens of
+// files into each folder: the common case costs one system call).
 int open_for_writing(const std::string& path, const std::string& tmp) {
   const int flags = O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC;
   int fd = ::open(tmp.c_str(), flags, 0666);
@@ -36,12 +36,13 @@ int open_for_writing(const std::string& path, const std::string& tmp) {
 
 }  // namespace
 
-void write_file_atomically(const std::string& path, const std::string& contents) {
-  const std::string tmp = path + ".tmp";
-  const int fd = open_for_writing(path, tmp);
+namespace {
+
+// Writes all of `contents` to fd and closes it; returns the first failure's errno, or 0.
+int write_and_close(int fd, const std::string& contents) {
   const char* data = contents.data();
   std::size_t left = contents.size();
-  int error = 0;  // the first failure's errno
+  int error = 0;
   while (left > 0) {
     const ssize_t wrote = ::write(fd, data, left);
     if (wrote < 0 && errno == EINTR) continue;
@@ -53,14 +54,30 @@ void write_file_atomically(const std::string& path, const std::string& contents)
     left -= static_cast<std::size_t>(wrote);
   }
   if (::close(fd) != 0 && error == 0) error = errno;
+  return error;
+}
+
+}  // namespace
+
+void write_file_atomically(const std::string& path, const std::string& contents) {
+  const std::string tmp = path + ".tmp";
+  const int error = write_and_close(open_for_writing(path, tmp), contents);
   if (error != 0) {
     std::remove(tmp.c_str());
     throw std::runtime_error(path + ": write failed: " + std::strerror(error));
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    error = errno;
+    const int e = errno;
     std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot move into place: " + std::strerror(error));
+    throw std::runtime_error(path + ": cannot move into place: " + std::strerror(e));
+  }
+}
+
+void write_file_in_place(const std::string& path, const std::string& contents) {
+  const int error = write_and_close(open_for_writing(path, path), contents);
+  if (error != 0) {
+    std::remove(path.c_str());
+    throw std::runtime_error(path + ": write failed: " + std::strerror(error));
   }
 }
 

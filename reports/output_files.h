@@ -12,6 +12,14 @@ namespace pushcert {
 /// nothing behind).
 void write_file_atomically(const std::string& path, const std::string& contents);
 
+/// Writes `contents` to `path` directly (created or truncated), one system call fewer
+/// than write_file_atomically and no rename: for files that a later atomic file marks
+/// as complete (a batch's part folder is done when its summary.json is in place), so
+/// that a reader who trusts only marked files never sees a half-written one. Creates
+/// missing parent directories. Throws std::runtime_error naming the path on failure
+/// (and removes what it wrote).
+void write_file_in_place(const std::string& path, const std::string& contents);
+
 /// What read_file_whole found when it fails.
 enum class ReadFailure { kNone, kCannotOpen, kCannotRead, kTooLarge };
 

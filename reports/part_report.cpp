@@ -1,6 +1,7 @@
 #include "reports/part_report.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -27,7 +28,15 @@ U3 unit(const Vec3& v) {
 /// units) wide, so a fraction of a unit is not visible. "-0" is written "0".
 /// Deterministic.
 std::string num(double x) {
-  char buf[32];
+  // printf's "%.0f" rounds to the nearest integer, ties to even, as nearbyint does in the
+  // default rounding mode; below 2^53 in magnitude the integer converts exactly.
+  const double r = std::nearbyint(x);
+  if (std::abs(r) < 9007199254740992.0) {
+    char buf[24];
+    const auto end = std::to_chars(buf, buf + sizeof buf, static_cast<long long>(r)).ptr;  // -0 becomes 0
+    return std::string(buf, end);
+  }
+  char buf[400];
   std::snprintf(buf, sizeof buf, "%.0f", x);
   std::string s(buf);
   if (s == "-0") s = "0";

@@ -301,11 +301,12 @@ class Verifier {
   Verifier(const Case& c, const Certificate& cert, LineGeometryCache& cache) : case_(c), cert_(cert), cache_(cache) {}
 
   void run() {
-    geometry_ = contact_set<LineGeometry>(case_, cert_.contacts, true, [&](const CaseContact& k) {
+    // Pointers into the cache (a std::map: its elements stay where they are).
+    geometry_ = contact_set<const LineGeometry*>(case_, cert_.contacts, true, [&](const CaseContact& k) {
       const std::size_t pos = static_cast<std::size_t>(&k - case_.contacts.data());
       const auto it = cache_.find(pos);
-      if (it != cache_.end()) return it->second;
-      return cache_.emplace(pos, line_geometry(case_, k)).first->second;
+      if (it != cache_.end()) return &it->second;
+      return &cache_.emplace(pos, line_geometry(case_, k)).first->second;
     });
     if (!(cert_.small_time_accessible == cert_.accessible && cert_.accessible == cert_.controllable))
       refuted("claims: small_time_accessible, accessible and controllable must agree (Props. 1 and 2)");
@@ -318,12 +319,12 @@ class Verifier {
   const Case& case_;
   const Certificate& cert_;
   LineGeometryCache& cache_;  // the case's, shared by the certificates of one part
-  std::map<std::string, LineGeometry> geometry_;  // the contacts of the set
+  std::map<std::string, const LineGeometry*> geometry_;  // the contacts of the set, in cache_
 
   const LineGeometry& of(const std::string& section, const std::string& path, const std::string& id) const {
     const auto it = geometry_.find(id);
     if (it == geometry_.end()) refuted(where(section, path) + ": contact \"" + id + "\" is not in the certificate's set");
-    return it->second;
+    return *it->second;
   }
 
   // v nonzero and in Stable(contact): a . v >= 0 for all eight band half-spaces.
