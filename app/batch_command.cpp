@@ -170,7 +170,7 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
     verdicts.push_back(set == lines ? *whole : certify_set(c, stable, set));
     const std::string name = set_label(c, set) + ".cert.json";
     const fs::path cert = dir / name;
-    write_file_in_place(cert.string(), format_json(certificate_json(c, stable, verdicts.back())) + "\n");
+    write_file_in_place(cert.string(), certificate_text(c, stable, verdicts.back()) + "\n");
     checker.submit(cert.string(), case_file);  // checked while the next one is computed
     checks.push_back(CheckerResult{name, -1, ""});
   }

@@ -3,6 +3,7 @@
 add_library(pushcert_reports
   rational_literal.cpp
   json_document.cpp
+  json_text.cpp
   case_reader.cpp
   stable_json.cpp
   stable_svg.cpp

@@ -1,5 +1,6 @@
 #include "reports/certificate_json.h"
 
+#include "reports/json_text.h"
 #include "reports/sha256.h"
 
 #include "reports/stable_json.h"
@@ -10,61 +11,130 @@ using nlohmann::ordered_json;
 
 namespace {
 
-ordered_json direction_json(const Case& c, const SetDirection& d) {
-  return {{"contact", c.contacts[d.contact].id}, {"v", exact_json(d.v)}};
+// The certificate is written as text (JsonText) and parsed when a document is wanted:
+// one definition of its layout, and a batch writes thousands without building trees.
+
+void exact(JsonText& out, const Rational& q) { out.string(to_string(q)); }
+
+void exact(JsonText& out, const Vec3& v) { out.strings({to_string(v.x), to_string(v.y), to_string(v.z)}); }
+
+void direction(JsonText& out, const Case& c, const SetDirection& d) {
+  out.begin_object();
+  out.key("contact");
+  out.string(c.contacts[d.contact].id);
+  out.key("v");
+  exact(out, d.v);
+  out.end_object();
 }
 
-ordered_json bounds_json(const Case& c, const std::vector<ContactStable>& stable,
-                         const std::vector<ConeBound>& bounds) {
-  ordered_json out = ordered_json::array();
-  for (const ConeBound& b : bounds) {
-    ordered_json m = ordered_json::object();
+void normals(JsonText& out, const std::vector<Vec3>& ns) {
+  out.begin_array();
+  for (const Vec3& n : ns) {
+    out.element();
+    exact(out, n);
+  }
+  out.end_array();
+}
+
+void bounds(JsonText& out, const Case& c, const std::vector<ContactStable>& stable,
+            const std::vector<ConeBound>& bs) {
+  out.begin_array();
+  for (const ConeBound& b : bs) {
+    out.element();
+    out.begin_object();
+    out.key("contact");
+    out.string(c.contacts[b.contact].id);
+    out.key("normal");
+    exact(out, b.normal);
+    out.key("multipliers");
+    out.begin_object();
     const std::vector<StableConstraint>& cs = stable[b.contact].region->constraints;
     for (std::size_t j = 0; j < cs.size(); ++j)
-      if (sign(b.multipliers[j]) != 0) m[cs[j].label()] = to_string(b.multipliers[j]);
-    out.push_back({{"contact", c.contacts[b.contact].id}, {"normal", exact_json(b.normal)}, {"multipliers", m}});
+      if (sign(b.multipliers[j]) != 0) {
+        out.key(cs[j].label());
+        exact(out, b.multipliers[j]);
+      }
+    out.end_object();
+    out.end_object();
   }
-  return out;
+  out.end_array();
 }
 
-ordered_json coefficients_json(const std::vector<Rational>& x) {
-  ordered_json out = ordered_json::array();
-  for (const Rational& q : x) out.push_back(to_string(q));
-  return out;
+void coefficients(JsonText& out, const std::vector<Rational>& x) {
+  std::vector<std::string> items;
+  items.reserve(x.size());
+  for (const Rational& q : x) items.push_back(to_string(q));
+  out.strings(items);
 }
 
-ordered_json controllability_json(const Case& c, const std::vector<ContactStable>& stable,
-                                  const ControllabilityWitness& w) {
+void controllability(JsonText& out, const Case& c, const std::vector<ContactStable>& stable,
+                     const ControllabilityWitness& w) {
   using K = ControllabilityWitness::Kind;
+  out.begin_object();
+  out.key("kind");
   switch (w.kind) {
     case K::kPair:
-      return {{"kind", "pair"}, {"v1", direction_json(c, w.v1)}, {"v2", direction_json(c, w.v2)}};
+      out.string("pair");
+      out.key("v1");
+      direction(out, c, w.v1);
+      out.key("v2");
+      direction(out, c, w.v2);
+      break;
     case K::kTranslationsOnly:
-      return {{"kind", "translations_only"}, {"reason", w.reason}, {"bounds", bounds_json(c, stable, w.bounds)}};
-    case K::kOneLine: {
-      ordered_json normals = ordered_json::array();
-      for (const Vec3& n : w.normals) normals.push_back(exact_json(n));
-      return {{"kind", "one_line"}, {"reason", w.reason}, {"line", exact_json(w.line)},
-              {"normals", normals}, {"bounds", bounds_json(c, stable, w.bounds)}};
-    }
+      out.string("translations_only");
+      out.key("reason");
+      out.string(w.reason);
+      out.key("bounds");
+      bounds(out, c, stable, w.bounds);
+      break;
+    case K::kOneLine:
+      out.string("one_line");
+      out.key("reason");
+      out.string(w.reason);
+      out.key("line");
+      exact(out, w.line);
+      out.key("normals");
+      normals(out, w.normals);
+      out.key("bounds");
+      bounds(out, c, stable, w.bounds);
+      break;
   }
-  return {};
+  out.end_object();
 }
 
-ordered_json stlc_json(const Case& c, const std::vector<ContactStable>& stable, const StlcWitness& w) {
+void stlc(JsonText& out, const Case& c, const std::vector<ContactStable>& stable, const StlcWitness& w) {
   using K = StlcWitness::Kind;
+  out.begin_object();
+  out.key("kind");
   if (w.kind == K::kOppositePairs) {
-    ordered_json dirs = ordered_json::array(), pairs = ordered_json::array();
-    for (const SetDirection& d : w.directions) dirs.push_back(direction_json(c, d));
-    for (const StlcWitness::Pair& p : w.pairs)
-      pairs.push_back({{"plus", coefficients_json(p.plus)}, {"minus", coefficients_json(p.minus)}});
-    return {{"kind", "opposite_pairs"}, {"directions", dirs}, {"pairs", pairs}};
+    out.string("opposite_pairs");
+    out.key("directions");
+    out.begin_array();
+    for (const SetDirection& d : w.directions) {
+      out.element();
+      direction(out, c, d);
+    }
+    out.end_array();
+    out.key("pairs");
+    out.begin_array();
+    for (const StlcWitness::Pair& p : w.pairs) {
+      out.element();
+      out.begin_object();
+      out.key("plus");
+      coefficients(out, p.plus);
+      out.key("minus");
+      coefficients(out, p.minus);
+      out.end_object();
+    }
+    out.end_array();
+  } else {
+    out.string(w.kind == K::kTwoNormals ? "two_normals" : "one_sense");
+    out.key("normals");
+    normals(out, w.normals);
+    out.key("bounds");
+    bounds(out, c, stable, w.bounds);
   }
-  ordered_json normals = ordered_json::array();
-  for (const Vec3& n : w.normals) normals.push_back(exact_json(n));
-  return {{"kind", w.kind == K::kTwoNormals ? "two_normals" : "one_sense"},
-          {"normals", normals},
-          {"bounds", bounds_json(c, stable, w.bounds)}};
+  out.end_object();
 }
 
 ordered_json ids_json(const Case& c, const std::vector<std::size_t>& contacts) {
@@ -75,18 +145,38 @@ ordered_json ids_json(const Case& c, const std::vector<std::size_t>& contacts) {
 
 }  // namespace
 
+std::string certificate_text(const Case& c, const std::vector<ContactStable>& stable, const SetVerdicts& v) {
+  JsonText out;
+  out.begin_object();
+  out.key("format");
+  out.string("pushcert-certificate-v1");
+  out.key("case");
+  out.string(c.name);
+  out.key("case_fingerprint");
+  out.string(c.fingerprint);
+  out.key("contacts");
+  std::vector<std::string> ids;
+  for (std::size_t i : v.contacts) ids.push_back(c.contacts[i].id);
+  out.strings(ids);
+  out.key("claims");
+  out.begin_object();
+  for (const char* claim : {"small_time_accessible", "accessible", "controllable"}) {
+    out.key(claim);
+    out.boolean(v.controllable);
+  }
+  out.key("stlc");
+  out.boolean(v.stlc);
+  out.end_object();
+  out.key("controllability");
+  controllability(out, c, stable, v.controllability);
+  out.key("stlc");
+  stlc(out, c, stable, v.stlc_witness);
+  out.end_object();
+  return out.take();
+}
+
 ordered_json certificate_json(const Case& c, const std::vector<ContactStable>& stable, const SetVerdicts& v) {
-  return {{"format", "pushcert-certificate-v1"},
-          {"case", c.name},
-          {"case_fingerprint", c.fingerprint},
-          {"contacts", ids_json(c, v.contacts)},
-          {"claims",
-           {{"small_time_accessible", v.controllable},
-            {"accessible", v.controllable},
-            {"controllable", v.controllable},
-            {"stlc", v.stlc}}},
-          {"controllability", controllability_json(c, stable, v.controllability)},
-          {"stlc", stlc_json(c, stable, v.stlc_witness)}};
+  return ordered_json::parse(certificate_text(c, stable, v));
 }
 
 ordered_json set_verdicts_json(const Case& c, const std::vector<ContactStable>& stable, const SetVerdicts& v) {

@@ -17,6 +17,10 @@ namespace pushcert {
 nlohmann::ordered_json certificate_json(const Case& c, const std::vector<ContactStable>& stable,
                                         const SetVerdicts& v);
 
+/// The same certificate as text: format_json(certificate_json(c, stable, v)), byte for
+/// byte, written without building the document.
+std::string certificate_text(const Case& c, const std::vector<ContactStable>& stable, const SetVerdicts& v);
+
 /// One entry of `certify --json`: the set's contact ids, its verdicts, the theorem
 /// checks and the certificate.
 nlohmann::ordered_json set_verdicts_json(const Case& c, const std::vector<ContactStable>& stable,

@@ -1,5 +1,7 @@
 #include "reports/stable_json.h"
 
+#include "reports/json_text.h"
+
 #include <charconv>
 #include <cstdint>
 #include <sstream>
@@ -106,25 +108,10 @@ bool is_scalar_array(const ordered_json& j) {
   return true;
 }
 
-// A string as dump() writes it: printable ASCII without quote or backslash is copied
-// between quotes, anything else goes through dump() (escapes, UTF-8 checks).
-void append_string(const std::string& s, std::string* out) {
-  for (const char ch : s) {
-    const unsigned char u = static_cast<unsigned char>(ch);
-    if (u < 0x20 || u >= 0x7f || ch == '"' || ch == '\\') {
-      *out += ordered_json(s).dump();
-      return;
-    }
-  }
-  *out += '"';
-  *out += s;
-  *out += '"';
-}
-
 // A scalar as dump() writes it, without building a string for each.
 void append_scalar(const ordered_json& j, std::string* out) {
   if (j.is_string()) {
-    append_string(j.get_ref<const std::string&>(), out);
+    append_json_string(j.get_ref<const std::string&>(), out);
   } else if (j.is_boolean()) {
     *out += j.get<bool>() ? "true" : "false";
   } else if (j.is_number_integer()) {
@@ -144,7 +131,7 @@ void format_into(const ordered_json& j, int indent, std::string* out) {
     std::size_t k = 0;
     for (const auto& item : j.items()) {
       out->append(pad, ' ');
-      append_string(item.key(), out);
+      append_json_string(item.key(), out);
       *out += ": ";
       format_into(item.value(), indent + 2, out);
       *out += ++k < j.size() ? ",\n" : "\n";

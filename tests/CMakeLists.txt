@@ -69,6 +69,7 @@ pushcert_test(library_cases_test reports/library_cases_test.cpp pushcert_reports
 pushcert_test(part_report_test reports/part_report_test.cpp pushcert_reports)
 pushcert_test(stable_svg_test reports/stable_svg_test.cpp pushcert_reports)
 pushcert_test(format_json_test reports/format_json_test.cpp pushcert_reports)
+pushcert_test(json_text_test reports/json_text_test.cpp pushcert_reports)
 pushcert_test(scene_reader_test reports/scene_reader_test.cpp pushcert_reports)
 
 # app/: the command line and the checker, run as processes.
