@@ -192,6 +192,19 @@ bool property_holds(const std::vector<std::vector<Vec3>>& normals, DesignPropert
   return property == DesignProperty::kControllable ? p.controllable : p.stlc;
 }
 
+// Whether `property` holds for the set's nominal regions: their cones' rays are at hand
+// (property_holds of the regions' own constraints, without rebuilding the cones).
+bool nominal_property_holds(const std::vector<ContactStable>& nominal, const std::vector<std::size_t>& contacts,
+                            DesignProperty property) {
+  std::vector<Vec3> directions;
+  for (std::size_t i : contacts) {
+    const std::vector<Vec3>& rays = nominal.at(i).region->cone.rays();
+    directions.insert(directions.end(), rays.begin(), rays.end());
+  }
+  const SetProperties p = direction_properties(std::move(directions));
+  return property == DesignProperty::kControllable ? p.controllable : p.stlc;
+}
+
 // The same judged in doubles: each cone's rays as the unit crosses of pairs of its
 // normals that satisfy all of them within 1e-9, components below 1e-10 taken as zero
 // (the exact rays' translations have w = 0), then the span facts of those directions
@@ -428,7 +441,8 @@ CofMargin cof_margin(const Case& c, const std::vector<ContactStable>& stable, co
     return robust_normals(nominal, contacts, [&](const StableRegion& r) { return cof_robust_constraints(r, square); });
   };
   auto holds = [&](const Rational& eps) { return property_holds(normals(eps), property); };
-  if (!holds(Rational(0))) throw std::invalid_argument("cof_margin: the property does not hold at the nominal COF");
+  if (!nominal_property_holds(nominal, contacts, property))
+    throw std::invalid_argument("cof_margin: the property does not hold at the nominal COF");
   const Rational limit = cof_square_limit(c);
   // The robust set shrinks as the square grows, so the property is monotone in eps:
   // the margin is the largest eps = limit k / 2^bits where it holds, as bisection on
@@ -466,7 +480,8 @@ FrictionMargin friction_margin(const Case& c, const std::vector<ContactStable>& 
                           [&](const StableRegion& r) { return friction_robust_constraints(c, r, delta); });
   };
   auto holds = [&](const Rational& delta) { return property_holds(normals(delta), property); };
-  if (!holds(Rational(0))) throw std::invalid_argument("friction_margin: the property does not hold at mu");
+  if (!nominal_property_holds(nominal, contacts, property))
+    throw std::invalid_argument("friction_margin: the property does not hold at mu");
   // The robust set shrinks as delta grows, so the property is monotone in delta: the
   // margin is the largest delta = mu k / 2^bits where it holds (bisection's answer).
   FrictionMargin m{Rational(0), c.mu};
