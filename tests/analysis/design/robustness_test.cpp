@@ -59,7 +59,11 @@ BOOST_AUTO_TEST_CASE(AnOffCentreContactLosesItsPureForceBelowAKnownFriction) {
 BOOST_AUTO_TEST_CASE(MarginsNeedThePropertyAtTheNominalFriction) {
   const Case c = square("\"1/2\"", R"({"id": "b", "type": "line", "edge": 0})");
   BOOST_CHECK_THROW(friction_margin(c, {0}, DesignProperty::kStlc, 8), std::invalid_argument);
+  BOOST_CHECK_THROW(cof_margin(c, {0}, DesignProperty::kStlc, 8), std::invalid_argument);  // one contact is never STLC
   BOOST_CHECK_THROW(robust_stable(c, Rational(1)), std::invalid_argument);
+  // A property that does hold at the nominal values is accepted by both.
+  BOOST_CHECK_NO_THROW(cof_margin(c, {0}, DesignProperty::kControllable, 8));
+  BOOST_CHECK_NO_THROW(friction_margin(c, {0}, DesignProperty::kControllable, 8));
 }
 
 namespace {
