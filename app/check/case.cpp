@@ -576,15 +576,22 @@ const std::array<const char*, 8> kLabels = {
     "endpoint_a.tip_line", "endpoint_a.bisector", "endpoint_b.tip_line", "endpoint_b.bisector"};
 
 Vec3 primitive(const Vec3& v) {
+  // On integers throughout: l the lcm of the denominators, z_k = num_k (l / den_k), and
+  // each z_k divided by their gcd (both divisions exact), with no rational reduction.
   mpz_class l = 1, g = 0;
   for (const Q& c : v) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), c.get_den_mpz_t());
-  Vec3 out;
+  mpz_class z[3];
   for (int k = 0; k < 3; ++k) {
-    out[k] = v[k] * Q(l);  // integers now
-    mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), out[k].get_num_mpz_t());
+    mpz_divexact(z[k].get_mpz_t(), l.get_mpz_t(), v[k].get_den_mpz_t());
+    z[k] *= v[k].get_num();
+    mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), z[k].get_mpz_t());
   }
+  Vec3 out;
   if (g == 0) return out;  // the zero vector
-  for (Q& c : out) c /= Q(g);
+  for (int k = 0; k < 3; ++k) {
+    mpz_divexact(z[k].get_mpz_t(), z[k].get_mpz_t(), g.get_mpz_t());
+    out[k] = Q(z[k]);
+  }
   return out;
 }
 
@@ -701,14 +708,15 @@ LineGeometry line_geometry(const Case& c, const CaseContact& k) {
   const Vec2 t = perp_cw(g.n);
   const Vec2 dr = {g.n.x + c.mu * t.x, g.n.y + c.mu * t.y};
   const Vec2 dl = {g.n.x - c.mu * t.x, g.n.y - c.mu * t.y};
+  // A contact given by its ends: the extremes found on integers too, for the direction
+  // times the lcm of its denominators (a positive multiple, so the order is the same).
   auto friction = [&](const char* source, const Vec2& d, bool ccw_low) {
-    Band b{source, d, dot(d, c.support[0]), dot(d, c.support[0]), ccw_low};
-    for (const Vec2& s : c.support) {
-      const Q x = dot(d, s);
-      if (x < b.low) b.low = x;
-      if (x > b.high) b.high = x;
-    }
-    return b;
+    mpz_class l = 1;
+    mpz_lcm(l.get_mpz_t(), d.x.get_den_mpz_t(), d.y.get_den_mpz_t());
+    Z2 dz{d.x.get_num() * (l / d.x.get_den()), d.y.get_num() * (l / d.y.get_den())};
+    set_small(dz);
+    const std::pair<std::size_t, std::size_t> ext = extreme_support(c, dz);
+    return Band{source, d, dot(d, c.support[ext.first]), dot(d, c.support[ext.second]), ccw_low};
   };
   // An edge contact: the same extremes found on integers. With N = perp(Q - P) on the
   // integer vertices (a positive multiple of n) and mu = m / e, e N +- m perp_cw(N) is a
