@@ -1,6 +1,10 @@
 #define BOOST_TEST_MODULE exact
 #include <boost/test/unit_test.hpp>
 
+#include <gmp.h>
+
+#include <algorithm>
+#include <memory>
 #include <random>
 
 #include "geometry/exact.h"
@@ -72,4 +76,104 @@ BOOST_AUTO_TEST_CASE(PrimitiveCrossIsThePrimitiveOfTheCross) {
     const Vec3 expected = is_zero(c) ? c : primitive(c);
     BOOST_TEST((primitive_cross(a, b) == expected));
   }
+}
+
+namespace {
+
+// A random integer of exactly `bits` bits (or 0), with a random sign.
+Rational random_integer(std::mt19937_64& rng, int bits) {
+  mpz_t z;
+  mpz_init(z);
+  if (bits > 0) {
+    mpz_set_ui(z, 1);
+    for (int i = 1; i < bits; ++i) {
+      mpz_mul_2exp(z, z, 1);
+      if (rng() & 1) mpz_add_ui(z, z, 1);
+    }
+    if (rng() & 1) mpz_neg(z, z);
+  }
+  Rational q{CGAL::Gmpz(z)};
+  mpz_clear(z);
+  return q;
+}
+
+// Sizes around every limit of the machine-integer paths (30, 41, 62 and 64 bits) and
+// far beyond them.
+int random_bits(std::mt19937_64& rng) {
+  static const int sizes[] = {0, 1, 2, 7, 29, 30, 31, 40, 41, 42, 60, 61, 62, 63, 64, 65, 100};
+  return sizes[rng() % (sizeof sizes / sizeof sizes[0])];
+}
+
+Rational random_rational(std::mt19937_64& rng, bool integral) {
+  const Rational num = random_integer(rng, random_bits(rng));
+  if (integral) return num;
+  Rational den = random_integer(rng, std::max(1, random_bits(rng)));
+  if (sign(den) < 0) den = -den;
+  return num / den;
+}
+
+Vec3 random_vec3(std::mt19937_64& rng) {
+  const bool integral = rng() % 2 == 0;
+  return {random_rational(rng, integral), random_rational(rng, integral), random_rational(rng, integral)};
+}
+
+// The plain GMP evaluations that the machine-integer paths must agree with.
+Rational plain_dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+Vec3 plain_cross(const Vec3& a, const Vec3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+// The primitive form by its definition: scaled by the lcm of the denominators, then
+// divided by the gcd of the numerators.
+Vec3 plain_primitive(const Vec3& v) {
+  mpz_t l, g;
+  mpz_init_set_ui(l, 1);
+  mpz_init_set_ui(g, 0);
+  for (const Rational* c : {&v.x, &v.y, &v.z}) mpz_lcm(l, l, mpq_denref(c->mpq()));
+  Vec3 scaled{v.x * Rational(CGAL::Gmpz(l)), v.y * Rational(CGAL::Gmpz(l)), v.z * Rational(CGAL::Gmpz(l))};
+  for (const Rational* c : {&scaled.x, &scaled.y, &scaled.z}) mpz_gcd(g, g, mpq_numref(c->mpq()));
+  const Rational d{CGAL::Gmpz(g)};
+  mpz_clear(l);
+  mpz_clear(g);
+  return {scaled.x / d, scaled.y / d, scaled.z / d};
+}
+
+bool same_text(const Vec3& a, const Vec3& b) {
+  return to_string(a.x) == to_string(b.x) && to_string(a.y) == to_string(b.y) && to_string(a.z) == to_string(b.z);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(MachineIntegerPathsAgreeWithGmpAcrossTheirLimits) {
+  // Seeded: dot, cross, det and primitive of vectors, dot and cross of planar vectors, and
+  // the printed text of rationals, on numbers whose sizes straddle every limit of the
+  // 128-bit paths. Equal values and the same canonical text (lowest terms, sign on top).
+  std::mt19937_64 rng(20261220);
+  for (int trial = 0; trial < 20000; ++trial) {
+    const Vec3 a = random_vec3(rng), b = random_vec3(rng), c = random_vec3(rng);
+    BOOST_TEST_CONTEXT("trial " << trial) {
+      BOOST_TEST(to_string(dot(a, b)) == to_string(plain_dot(a, b)));
+      BOOST_TEST(same_text(cross(a, b), plain_cross(a, b)));
+      BOOST_TEST(to_string(det(a, b, c)) == to_string(plain_dot(a, plain_cross(b, c))));
+      if (!is_zero(a)) BOOST_TEST(same_text(primitive(a), plain_primitive(a)));
+      const Vec2 p{a.x, a.y}, q{b.x, b.y};
+      BOOST_TEST(to_string(dot(p, q)) == to_string(a.x * b.x + a.y * b.y));
+      BOOST_TEST(to_string(cross(p, q)) == to_string(a.x * b.y - a.y * b.x));
+      std::unique_ptr<char, void (*)(void*)> text(mpq_get_str(nullptr, 10, a.x.mpq()), free);
+      BOOST_TEST(to_string(a.x) == std::string(text.get()));
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(SmallPathsHandleTheirEdgeCases) {
+  // Zero results, equal denominators, a product that needs the full 128 bits, and one
+  // more bit than fits.
+  const Rational big = random_integer(*std::make_unique<std::mt19937_64>(7), 62);
+  BOOST_TEST(to_string(dot(Vec2{Rational(1, 3), Rational(1, 3)}, Vec2{Rational(1), Rational(-1)})) == "0");
+  BOOST_TEST(to_string(dot(Vec2{Rational(1, 6), Rational(1, 6)}, Vec2{Rational(1), Rational(2)})) == "1/2");
+  BOOST_TEST(to_string(cross(Vec2{big, Rational(0)}, Vec2{Rational(0), big})) == to_string(big * big));
+  const Vec3 v{Rational(2, 3), Rational(-4, 9), Rational(0)};
+  BOOST_TEST(same_text(primitive(v), Vec3{Rational(3), Rational(-2), Rational(0)}));  // 9 v / 2
+  const Vec3 w{big, big * Rational(2), Rational(0)};
+  BOOST_TEST(same_text(primitive(w), Vec3{Rational(1), Rational(2), Rational(0)}));
 }
