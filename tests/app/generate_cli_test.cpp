@@ -78,3 +78,18 @@ BOOST_AUTO_TEST_CASE(TheBatchCertifiesAGeneratedLibrary) {
   BOOST_TEST(index.find("REJECTED") == std::string::npos);
   BOOST_TEST(fs::exists(out / "part_00002" / "report.html"));
 }
+
+// Part 28 of the benchmark's library (seed 2026): under valgrind, CGAL's 3-D hull in the
+// positive span of one of its sets misbehaves (memcheck reports a freed list node read
+// inside the quickhull). Run natively, and under AddressSanitizer in CI, it must be
+// certified with every certificate accepted.
+BOOST_AUTO_TEST_CASE(TheBenchmarkPartThatValgrindStopsAtIsCertified) {
+  const fs::path lib = scratch() / "bench", one = scratch() / "bench_part_28", out = scratch() / "bench_part_28_out";
+  BOOST_REQUIRE(run("generate " + lib.string() + " --parts 29 --seed 2026 --min-edges 8 --max-edges 64").code == 0);
+  fs::create_directories(one);
+  fs::copy_file(lib / "part_00028.json", one / "part_00028.json", fs::copy_options::overwrite_existing);
+  const Run r = run("batch " + one.string() + " -o " + out.string());
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(r.out.find("1 parts: 1 certified (0 already done), 0 bad input") != std::string::npos, r.out);
+  BOOST_TEST(slurp(out / "index.html").find("REJECTED") == std::string::npos);
+}
