@@ -17,6 +17,7 @@
 #include "analysis/stable_analysis.h"
 #include "geometry/composite_friction_cone.h"
 #include "geometry/exact.h"
+#include "reports/refutation_json.h"
 
 namespace pushcert::cli {
 
@@ -88,13 +89,6 @@ std::optional<LineContactCase> load_line_contact(const std::string& case_file, c
 /// a message to `err` (unknown id, or not a line contact).
 std::optional<std::size_t> find_line_contact(const Case& c, const std::string& id, const std::string& command,
                                              std::ostream& err);
-
-/// The certificate of a probe result for direction v at the line contact `contact`
-/// (docs/certificates.md, "Refutations"): the case's fingerprint, the verdict, the
-/// witness, whether Stable's region contains v, and for a refutation the violated facet
-/// of F (the contact's composite friction cone).
-nlohmann::ordered_json refutation_document(const Case& c, const std::string& contact, const Vec3& v,
-                                           const ProbeResult& r, bool in_stable, const CompositeFrictionCone& F);
 
 /// Runs pushcert-check on a refutation document (through a temporary file) against the
 /// case file. Returns nothing when the checker establishes it (its verdict line in

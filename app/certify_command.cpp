@@ -1,4 +1,3 @@
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -7,12 +6,12 @@
 
 #include "analysis/controllability/controllability.h"
 #include "analysis/controllability/point_contact.h"
-#include "analysis/controllability/verdict_pipeline.h"
 #include "analysis/stable_analysis.h"
 #include "app/checker_process.h"
 #include "app/commands.h"
 #include "reports/case_reader.h"
 #include "reports/certificate_json.h"
+#include "reports/certify_document.h"
 #include "reports/output_files.h"
 #include "reports/stable_json.h"
 
@@ -34,8 +33,6 @@ const char* kCertifyUsage =
     "  --json       print the verdicts and certificates as JSON\n"
     "  -o DIR       write DIR/<set>.cert.json and DIR/certify.json, each certificate\n"
     "               re-checked by pushcert-check before it is reported\n";
-
-constexpr std::size_t kMaxAllSubsets = 12;
 
 struct Options {
   std::string case_file;
@@ -91,81 +88,29 @@ std::optional<Options> parse(const std::vector<std::string>& args, std::ostream&
   return o;
 }
 
-// The contact sets to certify: sets of line contacts (Stable's pushes) and sets of
-// point-type contacts (point pushing, Section 3.2); never mixed.
-struct Sets {
-  std::vector<std::vector<std::size_t>> line, point;
-};
-
-// Chooses the sets, or returns nullopt after printing why (bad input).
-std::optional<Sets> choose_sets(const Case& c, const Options& o, const std::string& file, std::ostream& err) {
-  std::vector<std::size_t> lines, points;
-  for (std::size_t i = 0; i < c.contacts.size(); ++i) (c.contacts[i].is_point_type() ? points : lines).push_back(i);
-  const bool bounded = c.slider.support().kind != SupportRegion::Kind::kPoints;
-  Sets sets;
+// The sets to certify, or nullopt after printing why (bad input); notes go to `err`.
+std::optional<CertifySets> choose_sets(const Case& c, const Options& o, const std::string& file, std::ostream& err) {
+  CertifySetsRequest request;
+  request.all = o.all_sets;
   if (o.set) {
-    std::vector<std::size_t> set;
+    request.ids.emplace();
     std::stringstream ids(*o.set);
     std::string id;
-    while (std::getline(ids, id, ',')) {
-      auto it = std::find_if(c.contacts.begin(), c.contacts.end(), [&](const ContactSpec& s) { return s.id == id; });
-      if (it == c.contacts.end()) {
-        err << "pushcert: error: " << file << ": --set: no contact with id \"" << id << "\"\n";
-        return std::nullopt;
-      }
-      const std::size_t index = static_cast<std::size_t>(it - c.contacts.begin());
-      if (std::find(set.begin(), set.end(), index) != set.end()) {
-        err << "pushcert: error: " << file << ": --set: contact \"" << id << "\" is listed twice\n";
-        return std::nullopt;
-      }
-      set.push_back(index);
-    }
-    if (set.empty()) {
-      err << "pushcert: error: " << file << ": --set: no contact ids given\n";
-      return std::nullopt;
-    }
-    std::sort(set.begin(), set.end());
-    const bool any_point = std::any_of(set.begin(), set.end(), [&](std::size_t i) { return c.contacts[i].is_point_type(); });
-    const bool any_line = std::any_of(set.begin(), set.end(), [&](std::size_t i) { return !c.contacts[i].is_point_type(); });
-    if (any_point && any_line) {
-      err << "pushcert: error: " << file << ": --set: mixes line contacts (stable pushes) with point contacts "
-                                             "(point pushing); certify them as separate sets\n";
-      return std::nullopt;
-    }
-    if (any_point && !bounded) {
-      err << "pushcert: error: " << file << ": --set: point-contact verdicts assume a bounded support "
-                                             "distribution (Prop. 5); this case's support is a set of points\n";
-      return std::nullopt;
-    }
-    (any_point ? sets.point : sets.line).push_back(set);
-    return sets;
+    while (std::getline(ids, id, ',')) request.ids->push_back(id);
   }
-  if (lines.empty() && (points.empty() || !bounded)) {
-    err << "pushcert: error: " << file << ": contacts: the case has no contact set to certify\n";
+  std::vector<std::string> notes;
+  auto print_notes = [&] {
+    for (const std::string& note : notes) err << "pushcert: note: " << file << ": " << note << "\n";
+  };
+  try {
+    CertifySets sets = choose_certify_sets(c, request, &notes);
+    print_notes();
+    return sets;
+  } catch (const CaseError& e) {
+    print_notes();
+    err << "pushcert: error: " << file << ": " << e.what() << "\n";
     return std::nullopt;
   }
-  if (!bounded && !points.empty())
-    err << "pushcert: note: " << file << ": point contacts skipped: their verdicts assume a bounded support "
-                                         "distribution (Prop. 5) and the support is a set of points\n";
-  if (o.all_sets) {
-    for (const std::vector<std::size_t>* items : {&lines, &points}) {
-      if (items->size() > kMaxAllSubsets) {
-        err << "pushcert: error: " << file << ": --sets all: " << items->size()
-            << " contacts of one kind give too many subsets (at most " << kMaxAllSubsets << "); use --set\n";
-        return std::nullopt;
-      }
-    }
-    sets.line = nonempty_subsets(lines);
-    if (bounded) sets.point = nonempty_subsets(points);
-    return sets;
-  }
-  for (std::size_t i : lines) sets.line.push_back({i});
-  if (lines.size() > 1) sets.line.push_back(lines);
-  if (bounded) {
-    for (std::size_t i : points) sets.point.push_back({i});
-    if (points.size() > 1) sets.point.push_back(points);
-  }
-  return sets;
 }
 
 std::string describe(const Case& c, const PointSetVerdicts& v) {
@@ -229,7 +174,7 @@ int run_certify(const std::vector<std::string>& args, std::ostream& out, std::os
     err << "pushcert: error: " << o->case_file << ": " << e.what() << "\n";
     return kExitBadInput;
   }
-  const std::optional<Sets> sets = choose_sets(*c, *o, o->case_file, err);
+  const std::optional<CertifySets> sets = choose_sets(*c, *o, o->case_file, err);
   if (!sets) return kExitBadInput;
   const std::vector<ContactStable> stable = analyze_stable(*c);
   std::vector<SetVerdicts> verdicts;
@@ -239,15 +184,7 @@ int run_certify(const std::vector<std::string>& args, std::ostream& out, std::os
   // The JSON document (printed with --json, written as certify.json with -o), built only
   // when one of them asks for it.
   nlohmann::ordered_json doc;
-  if (o->json || o->out_dir) {
-    doc["case"] = c->name;
-    doc["case_fingerprint"] = c->fingerprint;
-    doc["theorem6"] = theorem6_json(*c);
-    doc["sets"] = nlohmann::ordered_json::array();
-    for (const SetVerdicts& v : verdicts) doc["sets"].push_back(set_verdicts_json(*c, stable, v));
-    doc["point_sets"] = nlohmann::ordered_json::array();
-    for (const PointSetVerdicts& v : point_verdicts) doc["point_sets"].push_back(point_set_verdicts_json(*c, v));
-  }
+  if (o->json || o->out_dir) doc = certify_document(*c, stable, verdicts, point_verdicts);
   if (o->out_dir) {
     // Every certificate, with its file name, each checked by one long-lived checker
     // (the certificates of one case share its reading) before the next is written.

@@ -3,13 +3,11 @@
 #include <iostream>
 #include <optional>
 
-#include "analysis/controllability/controllability.h"
 #include "analysis/controllability/verdict_pipeline.h"
-#include "analysis/design/minimal_sets.h"
-#include "analysis/design/robustness.h"
-#include "analysis/stable_analysis.h"
+#include "analysis/design/fixture_design.h"
 #include "app/commands.h"
 #include "reports/case_reader.h"
+#include "reports/design_json.h"
 #include "reports/stable_json.h"
 
 namespace pushcert::cli {
@@ -26,40 +24,6 @@ const char* kDesignUsage =
     "Stable guarantees for every mu' in [mu - delta, mu] (Section 4.5), found by exact\n"
     "bisection to mu/2^K (default K = 12); and their COF margin: the largest distance the\n"
     "center of friction may move with the property still guaranteed (a sound lower bound).\n";
-
-struct Ranked {
-  std::vector<std::size_t> set;
-  FrictionMargin margin;
-  CofMargin cof;
-};
-
-std::vector<Ranked> rank(const Case& c, const std::vector<std::vector<std::size_t>>& sets, DesignProperty p, int bits) {
-  std::vector<Ranked> out;
-  if (sets.empty()) return out;
-  const std::vector<ContactStable> stable = analyze_stable(c);  // once for every set's margins
-  for (const auto& s : sets)
-    out.push_back({s, friction_margin(c, stable, s, p, bits), cof_margin(c, stable, s, p, bits)});
-  std::stable_sort(out.begin(), out.end(), [](const Ranked& a, const Ranked& b) {
-    if (a.margin.delta != b.margin.delta) return a.margin.delta > b.margin.delta;
-    if (a.cof.radius != b.cof.radius) return a.cof.radius > b.cof.radius;
-    return a.set.size() < b.set.size();
-  });
-  return out;
-}
-
-nlohmann::ordered_json ranked_json(const Case& c, const std::vector<Ranked>& r) {
-  nlohmann::ordered_json out = nlohmann::ordered_json::array();
-  for (const Ranked& x : r) {
-    nlohmann::ordered_json ids = nlohmann::ordered_json::array();
-    for (std::size_t i : x.set) ids.push_back(c.contacts[i].id);
-    out.push_back({{"contacts", ids},
-                   {"friction_margin", exact_json(x.margin.delta)},
-                   {"friction_margin_fails_by", exact_json(x.margin.upper)},
-                   {"cof_margin", exact_json(x.cof.radius)},
-                   {"cof_margin_fails_by", exact_json(x.cof.upper)}});
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -108,34 +72,22 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
     err << "pushcert: error: " << file << ": " << e.what() << "\n";
     return kExitBadInput;
   }
-  MinimalSets minimal;
+  FixtureDesign design;
   try {
-    minimal = minimal_sets(*c, cap);
+    design = design_fixtures(*c, cap, bits);
   } catch (const std::invalid_argument& e) {
     err << "pushcert: error: " << file << ": contacts: " << e.what() << "\n";
     return kExitBadInput;
   }
-  if (sign(c->mu) == 0) {  // nothing is controllable by Stable's pushes without friction
-    minimal = MinimalSets{};
-  }
-  const std::vector<Ranked> ctrl = rank(*c, minimal.controllable, DesignProperty::kControllable, bits);
-  const std::vector<Ranked> stlc = rank(*c, minimal.stlc, DesignProperty::kStlc, bits);
+  const MinimalSets& minimal = design.minimal;
+  const std::vector<RankedSet>& ctrl = design.controllable;
+  const std::vector<RankedSet>& stlc = design.stlc;
   if (json) {
-    nlohmann::ordered_json doc{{"case", c->name},
-                               {"mu", exact_json(c->mu)},
-                               {"controllable", ranked_json(*c, ctrl)},
-                               {"controllable_size", minimal.controllable_size},
-                               {"controllable_count", minimal.controllable_count},
-                               {"stlc", ranked_json(*c, stlc)},
-                               {"stlc_size", minimal.stlc_size},
-                               {"stlc_count", minimal.stlc_count},
-                               {"cof_limit", exact_json(cof_square_limit(*c))}};
-    doc["bits"] = bits;
-    out << format_json(doc) << "\n";
+    out << format_json(design_json(*c, design, bits)) << "\n";
     return kExitOk;
   }
   const std::size_t lines = line_contact_indices(*c).size();
-  auto show = [&](const char* title, const char* property, const std::vector<Ranked>& r, std::size_t size,
+  auto show = [&](const char* title, const char* property, const std::vector<RankedSet>& r, std::size_t size,
                   std::size_t count) {
     if (r.empty()) {
       out << title << ": none (all " << lines << " line contacts together are not " << property
@@ -145,7 +97,7 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
     out << title << ": " << count << " of " << size << " contact" << (size == 1 ? "" : "s");
     if (count > r.size()) out << ", the first " << r.size() << " shown";
     out << "\n";
-    for (const Ranked& x : r) {
+    for (const RankedSet& x : r) {
       std::string ids;
       for (std::size_t i : x.set) ids += (ids.empty() ? "" : ", ") + c->contacts[i].id;
       out << "  {" << ids << "}  holds for mu' in [" << to_string(c->mu - x.margin.delta) << ", " << to_string(c->mu)

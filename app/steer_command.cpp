@@ -12,6 +12,7 @@
 #include "reports/case_reader.h"
 #include "reports/rational_literal.h"
 #include "reports/stable_json.h"
+#include "reports/steer_json.h"
 
 namespace pushcert::cli {
 
@@ -45,16 +46,6 @@ std::optional<Pose> parse_pose(const std::string& flag, const std::string& text,
   }
   return Pose{parts[0], parts[1], parts[2] * M_PI / 180};
 }
-
-// Degrees in (-180, 180].
-double degrees(double theta) {
-  double d = std::fmod(theta * 180 / M_PI, 360.0);
-  if (d > 180) d -= 360;
-  if (d <= -180) d += 360;
-  return d;
-}
-
-nlohmann::ordered_json pose_json(const Pose& p) { return nlohmann::ordered_json::array({p.x, p.y, degrees(p.theta)}); }
 
 }  // namespace
 
@@ -132,24 +123,7 @@ int run_steer(const std::vector<std::string>& args, std::ostream& out, std::ostr
   const Pose end = integrate(*from, plan);
   const double error = pose_error(end, *to);
   if (json) {
-    nlohmann::ordered_json doc;
-    doc["case"] = c->name;
-    doc["directions"] = nlohmann::ordered_json::array();
-    for (const SetDirection& x : d)
-      doc["directions"].push_back({{"contact", c->contacts[x.contact].id}, {"v", exact_json(x.v)}});
-    doc["segments"] = nlohmann::ordered_json::array();
-    Pose q = *from;
-    for (const PushSegment& s : plan) {
-      const Pose next = integrate(q, s.v, s.t);
-      doc["segments"].push_back({{"contact", c->contacts[d[s.control].contact].id},
-                                 {"v", exact_json(s.v)},
-                                 {"t", s.t},
-                                 {"start", pose_json(q)},
-                                 {"end", pose_json(next)}});
-      q = next;
-    }
-    doc["landing_error"] = error;
-    out << format_json(doc) << "\n";
+    out << format_json(steer_json(*c, d, *from, plan, error)) << "\n";
     return kExitOk;
   }
   out << "case " << c->name << ": " << plan.size() << " push" << (plan.size() == 1 ? "" : "es") << "\n";
@@ -161,7 +135,7 @@ int run_steer(const std::vector<std::string>& args, std::ostream& out, std::ostr
     if (sign(s.v.z) != 0)
       out << " (turn " << std::abs(to_double(s.v.z)) * s.t * 180 / M_PI << " deg "
           << (sign(s.v.z) > 0 ? "ccw" : "cw") << ")";
-    out << " -> (" << q.x << ", " << q.y << ", " << degrees(q.theta) << " deg)\n";
+    out << " -> (" << q.x << ", " << q.y << ", " << steer_degrees(q.theta) << " deg)\n";
   }
   out << "lands within " << error << " of the goal\n";
   return kExitOk;

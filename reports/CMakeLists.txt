@@ -19,7 +19,12 @@ add_library(pushcert_reports
   claim_reader.cpp
   case_writer.cpp
   random_case.cpp
-  reproduction_report.cpp)
+  reproduction_report.cpp
+  certify_document.cpp
+  design_json.cpp
+  steer_json.cpp
+  refutation_json.cpp
+  map_json.cpp)
 target_include_directories(pushcert_reports PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pushcert>)
 target_link_libraries(pushcert_reports PUBLIC nlohmann_json::nlohmann_json)
