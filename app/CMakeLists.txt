@@ -13,7 +13,12 @@ set_source_files_properties(reproduce_command.cpp PROPERTIES
 set_target_properties(pushcert PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # pushcert-check: the independent certificate checker (docs/certificates.md). It shares no
-# code with the libraries above and links GMP only (with the allocation lists above).
-add_executable(pushcert-check check/main.cpp check/checker.cpp check/case.cpp check/json.cpp check/sha256.cpp)
-target_link_libraries(pushcert-check PRIVATE pushcert_gmp_pool gmpxx gmp)
+# code with the libraries above and links GMP only (with the allocation lists above). Its
+# checking code is a library of its own (check/checker.h: the command line, and one
+# certificate checked from texts), so that the Python package runs the same checker in
+# process; the program is its main() and the allocation lists.
+add_library(pushcert_checker STATIC check/checker.cpp check/case.cpp check/json.cpp check/sha256.cpp)
+target_link_libraries(pushcert_checker PUBLIC gmpxx gmp)
+add_executable(pushcert-check check/main.cpp)
+target_link_libraries(pushcert-check PRIVATE pushcert_checker pushcert_gmp_pool)
 set_target_properties(pushcert-check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

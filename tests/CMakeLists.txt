@@ -114,7 +114,8 @@ add_dependencies(adversary_cli_test pushcert pushcert-check)
 # libraries, their folders and their direct dependencies come from the targets
 # themselves, so the test checks the tree against what CMake links.
 set(library_graph "")
-foreach(target IN LISTS PUSHCERT_LIBRARIES ITEMS pushcert pushcert-check pushcert_gmp_pool pushcert_new_delete)
+set(graph_targets ${PUSHCERT_LIBRARIES} pushcert pushcert-check pushcert_checker pushcert_gmp_pool pushcert_new_delete)
+foreach(target IN LISTS graph_targets)
   string(APPEND library_graph "${target}|$<TARGET_PROPERTY:${target},SOURCE_DIR>|"
     "$<JOIN:$<TARGET_PROPERTY:${target},SOURCES>,;>|"
     "$<JOIN:$<FILTER:$<TARGET_PROPERTY:${target},LINK_LIBRARIES>,INCLUDE,^pushcert_>,;>\n")

@@ -143,30 +143,46 @@ IncludeGraph scan(const std::vector<std::string>& tops, std::vector<std::string>
   return graph;
 }
 
+std::string joined(const std::vector<std::string>& items, const char* sep) {
+  std::string out;
+  for (const std::string& s : items) out += (out.empty() ? "" : sep) + s;
+  return out;
+}
+
 std::string folder_of(const std::string& file) { return fs::path(file).parent_path().generic_string(); }
 
 // Files outside every library's folder, and includes that cross the dependency order.
+// A folder may hold several targets (app/check/: the checker's library and its program
+// built on it): a file there may include what any of them reaches, and a header there
+// counts as reached when any of them is.
 std::vector<std::string> layering_violations(const IncludeGraph& graph, const std::vector<Library>& libraries) {
   std::map<std::string, Library> by_name;
-  std::map<std::string, std::string> owner;  // folder -> library
+  std::map<std::string, std::vector<std::string>> owners;  // folder -> its libraries
   for (const Library& lib : libraries) {
     by_name[lib.name] = lib;
-    owner.emplace(lib.folder, lib.name);
+    owners[lib.folder].push_back(lib.name);
   }
   std::vector<std::string> out;
   for (const auto& [file, edges] : graph) {
-    const auto from = owner.find(folder_of(file));
-    if (from == owner.end()) {
+    const auto from = owners.find(folder_of(file));
+    if (from == owners.end()) {
       out.push_back(file + " lies in " + folder_of(file) + ", the folder of no library");
       continue;
     }
-    const std::set<std::string> allowed = reach(by_name, from->second);
+    std::set<std::string> allowed;
+    for (const std::string& name : from->second) {
+      const std::set<std::string> r = reach(by_name, name);
+      allowed.insert(r.begin(), r.end());
+    }
+    const std::string from_name = joined(from->second, ", ");
     for (const std::string& inc : edges) {
-      const auto to = owner.find(folder_of(inc));
-      if (to == owner.end() || !allowed.count(to->second))
-        out.push_back(file + " (" + from->second + ") includes " + inc + " (" +
-                      (to == owner.end() ? std::string("no library") : to->second) + "), which " + from->second +
-                      " does not link");
+      const auto to = owners.find(folder_of(inc));
+      const bool reached = to != owners.end() && std::any_of(to->second.begin(), to->second.end(),
+                                                             [&](const std::string& n) { return allowed.count(n) > 0; });
+      if (!reached)
+        out.push_back(file + " (" + from_name + ") includes " + inc + " (" +
+                      (to == owners.end() ? std::string("no library") : joined(to->second, ", ")) + "), which " +
+                      from_name + " does not link");
     }
   }
   return out;
@@ -208,11 +224,6 @@ std::vector<std::string> find_loop(const IncludeGraph& graph) {
   return {};
 }
 
-std::string joined(const std::vector<std::string>& items, const char* sep) {
-  std::string out;
-  for (const std::string& s : items) out += (out.empty() ? "" : sep) + s;
-  return out;
-}
 
 const std::vector<std::string> kSourceFolders = {"geometry", "analysis", "reports", "app"};
 
@@ -255,6 +266,20 @@ BOOST_AUTO_TEST_CASE(AnIncludeAgainstTheDependencyOrderIsReported) {
   BOOST_TEST(v[0].find("high/h.cpp") == std::string::npos);
   BOOST_TEST(joined(v, "\n").find("low/l.cpp (low) includes low/mid/m.h (mid)") != std::string::npos);
   BOOST_TEST(joined(v, "\n").find("stray/s.cpp lies in stray") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(AFolderOfALibraryAndItsProgramAllowsWhatEitherLinks) {
+  // prog (main.cpp) and lib (lib.cpp) share the folder p; prog links lib and alloc, lib
+  // links nothing; front links lib only. main.cpp may include alloc, lib.cpp may include
+  // p's headers, and front may include p's headers (they are lib's) but not alloc.
+  const std::vector<Library> libs = {
+      {"alloc", "alloc", {}}, {"lib", "p", {}}, {"prog", "p", {"lib", "alloc"}}, {"front", "front", {"lib"}}};
+  const IncludeGraph g = {{"p/main.cpp", {"p/lib.h", "alloc/a.h"}},
+                          {"p/lib.cpp", {"p/lib.h"}},
+                          {"front/f.cpp", {"p/lib.h", "alloc/a.h"}}};
+  const std::vector<std::string> v = layering_violations(g, libs);
+  BOOST_TEST_REQUIRE(v.size() == 1u, joined(v, "\n"));
+  BOOST_TEST(v[0].find("front/f.cpp (front) includes alloc/a.h (alloc)") != std::string::npos, v[0]);
 }
 
 // The checks on the project's own tree.
