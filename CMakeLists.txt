@@ -34,6 +34,16 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # every allocation and free.
 option(PUSHCERT_FREE_LISTS "pushcert and pushcert-check allocate small blocks from free lists" ON)
 option(PUSHCERT_BENCHMARKS "build the benchmarks of tests/bench/" ON)
+# The Python package (app/python/, docs/python.md). Its extension module is a shared
+# object that links the project's static libraries, so they are compiled as position-
+# independent code; -fno-semantic-interposition keeps the compiler inlining and calling
+# directly within them as it does for the programs (no symbol of theirs is interposed).
+# Off in the sanitizer trees, which do not build the module.
+option(PUSHCERT_PYTHON "build the Python package (pybind11) into build/python/pushcert" ON)
+if(PUSHCERT_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
 include(GNUInstallDirs)
 
 add_subdirectory(geometry)

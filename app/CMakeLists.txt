@@ -22,3 +22,7 @@ target_link_libraries(pushcert_checker PUBLIC gmpxx gmp)
 add_executable(pushcert-check check/main.cpp)
 target_link_libraries(pushcert-check PRIVATE pushcert_checker pushcert_gmp_pool)
 set_target_properties(pushcert-check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The Python package (app/python/, docs/python.md): an extension module over the same
+# libraries and checker, built into build/python/pushcert/.
+add_subdirectory(python)

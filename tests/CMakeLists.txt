@@ -115,6 +115,14 @@ add_dependencies(adversary_cli_test pushcert pushcert-check)
 # themselves, so the test checks the tree against what CMake links.
 set(library_graph "")
 set(graph_targets ${PUSHCERT_LIBRARIES} pushcert pushcert-check pushcert_checker pushcert_gmp_pool pushcert_new_delete)
+if(TARGET pushcert_python)
+  list(APPEND graph_targets pushcert_python)
+else()
+  # The Python module is not built in this tree (PUSHCERT_PYTHON=OFF); its folder still
+  # holds its source, whose includes are checked against the links it is made with.
+  string(APPEND library_graph "pushcert_python|${PUSHCERT_PYTHON_DIR}|$<JOIN:${PUSHCERT_PYTHON_SOURCES},;>|"
+    "$<JOIN:${PUSHCERT_PYTHON_LINKS},;>\n")
+endif()
 foreach(target IN LISTS graph_targets)
   string(APPEND library_graph "${target}|$<TARGET_PROPERTY:${target},SOURCE_DIR>|"
     "$<JOIN:$<TARGET_PROPERTY:${target},SOURCES>,;>|"
@@ -152,3 +160,17 @@ pushcert_test(random_polygon_test geometry/random_polygon_test.cpp pushcert_geom
 pushcert_test(random_case_test reports/random_case_test.cpp pushcert_reports)
 pushcert_test(generate_cli_test app/generate_cli_test.cpp pushcert_reports)
 add_dependencies(generate_cli_test pushcert pushcert-check)
+
+# The Python package (app/python/, docs/python.md): its pytest files, one ctest test per
+# file, run by the interpreter the module is built for against build/python.
+if(TARGET pushcert_python)
+  file(GLOB python_tests CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/python ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file IN LISTS python_tests)
+    string(REGEX REPLACE "^test_(.*)\\.py$" "python_\\1_test" name ${file})
+    add_test(NAME ${name}
+      COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/${file}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PUSHCERT_CLI=$<TARGET_FILE:pushcert>;PUSHCERT_SOURCE_DIR=${PROJECT_SOURCE_DIR};PUSHCERT_BUILD_DIR=${PROJECT_BINARY_DIR};MPLBACKEND=Agg")
+  endforeach()
+endif()

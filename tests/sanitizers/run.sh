@@ -48,7 +48,7 @@ case $kind in
     ;;
 esac
 
-cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Sanitize -DPUSHCERT_FREE_LISTS=$lists -DPUSHCERT_BENCHMARKS=OFF \
+cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Sanitize -DPUSHCERT_FREE_LISTS=$lists -DPUSHCERT_BENCHMARKS=OFF -DPUSHCERT_PYTHON=OFF \
   -DPUSHCERT_WHOLE_REPRODUCTION_TESTS=$whole \
   -DCMAKE_CXX_FLAGS="-O1 -g1 -fno-omit-frame-pointer $flags" \
   -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="$flags" > "$dir.configure.log" 2>&1 ||
