@@ -83,13 +83,14 @@ def test_probe_rejects_bad_contacts_and_directions(square):
 
 MAP = dict(grid=12, samples=300, translations=16)
 MAP_FLAGS = ("--grid", "12", "--samples", "300", "--translations", "16")
+# Every bundled case with a line contact that has a friction cone to map against: its
+# first such contact.
+MAPPED = list(dict.fromkeys((path, contact) for path, contact, _, _ in PROBES))
 
 
-@pytest.mark.parametrize("path", [f"{CASES_DIR}/square.json", f"{CASES_DIR}/triangle.json",
-                                  f"{CASES_DIR}/library/rect_2x1.json"], ids=case_id)
-def test_map_equals_the_command_lines_map_json(path, tmp_path):
+@pytest.mark.parametrize("path,contact", MAPPED, ids=[f"{case_id(p)}-{c}" for p, c in MAPPED])
+def test_map_equals_the_command_lines_map_json(path, contact, tmp_path):
     case = pushcert.load_case(path)
-    contact = case.line_contacts[0]
     code, _, err = run_cli("map", path, "--contact", contact, "-o", str(tmp_path), *MAP_FLAGS)
     assert code == 0, err
     with open(tmp_path / "map.json") as f:

@@ -55,3 +55,22 @@ def test_a_bad_scene_raises_input_error_with_the_command_lines_message(tmp_path)
     with pytest.raises(pushcert.InputError) as e:
         pushcert.plan(path, search="dfs")
     assert e.value.path == "search"
+
+
+def test_an_invalid_start_raises_input_error_with_the_plans_document(tmp_path):
+    # fig16's first obstacle is the box [13, 17] x [0, 10]: a start at its middle
+    # collides, which the planner reports as invalid_start (exit 2 on the command line).
+    path = os.path.join(CASES_DIR, "scenes", "fig16.json")
+    with open(path) as f:
+        scene = json.load(f)
+    scene["start"] = [15, 5, 0]
+    scene["case"] = os.path.join(CASES_DIR, "scenes", scene["case"])
+    bad = tmp_path / "inside.json"
+    bad.write_text(json.dumps(scene))
+    with pytest.raises(pushcert.InputError) as e:
+        pushcert.plan(bad)
+    assert e.value.path == "start" and e.value.document["status"] == "invalid_start"
+    code, out, err = run_cli("plan", str(bad), "--json")
+    assert code == 2 and err == f"pushcert plan: {bad}: start: {e.value.reason}\n"
+    document = {k: v for k, v in e.value.document.items() if k != "poses"}
+    assert without_time(pushcert.to_json(document)) == without_time(json.loads(out))
