@@ -144,3 +144,20 @@ def test_a_map_in_one_thread_lets_another_thread_run():
     inside = [d for d in done if window["start"] < d[0] and d[1] < window["end"]]
     assert window["end"] - window["start"] > 0.2, "the map was too short to tell"
     assert len(inside) >= 10, f"{len(inside)} calls inside a map of {window['end'] - window['start']:.2f} s"
+
+
+def test_calls_from_several_threads_give_the_serial_results():
+    # The GIL is released while the library computes, so these calls really overlap:
+    # the library has no global mutable state, and each result equals the serial one.
+    from concurrent.futures import ThreadPoolExecutor
+    paths = CASES[:12]
+
+    def work(path):
+        case = pushcert.load_case(path)
+        return (pushcert.stable_document(case), pushcert.certify_document(case),
+                pushcert.to_json(pushcert.design(case, bits=4)))
+
+    serial = [work(p) for p in paths]
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        threaded = list(pool.map(work, paths))
+    assert threaded == serial
