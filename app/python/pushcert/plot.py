@@ -95,7 +95,8 @@ def stable_region(case: Case, contact: str, ax=None, extent: Optional[float] = N
         ax.set_xlim(-extent, extent)
         ax.set_ylim(-extent, extent)
     ax.set_aspect("equal")
-    ax.legend(loc="best", fontsize="small")
+    # Beside the axes: a small region (a few rotation centers) would be hidden behind it.
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1), fontsize="small")
     return ax
 
 
