@@ -93,12 +93,10 @@ int run_plan(const std::vector<std::string>& args, std::ostream& out, std::ostre
     err << "pushcert: error: " << scene_file << ": pusher: " << e.what() << "\n";
     return kExitBadInput;
   }
-  PlanResult result = planner->plan(order);
-  std::optional<GoalRefinement> refinement;
-  if (exact_goal && result.status == PlanStatus::kFound) refinement = refine_to_goal(*planner, result.plan);
-  std::optional<PlanVerdict> verdict;
-  if (result.status == PlanStatus::kFound)
-    verdict = verify_plan(*planner, refinement && refinement->refined ? refinement->plan : result.plan);
+  const CheckedPlan checked = plan_and_verify(*planner, order, exact_goal);
+  const PlanResult& result = checked.result;
+  const std::optional<GoalRefinement>& refinement = checked.refinement;
+  const std::optional<PlanVerdict>& verdict = checked.verdict;
   if (verdict && !verdict->ok) {
     err << "pushcert plan: internal error: the verifier rejects the plan:\n";
     for (const std::string& p : verdict->problems) err << "  " << p << "\n";

@@ -92,4 +92,12 @@ PlanVerdict verify_plan(const Planner& planner, const Plan& plan) {
   return v;
 }
 
+CheckedPlan plan_and_verify(const Planner& planner, SearchOrder order, bool exact_goal) {
+  CheckedPlan out{planner.plan(order), std::nullopt, std::nullopt};
+  if (out.result.status != PlanStatus::kFound) return out;
+  if (exact_goal) out.refinement = refine_to_goal(planner, out.result.plan);
+  out.verdict = verify_plan(planner, out.refinement && out.refinement->refined ? out.refinement->plan : out.result.plan);
+  return out;
+}
+
 }  // namespace pushcert

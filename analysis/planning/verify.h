@@ -1,9 +1,11 @@
 #pragma once
 // The plan verifier: checks a plan independently of how it was found.
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "analysis/planning/refine.h"
 #include "analysis/planning/search.h"
 
 namespace pushcert {
@@ -27,5 +29,15 @@ struct PlanVerdict {
 ///   every segment (at most step/16 apart) and the sound swept check of every step;
 /// - the charged steps and the cost recomputed from the segments equal the claimed ones.
 PlanVerdict verify_plan(const Planner& planner, const Plan& plan);
+
+/// A search, its plan refined to land exactly on the goal when asked, and the plan that
+/// is returned (the refined one when refinement succeeded) verified: what `pushcert
+/// plan` and the Python package run.
+struct CheckedPlan {
+  PlanResult result;
+  std::optional<GoalRefinement> refinement;  ///< with exact_goal, when a plan was found
+  std::optional<PlanVerdict> verdict;        ///< when a plan was found
+};
+CheckedPlan plan_and_verify(const Planner& planner, SearchOrder order, bool exact_goal);
 
 }  // namespace pushcert

@@ -287,12 +287,10 @@ std::string plan_document(const std::optional<std::string>& file, const std::str
   } catch (const std::invalid_argument& e) {
     throw CaseError("pusher", e.what());
   }
-  const PlanResult result = planner->plan(order);
-  std::optional<GoalRefinement> refinement;
-  if (exact_goal && result.status == PlanStatus::kFound) refinement = refine_to_goal(*planner, result.plan);
-  std::optional<PlanVerdict> verdict;
-  if (result.status == PlanStatus::kFound)
-    verdict = verify_plan(*planner, refinement && refinement->refined ? refinement->plan : result.plan);
+  const CheckedPlan checked = plan_and_verify(*planner, order, exact_goal);
+  const PlanResult& result = checked.result;
+  const std::optional<GoalRefinement>& refinement = checked.refinement;
+  const std::optional<PlanVerdict>& verdict = checked.verdict;
   if (verdict && !verdict->ok) {
     std::string problems;
     for (const std::string& p : verdict->problems) problems += "\n  " + p;
