@@ -45,6 +45,7 @@ pushcert_test(exact_witness_test analysis/adversary/exact_witness_test.cpp pushc
 pushcert_test(probe_test analysis/adversary/probe_test.cpp pushcert_adversary)
 pushcert_test(adversary_campaign_test analysis/adversary/adversary_campaign_test.cpp pushcert_adversary)
 pushcert_test(conservatism_map_test analysis/adversary/conservatism_map_test.cpp pushcert_adversary)
+pushcert_test(envelope_test analysis/adversary/envelope_test.cpp pushcert_adversary)
 pushcert_test(quasistatic_test analysis/adversary/quasistatic_test.cpp pushcert_adversary)
 
 # analysis/planning/

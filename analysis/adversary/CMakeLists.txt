@@ -15,6 +15,8 @@ add_library(pushcert_adversary
   probe.cpp
   quiet_ipopt.cpp
   conservatism_map.cpp
+  envelope.cpp
+  certified_region.cpp
   audit.cpp
   quasistatic.cpp
   kernels.cpp)

@@ -1,0 +1,224 @@
+#include "analysis/adversary/certified_region.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include "geometry/polyhedral_cone.h"
+#include "geometry/velocity.h"
+
+namespace pushcert {
+
+const char* to_string(RegionClass c) {
+  switch (c) {
+    case RegionClass::kStable: return "stable";
+    case RegionClass::kCertified: return "certified";
+    case RegionClass::kStrip: return "strip";
+    case RegionClass::kRefuted: return "refuted";
+    case RegionClass::kUndecided: return "undecided";
+  }
+  return "?";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Candidates are certified in runs of this many, each from a restarted certifier, so
+// that the outcome does not depend on the number of threads.
+constexpr std::size_t kRun = 256;
+
+bool lex_less(const Vec2& a, const Vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
+
+// The convex hull of points, counterclockwise, without collinear points (monotone chain).
+std::vector<Vec2> hull(std::vector<Vec2> p) {
+  std::sort(p.begin(), p.end(), lex_less);
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  if (p.size() < 3) return p;
+  std::vector<Vec2> h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && sign(cross(h[k - 1] - h[k - 2], p[i] - h[k - 2])) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && sign(cross(h[k - 1] - h[k - 2], p[i - 1] - h[k - 2])) <= 0) --k;
+    h[k++] = p[i - 1];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+bool vec3_less(const Vec3& a, const Vec3& b) {
+  if (a.x != b.x) return a.x < b.x;
+  if (a.y != b.y) return a.y < b.y;
+  return a.z < b.z;
+}
+
+}  // namespace
+
+CertifiedRegion certified_region(const Slider& slider, const StableRegion& region, const EnlargeOptions& options) {
+  if (region.composite.cone.empty())
+    throw std::invalid_argument("certified_region: the composite friction cone is {0}");
+  CertifiedRegion out;
+  out.map = conservatism_map(slider, region, options.map);
+  const ConservatismMap& map = out.map;
+  const int grid = map.grid;
+
+  // The classes the map settles, and the rotations left to the certifier.
+  struct Candidate {
+    const MapCell* cell;
+    RegionClass* cls;
+    bool outside_strip;
+  };
+  std::vector<Candidate> candidates;
+  auto first_pass = [&](const std::vector<MapCell>& cells, std::vector<RegionClass>& cls) {
+    cls.assign(cells.size(), RegionClass::kUndecided);
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const MapCell& c = cells[i];
+      if (c.refuted) {
+        cls[i] = RegionClass::kRefuted;
+      } else if (c.in_stable) {
+        cls[i] = RegionClass::kStable;
+      } else if (sign(c.v.z) != 0) {
+        candidates.push_back({&c, &cls[i], outside_theorem4_strip(slider, region, c.v)});
+      }
+    }
+  };
+  first_pass(map.ccw, out.ccw);
+  first_pass(map.cw, out.cw);
+  first_pass(map.translations, out.translations);
+
+  // The certifiers, one per thread, over fixed runs of candidates.
+  const int threads = std::max(1, options.map.threads);
+  std::vector<std::optional<EnvelopeCertificate>> certs(candidates.size());
+  std::vector<EnvelopeFailure> why(candidates.size(), EnvelopeFailure::kNone);
+  const std::size_t runs = (candidates.size() + kRun - 1) / kRun;
+  std::atomic<std::size_t> next_run{0}, done{0};
+  std::vector<std::string> errors(static_cast<std::size_t>(threads));
+  std::vector<double> seconds(static_cast<std::size_t>(threads), 0.0);
+  std::vector<std::size_t> boxes(static_cast<std::size_t>(threads), 0);
+  std::vector<std::thread> workers;
+  for (int t = 0; t < threads; ++t) {
+    workers.emplace_back([&, t] {
+      const std::size_t me = static_cast<std::size_t>(t);
+      const auto start = Clock::now();
+      try {
+        EnvelopeCertifier certifier(slider, region, options.envelope);
+        for (std::size_t r = next_run++; r < runs; r = next_run++) {
+          certifier.restart();
+          const std::size_t lo = r * kRun, hi = std::min(candidates.size(), lo + kRun);
+          for (std::size_t i = lo; i < hi; ++i) {
+            certs[i] = certifier.certify(candidates[i].cell->v, &why[i]);
+            ++done;
+          }
+        }
+        boxes[me] = certifier.boxes_bounded();
+      } catch (const std::exception& e) {
+        errors[me] = e.what();
+        next_run = runs;
+      }
+      seconds[me] = std::chrono::duration<double>(Clock::now() - start).count();
+    });
+  }
+  if (options.map.progress) {
+    while (done.load() < candidates.size()) {
+      bool failed = false;
+      for (const std::string& e : errors) failed = failed || !e.empty();
+      if (failed) break;
+      options.map.progress("certificates", done.load(), candidates.size());
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+  }
+  for (std::thread& w : workers) w.join();
+  for (const std::string& e : errors)
+    if (!e.empty()) throw std::runtime_error("certified_region: " + e);
+  if (options.map.progress) options.map.progress("certificates", candidates.size(), candidates.size());
+  for (int t = 0; t < threads; ++t) {
+    out.seconds_certify += seconds[static_cast<std::size_t>(t)];
+    out.boxes += boxes[static_cast<std::size_t>(t)];
+  }
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    if (certs[i]) {
+      *candidates[i].cls = candidates[i].outside_strip ? RegionClass::kCertified : RegionClass::kStrip;
+    } else {
+      ++out.failures[static_cast<std::size_t>(why[i])];
+    }
+  }
+
+  // Tallies.
+  for (const auto* cls : {&out.ccw, &out.cw, &out.translations})
+    for (RegionClass c : *cls) {
+      ++out.directions;
+      switch (c) {
+        case RegionClass::kStable: ++out.stable; ++out.certified; break;
+        case RegionClass::kCertified: ++out.certified; break;
+        case RegionClass::kStrip: ++out.strip; break;
+        case RegionClass::kRefuted: ++out.refuted; break;
+        case RegionClass::kUndecided: ++out.undecided; break;
+      }
+    }
+  out.not_refuted = out.certified + out.strip + out.undecided;
+
+  // Per sense, the hull of the certified centers: in a row only its leftmost and
+  // rightmost certified cells can be hull vertices.
+  std::vector<std::size_t> index_of(candidates.size());
+  auto polygon = [&](const std::vector<MapCell>& cells, const std::vector<RegionClass>& cls, bool envelope_only) {
+    std::vector<Vec2> pts;
+    for (int row = 0; row < grid; ++row) {
+      int lo = -1, hi = -1;
+      for (int col = 0; col < grid; ++col) {
+        const RegionClass c = cls[static_cast<std::size_t>(row * grid + col)];
+        if (c == RegionClass::kCertified || (!envelope_only && c == RegionClass::kStable)) {
+          if (lo < 0) lo = col;
+          hi = col;
+        }
+      }
+      if (lo < 0) continue;
+      pts.push_back(rotation_center(cells[static_cast<std::size_t>(row * grid + lo)].v));
+      pts.push_back(rotation_center(cells[static_cast<std::size_t>(row * grid + hi)].v));
+    }
+    return hull(std::move(pts));
+  };
+  out.ccw_polygon = polygon(map.ccw, out.ccw, false);
+  out.cw_polygon = polygon(map.cw, out.cw, false);
+
+  // The region's generators: Stable's rays and the hull vertices of the certified
+  // (non-Stable) centers of each sense, as directions of their sense.
+  std::vector<Vec3> generators = region.cone.rays();
+  std::vector<std::pair<Vec3, std::size_t>> certified_dirs;  // primitive direction, candidate index
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    if (certs[i] && candidates[i].outside_strip) certified_dirs.push_back({primitive(candidates[i].cell->v), i});
+  std::sort(certified_dirs.begin(), certified_dirs.end(),
+            [](const auto& a, const auto& b) { return vec3_less(a.first, b.first); });
+  for (const int s : {1, -1}) {
+    const std::vector<Vec2> h = polygon(s > 0 ? map.ccw : map.cw, s > 0 ? out.ccw : out.cw, true);
+    for (const Vec2& c : h) generators.push_back(rotation_about(c, Rational(s)));
+  }
+  if (generators.empty()) return out;
+  const PolyhedralCone cone = PolyhedralCone::FromGenerators(generators);
+  std::vector<Vec3> stable_rays = region.cone.rays();
+  for (Vec3& r : stable_rays) r = primitive(r);
+  for (const Vec3& r : cone.rays()) {
+    RegionDirection d;
+    d.v = r;
+    if (std::find(stable_rays.begin(), stable_rays.end(), r) == stable_rays.end()) {
+      const auto it = std::lower_bound(certified_dirs.begin(), certified_dirs.end(), r,
+                                       [](const auto& a, const Vec3& b) { return vec3_less(a.first, b); });
+      if (it == certified_dirs.end() || it->first != r)
+        throw std::logic_error("certified_region: an extreme ray is neither Stable's nor certified");
+      d.envelope = certs[it->second];
+    }
+    out.extreme.push_back(std::move(d));
+  }
+  std::stable_sort(out.extreme.begin(), out.extreme.end(), [](const RegionDirection& a, const RegionDirection& b) {
+    if (a.envelope.has_value() != b.envelope.has_value()) return !a.envelope.has_value();
+    return vec3_less(a.v, b.v);
+  });
+  return out;
+}
+
+}  // namespace pushcert
