@@ -4,15 +4,20 @@
 #include <optional>
 #include <sstream>
 
+#include <unistd.h>
+
+#include "analysis/adversary/certified_region.h"
 #include "analysis/controllability/controllability.h"
 #include "analysis/controllability/point_contact.h"
 #include "analysis/stable_analysis.h"
 #include "app/checker_process.h"
 #include "app/commands.h"
+#include "app/progress_bar.h"
 #include "reports/case_reader.h"
 #include "reports/certificate_json.h"
 #include "reports/certify_document.h"
 #include "reports/output_files.h"
+#include "reports/region_json.h"
 #include "reports/stable_json.h"
 
 namespace pushcert::cli {
@@ -23,6 +28,7 @@ namespace fs = std::filesystem;
 
 const char* kCertifyUsage =
     "usage: pushcert certify CASE.json [--set a,b | --sets all] [--json] [-o DIR]\n"
+    "         [--directions stable|certified [--grid N] [--samples N]]\n"
     "\n"
     "Decides controllability (Props. 1-2) and small-time local controllability\n"
     "(Prop. 4) of the slider by the stable pushes of contact sets, with exact\n"
@@ -32,7 +38,12 @@ const char* kCertifyUsage =
     "  --sets all   every nonempty subset of the line contacts (at most 12 contacts)\n"
     "  --json       print the verdicts and certificates as JSON\n"
     "  -o DIR       write DIR/<set>.cert.json and DIR/certify.json, each certificate\n"
-    "               re-checked by pushcert-check before it is reported\n";
+    "               re-checked by pushcert-check before it is reported\n"
+    "  --directions stable     each contact's directions are Stable's cone (the paper's; default)\n"
+    "  --directions certified  each contact's certified region (pushcert enlarge: Stable's cone\n"
+    "               and the directions proved stable beyond it, docs/adversary.md); the\n"
+    "               certificates carry the regions' certificates\n"
+    "  --grid N, --samples N   the regions' grid and support sample (default 200, 10000)\n";
 
 struct Options {
   std::string case_file;
@@ -40,6 +51,9 @@ struct Options {
   bool all_sets = false;
   bool json = false;
   std::optional<std::string> out_dir;
+  bool certified = false;
+  int grid = 200;
+  std::size_t samples = 10000;
 };
 
 std::optional<Options> parse(const std::vector<std::string>& args, std::ostream& err) {
@@ -67,6 +81,29 @@ std::optional<Options> parse(const std::vector<std::string>& args, std::ostream&
       o.all_sets = true;
     } else if (a == "-o" || a == "--output") {
       if (!(o.out_dir = value())) return std::nullopt;
+    } else if (a == "--directions") {
+      const std::optional<std::string> v = value();
+      if (!v) return std::nullopt;
+      if (*v != "stable" && *v != "certified") {
+        err << "pushcert certify: --directions takes 'stable' or 'certified'\n";
+        return std::nullopt;
+      }
+      o.certified = *v == "certified";
+    } else if (a == "--grid" || a == "--samples") {
+      const std::optional<std::string> v = value();
+      if (!v) return std::nullopt;
+      const long lo = a == "--grid" ? 1 : 3, hi = a == "--grid" ? 2000 : 1000000;
+      char* end = nullptr;
+      const long n = std::strtol(v->c_str(), &end, 10);
+      if (v->empty() || *end != '\0' || n < lo || n > hi) {
+        err << "pushcert certify: " << a << " takes an integer from " << lo << " to " << hi << " (got '" << *v
+            << "')\n";
+        return std::nullopt;
+      }
+      if (a == "--grid")
+        o.grid = static_cast<int>(n);
+      else
+        o.samples = static_cast<std::size_t>(n);
     } else if (a.size() > 1 && a[0] == '-') {
       err << "pushcert certify: unknown option '" << a << "'\n";
       return std::nullopt;
@@ -154,6 +191,28 @@ std::string describe(const Case& c, const SetVerdicts& v) {
   return s.str();
 }
 
+// With --directions certified: the document says so, each line-set entry's certificate
+// is the one over the certified regions, and each region's numbers are listed.
+void certified_document(const Case& c, const std::vector<ContactStable>& stable, const std::vector<SetVerdicts>& verdicts,
+                        const std::vector<const CertifiedRegion*>& regions, nlohmann::ordered_json* doc) {
+  (*doc)["directions"] = "certified";
+  nlohmann::ordered_json per = nlohmann::ordered_json::object();
+  for (std::size_t i = 0; i < regions.size(); ++i)
+    if (regions[i]) {
+      nlohmann::ordered_json e = enlarge_json(c, c.contacts[i].id, *regions[i]);
+      per[c.contacts[i].id] = {{"extreme_directions", e["directions"]},
+                               {"counts", e["counts"]},
+                               {"share_certified", e["share_certified"]},
+                               {"grid", e["grid"]},
+                               {"samples", e["samples"]}};
+    }
+  (*doc)["regions"] = per;
+  std::size_t k = 0;
+  for (auto& entry : (*doc)["sets"])
+    if (entry.contains("certificate") && !entry.contains("kind") && k < verdicts.size())
+      entry["certificate"] = certified_set_certificate(c, stable, verdicts[k++], regions);
+}
+
 }  // namespace
 
 int run_certify(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -176,7 +235,32 @@ int run_certify(const std::vector<std::string>& args, std::ostream& out, std::os
   }
   const std::optional<CertifySets> sets = choose_sets(*c, *o, o->case_file, err);
   if (!sets) return kExitBadInput;
-  const std::vector<ContactStable> stable = analyze_stable(*c);
+  const std::vector<ContactStable> paper = analyze_stable(*c);
+  // With --directions certified, each line contact of a set gets its certified region
+  // (as pushcert enlarge computes it) and the sets are decided over those cones.
+  std::vector<std::optional<CertifiedRegion>> region_of(c->contacts.size());
+  std::vector<const CertifiedRegion*> regions(c->contacts.size(), nullptr);
+  if (o->certified) {
+    EnlargeOptions eo;
+    eo.map.grid = o->grid;
+    eo.map.samples = o->samples;
+    for (const std::vector<std::size_t>& set : sets->line)
+      for (std::size_t i : set) {
+        if (region_of[i] || !paper[i].region || paper[i].region->composite.cone.empty()) continue;
+        if (isatty(STDERR_FILENO) != 0)
+          eo.map.progress = [&err, &c, i](const char* phase, std::size_t done, std::size_t total) {
+            draw_progress_bar(err, c->contacts[i].id + " " + phase, done, total, "");
+          };
+        try {
+          region_of[i] = certified_region(c->slider, *paper[i].region, eo);
+        } catch (const std::runtime_error& e) {
+          err << "pushcert: error: " << e.what() << "\n";
+          return kExitFailure;
+        }
+        regions[i] = &*region_of[i];
+      }
+  }
+  const std::vector<ContactStable> stable = o->certified ? with_certified_cones(paper, regions) : paper;
   std::vector<SetVerdicts> verdicts;
   for (const std::vector<std::size_t>& set : sets->line) verdicts.push_back(certify_set(*c, stable, set));
   std::vector<PointSetVerdicts> point_verdicts;
@@ -184,13 +268,18 @@ int run_certify(const std::vector<std::string>& args, std::ostream& out, std::os
   // The JSON document (printed with --json, written as certify.json with -o), built only
   // when one of them asks for it.
   nlohmann::ordered_json doc;
-  if (o->json || o->out_dir) doc = certify_document(*c, stable, verdicts, point_verdicts);
+  if (o->json || o->out_dir) {
+    doc = certify_document(*c, stable, verdicts, point_verdicts);
+    if (o->certified) certified_document(*c, stable, verdicts, regions, &doc);
+  }
   if (o->out_dir) {
     // Every certificate, with its file name, each checked by one long-lived checker
     // (the certificates of one case share its reading) before the next is written.
     std::vector<std::pair<std::string, nlohmann::ordered_json>> certificates;
     for (const SetVerdicts& v : verdicts)
-      certificates.push_back({set_label(*c, v.contacts) + ".cert.json", certificate_json(*c, stable, v)});
+      certificates.push_back({set_label(*c, v.contacts) + ".cert.json",
+                              o->certified ? certified_set_certificate(*c, stable, v, regions)
+                                           : certificate_json(*c, stable, v)});
     for (const PointSetVerdicts& v : point_verdicts)
       certificates.push_back({set_label(*c, v.contacts) + ".cert.json", point_certificate_json(*c, v)});
     try {
@@ -217,7 +306,13 @@ int run_certify(const std::vector<std::string>& args, std::ostream& out, std::os
     out << format_json(doc) << "\n";
   } else {
     const std::size_t n = verdicts.size() + point_verdicts.size();
-    out << "case " << c->name << " (mu " << to_string(c->mu) << "): " << n << " contact set" << (n == 1 ? "" : "s") << "\n";
+    out << "case " << c->name << " (mu " << to_string(c->mu) << "): " << n << " contact set" << (n == 1 ? "" : "s")
+        << (o->certified ? ", over certified regions" : "") << "\n";
+    for (std::size_t i = 0; i < regions.size(); ++i)
+      if (regions[i])
+        out << "  region of " << c->contacts[i].id << ": " << regions[i]->extreme.size() << " extreme directions ("
+            << "; Stable's cone has " << paper[i].region->cone.rays().size() << "), certified / not refuted "
+            << regions[i]->share_certified() << "\n";
     for (const SetVerdicts& v : verdicts) out << "  " << describe(*c, v) << "\n";
     for (const PointSetVerdicts& v : point_verdicts) out << "  " << describe(*c, v) << "\n";
     if (o->out_dir) out << "certificates written to " << *o->out_dir << ", each accepted by pushcert-check\n";

@@ -44,6 +44,10 @@ int run_probe(const std::vector<std::string>& args, std::ostream& out, std::ostr
 /// `pushcert map CASE.json --contact ID -o DIR`: the conservatism map of Stable.
 int run_map(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
+/// `pushcert enlarge CASE.json --contact ID [--json] [-o DIR]`: the certified region of a
+/// line contact, beyond Stable.
+int run_enlarge(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
 /// `pushcert audit CASE.json --contact ID --claim CLAIM.json [--json]`: a claimed region
 /// searched for counterexamples.
 int run_audit(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);

@@ -3,6 +3,10 @@
 #include <iostream>
 #include <optional>
 
+#include <map>
+#include <string>
+
+#include "analysis/adversary/certified_region.h"
 #include "analysis/controllability/verdict_pipeline.h"
 #include "analysis/design/fixture_design.h"
 #include "app/commands.h"
@@ -16,6 +20,7 @@ namespace {
 
 const char* kDesignUsage =
     "usage: pushcert design CASE.json [--bits K] [--cap N] [--json]\n"
+    "         [--directions stable|certified [--grid N] [--samples N]]\n"
     "\n"
     "Fixture design over the case's candidate line contacts: the minimum-size contact\n"
     "sets that make the slider controllable and those that make it STLC (all of them,\n"
@@ -23,7 +28,59 @@ const char* kDesignUsage =
     "friction margin: the largest delta such that the property holds with the pushes\n"
     "Stable guarantees for every mu' in [mu - delta, mu] (Section 4.5), found by exact\n"
     "bisection to mu/2^K (default K = 12); and their COF margin: the largest distance the\n"
-    "center of friction may move with the property still guaranteed (a sound lower bound).\n";
+    "center of friction may move with the property still guaranteed (a sound lower bound).\n"
+    "--directions certified designs over each contact's certified region (pushcert enlarge:\n"
+    "Stable's cone and the directions proved stable beyond it, docs/adversary.md) on a grid\n"
+    "of N x N centers per sense (default 100) with N support samples (default 4000): the\n"
+    "friction margin is bisected over the regions certified for mu - delta (each facet of\n"
+    "F(mu - delta) holds for every mu' above it), with Stable's robust directions; COF margins\n"
+    "are not computed (the certificates are for the nominal COF).\n";
+
+// The certified regions of a design: nominal ones for the minimal sets, and those for
+// mu - delta (cached per contact and delta) for the friction margins.
+class CertifiedDesign {
+ public:
+  CertifiedDesign(const Case& c, int grid, std::size_t samples) : c_(c), paper_(analyze_stable(c)) {
+    options_.map.grid = grid;
+    options_.map.samples = samples;
+    std::vector<const CertifiedRegion*> regions(c.contacts.size(), nullptr);
+    for (std::size_t k : line_contact_indices(c)) regions[k] = region(k, Rational(0));
+    directions_.nominal = with_certified_cones(paper_, regions);
+    directions_.robust = [this](const std::vector<std::size_t>& set, const Rational& delta) {
+      std::vector<std::vector<Vec3>> out;
+      for (std::size_t k : set) {
+        const std::vector<std::size_t> only{k};
+        const std::vector<ContactStable> robust = robust_stable(c_, delta, &only);
+        std::vector<Vec3> g = robust[k].region->cone.rays();
+        if (const CertifiedRegion* r = region(k, delta))
+          for (const Vec3& v : envelope_generators(*r)) g.push_back(v);
+        out.push_back(std::move(g));
+      }
+      return out;
+    };
+  }
+  const DesignDirections& directions() const { return directions_; }
+  std::size_t regions_computed() const { return cache_.size(); }
+
+ private:
+  // The certified region of contact k for mu - delta; null when its F is {0}.
+  const CertifiedRegion* region(std::size_t k, const Rational& delta) {
+    const std::string key = std::to_string(k) + ":" + to_string(delta);
+    auto it = cache_.find(key);
+    if (it != cache_.end()) return it->second ? &*it->second : nullptr;
+    const StableRegion low = stable(c_.slider, paper_[k].region->contact, c_.mu - delta);
+    std::optional<CertifiedRegion> r;
+    if (!low.composite.cone.empty()) r = certified_region(c_.slider, low, options_);
+    auto& slot = cache_[key];
+    slot = std::move(r);
+    return slot ? &*slot : nullptr;
+  }
+  const Case& c_;
+  std::vector<ContactStable> paper_;
+  EnlargeOptions options_;
+  std::map<std::string, std::optional<CertifiedRegion>> cache_;
+  DesignDirections directions_;
+};
 
 }  // namespace
 
@@ -32,6 +89,9 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
   bool json = false;
   int bits = 12;
   std::size_t cap = 20;
+  bool certified = false;
+  int grid = 100;
+  std::size_t samples = 4000;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--help" || a == "-h") {
@@ -54,6 +114,25 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
         return kExitBadInput;
       }
       cap = std::stoul(v);
+    } else if (a == "--directions" && i + 1 < args.size()) {
+      const std::string v = args[++i];
+      if (v != "stable" && v != "certified") {
+        err << "pushcert design: --directions takes 'stable' or 'certified'\n";
+        return kExitBadInput;
+      }
+      certified = v == "certified";
+    } else if ((a == "--grid" || a == "--samples") && i + 1 < args.size()) {
+      const std::string v = args[++i];
+      const unsigned long lo = a == "--grid" ? 1 : 3, hi = a == "--grid" ? 2000 : 1000000;
+      if (v.empty() || v.size() > 7 || !std::all_of(v.begin(), v.end(), ::isdigit) || std::stoul(v) < lo ||
+          std::stoul(v) > hi) {
+        err << "pushcert design: " << a << " takes an integer from " << lo << " to " << hi << "\n";
+        return kExitBadInput;
+      }
+      if (a == "--grid")
+        grid = static_cast<int>(std::stoul(v));
+      else
+        samples = std::stoul(v);
     } else if (!a.empty() && a[0] != '-' && file.empty()) {
       file = a;
     } else {
@@ -74,7 +153,12 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
   }
   FixtureDesign design;
   try {
-    design = design_fixtures(*c, cap, bits);
+    if (certified) {
+      CertifiedDesign cd(*c, grid, samples);
+      design = design_fixtures(*c, cap, bits, cd.directions());
+    } else {
+      design = design_fixtures(*c, cap, bits);
+    }
   } catch (const std::invalid_argument& e) {
     err << "pushcert: error: " << file << ": contacts: " << e.what() << "\n";
     return kExitBadInput;
@@ -83,7 +167,9 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
   const std::vector<RankedSet>& ctrl = design.controllable;
   const std::vector<RankedSet>& stlc = design.stlc;
   if (json) {
-    out << format_json(design_json(*c, design, bits)) << "\n";
+    nlohmann::ordered_json doc = design_json(*c, design, bits);
+    if (certified) doc["directions"] = "certified";
+    out << format_json(doc) << "\n";
     return kExitOk;
   }
   const std::size_t lines = line_contact_indices(*c).size();
@@ -102,12 +188,23 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
       for (std::size_t i : x.set) ids += (ids.empty() ? "" : ", ") + c->contacts[i].id;
       out << "  {" << ids << "}  holds for mu' in [" << to_string(c->mu - x.margin.delta) << ", " << to_string(c->mu)
           << "] (friction margin " << to_string(x.margin.delta) << " ~ " << to_double(x.margin.delta)
-          << "), COF margin " << to_string(x.cof.radius) << " ~ " << to_double(x.cof.radius) << "\n";
+          << ")";
+      if (x.has_cof)
+        out << ", COF margin " << to_string(x.cof.radius) << " ~ " << to_double(x.cof.radius);
+      else
+        out << ", COF margin not computed";
+      out << "\n";
     }
   };
-  out << "case " << c->name << " (mu " << to_string(c->mu) << "), margins to mu/2^" << bits << "\n";
+  out << "case " << c->name << " (mu " << to_string(c->mu) << "), margins to mu/2^" << bits
+      << (certified ? ", over certified regions" : "") << "\n";
   show("minimal controllable sets", "controllable", ctrl, minimal.controllable_size, minimal.controllable_count);
   show("minimal STLC sets", "STLC", stlc, minimal.stlc_size, minimal.stlc_count);
+  if (certified) {
+    out << "directions: each contact's certified region (Stable's cone and the certified directions beyond it);\n"
+           "the friction margin over the regions certified for mu - delta\n";
+    return kExitOk;
+  }
   out << "COF margin: the property holds for every COF within that distance of the nominal one (a sound lower\n"
          "bound: Stable's guaranteed directions over the square of that half-width, bounded polyhedrally)\n";
   return kExitOk;

@@ -31,6 +31,8 @@ const char* kUsage =
     "  probe CASE.json --contact ID (--direction vx,vy,w | --cor x,y --sense ccw|cw | --translation dx,dy)\n"
     "        [--json]                              the support-distribution adversary for one direction\n"
     "  map CASE.json --contact ID -o DIR           conservatism map of Stable (SVG heat map, numbers)\n"
+    "  enlarge CASE.json --contact ID [--json] [-o DIR]\n"
+    "                                              certified stable directions beyond Stable\n"
     "  audit CASE.json --contact ID --claim CLAIM.json [--json]\n"
     "                                              search a claimed region for counterexamples\n"
     "  reproduce [-o DIR] [--item ID] [--json]     every claim of the paper as an experiment, one report\n"
@@ -65,6 +67,7 @@ int main(int argc, char** argv) {
     if (command == "plan") return run_plan(args, std::cout, std::cerr);
     if (command == "probe") return run_probe(args, std::cout, std::cerr);
     if (command == "map") return run_map(args, std::cout, std::cerr);
+    if (command == "enlarge") return run_enlarge(args, std::cout, std::cerr);
     if (command == "audit") return run_audit(args, std::cout, std::cerr);
     if (command == "reproduce") return run_reproduce(args, std::cout, std::cerr);
     std::cerr << "pushcert: unknown command '" << command << "'\n\n" << kUsage;

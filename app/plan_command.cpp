@@ -2,10 +2,14 @@
 #include <memory>
 #include <optional>
 
+#include <unistd.h>
+
+#include "analysis/adversary/certified_region.h"
 #include "analysis/planning/refine.h"
 #include "analysis/planning/search.h"
 #include "analysis/planning/verify.h"
 #include "app/commands.h"
+#include "app/progress_bar.h"
 #include "reports/output_files.h"
 #include "reports/plan_json.h"
 #include "reports/plan_svg.h"
@@ -18,6 +22,7 @@ namespace {
 
 const char* kPlanUsage =
     "usage: pushcert plan SCENE.json [--json] [--svg OUT.svg] [--search astar|paper] [--exact-goal]\n"
+    "         [--directions stable|certified [--grid N] [--samples N]]\n"
     "\n"
     "Plans a stable pushing path among obstacles (Section 4) for the scene (docs/scenes.md)\n"
     "and verifies it before printing: Stable membership of every push (exact), continuity\n"
@@ -25,13 +30,54 @@ const char* kPlanUsage =
     "and the cost. --search paper is the paper's best-first search; astar (the default)\n"
     "adds an admissible heuristic. --exact-goal backs up along the plan to a pose from\n"
     "which one stable push reaches the goal itself (Section 4.5). Exit 0 when the search ran (found or no_path), 2 for a\n"
-    "bad scene or an invalid start or goal, 1 if the verifier rejects the plan.\n";
+    "bad scene or an invalid start or goal, 1 if the verifier rejects the plan.\n"
+    "--directions certified plans with each contact's certified region (pushcert enlarge:\n"
+    "Stable's cone and the directions proved stable beyond it, docs/adversary.md) in place\n"
+    "of Stable's cone, on a grid of N x N centers per sense (default 200) with a support\n"
+    "sample of N points (default 10000); a car keeps the individually certified directions\n"
+    "of its feasible family.\n";
+
+// The planner over the certified regions of the pusher's contacts. The check of single
+// directions is used while the planner is built (its car controls), not kept.
+std::unique_ptr<Planner> certified_planner(Scene scene, int grid, std::size_t samples, std::ostream& err) {
+  const Case c = scene.slider_case;  // a copy: the scene moves into the planner below
+  const std::vector<ContactStable> paper = analyze_stable(c);
+  std::vector<std::optional<CertifiedRegion>> region_of(c.contacts.size());
+  std::vector<const CertifiedRegion*> regions(c.contacts.size(), nullptr);
+  std::vector<std::unique_ptr<EnvelopeCertifier>> certifiers(c.contacts.size());
+  EnlargeOptions eo;
+  eo.map.grid = grid;
+  eo.map.samples = samples;
+  for (std::size_t k : scene.pusher.contacts) {
+    if (k >= c.contacts.size() || !paper[k].region || region_of[k] || paper[k].region->composite.cone.empty())
+      continue;
+    if (isatty(STDERR_FILENO) != 0)
+      eo.map.progress = [&err, &c, k](const char* phase, std::size_t done, std::size_t total) {
+        draw_progress_bar(err, c.contacts[k].id + " " + phase, done, total, "");
+      };
+    region_of[k] = certified_region(c.slider, *paper[k].region, eo);
+    regions[k] = &*region_of[k];
+    certifiers[k] = std::make_unique<EnvelopeCertifier>(c.slider, *paper[k].region);
+  }
+  std::vector<ContactStable> certified = with_certified_cones(paper, regions);
+  // A direction on its own: in Stable's region, or an envelope certificate with its
+  // center outside Theorem 4's strip.
+  const IndividuallyStable check = [&paper, &certifiers, &c](std::size_t k, const Vec3& v) {
+    const StableRegion& r = *paper.at(k).region;
+    if (r.cone.contains(v)) return true;
+    const auto& certifier = certifiers.at(k);
+    return certifier && outside_theorem4_strip(c.slider, r, v) && certifier->certify(v).has_value();
+  };
+  return std::make_unique<Planner>(std::move(scene), std::move(certified), check);
+}
 
 }  // namespace
 
 int run_plan(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   std::string scene_file, svg_file;
-  bool json = false, exact_goal = false;
+  bool json = false, exact_goal = false, certified = false;
+  int grid = 200;
+  std::size_t samples = 10000;
   SearchOrder order = SearchOrder::kAStar;
   for (std::size_t i = 0; i < args.size(); ++i) {
     std::string a = args[i], value;
@@ -43,7 +89,7 @@ int run_plan(const std::vector<std::string>& args, std::ostream& out, std::ostre
     if (a.rfind("--", 0) == 0 && eq != std::string::npos) {
       value = a.substr(eq + 1);
       a = a.substr(0, eq);
-    } else if (a == "--svg" || a == "--search") {
+    } else if (a == "--svg" || a == "--search" || a == "--directions" || a == "--grid" || a == "--samples") {
       if (i + 1 >= args.size()) {
         err << "pushcert plan: " << a << " needs a value\n\n" << kPlanUsage;
         return kExitBadInput;
@@ -69,6 +115,25 @@ int run_plan(const std::vector<std::string>& args, std::ostream& out, std::ostre
         err << "pushcert plan: --search: expected astar or paper, got '" << value << "'\n";
         return kExitBadInput;
       }
+    } else if (a == "--directions") {
+      if (value != "stable" && value != "certified") {
+        err << "pushcert plan: --directions: expected stable or certified, got '" << value << "'\n";
+        return kExitBadInput;
+      }
+      certified = value == "certified";
+    } else if (a == "--grid" || a == "--samples") {
+      char* end = nullptr;
+      const long n = std::strtol(value.c_str(), &end, 10);
+      const long lo = a == "--grid" ? 1 : 3, hi = a == "--grid" ? 2000 : 1000000;
+      if (value.empty() || *end != '\0' || n < lo || n > hi) {
+        err << "pushcert plan: " << a << " takes an integer from " << lo << " to " << hi << " (got '" << value
+            << "')\n";
+        return kExitBadInput;
+      }
+      if (a == "--grid")
+        grid = static_cast<int>(n);
+      else
+        samples = static_cast<std::size_t>(n);
     } else if (!a.empty() && a[0] == '-') {
       err << "pushcert plan: unknown option '" << a << "'\n\n" << kPlanUsage;
       return kExitBadInput;
@@ -85,7 +150,9 @@ int run_plan(const std::vector<std::string>& args, std::ostream& out, std::ostre
   }
   std::unique_ptr<Planner> planner;
   try {
-    planner = std::make_unique<Planner>(read_scene_file(scene_file));
+    Scene scene = read_scene_file(scene_file);
+    planner = certified ? certified_planner(std::move(scene), grid, samples, err)
+                        : std::make_unique<Planner>(std::move(scene));
   } catch (const SceneError& e) {
     err << "pushcert: error: " << scene_file << ": " << e.what() << "\n";
     return kExitBadInput;
@@ -114,10 +181,20 @@ int run_plan(const std::vector<std::string>& args, std::ostream& out, std::ostre
   }
   const PlanVerdict* v = verdict ? &*verdict : nullptr;
   const GoalRefinement* g = refinement ? &*refinement : nullptr;
-  if (json)
-    out << format_json(plan_json(*planner, result, order, v, g)) << "\n";
-  else
-    out << plan_summary(*planner, result, order, v, g);
+  if (json) {
+    nlohmann::ordered_json doc = plan_json(*planner, result, order, v, g);
+    if (certified) doc["directions"] = "certified";
+    out << format_json(doc) << "\n";
+  } else {
+    std::string summary = plan_summary(*planner, result, order, v, g);
+    if (certified) {
+      out << "directions: certified regions (Stable's cone and the certified directions beyond it)\n";
+      const std::string paper = "Stable membership (exact)";
+      const std::size_t at = summary.find(paper);
+      if (at != std::string::npos) summary.replace(at, paper.size(), "certified-region membership (exact)");
+    }
+    out << summary;
+  }
   if (result.status == PlanStatus::kInvalidStart || result.status == PlanStatus::kInvalidGoal) {
     err << "pushcert plan: " << scene_file << ": " << (result.status == PlanStatus::kInvalidStart ? "start" : "goal")
         << ": " << result.reason << "\n";

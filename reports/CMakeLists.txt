@@ -24,7 +24,10 @@ add_library(pushcert_reports
   design_json.cpp
   steer_json.cpp
   refutation_json.cpp
-  map_json.cpp)
+  map_json.cpp
+  cor_plane_svg.cpp
+  region_json.cpp
+  region_svg.cpp)
 target_include_directories(pushcert_reports PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pushcert>)
 target_link_libraries(pushcert_reports PUBLIC nlohmann_json::nlohmann_json)

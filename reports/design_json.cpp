@@ -14,8 +14,8 @@ nlohmann::ordered_json ranked_json(const Case& c, const std::vector<RankedSet>& 
     out.push_back({{"contacts", ids},
                    {"friction_margin", exact_json(x.margin.delta)},
                    {"friction_margin_fails_by", exact_json(x.margin.upper)},
-                   {"cof_margin", exact_json(x.cof.radius)},
-                   {"cof_margin_fails_by", exact_json(x.cof.upper)}});
+                   {"cof_margin", x.has_cof ? exact_json(x.cof.radius) : nlohmann::ordered_json(nullptr)},
+                   {"cof_margin_fails_by", x.has_cof ? exact_json(x.cof.upper) : nlohmann::ordered_json(nullptr)}});
   }
   return out;
 }

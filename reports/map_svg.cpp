@@ -5,13 +5,13 @@
 #include <cstdio>
 #include <sstream>
 
+#include "reports/cor_plane_svg.h"
 #include "reports/markup.h"
 
 namespace pushcert {
 
 namespace {
 
-constexpr double kPlot = 480;
 constexpr double kPad = 20;
 constexpr double kTitle = 40;
 constexpr double kLegend = 170;
@@ -34,26 +34,12 @@ std::string colour(int cls, int level, bool ccw) {
   return buf;
 }
 
-struct Frame {
-  double x0, y0;  // pixel top-left of the plot
-  double xmin, ymin, side;
-  double X(double x) const { return x0 + (x - xmin) / side * kPlot; }
-  double Y(double y) const { return y0 + (ymin + side - y) / side * kPlot; }
-};
-
-std::string polygon(const Frame& f, const std::vector<Vec2>& pts, const std::string& style) {
-  std::string s = "<polygon points=\"";
-  for (std::size_t i = 0; i < pts.size(); ++i)
-    s += (i ? " " : "") + px(f.X(to_double(pts[i].x))) + "," + px(f.Y(to_double(pts[i].y)));
-  return s + "\" " + style + "/>\n";
-}
-
-void panel(std::ostringstream& o, const Frame& f, const ConservatismMap& map, const std::vector<MapCell>& cells,
+void panel(std::ostringstream& o, const CorFrame& f, const ConservatismMap& map, const std::vector<MapCell>& cells,
            bool ccw, const Slider& slider, const StableRegion& region, double smax) {
   const int n = map.grid;
-  const double cell = kPlot / n;
-  o << "<rect x=\"" << px(f.x0) << "\" y=\"" << px(f.y0) << "\" width=\"" << px(kPlot) << "\" height=\""
-    << px(kPlot) << "\" fill=\"#ffffff\" stroke=\"#999999\"/>\n";
+  const double cell = kCorPlot / n;
+  o << "<rect x=\"" << px(f.x0) << "\" y=\"" << px(f.y0) << "\" width=\"" << px(kCorPlot) << "\" height=\""
+    << px(kCorPlot) << "\" fill=\"#ffffff\" stroke=\"#999999\"/>\n";
   for (int i = 0; i < n; ++i) {
     int j = 0;
     while (j < n) {
@@ -73,19 +59,7 @@ void panel(std::ostringstream& o, const Frame& f, const ConservatismMap& map, co
       j = e;
     }
   }
-  o << polygon(f, slider.vertices(), "fill=\"none\" stroke=\"#333333\" stroke-width=\"1.5\"");
-  if (slider.support().kind == SupportRegion::Kind::kPolygon && slider.support().vertices != slider.vertices())
-    o << polygon(f, slider.support().vertices, "fill=\"none\" stroke=\"#2a7f2a\" stroke-dasharray=\"4 3\"");
-  if (slider.support().kind == SupportRegion::Kind::kPoints)
-    for (const Vec2& p : slider.support().vertices)
-      o << "<circle cx=\"" << px(f.X(to_double(p.x))) << "\" cy=\"" << px(f.Y(to_double(p.y)))
-        << "\" r=\"3\" fill=\"#2a7f2a\"/>\n";
-  o << "<line x1=\"" << px(f.X(to_double(region.contact.a.x))) << "\" y1=\"" << px(f.Y(to_double(region.contact.a.y)))
-    << "\" x2=\"" << px(f.X(to_double(region.contact.b.x))) << "\" y2=\"" << px(f.Y(to_double(region.contact.b.y)))
-    << "\" stroke=\"#b00020\" stroke-width=\"3\"/>\n";
-  o << "<circle cx=\"" << px(f.X(0)) << "\" cy=\"" << px(f.Y(0)) << "\" r=\"3.5\" fill=\"#000000\"/>\n";
-  o << "<text x=\"" << px(f.x0) << "\" y=\"" << px(f.y0 - 8) << "\" font-size=\"14\">"
-    << (ccw ? "counterclockwise rotation centers" : "clockwise rotation centers") << "</text>\n";
+  cor_overlay(o, f, slider, region, ccw ? "counterclockwise rotation centers" : "clockwise rotation centers");
 }
 
 }  // namespace
@@ -95,8 +69,8 @@ std::string map_svg(const Case& c, const std::string& contact_id, const StableRe
   double smax = 1e-12;
   for (const auto* cells : {&map.ccw, &map.cw})
     for (const MapCell& cell : *cells) smax = std::max(smax, std::abs(cell.slack));
-  const double width = 2 * kPlot + 3 * kPad;
-  const double height = kTitle + kPlot + kLegend + 2 * kPad;
+  const double width = 2 * kCorPlot + 3 * kPad;
+  const double height = kTitle + kCorPlot + kLegend + 2 * kPad;
   std::ostringstream o;
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << px(width) << "\" height=\"" << px(height)
     << "\" viewBox=\"0 0 " << px(width) << " " << px(height) << "\" font-family=\"sans-serif\">\n";
@@ -104,10 +78,10 @@ std::string map_svg(const Case& c, const std::string& contact_id, const StableRe
   o << "<text x=\"" << px(kPad) << "\" y=\"24\" font-size=\"18\">"
     << markup_escape("Conservatism map: " + c.name + ", contact " + contact_id) << "</text>\n";
   const double xmin = to_double(map.xmin), ymin = to_double(map.ymin), side = to_double(map.side);
-  panel(o, Frame{kPad, kTitle + kPad, xmin, ymin, side}, map, map.ccw, true, c.slider, region, smax);
-  panel(o, Frame{2 * kPad + kPlot, kTitle + kPad, xmin, ymin, side}, map, map.cw, false, c.slider, region, smax);
+  panel(o, CorFrame{kPad, kTitle + kPad, xmin, ymin, side}, map, map.ccw, true, c.slider, region, smax);
+  panel(o, CorFrame{2 * kPad + kCorPlot, kTitle + kPad, xmin, ymin, side}, map, map.cw, false, c.slider, region, smax);
   // Legend and numbers.
-  double y = kTitle + kPad + kPlot + 26;
+  double y = kTitle + kPad + kCorPlot + 26;
   const char* labels[4] = {"in Stable's region, not refuted (blue: ccw, orange: cw)",
                            "not refuted by the search, missed by Stable",
                            "refuted (exact witness)", "in Stable's region AND refuted (a finding)"};
@@ -124,8 +98,8 @@ std::string map_svg(const Case& c, const std::string& contact_id, const StableRe
                      num(ymin + side) + "], " + std::to_string(map.grid) + " x " + std::to_string(map.grid) +
                      " centers per sense, " + std::to_string(map.samples) + " support samples")
     << "</text>\n";
-  double y2 = kTitle + kPad + kPlot + 26;
-  const double x2 = 2 * kPad + kPlot;
+  double y2 = kTitle + kPad + kCorPlot + 26;
+  const double x2 = 2 * kPad + kCorPlot;
   const std::string lines[] = {
       "directions classified: " + std::to_string(map.directions) + " (incl. " +
           std::to_string(map.translations.size()) + " translations)",

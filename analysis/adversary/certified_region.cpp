@@ -52,6 +52,27 @@ std::vector<Vec2> hull(std::vector<Vec2> p) {
   return h;
 }
 
+// The hull of a sense's certified centers (with Stable's too unless envelope_only): in
+// a row only its leftmost and rightmost certified cells can be hull vertices.
+std::vector<Vec2> certified_hull(int grid, const std::vector<MapCell>& cells, const std::vector<RegionClass>& cls,
+                                 bool envelope_only) {
+  std::vector<Vec2> pts;
+  for (int row = 0; row < grid; ++row) {
+    int lo = -1, hi = -1;
+    for (int col = 0; col < grid; ++col) {
+      const RegionClass c = cls[static_cast<std::size_t>(row * grid + col)];
+      if (c == RegionClass::kCertified || (!envelope_only && c == RegionClass::kStable)) {
+        if (lo < 0) lo = col;
+        hi = col;
+      }
+    }
+    if (lo < 0) continue;
+    pts.push_back(rotation_center(cells[static_cast<std::size_t>(row * grid + lo)].v));
+    pts.push_back(rotation_center(cells[static_cast<std::size_t>(row * grid + hi)].v));
+  }
+  return hull(std::move(pts));
+}
+
 bool vec3_less(const Vec3& a, const Vec3& b) {
   if (a.x != b.x) return a.x < b.x;
   if (a.y != b.y) return a.y < b.y;
@@ -163,28 +184,9 @@ CertifiedRegion certified_region(const Slider& slider, const StableRegion& regio
     }
   out.not_refuted = out.certified + out.strip + out.undecided;
 
-  // Per sense, the hull of the certified centers: in a row only its leftmost and
-  // rightmost certified cells can be hull vertices.
-  std::vector<std::size_t> index_of(candidates.size());
-  auto polygon = [&](const std::vector<MapCell>& cells, const std::vector<RegionClass>& cls, bool envelope_only) {
-    std::vector<Vec2> pts;
-    for (int row = 0; row < grid; ++row) {
-      int lo = -1, hi = -1;
-      for (int col = 0; col < grid; ++col) {
-        const RegionClass c = cls[static_cast<std::size_t>(row * grid + col)];
-        if (c == RegionClass::kCertified || (!envelope_only && c == RegionClass::kStable)) {
-          if (lo < 0) lo = col;
-          hi = col;
-        }
-      }
-      if (lo < 0) continue;
-      pts.push_back(rotation_center(cells[static_cast<std::size_t>(row * grid + lo)].v));
-      pts.push_back(rotation_center(cells[static_cast<std::size_t>(row * grid + hi)].v));
-    }
-    return hull(std::move(pts));
-  };
-  out.ccw_polygon = polygon(map.ccw, out.ccw, false);
-  out.cw_polygon = polygon(map.cw, out.cw, false);
+  // Per sense, the hull of the certified centers, Stable's included.
+  out.ccw_polygon = certified_hull(grid, map.ccw, out.ccw, false);
+  out.cw_polygon = certified_hull(grid, map.cw, out.cw, false);
 
   // The region's generators: Stable's rays and the hull vertices of the certified
   // (non-Stable) centers of each sense, as directions of their sense.
@@ -194,10 +196,7 @@ CertifiedRegion certified_region(const Slider& slider, const StableRegion& regio
     if (certs[i] && candidates[i].outside_strip) certified_dirs.push_back({primitive(candidates[i].cell->v), i});
   std::sort(certified_dirs.begin(), certified_dirs.end(),
             [](const auto& a, const auto& b) { return vec3_less(a.first, b.first); });
-  for (const int s : {1, -1}) {
-    const std::vector<Vec2> h = polygon(s > 0 ? map.ccw : map.cw, s > 0 ? out.ccw : out.cw, true);
-    for (const Vec2& c : h) generators.push_back(rotation_about(c, Rational(s)));
-  }
+  for (const Vec3& g : envelope_generators(out)) generators.push_back(g);
   if (generators.empty()) return out;
   const PolyhedralCone cone = PolyhedralCone::FromGenerators(generators);
   std::vector<Vec3> stable_rays = region.cone.rays();
@@ -218,6 +217,38 @@ CertifiedRegion certified_region(const Slider& slider, const StableRegion& regio
     if (a.envelope.has_value() != b.envelope.has_value()) return !a.envelope.has_value();
     return vec3_less(a.v, b.v);
   });
+  return out;
+}
+
+std::vector<Vec3> envelope_generators(const CertifiedRegion& r) {
+  std::vector<Vec3> g;
+  for (const int s : {1, -1})
+    for (const Vec2& c : certified_hull(r.map.grid, s > 0 ? r.map.ccw : r.map.cw, s > 0 ? r.ccw : r.cw, true))
+      g.push_back(rotation_about(c, Rational(s)));
+  return g;
+}
+
+PolyhedralCone certified_cone(const CertifiedRegion& r) {
+  std::vector<Vec3> g;
+  for (const RegionDirection& d : r.extreme) g.push_back(d.v);
+  return PolyhedralCone::FromGenerators(g);
+}
+
+std::vector<ContactStable> with_certified_cones(const std::vector<ContactStable>& stable,
+                                                const std::vector<const CertifiedRegion*>& regions) {
+  std::vector<ContactStable> out = stable;
+  for (std::size_t i = 0; i < out.size() && i < regions.size(); ++i) {
+    if (!regions[i] || !out[i].region) continue;
+    const PolyhedralCone cone = certified_cone(*regions[i]);
+    // Nothing certified beyond Stable (an empty region among them): Stable's region as it is.
+    if (cone.rays() == out[i].region->cone.rays()) continue;
+    std::vector<StableConstraint> constraints;
+    for (const Vec3& h : cone.halfspaces())
+      constraints.push_back({h, StableBand::Source::kFrictionRight, false});
+    set_constraints(&*out[i].region, std::move(constraints));
+    if (out[i].region->cone.rays() != cone.rays())
+      throw std::logic_error("with_certified_cones: the certified cone changed through its half-spaces");
+  }
   return out;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "analysis/controllability/controllability.h"
 #include "analysis/stable_analysis.h"
 
 namespace pushcert {
@@ -22,7 +23,52 @@ std::vector<RankedSet> rank(const Case& c, const std::vector<std::vector<std::si
   return out;
 }
 
+// The friction margin over given generators: the largest delta = mu k / 2^bits found by
+// bisection for which the property holds with robust(set, delta). Each delta tried is
+// one computation of the directions; the answer is one where the property was seen to
+// hold (0 when only the nominal directions were tried).
+FrictionMargin margin_over(const Case& c, const DesignDirections& dirs, const std::vector<std::size_t>& set,
+                           DesignProperty p, int bits) {
+  auto holds = [&](const Rational& delta) {
+    std::vector<Vec3> g;
+    for (const std::vector<Vec3>& per : dirs.robust(set, delta)) g.insert(g.end(), per.begin(), per.end());
+    const SetProperties s = direction_properties(std::move(g));
+    return p == DesignProperty::kStlc ? s.stlc : s.controllable;
+  };
+  FrictionMargin m{Rational(0), c.mu};
+  if (holds(c.mu)) {
+    m.delta = c.mu;
+    return m;
+  }
+  for (int k = 0; k < bits; ++k) {
+    const Rational mid = (m.delta + m.upper) / Rational(2);
+    (holds(mid) ? m.delta : m.upper) = mid;
+  }
+  return m;
+}
+
 }  // namespace
+
+FixtureDesign design_fixtures(const Case& c, std::size_t cap, int bits, const DesignDirections& directions) {
+  FixtureDesign d;
+  d.minimal = minimal_sets(c, directions.nominal, cap);
+  if (sign(c.mu) == 0) d.minimal = MinimalSets{};
+  auto rank_over = [&](const std::vector<std::vector<std::size_t>>& sets, DesignProperty p) {
+    std::vector<RankedSet> out;
+    for (const auto& s : sets) {
+      RankedSet r{s, margin_over(c, directions, s, p, bits), CofMargin{}, false};
+      out.push_back(r);
+    }
+    std::stable_sort(out.begin(), out.end(), [](const RankedSet& a, const RankedSet& b) {
+      if (a.margin.delta != b.margin.delta) return a.margin.delta > b.margin.delta;
+      return a.set.size() < b.set.size();
+    });
+    return out;
+  };
+  d.controllable = rank_over(d.minimal.controllable, DesignProperty::kControllable);
+  d.stlc = rank_over(d.minimal.stlc, DesignProperty::kStlc);
+  return d;
+}
 
 FixtureDesign design_fixtures(const Case& c, std::size_t cap, int bits) {
   FixtureDesign d;

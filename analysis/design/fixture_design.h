@@ -3,6 +3,7 @@
 // controllable and STLC sets, each with its friction and COF margins, ranked.
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "analysis/case.h"
@@ -16,6 +17,7 @@ struct RankedSet {
   std::vector<std::size_t> set;
   FrictionMargin margin;
   CofMargin cof;
+  bool has_cof = true;  ///< false when the directions give no COF margin (DesignDirections)
 };
 
 /// The minimal sets of both properties, each list ranked by friction margin (larger
@@ -29,5 +31,21 @@ struct FixtureDesign {
 /// exact bisection to 1/2^bits of their range. Throws std::invalid_argument as
 /// minimal_sets does (the case's line contacts cannot be designed over).
 FixtureDesign design_fixtures(const Case& c, std::size_t cap, int bits);
+
+/// Where a design's directions come from when they are not Stable's: the certified
+/// regions of pushcert design --directions certified (analysis/adversary/
+/// certified_region.h), given as
+/// - `nominal`: each line contact's directions at the case's mu (with_certified_cones),
+///   over which the minimal sets are searched;
+/// - `robust(set, delta)`: for each contact of the set, generators of directions that
+///   are stable for every mu' in [mu - delta, mu], whose conic hull shrinks as delta grows;
+///   the friction margin is bisected over them.
+/// COF margins are not computed (has_cof is false): the directions are certified for the
+/// nominal COF only.
+struct DesignDirections {
+  std::vector<ContactStable> nominal;
+  std::function<std::vector<std::vector<Vec3>>(const std::vector<std::size_t>& set, const Rational& delta)> robust;
+};
+FixtureDesign design_fixtures(const Case& c, std::size_t cap, int bits, const DesignDirections& directions);
 
 }  // namespace pushcert

@@ -97,7 +97,7 @@ void unit_twist(const Vec3& d, const MovingShape& shape, double out[3]) {
 }
 
 std::vector<ContactControls> plan_controls(const Scene& scene, const std::vector<ContactStable>& stable,
-                                           const MovingShape& shape) {
+                                           const MovingShape& shape, const IndividuallyStable& individually_stable) {
   std::vector<ContactControls> out;
   for (std::size_t k : scene.pusher.contacts) {
     const ContactSpec& spec = scene.slider_case.contacts.at(k);
@@ -114,15 +114,28 @@ std::vector<ContactControls> plan_controls(const Scene& scene, const std::vector
       const Rational k_turn = sqrt_lower_bound(squared_length(n)) / scene.pusher.min_turning_radius;
       const Vec3 left{n.x + k_turn * a.y, n.y - k_turn * a.x, k_turn};
       const Vec3 right{n.x - k_turn * a.y, n.y + k_turn * a.x, -k_turn};
-      std::vector<Vec3> h = region.cone.halfspaces();
-      const PolyhedralCone sector = PolyhedralCone::FromGenerators({left, right});
-      for (const Vec3& s : sector.halfspaces()) h.push_back(s);
-      cc.usable = PolyhedralCone::FromHalfspaces(h);
+      const Vec3 straight = primitive(Vec3{n.x, n.y, Rational(0)});
+      if (individually_stable) {
+        // The family (n.x + t a.y, n.y - t a.x, t), t from -k_turn to k_turn: the
+        // extreme individually stable members span the usable set.
+        std::vector<Vec3> members;
+        for (int j = 0; j <= kCarFamilySamples; ++j) {
+          const Rational t = k_turn * Rational(2 * j - kCarFamilySamples) / Rational(kCarFamilySamples);
+          const Vec3 d{n.x + t * a.y, n.y - t * a.x, t};
+          if (individually_stable(k, d)) members.push_back(d);
+        }
+        if (!members.empty()) cc.usable = PolyhedralCone::FromGenerators({members.front(), members.back()});
+        if (individually_stable(k, straight)) extra.push_back(straight);
+      } else {
+        std::vector<Vec3> h = region.cone.halfspaces();
+        const PolyhedralCone sector = PolyhedralCone::FromGenerators({left, right});
+        for (const Vec3& s : sector.halfspaces()) h.push_back(s);
+        cc.usable = PolyhedralCone::FromHalfspaces(h);
+        if (region.cone.contains(straight)) extra.push_back(straight);
+      }
       if (cc.usable.empty())
         throw std::invalid_argument("the car cannot push stably from contact \"" + spec.id +
                                     "\" (no stable direction within its turning radius)");
-      const Vec3 straight = primitive(Vec3{n.x, n.y, Rational(0)});
-      if (region.cone.contains(straight)) extra.push_back(straight);
     } else {
       cc.usable = region.cone;
     }

@@ -9,6 +9,7 @@
 // collision bounds use.
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -49,14 +50,29 @@ struct MovingShape {
 /// The moving shape of a scene.
 MovingShape moving_shape(const Scene& scene);
 
+/// Whether a direction of a contact is stable on its own (not only in the conic hull of
+/// stable directions): how the planner picks a car's controls from a certified region,
+/// whose hull is not stable direction by direction.
+using IndividuallyStable = std::function<bool(std::size_t contact, const Vec3& v)>;
+
 /// The controls of every contact of the scene's pusher, in the order of
 /// PusherSpec::contacts. For a car the usable set is Stable intersected with the
 /// directions whose axle midpoint moves forward along the heading with turning radius
 /// at least the minimum (a planar sector), and the straight-ahead direction is added
 /// when it lies in Stable. Throws std::invalid_argument if a contact is not a line
 /// contact or Stable is empty for it.
+///
+/// With `individually_stable` (the regions of `stable` are then certified cones,
+/// analysis/adversary/certified_region.h), a car's usable set is instead the cone of the
+/// individually stable directions of its feasible family (the rotation centers on its
+/// axle line at least the minimum turning radius away, and straight ahead), sampled at
+/// kCarFamilySamples + 1 evenly spaced curvatures: its two extreme rays are each stable,
+/// and switching between them (Prop. 3) stays within what the car can drive. The
+/// straight push is added when it is individually stable.
 std::vector<ContactControls> plan_controls(const Scene& scene, const std::vector<ContactStable>& stable,
-                                           const MovingShape& shape);
+                                           const MovingShape& shape,
+                                           const IndividuallyStable& individually_stable = {});
+inline constexpr int kCarFamilySamples = 64;
 
 /// The unit twist (see the file comment) of an exact nonzero direction.
 void unit_twist(const Vec3& direction, const MovingShape& shape, double out[3]);

@@ -46,6 +46,13 @@ Planner::Planner(Scene scene) : scene_(std::move(scene)) {
   collider_ = std::make_unique<PlanCollider>(scene_, shape_);
 }
 
+Planner::Planner(Scene scene, std::vector<ContactStable> stable, const IndividuallyStable& individually_stable)
+    : scene_(std::move(scene)), stable_(std::move(stable)) {
+  shape_ = moving_shape(scene_);
+  controls_ = plan_controls(scene_, stable_, shape_, individually_stable);
+  collider_ = std::make_unique<PlanCollider>(scene_, shape_);
+}
+
 namespace {
 
 struct Move {

@@ -74,6 +74,9 @@ bool in_goal(const Scene& scene, const Pose& q);
 class Planner final {
  public:
   explicit Planner(Scene scene);
+  /// The same over given regions per contact (Stable's, or certified cones with the
+  /// check of individual directions that plan_controls uses for a car).
+  Planner(Scene scene, std::vector<ContactStable> stable, const IndividuallyStable& individually_stable);
   Planner(const Planner&) = delete;
   Planner& operator=(const Planner&) = delete;
 
