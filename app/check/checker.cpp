@@ -10,12 +10,13 @@
 // Order: both files are parsed (2), then the fingerprint is compared (4), then the rest of
 // the certificate's form is read (2), then the witnesses are checked (3).
 //
-// Three kinds of certificate: line-contact sets (no "kind", or "kind": "line"), checked
+// Four kinds of certificate: line-contact sets (no "kind", or "kind": "line"), checked
 // against the band half-spaces of Stable; point-contact sets ("kind": "point",
 // Section 3.2: Prop. 5, Theorems 2 and 3), checked against the wrench pieces of the
-// point-type contacts; and the adversary's refutations ("kind": "refutation", written
+// point-type contacts; the adversary's refutations ("kind": "refutation", written
 // by pushcert probe --json), checked against the support region and the composite
-// friction cone.
+// friction cone; and certified regions ("kind": "certified_region", written by
+// pushcert enlarge), checked in region_check.cpp.
 //
 // Debugging hooks: --sha256 FILE, --canonical CASE.json, --fingerprint CASE.json,
 // --halfspaces CASE.json (bands and the eight primitive half-spaces of every line contact),
@@ -44,6 +45,7 @@
 
 #include "case.h"
 #include "json.h"
+#include "region_check.h"
 #include "sha256.h"
 
 namespace check {
@@ -911,8 +913,8 @@ int check_read(const std::string& cert_path, const Json& root, const std::string
     const Json* k = root.find("kind");
     if (!k) return std::string("line");
     const std::string text = typed(*k, Json::Type::kString, "kind").text;
-    if (text != "line" && text != "point" && text != "refutation")
-      malformed("kind: expected \"line\", \"point\" or \"refutation\"");
+    if (text != "line" && text != "point" && text != "refutation" && text != "certified_region")
+      malformed("kind: expected \"line\", \"point\", \"refutation\" or \"certified_region\"");
     return text;
   });
   auto set_text = [](const std::vector<std::string>& ids) {
@@ -921,6 +923,7 @@ int check_read(const std::string& cert_path, const Json& root, const std::string
     return "{" + set + "}";
   };
   if (kind == "refutation") return in_file(cert_path, [&] { return check_refutation(root, c, out); });
+  if (kind == "certified_region") return in_file(cert_path, [&] { return check_certified_region(root, c, out); });
   if (kind == "point") {
     const PointCertificate cert = in_file(cert_path, [&] { return read_point_certificate(root); });
     PointVerifier(c, cert).run();

@@ -29,7 +29,7 @@ READERS="geometry/exact.cpp geometry/cone_kernel.cpp geometry/polygon.cpp geomet
 geometry/contact.cpp reports/case_reader.cpp reports/claim_reader.cpp reports/scene_reader.cpp
 reports/json_document.cpp reports/rational_literal.cpp reports/sha256.cpp reports/output_files.cpp
 reports/case_writer.cpp"
-CHECKER="app/check/checker.cpp app/check/case.cpp app/check/json.cpp app/check/sha256.cpp"
+CHECKER="app/check/checker.cpp app/check/region_check.cpp app/check/case.cpp app/check/json.cpp app/check/sha256.cpp"
 SOURCES="$READERS $CHECKER"
 # Two compilers at a time (the machine has two cores).
 for src in $SOURCES; do echo "$src"; done |
