@@ -420,7 +420,14 @@ std::vector<Vec3> facets_of_cone(const std::vector<Vec3>& g) {
       if (sgn(dot3(m, x)) < 0) return false;
     return true;
   };
+  // Kept as primitive integer vectors (a positive multiple), each once.
   std::vector<Vec3> out;
+  auto keep = [&](const Vec3& m) {
+    const Vec3 p = primitive(m);
+    for (const Vec3& q : out)
+      if (q[0] == p[0] && q[1] == p[1] && q[2] == p[2]) return;
+    out.push_back(p);
+  };
   bool spans_space = false;
   Vec3 plane{Q(0), Q(0), Q(0)};
   for (std::size_t i = 0; i < g.size(); ++i)
@@ -436,16 +443,16 @@ std::vector<Vec3> facets_of_cone(const std::vector<Vec3>& g) {
       for (std::size_t j = 0; j < g.size(); ++j)
         if (i != j) {
           const Vec3 m = cross3(g[i], g[j]);
-          if (supports(m)) out.push_back(m);
+          if (supports(m)) keep(m);
         }
     return out;
   }
   // A plane (mu = 0; the two ends are distinct, so the generators are not all parallel).
-  out.push_back(plane);
-  out.push_back({Q(-plane[0]), Q(-plane[1]), Q(-plane[2])});
+  keep(plane);
+  keep({Q(-plane[0]), Q(-plane[1]), Q(-plane[2])});
   for (const Vec3& x : g)
     for (const Vec3& m : {cross3(plane, x), cross3(x, plane)})
-      if (supports(m)) out.push_back(m);
+      if (supports(m)) keep(m);
   return out;
 }
 
