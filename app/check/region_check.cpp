@@ -524,6 +524,9 @@ class RegionVerifier {
       if (p.x < e.x0 || p.x > x1 || p.y < e.y0 || p.y > y1)
         refuted(here + ": the root square " + interval(e.x0, x1) + " x " + interval(e.y0, y1) +
                 " does not contain the support point " + str(p));
+    // The sides of the boxes, by depth: side / 2^depth.
+    width_.assign(kMaxTreeDepth + 1, e.side);
+    for (int d = 1; d <= kMaxTreeDepth; ++d) mpq_div_2exp(width_[d].get_mpq_t(), width_[d - 1].get_mpq_t(), 1);
     for (std::size_t k = 0; k < e.facets.size(); ++k) facet(e, e.facets[k], c, s, here + ": facets[" + std::to_string(k) + "]");
   }
 
@@ -533,6 +536,7 @@ class RegionVerifier {
   std::vector<Vec3> generators_, facets_;
   Vec2 strip_t_;
   Q strip_min_, strip_max_;
+  std::vector<Q> width_;  // the current direction's box sides by depth
 
   void facet(const Entry& e, const Facet& f, const Vec2& c, int s, const std::string& here_k) {
     const std::string here = here_k + " (normal " + str(f.n) + ")";
@@ -544,13 +548,9 @@ class RegionVerifier {
       return;
     }
     SupportPolygon polygon(case_.support);
-    // The sides of the boxes, by depth: side / 2^depth.
-    std::vector<Q> width(kMaxTreeDepth + 1);
-    width[0] = e.side;
-    for (int d = 1; d <= kMaxTreeDepth; ++d) mpq_div_2exp(width[d].get_mpq_t(), width[d - 1].get_mpq_t(), 1);
     Q xlo, xhi, ylo, yhi;
     walk_tree(f.tree, here, [&](const Cell& cell, std::size_t number) {
-      const Q& w = width[cell.depth];
+      const Q& w = width_[cell.depth];
       xlo = w * static_cast<unsigned long>(cell.i);
       xlo += e.x0;
       xhi = xlo + w;

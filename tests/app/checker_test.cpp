@@ -1253,7 +1253,8 @@ BOOST_AUTO_TEST_CASE(MalformedPointCertificates) {
   expect_code(check(mutate(good, R"({"plus": )" + kEUp, R"({"plus": )" + kEUp + R"(, "also": 1)"), sq), 2,
               "stlc.pairs[0].also: unknown field");
   // A point certificate keeps the top-level fields of the format; "kind" is "line" or "point".
-  expect_code(check(mutate(good, R"("kind": "point")", R"("kind": "points")"), sq), 2, "kind: expected \"line\", \"point\" or \"refutation\"");
+  expect_code(check(mutate(good, R"("kind": "point")", R"("kind": "points")"), sq), 2,
+              "kind: expected \"line\", \"point\", \"refutation\" or \"certified_region\"");
   expect_code(check(mutate(good, R"("kind": "point")", R"("kind": 1)"), sq), 2, "kind: expected a string");
   expect_code(check(mutate(good, R"("kind": "point", )", R"("kind": "point", "note": "", )"), sq), 2, "note: unknown field");
   expect_code(check(mutate(good, R"(["q", "e"])", "[]"), sq), 2, "contacts: the contact set must not be empty");
