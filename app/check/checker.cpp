@@ -83,6 +83,7 @@ struct Bound {
   std::string path, contact;
   Vec3 normal;
   std::array<Q, 8> multipliers;  // by kLabels index; unlisted labels are 0
+  bool has_multipliers = true;   // false over certified regions (checked on their directions)
 };
 
 struct Witness {
@@ -96,6 +97,10 @@ struct Witness {
 
 struct Certificate {
   std::vector<std::string> contacts;
+  // Over certified regions ("direction_set": "certified"): each contact's region, the
+  // directions array at "regions.<id>", checked like a certified region's.
+  bool certified = false;
+  const Json* regions = nullptr;
   bool small_time_accessible = false, accessible = false, controllable = false, stlc = false;
   Witness controllability, stlc_witness;
 };
@@ -142,15 +147,25 @@ Direction direction(const Json& j, const std::string& path) {
   return {path, string_at(j, "contact", path), vec3(field(j, "v", path), at(path, "v"))};
 }
 
-std::vector<Bound> bounds(const Json& w, const std::string& path) {
+// Over certified regions (`certified`) a bound has no multipliers: it is checked on each
+// listed direction of the contact's region.
+std::vector<Bound> bounds(const Json& w, const std::string& path, bool certified) {
   const std::string bpath = at(path, "bounds");
   const Json& arr = typed(field(w, "bounds", path), Json::Type::kArray, bpath);
   std::vector<Bound> out;
   for (std::size_t i = 0; i < arr.items.size(); ++i) {
     const std::string p = at(bpath, i);
     const Json& b = typed(arr.items[i], Json::Type::kObject, p);
-    only_keys(b, p, {"contact", "normal", "multipliers"});
+    if (certified)
+      only_keys(b, p, {"contact", "normal"});
+    else
+      only_keys(b, p, {"contact", "normal", "multipliers"});
     Bound bound{p, string_at(b, "contact", p), vec3(field(b, "normal", p), at(p, "normal")), {}};
+    if (certified) {
+      bound.has_multipliers = false;
+      out.push_back(bound);
+      continue;
+    }
     const std::string mpath = at(p, "multipliers");
     for (const auto& m : typed(field(b, "multipliers", p), Json::Type::kObject, mpath).members) {
       std::size_t k = 0;
@@ -176,7 +191,7 @@ void reason(const Json& w, const std::string& path, const std::set<std::string>&
   if (!allowed.count(string_at(w, "reason", path))) malformed(at(path, "reason") + ": unknown reason");
 }
 
-Witness witness(const Json& root, const std::string& section) {
+Witness witness(const Json& root, const std::string& section, bool certified) {
   const Json& w = typed(field(root, section, ""), Json::Type::kObject, section);
   Witness out;
   out.section = section;
@@ -189,7 +204,7 @@ Witness witness(const Json& root, const std::string& section) {
   } else if (section == "controllability" && k == "translations_only") {
     only_keys(w, section, {"kind", "reason", "bounds"});
     reason(w, section, {"empty", "translations_only"});
-    out.bounds = bounds(w, section);
+    out.bounds = bounds(w, section, certified);
   } else if (k == "one_line") {
     only_keys(w, section, {"kind", "reason", "line", "normals", "bounds"});
     reason(w, section, {"empty", "one_direction", "one_antipodal_pair"});
@@ -198,7 +213,7 @@ Witness witness(const Json& root, const std::string& section) {
     if (line.items.size() == 1) out.line = vec3(line.items[0], at(at(section, "line"), 0));
     else out.line = vec3(line, at(section, "line"));
     out.normals = normals(w, section, 2);
-    out.bounds = bounds(w, section);
+    out.bounds = bounds(w, section, certified);
   } else if (section == "stlc" && k == "opposite_pairs") {
     only_keys(w, section, {"kind", "directions", "pairs"});
     const std::string dpath = at(section, "directions");
@@ -225,7 +240,7 @@ Witness witness(const Json& root, const std::string& section) {
   } else if (section == "stlc" && (k == "two_normals" || k == "one_sense")) {
     only_keys(w, section, {"kind", "normals", "bounds"});
     out.normals = normals(w, section, k == "two_normals" ? 2 : 1);
-    out.bounds = bounds(w, section);
+    out.bounds = bounds(w, section, certified);
   } else {
     malformed(at(section, "kind") + ": unknown witness kind \"" + k + "\"");
   }
@@ -247,8 +262,17 @@ std::vector<std::string> contact_ids(const Json& root) {
 
 // Everything but "format" and "case_fingerprint", which main reads first.
 Certificate read_certificate(const Json& root) {
-  only_keys(root, "", {"format", "kind", "case", "case_fingerprint", "contacts", "claims", "controllability", "stlc"});
+  only_keys(root, "", {"format", "kind", "case", "case_fingerprint", "direction_set", "contacts", "claims",
+                       "controllability", "stlc", "regions"});
   Certificate c;
+  if (root.find("direction_set")) {
+    if (string_at(root, "direction_set", "") != "certified")
+      malformed("direction_set: expected \"certified\" (without it the directions are Stable's)");
+    c.certified = true;
+    c.regions = &typed(field(root, "regions", ""), Json::Type::kObject, "regions");
+  } else if (root.find("regions")) {
+    malformed("regions: only a certificate with \"direction_set\": \"certified\" has regions");
+  }
   c.contacts = contact_ids(root);
   const Json& claims = typed(field(root, "claims", ""), Json::Type::kObject, "claims");
   only_keys(claims, "claims", {"small_time_accessible", "accessible", "controllable", "stlc"});
@@ -256,8 +280,8 @@ Certificate read_certificate(const Json& root) {
   c.accessible = claim(claims, "accessible");
   c.controllable = claim(claims, "controllable");
   c.stlc = claim(claims, "stlc");
-  c.controllability = witness(root, "controllability");
-  c.stlc_witness = witness(root, "stlc");
+  c.controllability = witness(root, "controllability", c.certified);
+  c.stlc_witness = witness(root, "stlc", c.certified);
   return c;
 }
 
@@ -310,6 +334,17 @@ class Verifier {
       if (it != cache_.end()) return &it->second;
       return &cache_.emplace(pos, line_geometry(case_, k)).first->second;
     });
+    if (cert_.certified) {
+      // Each contact's certified region, checked in full: its directions generate the
+      // contact's direction set (Prop. 3).
+      for (const auto& m : cert_.regions->members)
+        if (!geometry_.count(m.first)) refuted("regions." + m.first + ": \"" + m.first + "\" is not in the set");
+      for (const std::string& id : cert_.contacts) {
+        const Json* r = cert_.regions->find(id);
+        if (!r) refuted("regions: no certified region for contact \"" + id + "\"");
+        generators_[id] = check_region_directions(*r, "regions." + id, case_, *case_.find(id));
+      }
+    }
     if (!(cert_.small_time_accessible == cert_.accessible && cert_.accessible == cert_.controllable))
       refuted("claims: small_time_accessible, accessible and controllable must agree (Props. 1 and 2)");
     if (cert_.stlc && !cert_.controllable) refuted("claims: stlc true with controllable false (STLC implies controllability)");
@@ -322,6 +357,7 @@ class Verifier {
   const Certificate& cert_;
   LineGeometryCache& cache_;  // the case's, shared by the certificates of one part
   std::map<std::string, const LineGeometry*> geometry_;  // the contacts of the set, in cache_
+  std::map<std::string, std::vector<Vec3>> generators_;  // over certified regions: each contact's directions
 
   const LineGeometry& of(const std::string& section, const std::string& path, const std::string& id) const {
     const auto it = geometry_.find(id);
@@ -329,10 +365,17 @@ class Verifier {
     return *it->second;
   }
 
-  // v nonzero and in Stable(contact): a . v >= 0 for all eight band half-spaces.
+  // v nonzero and in Stable(contact): a . v >= 0 for all eight band half-spaces. Over
+  // certified regions: v a positive multiple of one of the region's directions.
   void direction(const std::string& section, const Direction& d) const {
     const LineGeometry& g = of(section, d.path, d.contact);
     if (is_zero(d.v)) refuted(where(section, d.path) + ": the direction is zero");
+    if (cert_.certified) {
+      for (const Vec3& r : generators_.at(d.contact))
+        if (is_zero(cross(r, d.v)) && sgn(dot(r, d.v)) > 0) return;
+      refuted(where(section, d.path) + ": " + str(d.v) + " is not a direction of the certified region of " +
+              d.contact);
+    }
     for (std::size_t k = 0; k < 8; ++k)
       if (dot_sign(g.halfspaces[k], d.v) < 0)
         refuted(where(section, d.path) + ": " + str(d.v) + " violates " + kLabels[k] + " " + str(g.halfspaces[k]) +
@@ -342,6 +385,13 @@ class Verifier {
   // Farkas: normal = sum multiplier_k * a_k, multipliers >= 0, a_k primitive.
   void bound(const std::string& section, const Bound& b) const {
     const LineGeometry& g = of(section, b.path, b.contact);
+    if (!b.has_multipliers) {  // over a certified region: the normal on each of its directions
+      for (const Vec3& r : generators_.at(b.contact))
+        if (sgn(dot(b.normal, r)) < 0)
+          refuted(where(section, b.path) + ": " + str(b.normal) + " . " + str(r) + " < 0 for a direction of the " +
+                  "certified region of " + b.contact);
+      return;
+    }
     Vec3 sum = {Q(0), Q(0), Q(0)};
     for (std::size_t k = 0; k < 8; ++k) {
       if (sgn(b.multipliers[k]) < 0) refuted(where(section, b.path) + ".multipliers." + kLabels[k] + " is negative");

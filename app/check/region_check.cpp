@@ -479,8 +479,8 @@ class RegionVerifier {
     }
   }
 
-  void check(const Entry& e, std::size_t index) {
-    const std::string here = "directions[" + std::to_string(index) + "]";
+  void check(const Entry& e) {
+    const std::string& here = e.path;  // "directions[i]", or the region's path in a set certificate
     const Vec3& v = e.v;
     if (zero3(v)) refuted(here + ": the direction is zero");
     const int s = sgn(v[2]);
@@ -567,6 +567,24 @@ class RegionVerifier {
 
 }  // namespace
 
+std::vector<Vec3> check_region_directions(const Json& directions, const std::string& path, const Case& c,
+                                          const CaseContact& contact) {
+  const bool points = c.support_kind == Case::Support::kPoints;
+  const Json& dirs = expect_type(directions, Json::Type::kArray, path);
+  std::vector<Entry> entries;
+  std::size_t leaves = 0;
+  for (std::size_t i = 0; i < dirs.items.size(); ++i)
+    entries.push_back(read_entry(dirs.items[i], index_path(path, i), points, &leaves));
+  const LineGeometry g = line_geometry(c, contact);  // refutes a contact off the hull
+  RegionVerifier verifier(c, g);
+  std::vector<Vec3> out;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    verifier.check(entries[i]);
+    out.push_back(entries[i].v);
+  }
+  return out;
+}
+
 int check_certified_region(const Json& root, const Case& c, std::ostream& out) {
   object_with(root, "", {"format", "kind", "case", "case_fingerprint", "contact", "directions", "counts", "grid",
                          "samples"});
@@ -585,7 +603,7 @@ int check_certified_region(const Json& root, const Case& c, std::ostream& out) {
 
   const LineGeometry g = line_geometry(c, *contact);  // refutes a contact off the hull
   RegionVerifier verifier(c, g);
-  for (std::size_t i = 0; i < entries.size(); ++i) verifier.check(entries[i], i);
+  for (std::size_t i = 0; i < entries.size(); ++i) verifier.check(entries[i]);
   out << "pushcert-check: certified region established for " << c.name << " contact " << id << ": " << entries.size()
       << (entries.size() == 1 ? " direction (" : " directions (") << entries.size() - envelopes << " stable, "
       << envelopes << " envelope)\n";

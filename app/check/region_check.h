@@ -4,6 +4,8 @@
 #pragma once
 
 #include <ostream>
+#include <string>
+#include <vector>
 
 #include "case.h"
 #include "json.h"
@@ -16,5 +18,13 @@ namespace check {
 /// path), kRefuted for a claim that does not hold (naming the direction, the facet and,
 /// for a leaf of a cover, its box).
 int check_certified_region(const Json& root, const Case& c, std::ostream& out);
+
+/// The directions of one contact's certified region as a certificate over certified
+/// regions lists them (docs/certificates.md, "Certificates over certified regions"): the
+/// array at JSON path `path`, each entry checked as in a certified_region certificate for
+/// the line contact `contact`. Returns the directions (the region's generators), or
+/// throws Failure as check_certified_region does.
+std::vector<Vec3> check_region_directions(const Json& directions, const std::string& path, const Case& c,
+                                          const CaseContact& contact);
 
 }  // namespace check

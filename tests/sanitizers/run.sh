@@ -24,9 +24,11 @@ case $kind in
     # docs/reproduction/, the line-contact items and the others), which this tree does
     # not build (PUSHCERT_WHOLE_REPRODUCTION_TESTS=OFF): about 90 s in Release, fifteen
     # times that here, for code that the subsystems' own tests cover under the
-    # sanitizers; reproduce_cli_test still runs four items here.
+    # sanitizers; reproduce_cli_test still runs four items here. And the adversary's
+    # attack on the bundled cases' certified directions (14 s in Release, minutes here):
+    # envelope_test and enlarge_cli_test cover the same code under the sanitizers.
     targets=all
-    tests_exclude=report_browser_test
+    tests_exclude="report_browser_test|certified_region_campaign_test"
     whole=OFF
     tests_only=
     ;;
