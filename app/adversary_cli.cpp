@@ -52,6 +52,45 @@ std::optional<long> ArgCursor::count(long lo, long hi) {
   return n;
 }
 
+int map_flag(ArgCursor& a, const std::string& command, MapOptions& map, std::ostream& err) {
+  if (a.flag() == "--grid") {
+    const auto n = a.count(1, 2000);
+    if (!n) return -1;
+    map.grid = static_cast<int>(*n);
+  } else if (a.flag() == "--samples") {
+    const auto n = a.count(3, 1000000);
+    if (!n) return -1;
+    map.samples = static_cast<std::size_t>(*n);
+  } else if (a.flag() == "--translations") {
+    const auto n = a.count(0, 100000);
+    if (!n) return -1;
+    map.translations = static_cast<int>(*n);
+  } else if (a.flag() == "--threads") {
+    const auto n = a.count(1, 64);
+    if (!n) return -1;
+    map.threads = static_cast<int>(*n);
+  } else if (a.flag() == "--window") {
+    const std::optional<std::string> v = a.value();
+    if (!v) return -1;
+    std::string why;
+    const auto w = parse_rational_list(*v, 3, &why);
+    if (!w) {
+      err << "pushcert " << command << ": --window: " << why << "\n";
+      return -1;
+    }
+    if (sign((*w)[2]) <= 0) {
+      err << "pushcert " << command << ": --window: the side must be positive\n";
+      return -1;
+    }
+    map.xmin = (*w)[0];
+    map.ymin = (*w)[1];
+    map.side = (*w)[2];
+  } else {
+    return 0;
+  }
+  return 1;
+}
+
 bool ArgCursor::case_file(std::string& file) {
   if (arg().size() > 1 && arg()[0] == '-') {
     err_ << "pushcert " << command_ << ": unknown option '" << arg() << "'\n";

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/adversary/conservatism_map.h"
 #include "analysis/adversary/probe.h"
 #include "analysis/case.h"
 #include "analysis/stable_analysis.h"
@@ -62,6 +63,12 @@ class ArgCursor {
   bool started_ = false;
   FlagArg current_;
 };
+
+/// The map's flags, shared by `pushcert map` and `pushcert enlarge`: --grid, --samples,
+/// --translations, --threads and --window at the cursor's argument. Returns 1 when it
+/// read one into `map`, 0 when the argument is none of them, -1 after a message on
+/// `err` (a bad value).
+int map_flag(ArgCursor& a, const std::string& command, MapOptions& map, std::ostream& err);
 
 /// Parses "a,b" (count 2) or "a,b,c" (count 3) of exact rational literals ("-3", "1/2",
 /// "0.25"). On failure returns nullopt and sets *why.

@@ -51,38 +51,8 @@ std::optional<Options> parse(const std::vector<std::string>& args, std::ostream&
       if (!(contact = a.value())) return std::nullopt;
     } else if (a.flag() == "-o" || a.flag() == "--output") {
       if (!(out_dir = a.value())) return std::nullopt;
-    } else if (a.flag() == "--grid") {
-      const auto n = a.count(1, 2000);
-      if (!n) return std::nullopt;
-      o.map.grid = static_cast<int>(*n);
-    } else if (a.flag() == "--samples") {
-      const auto n = a.count(3, 1000000);
-      if (!n) return std::nullopt;
-      o.map.samples = static_cast<std::size_t>(*n);
-    } else if (a.flag() == "--translations") {
-      const auto n = a.count(0, 100000);
-      if (!n) return std::nullopt;
-      o.map.translations = static_cast<int>(*n);
-    } else if (a.flag() == "--threads") {
-      const auto n = a.count(1, 64);
-      if (!n) return std::nullopt;
-      o.map.threads = static_cast<int>(*n);
-    } else if (a.flag() == "--window") {
-      const std::optional<std::string> v = a.value();
-      if (!v) return std::nullopt;
-      std::string why;
-      const auto w = parse_rational_list(*v, 3, &why);
-      if (!w) {
-        err << "pushcert map: --window: " << why << "\n";
-        return std::nullopt;
-      }
-      if (sign((*w)[2]) <= 0) {
-        err << "pushcert map: --window: the side must be positive\n";
-        return std::nullopt;
-      }
-      o.map.xmin = (*w)[0];
-      o.map.ymin = (*w)[1];
-      o.map.side = (*w)[2];
+    } else if (const int m = map_flag(a, "map", o.map, err); m != 0) {
+      if (m < 0) return std::nullopt;
     } else if (!a.case_file(o.case_file)) {
       return std::nullopt;
     }
