@@ -35,7 +35,8 @@ const char* kPlanUsage =
     "Stable's cone and the directions proved stable beyond it, docs/adversary.md) in place\n"
     "of Stable's cone, on a grid of N x N centers per sense (default 200) with a support\n"
     "sample of N points (default 10000); a car keeps the individually certified directions\n"
-    "of its feasible family.\n";
+    "of its feasible family; Stable's own extreme directions stay controls beside the\n"
+    "region's.\n";
 
 // The planner over the certified regions of the pusher's contacts. The check of single
 // directions is used while the planner is built (its car controls), not kept.
@@ -68,7 +69,12 @@ std::unique_ptr<Planner> certified_planner(Scene scene, int grid, std::size_t sa
     const auto& certifier = certifiers.at(k);
     return certifier && outside_theorem4_strip(c.slider, r, v) && certifier->certify(v).has_value();
   };
-  return std::make_unique<Planner>(std::move(scene), std::move(certified), check);
+  // Stable's own rays stay controls beside the region's (for a car, those it can drive),
+  // so the planner's choices only grow.
+  std::vector<std::vector<Vec3>> kept(c.contacts.size());
+  for (std::size_t k : scene.pusher.contacts)
+    if (k < c.contacts.size() && paper[k].region) kept[k] = paper[k].region->cone.rays();
+  return std::make_unique<Planner>(std::move(scene), std::move(certified), check, kept);
 }
 
 }  // namespace

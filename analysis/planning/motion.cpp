@@ -97,7 +97,8 @@ void unit_twist(const Vec3& d, const MovingShape& shape, double out[3]) {
 }
 
 std::vector<ContactControls> plan_controls(const Scene& scene, const std::vector<ContactStable>& stable,
-                                           const MovingShape& shape, const IndividuallyStable& individually_stable) {
+                                           const MovingShape& shape, const IndividuallyStable& individually_stable,
+                                           const std::vector<std::vector<Vec3>>& kept) {
   std::vector<ContactControls> out;
   for (std::size_t k : scene.pusher.contacts) {
     const ContactSpec& spec = scene.slider_case.contacts.at(k);
@@ -146,13 +147,18 @@ std::vector<ContactControls> plan_controls(const Scene& scene, const std::vector
       unit_twist(r, shape, c.twist);
       cc.controls.push_back(c);
     }
-    for (const Vec3& e : extra) {
+    std::vector<std::pair<Vec3, const char*>> more;
+    for (const Vec3& e : extra) more.push_back({e, "straight"});
+    if (k < kept.size())
+      for (const Vec3& e : kept[k])
+        if (cc.usable.contains(e)) more.push_back({primitive(e), "stable"});
+    for (const auto& [e, role] : more) {
       if (std::any_of(cc.controls.begin(), cc.controls.end(), [&](const PlanControl& c) { return c.direction == e; }))
         continue;
       PlanControl c;
       c.contact = k;
       c.direction = e;
-      c.role = "straight";
+      c.role = role;
       unit_twist(e, shape, c.twist);
       cc.controls.push_back(c);
     }

@@ -24,8 +24,9 @@ struct PlanControl {
   std::size_t contact = 0;  ///< index into Case::contacts
   Vec3 direction;           ///< exact primitive direction (vx, vy, w), slider frame
   double twist[3] = {0, 0, 0};  ///< the unit twist (see the file comment)
-  /// Why it is a control: "extremal" (a ray of the usable set) or "straight" (the
-  /// car's straight-ahead push, added when stable, Section 4.4).
+  /// Why it is a control: "extremal" (a ray of the usable set), "straight" (the car's
+  /// straight-ahead push, added when stable, Section 4.4) or "stable" (a ray of
+  /// Stable's cone inside a certified region, kept beside the region's own rays).
   std::string role = "extremal";
 };
 
@@ -68,10 +69,13 @@ using IndividuallyStable = std::function<bool(std::size_t contact, const Vec3& v
 /// axle line at least the minimum turning radius away, and straight ahead), sampled at
 /// kCarFamilySamples + 1 evenly spaced curvatures: its two extreme rays are each stable,
 /// and switching between them (Prop. 3) stays within what the car can drive. The
-/// straight push is added when it is individually stable.
+/// straight push is added when it is individually stable. `kept` (indexed as
+/// Case::contacts, may be shorter) lists further directions of each contact to keep as
+/// controls when they lie in its usable set (Stable's rays beside a certified region's).
 std::vector<ContactControls> plan_controls(const Scene& scene, const std::vector<ContactStable>& stable,
                                            const MovingShape& shape,
-                                           const IndividuallyStable& individually_stable = {});
+                                           const IndividuallyStable& individually_stable = {},
+                                           const std::vector<std::vector<Vec3>>& kept = {});
 inline constexpr int kCarFamilySamples = 64;
 
 /// The unit twist (see the file comment) of an exact nonzero direction.

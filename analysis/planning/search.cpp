@@ -46,10 +46,11 @@ Planner::Planner(Scene scene) : scene_(std::move(scene)) {
   collider_ = std::make_unique<PlanCollider>(scene_, shape_);
 }
 
-Planner::Planner(Scene scene, std::vector<ContactStable> stable, const IndividuallyStable& individually_stable)
+Planner::Planner(Scene scene, std::vector<ContactStable> stable, const IndividuallyStable& individually_stable,
+                 const std::vector<std::vector<Vec3>>& kept)
     : scene_(std::move(scene)), stable_(std::move(stable)) {
   shape_ = moving_shape(scene_);
-  controls_ = plan_controls(scene_, stable_, shape_, individually_stable);
+  controls_ = plan_controls(scene_, stable_, shape_, individually_stable, kept);
   collider_ = std::make_unique<PlanCollider>(scene_, shape_);
 }
 

@@ -76,7 +76,8 @@ class Planner final {
   explicit Planner(Scene scene);
   /// The same over given regions per contact (Stable's, or certified cones with the
   /// check of individual directions that plan_controls uses for a car).
-  Planner(Scene scene, std::vector<ContactStable> stable, const IndividuallyStable& individually_stable);
+  Planner(Scene scene, std::vector<ContactStable> stable, const IndividuallyStable& individually_stable,
+          const std::vector<std::vector<Vec3>>& kept = {});
   Planner(const Planner&) = delete;
   Planner& operator=(const Planner&) = delete;
 
