@@ -114,10 +114,12 @@ CertifiedRegion certified_region(const Slider& slider, const StableRegion& regio
   first_pass(map.translations, out.translations);
 
   // The certifiers, one per thread, over fixed runs of candidates.
-  const int threads = std::max(1, options.map.threads);
+  // No more workers than runs: a certifier's set-up (the support's boxes, the LP's
+  // sample) is not free, and a region with nothing to certify needs none.
   std::vector<std::optional<EnvelopeCertificate>> certs(candidates.size());
   std::vector<EnvelopeFailure> why(candidates.size(), EnvelopeFailure::kNone);
   const std::size_t runs = (candidates.size() + kRun - 1) / kRun;
+  const int threads = static_cast<int>(std::min<std::size_t>(runs, static_cast<std::size_t>(std::max(1, options.map.threads))));
   std::atomic<std::size_t> next_run{0}, done{0};
   std::vector<std::string> errors(static_cast<std::size_t>(threads));
   std::vector<double> seconds(static_cast<std::size_t>(threads), 0.0);
