@@ -93,6 +93,7 @@ struct EnvelopeCertifier::Impl {
   // Per direction and facet, in the guard.
   struct Facet {
     IA a, px, py, r, K, P, bnorm;
+    IA b0, b1;  // b = s (n1 + n2 c_x, n2 c_y - n0)
     double bx = 0, by = 0;  // beta (exact doubles)
   };
   std::vector<double> px_iv;  // scratch
@@ -240,7 +241,23 @@ struct EnvelopeCertifier::Impl {
     const IA amax = IA(f.bx) * IA(f.bx >= 0 ? bx1 : bx0) + IA(f.by) * IA(f.by >= 0 ? by1 : by0);
     const IA lo(nmin.inf());
     const IA q = lo.inf() >= 0 ? lo / IA(rmax.sup()) : lo / IA(rmin.inf());
-    return (q - amax).inf() >= 0;
+    if ((q - amax).inf() >= 0) return true;
+    // Taylor about the center p: h(x) >= h(p) - |h_x(p)| hw - |h_y(p)| hw - M hw^2 with
+    // hw the half-width and M >= |n2| / rho + 2 |b| / rho^2, the Hessian norm of the
+    // facet value at distance rho >= rho_min from c.
+    const double hw = w / 2;
+    const IA pcx = IA(bx0 + hw) - cx, pcy = IA(by0 + hw) - cy;
+    const IA rho = CGAL::sqrt(CGAL::square(pcx) + CGAL::square(pcy));
+    if (!(rho.inf() > 0)) return false;
+    const IA ex = pcx / rho, ey = pcy / rho;
+    const IA be = f.b0 * ex + f.b1 * ey;
+    const IA hp = f.a * rho + be - IA(f.bx) * IA(bx0 + hw) - IA(f.by) * IA(by0 + hw);
+    const IA gx = f.a * ex + (f.b0 - be * ex) / rho - IA(f.bx);
+    const IA gy = f.a * ey + (f.b1 - be * ey) / rho - IA(f.by);
+    const IA r0(rmin.inf());
+    const IA M = CGAL::abs(f.a) / r0 + IA(2) * f.bnorm / CGAL::square(r0);
+    const IA H(hw);
+    return (hp - IA(CGAL::abs(gx).sup()) * H - IA(CGAL::abs(gy).sup()) * H - M * CGAL::square(H)).inf() >= 0;
   }
 
   struct CoverResult {
@@ -399,6 +416,8 @@ struct EnvelopeCertifier::Impl {
           f.r = S * (n0 * cy - n1 * cx);
           f.K = -(IA(f.bx) * cx + IA(f.by) * cy);
           f.P = CGAL::abs(n2) + IA(std::fabs(f.bx)) + IA(std::fabs(f.by));
+          f.b0 = S * (n1 + n2 * cx);
+          f.b1 = S * (n2 * cy - n0);
           f.bnorm = CGAL::sqrt(CGAL::square(n1 + n2 * cx) + CGAL::square(n2 * cy - n0));
           if (points) {
             res.ok = points_hold(f, c, cx, cy, pts);

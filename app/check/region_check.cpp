@@ -219,6 +219,22 @@ bool minus_two_roots_nonnegative(const Q& k, const Q& p, const Q& r, const Q& q)
   return e * e >= 4 * p * p * r * q;
 }
 
+// Rational bounds lo <= sqrt(q) <= hi for q > 0, about 64 bits apart in relative terms:
+// q = n/d, s = floor(sqrt(n d 4^k)), sqrt(q) in [s, s + 1] / (d 2^k).
+void sqrt_bounds(const Q& q, Q& lo, Q& hi) {
+  const mpz_class n = q.get_num(), d = q.get_den();
+  const mpz_class nd = n * d;
+  const long bits = static_cast<long>(mpz_sizeinbase(nd.get_mpz_t(), 2));
+  const unsigned long k = bits >= 130 ? 0 : static_cast<unsigned long>((131 - bits) / 2);
+  mpz_class scaled = nd << (2 * k), root;
+  mpz_sqrt(root.get_mpz_t(), scaled.get_mpz_t());
+  const mpz_class den = d << k;
+  lo = Q(root, den);
+  hi = Q(mpz_class(root + 1), den);
+  lo.canonicalize();
+  hi.canonicalize();
+}
+
 // ---------------------------------------------------------------- one facet's bound
 
 // Whether the closed box meets the closed support polygon: an edge meets the box, or
@@ -350,7 +366,8 @@ class FacetBound {
     far2_ += t1_ > t2_ ? t1_ : t2_;
     const bool c_inside = sgn(lx_) <= 0 && sgn(hx_) >= 0 && sgn(ly_) <= 0 && sgn(hy_) >= 0;
     if (!c_inside && away(xlo, xhi, ylo, yhi)) return true;
-    return minus_two_roots_nonnegative(k_, p_, far2_, b2_);  // anywhere
+    if (minus_two_roots_nonnegative(k_, p_, far2_, b2_)) return true;  // anywhere
+    return !c_inside && taylor(xlo, xhi, ylo, yhi);
   }
 
  private:
@@ -373,6 +390,50 @@ class FacetBound {
     t2_ += b;
     t2_ *= hi;
     out = t1_ < t2_ ? t1_ : t2_;
+  }
+
+  // Taylor about the box's center p (c not in the box): h(x) >= h(p) - |h_x(p)| wx -
+  // |h_y(p)| wy - (M/2)(wx^2 + wy^2), with (wx, wy) the half-widths and M = |a| / rho_min
+  // + 2 |b| / rho_min^2 bounding the Hessian norm of the facet value at distance at least
+  // rho_min (the distance from c to the box). With d = p - c and rho = |d|:
+  // h(p) = N(p) / rho - alpha - beta . p and h_x(p) = G_x / rho^3 - beta_x,
+  // G_x = d_x (a rho^2 - b . d) + b_x rho^2 (likewise y). The square roots are bounded
+  // by sqrt_bounds, every other step is exact.
+  bool taylor(const Q& xlo, const Q& xhi, const Q& ylo, const Q& yhi) {
+    const Q wx = (xhi - xlo) / 2, wy = (yhi - ylo) / 2;
+    const Q px = xlo + wx, py = ylo + wy;
+    const Q dx = px - c_.x, dy = py - c_.y;
+    const Q r2 = dx * dx + dy * dy;
+    Q rlo, rhi;
+    sqrt_bounds(r2, rlo, rhi);
+    const Q bd = bx_ * dx + by_ * dy;
+    const Q n = a_ * r2 + bd;
+    Q lower = sgn(n) >= 0 ? Q(n / rhi) : Q(n / rlo);  // N(p) / rho, from below
+    lower -= f_.alpha + f_.beta.x * px + f_.beta.y * py;
+    const Q r3lo = rlo * rlo * rlo, r3hi = rhi * rhi * rhi;
+    const Q common = a_ * r2 - bd;
+    // |G / rho^3 - beta_c| from above.
+    auto slope = [&](const Q& d, const Q& b, const Q& beta) {
+      const Q g = d * common + b * r2;
+      const Q one = sgn(g) >= 0 ? Q(g / r3hi) : Q(g / r3lo), other = sgn(g) >= 0 ? Q(g / r3lo) : Q(g / r3hi);
+      const Q e1 = abs(Q(one - beta)), e2 = abs(Q(other - beta));
+      return e1 > e2 ? e1 : e2;
+    };
+    lower -= slope(dx, bx_, f_.beta.x) * wx + slope(dy, by_, f_.beta.y) * wy;
+    if (sgn(lower) < 0) return false;
+    // rho_min from below, |b| from above.
+    Q near2 = 0;
+    if (sgn(lx_) > 0) near2 += lx_ * lx_;
+    else if (sgn(hx_) < 0) near2 += hx_ * hx_;
+    if (sgn(ly_) > 0) near2 += ly_ * ly_;
+    else if (sgn(hy_) < 0) near2 += hy_ * hy_;
+    Q nlo, nhi, blo, bhi;
+    sqrt_bounds(near2, nlo, nhi);
+    if (sgn(b2_) > 0) sqrt_bounds(b2_, blo, bhi);
+    else bhi = 0;
+    const Q m = abs(a_) / nlo + 2 * bhi / (nlo * nlo);
+    lower -= m / 2 * (wx * wx + wy * wy);
+    return sgn(lower) >= 0;
   }
 
   bool away(const Q& xlo, const Q& xhi, const Q& ylo, const Q& yhi) {
