@@ -50,6 +50,15 @@ class PipelineSession {
   PipelineSession(const PipelineSession&) = delete;
   PipelineSession& operator=(const PipelineSession&) = delete;
   PipelineVerdicts verdicts(const std::vector<std::vector<std::size_t>>& sets);
+  /// The verdicts of the sets prefix + {l} for each l of `lasts`, in that order: the
+  /// same as verdicts() of those sets, computed faster for many sets sharing a prefix.
+  /// The dual cone of the prefix's rays is clipped once, then by each last contact's
+  /// rays; a set the filter cannot decide that way (a contact of rank below 3 first,
+  /// an uncertain sign) is decided by the path of verdicts(). `prefix` must not be
+  /// empty; throws as verdicts() does. With `by_span_facts`, adds the number of sets
+  /// that were decided by the path of verdicts().
+  std::vector<SetProperties> extensions(const std::vector<std::size_t>& prefix, const std::vector<std::size_t>& lasts,
+                                        std::size_t* by_span_facts = nullptr);
 
  private:
   struct Impl;

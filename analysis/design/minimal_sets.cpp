@@ -45,14 +45,35 @@ void search(PipelineSession& pipeline, const std::vector<std::size_t>& lines, st
             std::size_t cap, std::vector<std::vector<std::size_t>>* found, std::size_t* size, std::size_t* count) {
   for (std::size_t k = 1; k <= bound && k <= lines.size(); ++k) {
     std::size_t hits = 0;
-    for_each_subset_chunk(lines, k, [&](const std::vector<std::vector<std::size_t>>& sets) {
-      const PipelineVerdicts v = pipeline.verdicts(sets);
-      for (std::size_t i = 0; i < sets.size(); ++i) {
-        if (!(stlc ? v.sets[i].stlc : v.sets[i].controllable)) continue;
-        ++hits;
-        if (found->size() < cap) found->push_back(sets[i]);
-      }
-    });
+    auto take = [&](const std::vector<std::size_t>& set, const SetProperties& p) {
+      if (!(stlc ? p.stlc : p.controllable)) return;
+      ++hits;
+      if (found->size() < cap) found->push_back(set);
+    };
+    if (k == 1) {
+      for_each_subset_chunk(lines, k, [&](const std::vector<std::vector<std::size_t>>& sets) {
+        const PipelineVerdicts v = pipeline.verdicts(sets);
+        for (std::size_t i = 0; i < sets.size(); ++i) take(sets[i], v.sets[i]);
+      });
+    } else {
+      // Lexicographic order: each (k-1)-set of all contacts but the last, then every
+      // later contact after it. The prefix's dual cone is built once for its extensions.
+      const std::vector<std::size_t> heads(lines.begin(), lines.end() - 1);
+      std::vector<std::size_t> lasts, set;
+      for_each_subset_chunk(heads, k - 1, [&](const std::vector<std::vector<std::size_t>>& prefixes) {
+        for (const std::vector<std::size_t>& prefix : prefixes) {
+          const auto after = std::upper_bound(lines.begin(), lines.end(), prefix.back());
+          lasts.assign(after, lines.end());
+          const std::vector<SetProperties> v = pipeline.extensions(prefix, lasts);
+          set = prefix;
+          set.push_back(0);
+          for (std::size_t i = 0; i < lasts.size(); ++i) {
+            set.back() = lasts[i];
+            take(set, v[i]);
+          }
+        }
+      });
+    }
     if (hits > 0) {
       *size = k;
       *count = hits;

@@ -219,3 +219,107 @@ BOOST_AUTO_TEST_CASE(verdicts_implied_by_earlier_sets_are_inferred) {
   BOOST_TEST(v.sets[5].stlc == alone.sets[0].stlc);
   BOOST_TEST(v.sets[5].controllable == alone.sets[0].controllable);
 }
+
+namespace {
+
+// Every set prefix + {l} (l after the prefix's last contact) for the prefixes of up to
+// `max_prefix` contacts, by PipelineSession::extensions against pipeline_verdicts in
+// rationals. Counts the sets, those decided by the clipping, and the STLC ones.
+struct ExtensionCounts {
+  std::size_t sets = 0, clipped = 0, stlc = 0, controllable = 0;
+};
+
+void check_extensions(const Case& c, std::size_t max_prefix, ExtensionCounts* n) {
+  const std::vector<std::size_t> lines = line_contact_indices(c);
+  std::vector<std::vector<std::size_t>> prefixes;
+  for (const std::vector<std::size_t>& s : nonempty_subsets(std::vector<std::size_t>(lines.begin(), lines.end() - 1)))
+    if (s.size() <= max_prefix) prefixes.push_back(s);
+  PipelineSession session(c);
+  for (const std::vector<std::size_t>& prefix : prefixes) {
+    std::vector<std::size_t> lasts;
+    std::vector<std::vector<std::size_t>> sets;
+    for (std::size_t l : lines)
+      if (l > prefix.back()) {
+        lasts.push_back(l);
+        sets.push_back(prefix);
+        sets.back().push_back(l);
+      }
+    std::size_t by_span_facts = 0;
+    const std::vector<SetProperties> got = session.extensions(prefix, lasts, &by_span_facts);
+    const PipelineVerdicts want = pipeline_verdicts(c, sets, Arithmetic::kRational);
+    BOOST_TEST_REQUIRE(got.size() == sets.size());
+    for (std::size_t s = 0; s < sets.size(); ++s) {
+      BOOST_TEST_REQUIRE(got[s].controllable == want.sets[s].controllable, c.name << " prefix size " << prefix.size());
+      BOOST_TEST_REQUIRE(got[s].stlc == want.sets[s].stlc, c.name << " prefix size " << prefix.size());
+      n->stlc += got[s].stlc;
+      n->controllable += got[s].controllable;
+    }
+    n->sets += sets.size();
+    n->clipped += sets.size() - by_span_facts;
+  }
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(extensions_of_the_square_are_its_known_pairs) {
+  // Each edge of the square is controllable alone (Theorem 5); only opposing edges are
+  // STLC together: {bottom, top}.
+  const Case sq = polygon_case({{Rational(-1), Rational(-1)}, {Rational(1), Rational(-1)},
+                                {Rational(1), Rational(1)}, {Rational(-1), Rational(1)}}, "1/2");
+  PipelineSession session(sq);
+  const std::vector<SetProperties> v = session.extensions({0}, {1, 2, 3});
+  BOOST_TEST_REQUIRE(v.size() == 3u);
+  BOOST_TEST((v[0].controllable && v[1].controllable && v[2].controllable));
+  BOOST_TEST(!v[0].stlc);
+  BOOST_TEST(v[1].stlc);
+  BOOST_TEST(!v[2].stlc);
+  const std::vector<SetProperties> all = session.extensions({0, 1, 2}, {3});
+  BOOST_TEST((all[0].controllable && all[0].stlc));
+  // Frictionless, Stable only translates: nothing is controllable or STLC.
+  const Case still = polygon_case({{Rational(-1), Rational(-1)}, {Rational(1), Rational(-1)},
+                                   {Rational(1), Rational(1)}, {Rational(-1), Rational(1)}}, "0");
+  PipelineSession none(still);
+  for (const SetProperties& p : none.extensions({0}, {1, 2, 3})) BOOST_TEST((!p.controllable && !p.stlc));
+  BOOST_CHECK_THROW(session.extensions({}, {1}), std::invalid_argument);
+  BOOST_CHECK_THROW(session.extensions({0}, {9}), std::invalid_argument);
+}
+
+// Random convex polygons and the near-degenerate families (huge and tiny coordinates,
+// collinear vertices, tiny edges, mu near 0, the COF near the hull), prefixes of one to
+// three contacts: the clipped duals give the verdicts of the rational kernel. Most sets
+// must be decided by the clipping itself (else this would only test the fallback), some
+// by the fallback, and the sample must hold STLC and non-STLC sets alike (a constant
+// answer fails).
+BOOST_AUTO_TEST_CASE(extensions_agree_with_the_rational_kernel, *boost::unit_test::timeout(300)) {
+  ExtensionCounts random, degenerate;
+  std::mt19937 rng(20261220);
+  std::uniform_int_distribution<int> count(4, 16), coord(-200, 200), mu_num(0, 12);
+  for (int parts = 0; parts < 100;) {
+    std::vector<Vec2> pts;
+    for (int k = 0, n = count(rng); k < n; ++k) pts.push_back({Rational(coord(rng)), Rational(coord(rng))});
+    const std::vector<Vec2> hull = convex_hull(pts);
+    if (hull.size() < 4) continue;
+    check_extensions(polygon_case(hull, to_string(Rational(mu_num(rng), 8))), hull.size() <= 9 ? 3 : 2, &random);
+    ++parts;
+  }
+  for (std::size_t i = 0; i < 6 * test::kDegenerateFamilies; ++i) {
+    const test::DegenerateCase d = test::degenerate_case(11, i);
+    BOOST_TEST_CONTEXT(test::degenerate_family_name(d.family) << " instance " << i << ": " << d.text) {
+      check_extensions(read_case(d.text), 2, &degenerate);
+    }
+  }
+  for (const std::filesystem::path& file : test::json_files(std::string(PUSHCERT_CASES_DIR) + "/library")) {
+    const Case c = read_case_file(file.string());
+    if (!c.slider.circle() && line_contacts(c) >= 2) check_extensions(c, line_contacts(c) <= 12 ? 2 : 1, &degenerate);
+  }
+  BOOST_TEST_MESSAGE("random: " << random.sets << " sets, " << random.clipped << " clipped, " << random.stlc
+                                << " STLC; degenerate and bundled: " << degenerate.sets << " sets, "
+                                << degenerate.clipped << " clipped");
+  BOOST_TEST(random.sets > 4000u);
+  BOOST_TEST(random.clipped * 10 > random.sets * 8);
+  BOOST_TEST(degenerate.clipped < degenerate.sets);
+  BOOST_TEST(degenerate.clipped > 0u);
+  BOOST_TEST(random.stlc > 0u);
+  BOOST_TEST(random.stlc < random.sets);
+  BOOST_TEST(random.controllable < random.sets);
+}
