@@ -481,30 +481,35 @@ Extremes extreme_points(const std::vector<Vec2>& points, const std::vector<Appro
   const std::size_t n = points.size();
   const ApproxPoint ad = approximate(d);
   // Enclosures [lo, hi] of d . p; the extreme values lie among the points whose
-  // enclosure reaches the best certain bound. The enclosures are computed again in the
-  // second pass (the same operations give the same doubles) rather than stored.
-  auto enclosure = [&](std::size_t i, double* lo, double* hi) {
-    const Bounded b = ad.x * approx[i].x + ad.y * approx[i].y;
-    // One ulp outwards covers the rounding of the two ends.
-    *lo = next_down(b.value() - b.error());
-    *hi = next_up(b.value() + b.error());
-  };
+  // enclosure reaches the best certain bound. A point that alone reaches it is the
+  // extreme without an exact comparison: any point attaining the extreme value reaches
+  // the bound.
+  std::vector<double> lo(n), hi(n);
   double max_lo = -HUGE_VAL, min_hi = HUGE_VAL;
   bool finite = true;
   for (std::size_t i = 0; i < n; ++i) {
-    double lo, hi;
-    enclosure(i, &lo, &hi);
-    if (!std::isfinite(lo) || !std::isfinite(hi)) finite = false;
-    max_lo = std::max(max_lo, lo);
-    min_hi = std::min(min_hi, hi);
+    const Bounded b = ad.x * approx[i].x + ad.y * approx[i].y;
+    // One ulp outwards covers the rounding of the two ends.
+    lo[i] = next_down(b.value() - b.error());
+    hi[i] = next_up(b.value() + b.error());
+    if (!std::isfinite(lo[i]) || !std::isfinite(hi[i])) finite = false;
+    max_lo = std::max(max_lo, lo[i]);
+    min_hi = std::min(min_hi, hi[i]);
+  }
+  std::size_t min_candidates = 0, max_candidates = 0, only_min = 0, only_max = 0;
+  for (std::size_t i = 0; i < n && finite; ++i) {
+    if (lo[i] <= min_hi) ++min_candidates, only_min = i;
+    if (hi[i] >= max_lo) ++max_candidates, only_max = i;
   }
   Extremes out;
+  const bool min_known = finite && min_candidates == 1, max_known = finite && max_candidates == 1;
+  if (min_known) out.min = only_min;
+  if (max_known) out.max = only_max;
+  if (min_known && max_known) return out;
   std::optional<Rational> best_min, best_max;
   for (std::size_t i = 0; i < n; ++i) {
-    double lo, hi;
-    enclosure(i, &lo, &hi);
-    const bool may_be_min = !finite || lo <= min_hi;
-    const bool may_be_max = !finite || hi >= max_lo;
+    const bool may_be_min = !min_known && (!finite || lo[i] <= min_hi);
+    const bool may_be_max = !max_known && (!finite || hi[i] >= max_lo);
     if (!may_be_min && !may_be_max) continue;
     const Rational value = dot(points[i], d);
     if (may_be_min && (!best_min || value < *best_min)) {

@@ -125,14 +125,18 @@ std::optional<HullEdge> Slider::hull_edge_containing(const Vec2& p, const Vec2& 
   const std::vector<Vec2>& v = vertices();
   const std::vector<ApproxPoint>& va = vertices_approx();
   const ApproxPoint ap{Bounded::From(p.x), Bounded::From(p.y)}, aq{Bounded::From(q.x), Bounded::From(q.y)};
+  // An end that is the very vertex a or b (an edge contact's ends are the slider's own
+  // vertices) is on the line and on the segment without arithmetic.
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t j = (i + 1) % n;
     const Vec2& a = v[hull_[i]];
     const Vec2& b = v[hull_[j]];
-    if (orientation(a, b, p, va[hull_[i]], va[hull_[j]], ap) != 0 ||
-        orientation(a, b, q, va[hull_[i]], va[hull_[j]], aq) != 0)
+    auto end = [&](const Vec2& x) { return &x == &a || &x == &b; };
+    if ((!end(p) && orientation(a, b, p, va[hull_[i]], va[hull_[j]], ap) != 0) ||
+        (!end(q) && orientation(a, b, q, va[hull_[i]], va[hull_[j]], aq) != 0))
       continue;
-    if (sign(dot(p - a, p - b)) <= 0 && sign(dot(q - a, q - b)) <= 0) return HullEdge{a, b, perp(b - a)};
+    if ((end(p) || sign(dot(p - a, p - b)) <= 0) && (end(q) || sign(dot(q - a, q - b)) <= 0))
+      return HullEdge{a, b, perp(b - a)};
   }
   return std::nullopt;
 }

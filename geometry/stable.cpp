@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "geometry/approx_vec.h"
 #include "geometry/cone_kernel.h"
 
 namespace pushcert {
@@ -117,10 +118,17 @@ StableRegion stable(const Slider& slider, const LineContact& contact, const Rati
   region.composite = composite_friction_cone(contact, mu);
   // Theorem 4's strip as a band along the contact direction t = b - a: ccw centers
   // must satisfy t . c <= min over the slider of t . x (the same band algebra).
+  // Each sign filtered in doubles, exact where the bound cannot decide it.
   const Vec2 t = contact.b - contact.a;
-  for (const Vec3& n : band_halfspaces(t, slider.slider_min(t), slider.slider_max(t), false))
-    for (const Vec3& r : region.cone.rays())
-      if (sign(dot(n, r)) < 0) region.outside_theorem4_strip = false;
+  for (const Vec3& n : band_halfspaces(t, slider.slider_min(t), slider.slider_max(t), false)) {
+    const ApproxVec an = approx_vec(n);
+    for (const Vec3& r : region.cone.rays()) {
+      if (!region.outside_theorem4_strip) break;
+      int s = filtered_dot_sign(an, approx_vec(r));
+      if (s == kFilterUndecided) s = sign(dot(n, r));
+      if (s < 0) region.outside_theorem4_strip = false;
+    }
+  }
   return region;
 }
 

@@ -312,6 +312,12 @@ BOOST_AUTO_TEST_CASE(ExtremePointsAreExactEvenBeyondTheDoubles) {
     }
     BOOST_TEST((dot(pts[e.min], d) == lo));
     BOOST_TEST((dot(pts[e.max], d) == hi));
+    // On ties (frequent with these small coordinates) the first point attaining each.
+    std::size_t first_lo = 0, first_hi = 0;
+    while (dot(pts[first_lo], d) != lo) ++first_lo;
+    while (dot(pts[first_hi], d) != hi) ++first_hi;
+    BOOST_TEST(e.min == first_lo);
+    BOOST_TEST(e.max == first_hi);
     BOOST_TEST((squared_length(pts[farthest_point(pts, approximate_points(pts))]) == far));
   }
   BOOST_CHECK_THROW(extreme_points({}, {}, P(1, 0)), std::invalid_argument);
