@@ -157,7 +157,7 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
   // The whole set's verdicts serve both its certificate and the minimal-set search.
   std::optional<SetVerdicts> whole;
   if (!lines.empty()) whole = certify_set(c, stable, lines);
-  const MinimalSets minimal = whole ? minimal_sets(c, *whole) : MinimalSets{};
+  const MinimalSets minimal = whole ? minimal_sets(c, stable, *whole) : MinimalSets{};
   std::vector<std::vector<std::size_t>> sets;
   for (std::size_t i : lines) sets.push_back({i});
   if (lines.size() > 1) sets.push_back(lines);

@@ -75,11 +75,17 @@ std::vector<std::array<int, 8>> constraint_planes(const Case& c) {
   return ids;
 }
 
+// With `support`, the kernel's friction bands take their extremes over those points
+// instead of the whole support (they must hold the extreme points of both directions).
+// With `bands`, those are the contact's bands (exactly what stable_bands would give).
 template <class T>
 bool contact_rays(const KernelInputs<T>& k, const LineContact& l, const std::array<int, 8>& plane_ids,
-                  ContactRays<T>* out) {
+                  ContactRays<T>* out, const std::vector<Vec2T<T>>* support = nullptr,
+                  const std::array<BandT<T>, 4>* bands = nullptr) {
   std::vector<RaySource> sources;
-  if (!stable_cone_rays(stable_halfspace_normals(stable_bands(k.input(l))), &out->rays, &sources)) return false;
+  StableInputT<T> in = k.input(l);
+  if (support) in.support = support;
+  if (!stable_cone_rays(stable_halfspace_normals(bands ? *bands : stable_bands(in)), &out->rays, &sources)) return false;
   for (const RaySource& s : sources) {
     // Constraints 4, 5 are end point a's band, 6, 7 end point b's (stable_bands).
     const bool band_pair = s.j == s.i + 1 && s.i % 2 == 0;
@@ -390,8 +396,8 @@ bool clip_by_contact(ClippedDual* d, const ContactRays<Bounded>& c, ClipScratch*
 // same decisions on the same pairs.
 class FilteredRun {
  public:
-  explicit FilteredRun(const Case& c)
-      : c_(c), k_(c), plane_ids_(constraint_planes(c)), rays_(c.contacts.size()), exact_(c.contacts.size()),
+  explicit FilteredRun(const Case& c, const std::vector<ContactStable>* stable = nullptr)
+      : c_(c), stable_(stable), k_(c), plane_ids_(constraint_planes(c)), rays_(c.contacts.size()), exact_(c.contacts.size()),
         ready_(c.contacts.size(), false), undecided_(c.contacts.size(), false), summaries_(c.contacts.size()) {}
 
   // The verdicts of one request; contacts are prepared when a request first uses them.
@@ -549,7 +555,32 @@ class FilteredRun {
   void prepare(std::size_t i) {
     if (ready_[i]) return;
     ready_[i] = true;
-    if (contact_rays(k_, c_.contacts[i].line, plane_ids_[i], &rays_[i])) return;
+    // The filter's bands, with the same exact values as over the whole support: from the
+    // contact's exact region when the session has it, else over the four support points
+    // where d . x is least and greatest for the two friction-cone edges
+    // d = n +- mu J^T n that stable_bands uses (found exactly, filtered).
+    const LineContact& l = c_.contacts[i].line;
+    const StableRegion* region = stable_ && i < stable_->size() && (*stable_)[i].region ? &*(*stable_)[i].region : nullptr;
+    if (region && region->mu == c_.mu && region->contact.a == l.a && region->contact.b == l.b &&
+        region->bands.size() == 4) {
+      // The exact region's bands are the kernel's (stable_bands_for): converted, not
+      // recomputed.
+      std::array<BandT<Bounded>, 4> bands;
+      for (std::size_t k = 0; k < 4; ++k) {
+        const StableBand& b = region->bands[k];
+        bands[k] = {from_rational<Bounded>(b.normal), Bounded::From(b.low), Bounded::From(b.high), b.ccw_on_high_side};
+      }
+      if (contact_rays<Bounded>(k_, l, plane_ids_[i], &rays_[i], nullptr, &bands)) return;
+    } else {
+      std::vector<Vec2T<Bounded>> extremes;
+      const Vec2 tangent{c_.mu * l.normal.y, -(c_.mu * l.normal.x)};
+      for (const Vec2& d : {l.normal + tangent, l.normal - tangent}) {
+        const Extremes e = c_.slider.support_extremes(d);
+        extremes.push_back(k_.support[e.min]);
+        extremes.push_back(k_.support[e.max]);
+      }
+      if (contact_rays(k_, l, plane_ids_[i], &rays_[i], &extremes)) return;
+    }
     undecided_[i] = true;
     const ContactRays<Rational>& e = exact_rays(i);
     rays_[i] = ContactRays<Bounded>{{}, e.vertex, e.negated, e.planes};
@@ -579,6 +610,7 @@ class FilteredRun {
   }
 
   const Case& c_;
+  const std::vector<ContactStable>* stable_;
   KernelInputs<Bounded> k_;
   std::vector<std::array<int, 8>> plane_ids_;
   std::optional<KernelInputs<Rational>> exact_inputs_;
@@ -597,11 +629,12 @@ PipelineVerdicts run_filtered(const Case& c, const std::vector<std::vector<std::
 }  // namespace
 
 struct PipelineSession::Impl {
-  explicit Impl(const Case& c) : run(c) {}
+  Impl(const Case& c, const std::vector<ContactStable>* stable) : run(c, stable) {}
   FilteredRun run;
 };
 
-PipelineSession::PipelineSession(const Case& c) : c_(c), impl_(std::make_unique<Impl>(c)) {}
+PipelineSession::PipelineSession(const Case& c, const std::vector<ContactStable>* stable)
+    : c_(c), impl_(std::make_unique<Impl>(c, stable)) {}
 
 PipelineSession::~PipelineSession() = default;
 

@@ -16,6 +16,7 @@
 
 #include "analysis/case.h"
 #include "analysis/controllability/controllability.h"
+#include "analysis/stable_analysis.h"
 
 namespace pushcert {
 
@@ -42,10 +43,12 @@ PipelineVerdicts pipeline_verdicts(const Case& c, const std::vector<std::vector<
 /// The filtered pipeline kept for one case across requests: each line contact's Stable
 /// cone is computed when a request first uses it and kept for the next ones. Each
 /// request's verdicts (and counts) are those of pipeline_verdicts(c, sets). The case
-/// must outlive the session.
+/// must outlive the session. With `stable` (analyze_stable(c), which must outlive the
+/// session too), the filter takes each line contact's friction bands from its exact
+/// region instead of scanning the support: the same verdicts.
 class PipelineSession {
  public:
-  explicit PipelineSession(const Case& c);
+  explicit PipelineSession(const Case& c, const std::vector<ContactStable>* stable = nullptr);
   ~PipelineSession();
   PipelineSession(const PipelineSession&) = delete;
   PipelineSession& operator=(const PipelineSession&) = delete;

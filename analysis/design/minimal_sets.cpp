@@ -83,25 +83,14 @@ void search(PipelineSession& pipeline, const std::vector<std::size_t>& lines, st
   throw std::logic_error("minimal_sets: no set within the proven size bound");
 }
 
-}  // namespace
-
-MinimalSets minimal_sets(const Case& c, std::size_t cap) {
-  if (c.slider.circle()) return {};
-  return minimal_sets(c, analyze_stable(c, line_contact_indices(c)), cap);
-}
-
-MinimalSets minimal_sets(const Case& c, const std::vector<ContactStable>& stable, std::size_t cap) {
-  const std::vector<std::size_t> lines = line_contact_indices(c);
-  if (lines.empty() || c.slider.circle()) return {};
-  return minimal_sets(c, certify_set(c, stable, lines), cap);
-}
-
-MinimalSets minimal_sets(const Case& c, const SetVerdicts& all, std::size_t cap) {
+// Both searches, on one pipeline session (each contact's cone once, for every size).
+MinimalSets search_all(const Case& c, const std::vector<ContactStable>* stable, const SetVerdicts& all,
+                       std::size_t cap) {
   MinimalSets m;
   const std::vector<std::size_t> lines = line_contact_indices(c);
   if (lines.empty() || c.slider.circle()) return m;
   if (all.contacts != lines) throw std::invalid_argument("minimal_sets: the verdicts are not the whole set's");
-  PipelineSession pipeline(c);  // each contact's cone once, for every size and chunk
+  PipelineSession pipeline(c, stable);
   if (all.controllable)
     search(pipeline, lines, 2, false, cap, &m.controllable, &m.controllable_size, &m.controllable_count);
   if (all.stlc) {
@@ -113,6 +102,28 @@ MinimalSets minimal_sets(const Case& c, const SetVerdicts& all, std::size_t cap)
     search(pipeline, lines, witness.size(), true, cap, &m.stlc, &m.stlc_size, &m.stlc_count);
   }
   return m;
+}
+
+}  // namespace
+
+MinimalSets minimal_sets(const Case& c, std::size_t cap) {
+  if (c.slider.circle()) return {};
+  return minimal_sets(c, analyze_stable(c, line_contact_indices(c)), cap);
+}
+
+MinimalSets minimal_sets(const Case& c, const std::vector<ContactStable>& stable, std::size_t cap) {
+  const std::vector<std::size_t> lines = line_contact_indices(c);
+  if (lines.empty() || c.slider.circle()) return {};
+  return minimal_sets(c, stable, certify_set(c, stable, lines), cap);
+}
+
+MinimalSets minimal_sets(const Case& c, const SetVerdicts& all, std::size_t cap) {
+  return search_all(c, nullptr, all, cap);
+}
+
+MinimalSets minimal_sets(const Case& c, const std::vector<ContactStable>& stable, const SetVerdicts& all,
+                         std::size_t cap) {
+  return search_all(c, &stable, all, cap);
 }
 
 }  // namespace pushcert

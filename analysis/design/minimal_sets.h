@@ -45,4 +45,9 @@ MinimalSets minimal_sets(const Case& c, const std::vector<ContactStable>& stable
 /// hand: they decide which searches run and bound the STLC one.
 MinimalSets minimal_sets(const Case& c, const SetVerdicts& whole, std::size_t cap = 20);
 
+/// The same with both at hand: the fast pipeline then takes each contact's bands from
+/// its region (the same sets).
+MinimalSets minimal_sets(const Case& c, const std::vector<ContactStable>& stable, const SetVerdicts& whole,
+                         std::size_t cap = 20);
+
 }  // namespace pushcert
