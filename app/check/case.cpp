@@ -27,7 +27,44 @@ mpz_class pow10(unsigned long e) {
   return z;
 }
 
+// Digits text[b, e) as a machine integer: 1 to 19 of them (below 10^19 < 2^64).
+bool small_digits(const std::string& text, std::size_t b, std::size_t e, std::uint64_t* v) {
+  if (e <= b || e - b > 19) return false;
+  std::uint64_t x = 0;
+  for (std::size_t i = b; i < e; ++i) {
+    const char c = text[i];
+    if (c < '0' || c > '9') return false;
+    x = 10 * x + static_cast<std::uint64_t>(c - '0');
+  }
+  *v = x;
+  return true;
+}
+
 }  // namespace
+
+bool parse_small_rational(const std::string& text, Q* out) {
+  std::size_t i = 0;
+  bool negative = false;
+  if (i < text.size() && (text[i] == '+' || text[i] == '-')) negative = text[i++] == '-';
+  const std::size_t mark = text.find_first_of("/.", i);
+  std::uint64_t num = 0, den = 1;
+  if (mark == std::string::npos) {
+    if (!small_digits(text, i, text.size(), &num)) return false;
+  } else if (text[mark] == '/') {
+    if (!small_digits(text, i, mark, &num) || !small_digits(text, mark + 1, text.size(), &den) || den == 0) return false;
+  } else {
+    const std::size_t k = text.size() - mark - 1;  // digits after the point
+    std::uint64_t frac = 0;
+    if (mark - i + k > 19 || !small_digits(text, i, mark, &num) || !small_digits(text, mark + 1, text.size(), &frac))
+      return false;
+    for (std::size_t d = 0; d < k; ++d) num *= 10, den *= 10;
+    num += frac;  // below 10^19: at most 19 digits in all
+  }
+  mpq_set_ui(out->get_mpq_t(), num, den);
+  mpq_canonicalize(out->get_mpq_t());
+  if (negative) mpq_neg(out->get_mpq_t(), out->get_mpq_t());
+  return true;
+}
 
 bool parse_rational(const std::string& text, Q* out) {
   std::size_t i = 0;
@@ -75,11 +112,12 @@ bool parse_rational(const std::string& text, Q* out) {
 }
 
 Q exact_number(const std::string& text, const std::string& path) {
+  Q q;
+  if (parse_small_rational(text, &q)) return q;
   const std::string shown = text.size() <= 60 ? text : text.substr(0, 40) + "...";
   if (text.size() > kMaxNumberChars)
     malformed(path + ": the number '" + shown + "' has " + std::to_string(text.size()) + " characters, more than the " +
               std::to_string(kMaxNumberChars) + " of the checker's limit");
-  Q q;
   if (!parse_rational(text, &q)) malformed(path + ": '" + shown + "' is not an exact rational");
   return q;
 }
@@ -659,12 +697,27 @@ LineGeometry line_geometry(const Case& c, const CaseContact& k) {
   const std::size_t n = c.vertices.size();
   Vec2 p, q;
   // An edge contact's ends are vertices: its hull-side test and its friction bands run on
-  // the integer vertices and support points (edge_p, edge_q their indices).
+  // the integer vertices and support points (edge_p, edge_q their indices). So do those
+  // of a contact given by its ends when both are distinct vertices (a notch's bridge).
   const bool on_edge = k.kind == CaseContact::Kind::kEdge;
+  bool by_vertices = on_edge;
   std::size_t edge_p = 0, edge_q = 0;
   if (on_edge) {
     edge_p = static_cast<std::size_t>(k.edge);
     edge_q = (edge_p + 1) % n;
+  } else {
+    std::size_t ip = n, iq = n;
+    for (std::size_t i = 0; i < n && (ip == n || iq == n); ++i) {
+      if (ip == n && c.vertices[i].x == k.p.x && c.vertices[i].y == k.p.y) ip = i;
+      if (iq == n && c.vertices[i].x == k.q.x && c.vertices[i].y == k.q.y) iq = i;
+    }
+    if (ip < n && iq < n && ip != iq) {
+      by_vertices = true;
+      edge_p = ip;
+      edge_q = iq;
+    }
+  }
+  if (by_vertices) {
     orient_edge(c, k, &edge_p, &edge_q);
     p = c.vertices[edge_p];
     q = c.vertices[edge_q];
@@ -683,10 +736,10 @@ LineGeometry line_geometry(const Case& c, const CaseContact& k) {
     if (neg) std::swap(p, q);
   }
   // The segment must lie within the hull edge: between the extreme vertices on its line.
-  // An edge contact's ends are two of those vertices (at 0 and |u|^2 along u), so only
-  // a segment given by its ends needs the scan.
+  // When the ends are two of those vertices (at 0 and |u|^2 along u) it holds, so only
+  // a segment with an end off the vertices needs the scan.
   const Vec2 u = sub(q, p);
-  if (!on_edge) {
+  if (!by_vertices) {
     bool first = true;
     Q tmin, tmax;
     for (std::size_t i = 0; i < n; ++i) {
@@ -718,7 +771,7 @@ LineGeometry line_geometry(const Case& c, const CaseContact& k) {
     const std::pair<std::size_t, std::size_t> ext = extreme_support(c, dz);
     return Band{source, d, dot(d, c.support[ext.first]), dot(d, c.support[ext.second]), ccw_low};
   };
-  // An edge contact: the same extremes found on integers. With N = perp(Q - P) on the
+  // Ends at vertices: the same extremes found on integers. With N = perp(Q - P) on the
   // integer vertices (a positive multiple of n) and mu = m / e, e N +- m perp_cw(N) is a
   // positive multiple of n +- mu t, and the support points differ from the slider frame's
   // by a positive factor and the COF, so the minimum and maximum are at the same points.
@@ -731,8 +784,8 @@ LineGeometry line_geometry(const Case& c, const CaseContact& k) {
     const std::pair<std::size_t, std::size_t> ext = extreme_support(c, dz);
     return Band{source, d, dot(d, c.support[ext.first]), dot(d, c.support[ext.second]), ccw_low};
   };
-  g.bands[0] = on_edge ? friction_z("friction_right", dr, true, 1) : friction("friction_right", dr, true);
-  g.bands[1] = on_edge ? friction_z("friction_left", dl, false, -1) : friction("friction_left", dl, false);
+  g.bands[0] = by_vertices ? friction_z("friction_right", dr, true, 1) : friction("friction_right", dr, true);
+  g.bands[1] = by_vertices ? friction_z("friction_left", dl, false, -1) : friction("friction_left", dl, false);
   g.bands[2] = Band{"endpoint_a", g.a, -c.r2, dot(g.a, g.a) / 2, false};
   g.bands[3] = Band{"endpoint_b", g.b, -c.r2, dot(g.b, g.b) / 2, true};
   // Band (d, low, high): ccw side low gives low*w - psi_d(v) >= 0 and high*w - psi_d(v) >= 0,

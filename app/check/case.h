@@ -54,6 +54,10 @@ struct Failure : std::runtime_error {
 // [+-]digits[.digits][(e|E)[+-]digits] with at least one mantissa digit and an exponent
 // of at most 10000 in magnitude. Returns false on anything else.
 bool parse_rational(const std::string& text, Q* out);
+// The same for the literals that fit machine integers ([+-]p, [+-]p/q, [+-]p.f with at
+// most 19 digits in each of p and q, and in p and f together), parsed without GMP's
+// string conversion; false for anything else, which parse_rational then decides.
+bool parse_small_rational(const std::string& text, Q* out);
 // The checker's limits (docs/certificates.md): a number's literal, and the two files.
 // Beyond them an input is malformed, so that no input makes the checker run for minutes
 // or exhaust memory. Everything pushcert writes for a case within the case format's

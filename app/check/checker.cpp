@@ -342,7 +342,9 @@ class Verifier {
     const LineGeometry& g = of(section, b.path, b.contact);
     Vec3 sum = {Q(0), Q(0), Q(0)};
     for (std::size_t k = 0; k < 8; ++k) {
-      if (sgn(b.multipliers[k]) < 0) refuted(where(section, b.path) + ".multipliers." + kLabels[k] + " is negative");
+      const int m = sgn(b.multipliers[k]);
+      if (m < 0) refuted(where(section, b.path) + ".multipliers." + kLabels[k] + " is negative");
+      if (m == 0) continue;  // most are: a normal combines at most three half-spaces
       for (int i = 0; i < 3; ++i) sum[i] += b.multipliers[k] * g.halfspaces[k][i];
     }
     if (!equal(sum, b.normal))
@@ -396,7 +398,9 @@ class Verifier {
         for (int pm = 0; pm < 2; ++pm)
           for (std::size_t j = 0; j < w.directions.size(); ++j) {
             const Q& c = w.pairs[i][pm][j];
-            if (sgn(c) < 0) refuted(where + (pm ? ".minus[" : ".plus[") + std::to_string(j) + "] is negative");
+            const int sc = sgn(c);
+            if (sc < 0) refuted(where + (pm ? ".minus[" : ".plus[") + std::to_string(j) + "] is negative");
+            if (sc == 0) continue;
             for (int k = 0; k < 3; ++k) sums[pm][k] += c * w.directions[j].v[k];
           }
         p[i] = sums[0];

@@ -185,6 +185,17 @@ class Parser {
     expect('"');
     std::string out;
     for (;;) {
+      // A run of printable ASCII other than the quote and the backslash, appended at once.
+      std::size_t run = i_;
+      while (run < s_.size()) {
+        const unsigned char r = static_cast<unsigned char>(s_[run]);
+        if (r < 0x20 || r >= 0x80 || r == '"' || r == '\\') break;
+        ++run;
+      }
+      if (run > i_) {
+        out.append(s_, i_, run - i_);
+        i_ = run;
+      }
       if (at_end()) fail("unterminated string");
       const char c = s_[i_];
       if (c == '"') { ++i_; return out; }
