@@ -205,51 +205,148 @@ bool nominal_property_holds(const std::vector<ContactStable>& nominal, const std
   return property == DesignProperty::kControllable ? p.controllable : p.stlc;
 }
 
-// The same judged in doubles: each cone's rays as the unit crosses of pairs of its
-// normals that satisfy all of them within 1e-9, components below 1e-10 taken as zero
-// (the exact rays' translations have w = 0), then the span facts of those directions
-// in doubles. A guess that steers the margins' search, never a verdict: every answer
-// the search returns is decided exactly.
-bool property_probably_holds(const std::vector<std::vector<Vec3T<double>>>& normals, DesignProperty property) {
-  using V = Vec3T<double>;
-  auto unit = [](V v) {
-    const double len = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
-    if (!(len > 0) || !std::isfinite(len)) return V{0, 0, 0};
-    v = {v.x / len, v.y / len, v.z / len};
-    for (double* c : {&v.x, &v.y, &v.z})
-      if (std::abs(*c) < 1e-10) *c = 0;
-    return v;
-  };
-  std::vector<V> directions;
-  for (const std::vector<V>& cone : normals) {
-    std::vector<V> n;
-    for (const V& k : cone) n.push_back(unit(k));
-    const std::size_t first = directions.size();
-    for (std::size_t i = 0; i < n.size(); ++i)
-      for (std::size_t j = i + 1; j < n.size(); ++j) {
-        const V r = unit({n[i].y * n[j].z - n[i].z * n[j].y, n[i].z * n[j].x - n[i].x * n[j].z,
-                          n[i].x * n[j].y - n[i].y * n[j].x});
-        if (r.x == 0 && r.y == 0 && r.z == 0) continue;
-        // +r is out when some normal has m . r < -1e-9, -r when some has m . r > 1e-9;
-        // most pairs are out both ways after a few normals.
-        bool plus = true, minus = true;
-        for (std::size_t k = 0; k < n.size() && (plus || minus); ++k) {
-          const double t = n[k].x * r.x + n[k].y * r.y + n[k].z * r.z;
-          if (t < -1e-9) plus = false;
-          if (t > 1e-9) minus = false;
-        }
-        for (const double s : {1.0, -1.0}) {
-          if (!(s > 0 ? plus : minus)) continue;
-          const V d{s * r.x, s * r.y, s * r.z};
-          bool known = false;
-          for (std::size_t k = first; k < directions.size() && !known; ++k) {
-            const V& e = directions[k];
-            known = std::abs(e.x - d.x) + std::abs(e.y - d.y) + std::abs(e.z - d.z) < 1e-9;
-          }
-          if (!known) directions.push_back(d);
-        }
+using V = Vec3T<double>;
+
+// v / |v| with components below 1e-10 taken as zero (the exact rays' translations have
+// w = 0); the zero vector for a zero or non-finite v.
+V unit_or_zero(V v) {
+  const double len = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+  if (!(len > 0) || !std::isfinite(len)) return V{0, 0, 0};
+  v = {v.x / len, v.y / len, v.z / len};
+  for (double* c : {&v.x, &v.y, &v.z})
+    if (std::abs(*c) < 1e-10) *c = 0;
+  return v;
+}
+
+V cross_d(const V& a, const V& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+double dot_d(const V& a, const V& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+// The rays of unit normals n by pairs: the unit crosses of pairs that satisfy all of
+// them within 1e-9, near-duplicates once.
+std::vector<V> rays_by_pairs(const std::vector<V>& n) {
+  std::vector<V> rays;
+  for (std::size_t i = 0; i < n.size(); ++i)
+    for (std::size_t j = i + 1; j < n.size(); ++j) {
+      const V r = unit_or_zero(cross_d(n[i], n[j]));
+      if (r.x == 0 && r.y == 0 && r.z == 0) continue;
+      // +r is out when some normal has m . r < -1e-9, -r when some has m . r > 1e-9;
+      // most pairs are out both ways after a few normals.
+      bool plus = true, minus = true;
+      for (std::size_t k = 0; k < n.size() && (plus || minus); ++k) {
+        const double t = dot_d(n[k], r);
+        if (t < -1e-9) plus = false;
+        if (t > 1e-9) minus = false;
       }
+      for (const double s : {1.0, -1.0}) {
+        if (!(s > 0 ? plus : minus)) continue;
+        const V d{s * r.x, s * r.y, s * r.z};
+        bool known = false;
+        for (std::size_t k = 0; k < rays.size() && !known; ++k) {
+          const V& e = rays[k];
+          known = std::abs(e.x - d.x) + std::abs(e.y - d.y) + std::abs(e.z - d.z) < 1e-9;
+        }
+        if (!known) rays.push_back(d);
+      }
+    }
+  return rays;
+}
+
+// The same by clipping, O(k r) instead of O(k^3): the simplicial cone of three clearly
+// independent normals, cut by every normal in turn (Sutherland-Hodgman on the sphere;
+// values within 1e-9 of zero count as on the plane). Nothing when there are no such
+// three normals or a cut leaves less than a 3-dimensional cone.
+std::optional<std::vector<V>> rays_by_clipping(const std::vector<V>& n) {
+  std::size_t i0 = n.size(), i1 = n.size(), i2 = n.size();
+  for (std::size_t i = 0; i < n.size() && i0 == n.size(); ++i)
+    if (n[i].x != 0 || n[i].y != 0 || n[i].z != 0) i0 = i;
+  if (i0 == n.size()) return std::nullopt;
+  for (std::size_t j = i0 + 1; j < n.size() && i1 == n.size(); ++j) {
+    const V c = cross_d(n[i0], n[j]);
+    if (dot_d(c, c) > 1e-12) i1 = j;
   }
+  if (i1 == n.size()) return std::nullopt;
+  const V c01 = cross_d(n[i0], n[i1]);
+  double det = 0;
+  for (std::size_t l = i1 + 1; l < n.size() && i2 == n.size(); ++l) {
+    det = dot_d(n[l], c01);
+    if (std::abs(det) > 1e-6) i2 = l;
+  }
+  if (i2 == n.size()) return std::nullopt;
+  // With det(n0, n1, n2) > 0 the cone of the three is spanned by n1 x n2, n2 x n0 and
+  // n0 x n1 (in cyclic order); negated when it is negative.
+  const double s = det > 0 ? 1 : -1;
+  std::vector<V> poly;
+  for (const V& r : {cross_d(n[i1], n[i2]), cross_d(n[i2], n[i0]), c01})
+    poly.push_back(unit_or_zero({s * r.x, s * r.y, s * r.z}));
+  std::vector<V> next;
+  std::vector<int> side;
+  std::vector<double> value;
+  for (const V& m : n) {
+    side.assign(poly.size(), 0);
+    value.assign(poly.size(), 0);
+    bool pos = false, neg = false;
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      value[k] = dot_d(m, poly[k]);
+      side[k] = value[k] > 1e-9 ? 1 : (value[k] < -1e-9 ? -1 : 0);
+      pos |= side[k] == 1;
+      neg |= side[k] == -1;
+    }
+    if (!neg) continue;
+    if (!pos) return std::nullopt;  // the cone collapses onto m's plane
+    next.clear();
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      const std::size_t j = k + 1 == poly.size() ? 0 : k + 1;
+      if (side[k] >= 0) next.push_back(poly[k]);
+      if (side[k] * side[j] == -1) {
+        const double wa = std::abs(value[k]), wb = std::abs(value[j]);
+        next.push_back(unit_or_zero({wa * poly[j].x + wb * poly[k].x, wa * poly[j].y + wb * poly[k].y,
+                                     wa * poly[j].z + wb * poly[k].z}));
+      }
+    }
+    poly.swap(next);
+    if (poly.size() < 3) return std::nullopt;
+  }
+  // Near-duplicates (a ray within 1e-9 of a cut) once, as by pairs.
+  std::vector<V> rays;
+  for (const V& d : poly) {
+    bool known = d.x == 0 && d.y == 0 && d.z == 0;
+    for (std::size_t k = 0; k < rays.size() && !known; ++k)
+      known = std::abs(rays[k].x - d.x) + std::abs(rays[k].y - d.y) + std::abs(rays[k].z - d.z) < 1e-9;
+    if (!known) rays.push_back(d);
+  }
+  return rays;
+}
+
+std::vector<V> unit_normals(const std::vector<V>& normals) {
+  std::vector<V> n;
+  n.reserve(normals.size());
+  for (const V& k : normals) n.push_back(unit_or_zero(k));
+  return n;
+}
+
+}  // namespace
+
+std::vector<Vec3T<double>> approximate_cone_rays(const std::vector<Vec3T<double>>& normals, bool* by_clipping) {
+  const std::vector<V> n = unit_normals(normals);
+  std::optional<std::vector<V>> rays = rays_by_clipping(n);
+  if (by_clipping) *by_clipping = rays.has_value();
+  if (rays) return *rays;
+  return rays_by_pairs(n);
+}
+
+std::vector<Vec3T<double>> approximate_cone_rays_by_pairs(const std::vector<Vec3T<double>>& normals) {
+  return rays_by_pairs(unit_normals(normals));
+}
+
+namespace {
+
+// The same judged in doubles: each cone's rays (approximate_cone_rays), then the span
+// facts of those directions in doubles. A guess that steers the margins' search, never
+// a verdict: every answer the search returns is decided exactly.
+bool property_probably_holds(const std::vector<std::vector<Vec3T<double>>>& normals, DesignProperty property) {
+  std::vector<V> directions;
+  for (const std::vector<V>& cone : normals)
+    for (const V& r : approximate_cone_rays(cone)) directions.push_back(r);
   if (directions.empty()) return false;
   const SpanFacts f = span_facts(directions);
   return property == DesignProperty::kControllable ? f.rotation_pair : f.spans_rotating_plane;

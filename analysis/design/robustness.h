@@ -8,6 +8,7 @@
 #include "analysis/case.h"
 #include "analysis/controllability/controllability.h"
 #include "analysis/stable_analysis.h"
+#include "geometry/cone_kernel.h"
 
 namespace pushcert {
 
@@ -63,6 +64,17 @@ struct CofMargin {
   Rational upper;
 };
 CofMargin cof_margin(const Case& c, const std::vector<std::size_t>& contacts, DesignProperty property, int bits);
+
+/// The margins' guess of a cone's extreme rays: unit vectors of the rays of
+/// {v : n . v >= 0 for every n of `normals`} in doubles, values within 1e-9 of zero
+/// taken as zero and components below 1e-10 as zero. Steers the margins' searches,
+/// never decides: every margin returned is decided exactly. By clipping, O(k r) for k
+/// normals and r rays, when three normals are clearly independent and the cone stays
+/// 3-dimensional; otherwise by pairs of normals, O(k^3), as
+/// approximate_cone_rays_by_pairs does always. `by_clipping` (optional) says which.
+std::vector<Vec3T<double>> approximate_cone_rays(const std::vector<Vec3T<double>>& normals,
+                                                 bool* by_clipping = nullptr);
+std::vector<Vec3T<double>> approximate_cone_rays_by_pairs(const std::vector<Vec3T<double>>& normals);
 
 /// The largest friction uncertainty for which `property` still holds for the set, to
 /// a resolution of mu / 2^bits. Precondition: the property holds at delta = 0 and

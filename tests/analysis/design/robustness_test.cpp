@@ -1,6 +1,7 @@
 #define BOOST_TEST_MODULE robustness
 #include <boost/test/unit_test.hpp>
 
+#include <cmath>
 #include <random>
 
 #include "analysis/design/minimal_sets.h"
@@ -164,4 +165,63 @@ BOOST_AUTO_TEST_CASE(TheGuidedMarginsAreWhatExactBisectionFinds) {
     ++compared;
   }
   BOOST_TEST(compared >= 8);
+}
+
+namespace {
+
+using D3 = Vec3T<double>;
+
+// The same rays as sets, each within 1e-7 of one of the other's.
+bool same_rays(const std::vector<D3>& a, const std::vector<D3>& b) {
+  auto covered = [](const std::vector<D3>& x, const std::vector<D3>& y) {
+    for (const D3& p : x) {
+      bool found = false;
+      for (const D3& q : y) found = found || std::abs(p.x - q.x) + std::abs(p.y - q.y) + std::abs(p.z - q.z) < 1e-7;
+      if (!found) return false;
+    }
+    return true;
+  };
+  return covered(a, b) && covered(b, a);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(TheGuessedRaysOfTheOctantAreItsAxes) {
+  const std::vector<D3> axes{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  BOOST_TEST(same_rays(approximate_cone_rays(axes), axes));
+  // A redundant normal and a scaled copy change nothing.
+  BOOST_TEST(same_rays(approximate_cone_rays({{1, 0, 0}, {0, 1, 0}, {1, 1, 1}, {0, 0, 5}}), axes));
+  BOOST_TEST(approximate_cone_rays(axes).size() == 3u);
+}
+
+// Clipping against pairs on seeded random pointed cones (normals spread around an axis,
+// some nearly parallel, some redundant): the same rays, nearly always by the clipping
+// itself. The comparison can fail: without one of its irredundant normals a cone has
+// other rays.
+BOOST_AUTO_TEST_CASE(ClippingFindsTheRaysThatPairsFind) {
+  std::mt19937 rng(36);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int compared = 0, differ_without_one = 0, clipped_count = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const D3 axis{u(rng), u(rng), u(rng)};
+    std::vector<D3> n;
+    const int k = 4 + static_cast<int>(rng() % 33);
+    for (int i = 0; i < k; ++i) {
+      const double spread = trial % 4 == 0 ? 0.05 : 0.8;
+      n.push_back({axis.x + spread * u(rng), axis.y + spread * u(rng), axis.z + spread * u(rng)});
+      if (i % 7 == 3) n.push_back({n.back().x * 3, n.back().y * 3, n.back().z * 3 + 1e-4});  // nearly parallel
+    }
+    const std::vector<D3> by_pairs = approximate_cone_rays_by_pairs(n);
+    if (by_pairs.size() < 3) continue;
+    bool clipped = false;
+    BOOST_TEST_REQUIRE(same_rays(approximate_cone_rays(n, &clipped), by_pairs), "trial " << trial);
+    ++compared;
+    clipped_count += clipped;
+    std::vector<D3> fewer = n;
+    fewer.erase(fewer.begin());
+    differ_without_one += !same_rays(approximate_cone_rays(fewer), by_pairs);
+  }
+  BOOST_TEST(compared > 300);
+  BOOST_TEST(clipped_count * 10 > compared * 9);  // the clipping itself, not its fallback
+  BOOST_TEST(differ_without_one > 30);
 }
