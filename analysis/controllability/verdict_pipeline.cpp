@@ -492,10 +492,9 @@ class FilteredRun {
     const std::size_t i0 = first.seed[0], i1 = first.seed[1], i2 = first.seed[2];
     // With D = det(r0, r1, r2) > 0 the dual of the three is spanned by r1 x r2, r2 x r0
     // and r0 x r1 (each meets its own ray in D and the other two in 0); for D < 0 by
-    // their negations. Consecutive vertices share the plane of one ray.
-    // The edge from r1 x r2 to r2 x r0 lies on r2's plane, and
-    // det(r2, r1 x r2, r2 x r0) = D |r2|^2: the orientation is the sign of D, for the
-    // negated vertices too.
+    // their negations. Consecutive vertices share the plane of one ray: the edge from
+    // r1 x r2 to r2 x r0 lies on r2's, and det(r2, r1 x r2, r2 x r0) = D |r2|^2, so the
+    // orientation is the sign of D (the negated vertices give the same determinant).
     auto vertex = [&](std::size_t a, std::size_t b) {
       Vec3T<Bounded> u = cross_bounded(c.rays[a], c.rays[b]);
       if (first.det < 0) u = {-u.x, -u.y, -u.z};
