@@ -78,6 +78,8 @@ pushcert_test(scene_reader_test reports/scene_reader_test.cpp pushcert_reports)
 pushcert_test(cli_test app/cli_test.cpp pushcert_reports)
 add_dependencies(cli_test pushcert)
 pushcert_test(checker_test app/checker_test.cpp pushcert_reports)
+pushcert_test(check_case_test app/check/case_test.cpp pushcert_checker)
+target_include_directories(check_case_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(checker_test PRIVATE PUSHCERT_CHECK_BINARY="$<TARGET_FILE:pushcert-check>")
 add_dependencies(checker_test pushcert pushcert-check)
 # Certified regions: the checker's binary, and its library for the in-process property test.

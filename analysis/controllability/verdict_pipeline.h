@@ -16,6 +16,7 @@
 
 #include "analysis/case.h"
 #include "analysis/controllability/controllability.h"
+#include "analysis/stable_analysis.h"
 
 namespace pushcert {
 
@@ -42,14 +43,25 @@ PipelineVerdicts pipeline_verdicts(const Case& c, const std::vector<std::vector<
 /// The filtered pipeline kept for one case across requests: each line contact's Stable
 /// cone is computed when a request first uses it and kept for the next ones. Each
 /// request's verdicts (and counts) are those of pipeline_verdicts(c, sets). The case
-/// must outlive the session.
+/// must outlive the session. With `stable` (analyze_stable(c), which must outlive the
+/// session too), the filter takes each line contact's friction bands from its exact
+/// region instead of scanning the support: the same verdicts.
 class PipelineSession {
  public:
-  explicit PipelineSession(const Case& c);
+  explicit PipelineSession(const Case& c, const std::vector<ContactStable>* stable = nullptr);
   ~PipelineSession();
   PipelineSession(const PipelineSession&) = delete;
   PipelineSession& operator=(const PipelineSession&) = delete;
   PipelineVerdicts verdicts(const std::vector<std::vector<std::size_t>>& sets);
+  /// The verdicts of the sets prefix + {l} for each l of `lasts`, in that order: the
+  /// same as verdicts() of those sets, computed faster for many sets sharing a prefix.
+  /// The dual cone of the prefix's rays is clipped once, then by each last contact's
+  /// rays; a set the filter cannot decide that way (a contact of rank below 3 first,
+  /// an uncertain sign) is decided by the path of verdicts(). `prefix` must not be
+  /// empty; throws as verdicts() does. With `by_span_facts`, adds the number of sets
+  /// that were decided by the path of verdicts().
+  std::vector<SetProperties> extensions(const std::vector<std::size_t>& prefix, const std::vector<std::size_t>& lasts,
+                                        std::size_t* by_span_facts = nullptr);
 
  private:
   struct Impl;
