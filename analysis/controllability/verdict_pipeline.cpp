@@ -1,7 +1,6 @@
 #include "analysis/controllability/verdict_pipeline.h"
 
 #include <algorithm>
-#include <cmath>
 #include <map>
 #include <set>
 #include <optional>

@@ -267,7 +267,7 @@ BOOST_AUTO_TEST_CASE(HalfSpacesAgreeWithPushcertStable) {
   // The library's non-convex parts bridge their notches by contacts whose ends are
   // vertices (the checker's integer path); some top-level cases end off the vertices.
   int compared = 0;
-  for (const std::string dir : {std::string(PUSHCERT_CASES_DIR), std::string(PUSHCERT_CASES_DIR) + "/library"})
+  for (const std::string& dir : {std::string(PUSHCERT_CASES_DIR), std::string(PUSHCERT_CASES_DIR) + "/library"})
     for (const auto& entry : fs::directory_iterator(dir)) {
       if (entry.path().extension() != ".json") continue;
       BOOST_TEST_CONTEXT(entry.path().filename()) { compared += compare_halfspaces(entry.path().string()); }
