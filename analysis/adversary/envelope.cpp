@@ -96,7 +96,6 @@ struct EnvelopeCertifier::Impl {
     IA b0, b1;  // b = s (n1 + n2 c_x, n2 c_y - n0)
     double bx = 0, by = 0;  // beta (exact doubles)
   };
-  std::vector<double> px_iv;  // scratch
 
   Impl(const Slider& s, const StableRegion& reg, const EnvelopeOptions& o) : slider(s), region(reg), opt(o) {
     const SupportRegion& sr = slider.support();
