@@ -238,28 +238,27 @@ int run_certify(const std::vector<std::string>& args, std::ostream& out, std::os
   const std::vector<ContactStable> paper = analyze_stable(*c);
   // With --directions certified, each line contact of a set gets its certified region
   // (as pushcert enlarge computes it) and the sets are decided over those cones.
-  std::vector<std::optional<CertifiedRegion>> region_of(c->contacts.size());
-  std::vector<const CertifiedRegion*> regions(c->contacts.size(), nullptr);
+  std::vector<std::optional<CertifiedRegion>> region_of;
   if (o->certified) {
     EnlargeOptions eo;
     eo.map.grid = o->grid;
     eo.map.samples = o->samples;
-    for (const std::vector<std::size_t>& set : sets->line)
-      for (std::size_t i : set) {
-        if (region_of[i] || !paper[i].region || paper[i].region->composite.cone.empty()) continue;
-        if (isatty(STDERR_FILENO) != 0)
-          eo.map.progress = [&err, &c, i](const char* phase, std::size_t done, std::size_t total) {
-            draw_progress_bar(err, c->contacts[i].id + " " + phase, done, total, "");
-          };
-        try {
-          region_of[i] = certified_region(c->slider, *paper[i].region, eo);
-        } catch (const std::runtime_error& e) {
-          err << "pushcert: error: " << e.what() << "\n";
-          return kExitFailure;
-        }
-        regions[i] = &*region_of[i];
-      }
+    std::vector<std::size_t> used;
+    for (const std::vector<std::size_t>& set : sets->line) used.insert(used.end(), set.begin(), set.end());
+    RegionProgress progress;
+    if (isatty(STDERR_FILENO) != 0)
+      progress = [&err, &c](std::size_t k, const char* phase, std::size_t done, std::size_t total) {
+        draw_progress_bar(err, c->contacts[k].id + " " + phase, done, total, "");
+      };
+    try {
+      region_of = certified_regions(c->slider, paper, used, eo, progress);
+    } catch (const std::runtime_error& e) {
+      err << "pushcert: error: " << e.what() << "\n";
+      return kExitFailure;
+    }
   }
+  const std::vector<const CertifiedRegion*> regions =
+      o->certified ? region_pointers(region_of) : std::vector<const CertifiedRegion*>(c->contacts.size(), nullptr);
   const std::vector<ContactStable> stable = o->certified ? with_certified_cones(paper, regions) : paper;
   std::vector<SetVerdicts> verdicts;
   for (const std::vector<std::size_t>& set : sets->line) verdicts.push_back(certify_set(*c, stable, set));
@@ -310,8 +309,8 @@ int run_certify(const std::vector<std::string>& args, std::ostream& out, std::os
         << (o->certified ? ", over certified regions" : "") << "\n";
     for (std::size_t i = 0; i < regions.size(); ++i)
       if (regions[i])
-        out << "  region of " << c->contacts[i].id << ": " << regions[i]->extreme.size() << " extreme directions ("
-            << "; Stable's cone has " << paper[i].region->cone.rays().size() << "), certified / not refuted "
+        out << "  region of " << c->contacts[i].id << ": " << regions[i]->extreme.size() << " extreme directions"
+            << " (Stable's cone has " << paper[i].region->cone.rays().size() << "), certified / not refuted "
             << regions[i]->share_certified() << "\n";
     for (const SetVerdicts& v : verdicts) out << "  " << describe(*c, v) << "\n";
     for (const PointSetVerdicts& v : point_verdicts) out << "  " << describe(*c, v) << "\n";

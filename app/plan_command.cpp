@@ -43,23 +43,20 @@ const char* kPlanUsage =
 std::unique_ptr<Planner> certified_planner(Scene scene, int grid, std::size_t samples, std::ostream& err) {
   const Case c = scene.slider_case;  // a copy: the scene moves into the planner below
   const std::vector<ContactStable> paper = analyze_stable(c);
-  std::vector<std::optional<CertifiedRegion>> region_of(c.contacts.size());
-  std::vector<const CertifiedRegion*> regions(c.contacts.size(), nullptr);
-  std::vector<std::unique_ptr<EnvelopeCertifier>> certifiers(c.contacts.size());
   EnlargeOptions eo;
   eo.map.grid = grid;
   eo.map.samples = samples;
-  for (std::size_t k : scene.pusher.contacts) {
-    if (k >= c.contacts.size() || !paper[k].region || region_of[k] || paper[k].region->composite.cone.empty())
-      continue;
-    if (isatty(STDERR_FILENO) != 0)
-      eo.map.progress = [&err, &c, k](const char* phase, std::size_t done, std::size_t total) {
-        draw_progress_bar(err, c.contacts[k].id + " " + phase, done, total, "");
-      };
-    region_of[k] = certified_region(c.slider, *paper[k].region, eo);
-    regions[k] = &*region_of[k];
-    certifiers[k] = std::make_unique<EnvelopeCertifier>(c.slider, *paper[k].region);
-  }
+  RegionProgress progress;
+  if (isatty(STDERR_FILENO) != 0)
+    progress = [&err, &c](std::size_t k, const char* phase, std::size_t done, std::size_t total) {
+      draw_progress_bar(err, c.contacts[k].id + " " + phase, done, total, "");
+    };
+  const std::vector<std::optional<CertifiedRegion>> region_of =
+      certified_regions(c.slider, paper, scene.pusher.contacts, eo, progress);
+  const std::vector<const CertifiedRegion*> regions = region_pointers(region_of);
+  std::vector<std::unique_ptr<EnvelopeCertifier>> certifiers(c.contacts.size());
+  for (std::size_t k = 0; k < regions.size(); ++k)
+    if (regions[k]) certifiers[k] = std::make_unique<EnvelopeCertifier>(c.slider, *paper[k].region);
   std::vector<ContactStable> certified = with_certified_cones(paper, regions);
   // A direction on its own: in Stable's region, or an envelope certificate with its
   // center outside Theorem 4's strip.

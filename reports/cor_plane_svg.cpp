@@ -29,4 +29,12 @@ void cor_overlay(std::ostringstream& o, const CorFrame& f, const Slider& slider,
     << "</text>\n";
 }
 
+void cor_text_lines(std::ostringstream& o, double x, double y, const std::vector<std::string>& lines) {
+  for (const std::string& l : lines) {
+    o << "<text x=\"" << svg_px(x) << "\" y=\"" << svg_px(y) << "\" font-size=\"12\">" << markup_escape(l)
+      << "</text>\n";
+    y += 20;
+  }
+}
+
 }  // namespace pushcert

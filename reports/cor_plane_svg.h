@@ -32,4 +32,7 @@ std::string cor_polygon(const CorFrame& f, const std::vector<Vec2>& pts, const s
 void cor_overlay(std::ostringstream& o, const CorFrame& f, const Slider& slider, const StableRegion& region,
                  const std::string& title);
 
+/// Lines of 12-pixel text, one under the other from (x, y), 20 pixels apart (escaped).
+void cor_text_lines(std::ostringstream& o, double x, double y, const std::vector<std::string>& lines);
+
 }  // namespace pushcert

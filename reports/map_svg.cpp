@@ -100,7 +100,7 @@ std::string map_svg(const Case& c, const std::string& contact_id, const StableRe
     << "</text>\n";
   double y2 = kTitle + kPad + kCorPlot + 26;
   const double x2 = 2 * kPad + kCorPlot;
-  const std::string lines[] = {
+  const std::vector<std::string> lines = {
       "directions classified: " + std::to_string(map.directions) + " (incl. " +
           std::to_string(map.translations.size()) + " translations)",
       "in Stable: " + std::to_string(map.stable) + ", refuted: " + std::to_string(map.refuted) +
@@ -109,10 +109,7 @@ std::string map_svg(const Case& c, const std::string& contact_id, const StableRe
       "Stable directions refuted: " + std::to_string(map.stable_refuted.size()),
       "not refuted, missed by Stable, outside Theorem 4's strip: " +
           std::to_string(map.guaranteed_missed_outside_strip)};
-  for (const std::string& l : lines) {
-    o << "<text x=\"" << px(x2) << "\" y=\"" << px(y2) << "\" font-size=\"12\">" << markup_escape(l) << "</text>\n";
-    y2 += 20;
-  }
+  cor_text_lines(o, x2, y2, lines);
   o << "</svg>\n";
   return o.str();
 }

@@ -117,7 +117,7 @@ std::string region_svg(const Case& c, const std::string& contact_id, const Stabl
     << "</text>\n";
   double y2 = kTitle + kPad + kCorPlot + 26;
   const double x2 = 2 * kPad + kCorPlot;
-  const std::string lines[] = {
+  const std::vector<std::string> lines = {
       "directions: " + std::to_string(r.directions) + " (" + std::to_string(r.map.grid) + " x " +
           std::to_string(r.map.grid) + " centers per sense, " + std::to_string(r.translations.size()) +
           " translations, " + std::to_string(r.map.samples) + " support samples)",
@@ -127,10 +127,7 @@ std::string region_svg(const Case& c, const std::string& contact_id, const Stabl
       "certified / not refuted: " + share(r.share_certified()) + " (Stable alone: " +
           share(r.map.share_found_by_stable()) + ")",
       "extreme directions: " + std::to_string(r.extreme.size())};
-  for (const std::string& l : lines) {
-    o << "<text x=\"" << px(x2) << "\" y=\"" << px(y2) << "\" font-size=\"12\">" << markup_escape(l) << "</text>\n";
-    y2 += 20;
-  }
+  cor_text_lines(o, x2, y2, lines);
   o << "</svg>\n";
   return o.str();
 }

@@ -222,6 +222,31 @@ CertifiedRegion certified_region(const Slider& slider, const StableRegion& regio
   return out;
 }
 
+std::vector<std::optional<CertifiedRegion>> certified_regions(const Slider& slider,
+                                                              const std::vector<ContactStable>& stable,
+                                                              const std::vector<std::size_t>& contacts,
+                                                              const EnlargeOptions& options,
+                                                              const RegionProgress& progress) {
+  std::vector<std::optional<CertifiedRegion>> out(stable.size());
+  for (std::size_t k : contacts) {
+    if (k >= stable.size() || out[k] || !stable[k].region || stable[k].region->composite.cone.empty()) continue;
+    EnlargeOptions o = options;
+    if (progress)
+      o.map.progress = [&progress, k](const char* phase, std::size_t done, std::size_t total) {
+        progress(k, phase, done, total);
+      };
+    out[k] = certified_region(slider, *stable[k].region, o);
+  }
+  return out;
+}
+
+std::vector<const CertifiedRegion*> region_pointers(const std::vector<std::optional<CertifiedRegion>>& regions) {
+  std::vector<const CertifiedRegion*> out(regions.size(), nullptr);
+  for (std::size_t k = 0; k < regions.size(); ++k)
+    if (regions[k]) out[k] = &*regions[k];
+  return out;
+}
+
 std::vector<Vec3> envelope_generators(const CertifiedRegion& r) {
   std::vector<Vec3> g;
   for (const int s : {1, -1})

@@ -20,6 +20,7 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -76,6 +77,21 @@ struct CertifiedRegion {
 /// `slider`). Deterministic for any number of threads. Throws std::invalid_argument as
 /// conservatism_map does, and for a contact whose composite friction cone is {0}.
 CertifiedRegion certified_region(const Slider& slider, const StableRegion& region, const EnlargeOptions& options);
+
+/// The certified regions of the listed contacts, indexed as `stable` (Case::contacts):
+/// one for each listed contact with Stable's region and a composite friction cone other
+/// than {0}, each computed once; nothing for the others. `progress`, when set, gets the
+/// reports of options.map.progress with the contact's index.
+using RegionProgress = std::function<void(std::size_t contact, const char* phase, std::size_t done, std::size_t total)>;
+std::vector<std::optional<CertifiedRegion>> certified_regions(const Slider& slider,
+                                                              const std::vector<ContactStable>& stable,
+                                                              const std::vector<std::size_t>& contacts,
+                                                              const EnlargeOptions& options,
+                                                              const RegionProgress& progress = {});
+
+/// Pointers to the regions that are set (null for the others), as with_certified_cones
+/// takes them.
+std::vector<const CertifiedRegion*> region_pointers(const std::vector<std::optional<CertifiedRegion>>& regions);
 
 /// The certified directions beyond Stable that generate the region with Stable's cone:
 /// per sense, the directions of the hull vertices of the certified (not Stable) centers,
