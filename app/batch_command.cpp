@@ -1,6 +1,7 @@
 #include <poll.h>
 #include <sched.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <fcntl.h>
 #include <unistd.h>
@@ -27,6 +28,7 @@
 #include "reports/certificate_json.h"
 #include "reports/json_document.h"
 #include "reports/output_files.h"
+#include "reports/output_lock.h"
 #include "reports/part_report.h"
 #include "reports/stable_json.h"
 
@@ -44,7 +46,8 @@ const char* kBatchUsage =
     "each re-checked by pushcert-check, and report.html; OUT/index.html links them.\n"
     "A bad part is listed with its error and the batch goes on. A part is done when\n"
     "its summary.json is written (atomically, after its other files), so a batch that\n"
-    "was stopped resumes where it stopped.\n"
+    "was stopped resumes where it stopped. A folder takes one run at a time (one per\n"
+    "shard with --shard): a run that finds it in use is refused (exit 2).\n"
     "\n"
     "  --jobs N              parts certified in parallel by N worker processes, each\n"
     "                        with one long-lived pushcert-check (default: the cores)\n"
@@ -166,11 +169,14 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
   std::vector<SetVerdicts> verdicts;
   std::vector<CheckerResult> checks;
   row.all_checked = true;
+  // The part is this run's alone (the folder's or the shard's lock): what a killed run
+  // left half-written here is stale.
+  remove_temporary_files(dir.string());
   for (const auto& set : sets) {
     verdicts.push_back(set == lines ? *whole : certify_set(c, stable, set));
     const std::string name = set_label(c, set) + ".cert.json";
     const fs::path cert = dir / name;
-    write_file_in_place(cert.string(), certificate_text(c, stable, verdicts.back()) + "\n");
+    write_file_atomically(cert.string(), certificate_text(c, stable, verdicts.back()) + "\n");
     checker.submit(cert.string(), case_file);  // checked while the next one is computed
     checks.push_back(CheckerResult{name, -1, ""});
   }
@@ -187,7 +193,7 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
       point_verdicts.push_back(certify_point_set(c, set));
       const std::string name = set_label(c, set) + ".cert.json";
       const fs::path cert = dir / name;
-      write_file_in_place(cert.string(), format_json(point_certificate_json(c, point_verdicts.back())) + "\n");
+      write_file_atomically(cert.string(), format_json(point_certificate_json(c, point_verdicts.back())) + "\n");
       checker.submit(cert.string(), case_file);
       point_checks.push_back(CheckerResult{name, -1, ""});
     }
@@ -212,7 +218,7 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
       check.exit_code = checker.receive(&check.message);
       row.all_checked = row.all_checked && check.exit_code == 0;
     }
-  write_file_in_place((dir / "report.html").string(),
+  write_file_atomically((dir / "report.html").string(),
                       part_report_html(c, stable, verdicts, checks, minimal, point_verdicts, point_checks));
   nlohmann::ordered_json summary{{"format", kSummaryFormat},     {"part", part},
                                  {"case_fingerprint", c.fingerprint}, {"report", row.report_link},
@@ -220,8 +226,7 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
                                  {"stlc", row.stlc},                 {"minimal_stlc", row.minimal_stlc},
                                  {"margins", row.margins},
                                  {"all_checked", row.all_checked}};
-  // Written last, atomically: its presence marks the part as done, and the files above
-  // (written in place, a rename cheaper) complete.
+  // Written last: its presence marks the part as done and the files above complete.
   write_file_atomically((dir / "summary.json").string(), format_json(summary) + "\n");
   return row;
 }
@@ -354,6 +359,7 @@ std::optional<std::string> run_workers(const std::vector<fs::path>& files, const
   out.flush();
   err.flush();
   std::vector<Worker> workers(std::min<std::size_t>(o.jobs, total));
+  const pid_t parent = getpid();
   std::map<std::size_t, std::size_t> position;  // file index -> position in `selected`
   for (std::size_t i = 0; i < total; ++i) position[selected[i]] = i;
   for (std::size_t w = 0; w < workers.size(); ++w) {
@@ -363,6 +369,10 @@ std::optional<std::string> run_workers(const std::vector<fs::path>& files, const
     const pid_t pid = fork();
     if (pid < 0) return std::string("cannot start a worker: ") + strerror(errno);
     if (pid == 0) {
+      // A worker shares the run's claim on its folder (the lock's descriptor): it dies
+      // with the run, however the run ends, so that a killed run lets go of the folder
+      // at once instead of when its workers finish their parts.
+      if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != parent) _exit(kExitFailure);
       for (std::size_t v = 0; v < w; ++v) {  // the parent's ends of earlier workers
         close(workers[v].requests);
         close(workers[v].answers);
@@ -554,6 +564,21 @@ int run_batch(const std::vector<std::string>& args, std::ostream& out, std::ostr
         << ": not an executable file" << (chosen ? "" : " (pushcert-check belongs beside pushcert)") << "\n";
     return chosen ? kExitBadInput : kExitFailure;
   }
+  // The run's claim on what it writes: the whole folder, or its shard of it. Held until
+  // the run ends; the kernel lets it go if the run is killed.
+  FolderClaim claim;
+  try {
+    claim = o.sharded ? claim_shard(o.out_dir, o.shard, o.shards) : claim_folder(o.out_dir, "batch");
+    if (claim.refusal.empty())
+      remove_temporary_files(o.out_dir, o.sharded ? shard_file_name(o.shard, o.shards) : "");
+  } catch (const std::runtime_error& e) {
+    err << "pushcert: error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  if (!claim.refusal.empty()) {
+    err << "pushcert: error: " << claim.refusal << "\n";
+    return kExitBadInput;
+  }
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(o.in_dir, ec))
     if (entry.path().extension() == ".json") files.push_back(entry.path());
@@ -688,10 +713,28 @@ int run_merge(const std::vector<std::string>& args, std::ostream& out, std::ostr
     err << "pushcert merge: needs at least one SHARD_OUT and -o OUT\n\n" << kMergeUsage;
     return kExitBadInput;
   }
+  // The shards' folders are read, and OUT written, by this run alone: not while a shard
+  // still runs in one of them, nor while another merge writes OUT.
+  std::vector<FolderClaim> claims;
+  std::set<fs::path> claimed;
+  auto claim = [&](const std::string& dir) {
+    std::error_code ec;
+    const fs::path canonical = fs::weakly_canonical(dir, ec);
+    if (!claimed.insert(ec ? fs::path(dir) : canonical).second) return true;
+    claims.push_back(claim_folder(dir, "merge"));
+    if (claims.back().refusal.empty()) return true;
+    err << "pushcert merge: " << claims.back().refusal << "\n";
+    return false;
+  };
   std::vector<ShardRecord> records;
   std::vector<IndexRow> rows;
   std::vector<const ShardRecord*> owner;  // per row
   try {
+    for (const std::string& input : inputs) {
+      std::error_code ec;
+      if (fs::is_directory(input, ec) && !claim(input)) return kExitBadInput;
+    }
+
     std::set<fs::path> seen_dirs;
     for (const std::string& input : inputs) {
       std::error_code ec;
@@ -762,9 +805,14 @@ int run_merge(const std::vector<std::string>& args, std::ostream& out, std::ostr
   } catch (const MergeError& e) {
     err << "pushcert merge: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const std::runtime_error& e) {  // a lock file that cannot be made
+    err << "pushcert: error: " << e.what() << "\n";
+    return kExitFailure;
   }
   std::size_t bad = 0, rejected = 0;
   try {
+    if (!claim(out_dir)) return kExitBadInput;
+    remove_temporary_files(out_dir, "index.html");
     std::error_code ec;
     for (std::size_t i = 0; i < rows.size(); ++i) {
       bad += !rows[i].error.empty();

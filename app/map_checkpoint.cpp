@@ -50,10 +50,9 @@ MapCheckpoint::MapCheckpoint(const std::string& out_dir, const std::string& what
   std::string old;
   if (read_file_whole(key_file, &old, 4096) == ReadFailure::kNone && old == key_ + "\n") {
     // The same map: keep its runs, but not a run file that a stop cut off while it was
-    // being written (never read, since only whole files are renamed into place).
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(folder_, ec))
-      if (e.path().extension() == ".tmp") fs::remove(e.path(), ec);
+    // being written (never read, since only whole files are renamed into place). The
+    // map's folder is this run's alone (its lock), so every temporary file here is stale.
+    remove_temporary_files(folder_);
     return;
   }
   // Another map's checkpoint, or none: start afresh. The key is written last, so that a

@@ -16,6 +16,7 @@
 #include "reports/map_json.h"
 #include "reports/map_svg.h"
 #include "reports/output_files.h"
+#include "reports/output_lock.h"
 #include "reports/stable_json.h"
 
 namespace pushcert::cli {
@@ -30,7 +31,8 @@ const char* kMapUsage =
     "the support-distribution adversary: inside Stable's region, not refuted but missed by\n"
     "Stable, or refuted with an exact witness (docs/adversary.md). Writes DIR/map.svg (heat\n"
     "map) and DIR/map.json (numbers, class rows, and any refuted Stable direction as a\n"
-    "refutation certificate, re-checked by pushcert-check).\n"
+    "refutation certificate, re-checked by pushcert-check). DIR takes one map at a time:\n"
+    "a map that finds it in use by another run is refused (exit 2).\n"
     "  --grid N           centers per side (default 200)\n"
     "  --samples N        support samples of the LP (default 4000)\n"
     "  --translations N   translation directions (default 360)\n"
@@ -91,8 +93,17 @@ int run_map(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     };
   // Finished runs of directions are kept in DIR/map.partial/ until the outputs are
   // written: a map stopped at any moment goes on where it was when run again.
+  // The folder is this run's until it ends (a second map into it is refused): the
+  // checkpoint and the outputs are written by one process only.
+  FolderClaim claim;
   std::optional<MapCheckpoint> checkpoint;
   try {
+    claim = claim_folder(o->out_dir, "map");
+    if (!claim.refusal.empty()) {
+      err << "pushcert: error: " << claim.refusal << "\n";
+      return kExitBadInput;
+    }
+    remove_temporary_files(o->out_dir, "map.");
     checkpoint.emplace(o->out_dir, map_checkpoint_inputs(c.fingerprint, o->contact, o->map));
   } catch (const std::runtime_error& e) {
     err << "pushcert: error: " << e.what() << "\n";

@@ -8,6 +8,7 @@ add_library(pushcert_reports
   stable_json.cpp
   stable_svg.cpp
   output_files.cpp
+  output_lock.cpp
   sha256.cpp
   certificate_json.cpp
   part_report.cpp

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
@@ -59,8 +60,22 @@ int write_and_close(int fd, const std::string& contents) {
 
 }  // namespace
 
+namespace {
+
+// ".<name>.<pid>-<n>.tmp" beside `path`: a name no other process (another pid) and no
+// other thread (another n) writes.
+std::string temporary_name(const std::string& path) {
+  static std::atomic<unsigned long> writes{0};
+  const std::string::size_type slash = path.rfind('/');
+  const std::string folder = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  return folder + "." + name + "." + std::to_string(::getpid()) + "-" + std::to_string(++writes) + ".tmp";
+}
+
+}  // namespace
+
 void write_file_atomically(const std::string& path, const std::string& contents) {
-  const std::string tmp = path + ".tmp";
+  const std::string tmp = temporary_name(path);
   const int error = write_and_close(open_for_writing(path, tmp), contents);
   if (error != 0) {
     std::remove(tmp.c_str());
@@ -73,12 +88,20 @@ void write_file_atomically(const std::string& path, const std::string& contents)
   }
 }
 
-void write_file_in_place(const std::string& path, const std::string& contents) {
-  const int error = write_and_close(open_for_writing(path, path), contents);
-  if (error != 0) {
-    std::remove(path.c_str());
-    throw std::runtime_error(path + ": write failed: " + std::strerror(error));
+std::size_t remove_temporary_files(const std::string& dir, const std::string& prefix) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  std::size_t removed = 0;
+  const std::string start = "." + prefix;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() > start.size() + 4 && name.compare(0, start.size(), start) == 0 &&
+        name.compare(name.size() - 4, 4, ".tmp") == 0) {
+      std::error_code gone;
+      removed += fs::remove(it->path(), gone);
+    }
   }
+  return removed;
 }
 
 ReadFailure read_file_whole(const std::string& path, std::string* text, std::size_t max_bytes) {

@@ -7,18 +7,20 @@
 namespace pushcert {
 
 /// Writes `contents` to `path` atomically: into a temporary file beside it, then
-/// renamed over it, so a reader never sees a half-written file. Creates missing parent
-/// directories. Throws std::runtime_error naming the path on failure (and leaves
-/// nothing behind).
+/// renamed over it, so a reader never sees a half-written file, even one that another
+/// process or thread is writing at the same moment. The temporary file's name is used
+/// by no other writer: ".<name>.<pid>-<n>.tmp" in the same folder, n counting this
+/// process's writes. Creates missing parent directories. Throws std::runtime_error
+/// naming the path on failure (and leaves nothing behind).
 void write_file_atomically(const std::string& path, const std::string& contents);
 
-/// Writes `contents` to `path` directly (created or truncated), one system call fewer
-/// than write_file_atomically and no rename: for files that a later atomic file marks
-/// as complete (a batch's part folder is done when its summary.json is in place), so
-/// that a reader who trusts only marked files never sees a half-written one. Creates
-/// missing parent directories. Throws std::runtime_error naming the path on failure
-/// (and removes what it wrote).
-void write_file_in_place(const std::string& path, const std::string& contents);
+/// Removes the temporary files that write_file_atomically leaves in `dir` when a
+/// process is killed between writing and renaming: those of the files whose names start
+/// with `prefix` (all of them for an empty prefix). Only for a folder that the caller
+/// owns (holds an OutputLock on, or whose part the caller alone writes): another
+/// writer's file in progress would be removed too. Not recursive; a missing folder is
+/// no error. Returns how many it removed.
+std::size_t remove_temporary_files(const std::string& dir, const std::string& prefix = "");
 
 /// What read_file_whole found when it fails.
 enum class ReadFailure { kNone, kCannotOpen, kCannotRead, kTooLarge };

@@ -275,6 +275,36 @@ BOOST_AUTO_TEST_CASE(AKilledMapResumesToTheSameOutputs) {
   BOOST_TEST(!fs::exists(other_dir / "map.partial"));
 }
 
+// One map per folder: a second map into a folder that a running map holds is refused
+// at once (exit 2, naming the holder's pid) and touches nothing; once the holder is
+// killed, the folder is free again.
+BOOST_AUTO_TEST_CASE(ASecondMapIntoABusyFolderIsRefused) {
+  const std::string offset = std::string(PUSHCERT_CASES_DIR) + "/offset_cof.json";
+  const fs::path out = scratch() / "map_busy";
+  const pid_t pid = pushcert::test::spawn_quietly({PUSHCERT_BINARY, "map", offset, "--contact", "bottom", "--grid",
+                                                   "600", "--samples", "20000", "--threads", "1", "-o", out.string()});
+  BOOST_TEST_REQUIRE(pid > 0);
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (pushcert::test::slurp(out / ".pushcert.lock").rfind(std::to_string(pid) + " map", 0) != 0 &&
+         pushcert::test::still_running(pid) && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  const Run second = run("map " + offset + " --contact bottom --grid 20 --samples 200 -o " + out.string());
+  const bool held = pushcert::test::still_running(pid);
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  BOOST_TEST_REQUIRE(held, "the first map ended before the second was tried");
+  BOOST_TEST(second.code == 2, second.err);
+  BOOST_TEST(second.err == "pushcert: error: " + out.string() + " is in use by another pushcert run (pid " +
+                               std::to_string(pid) + ", map); a folder takes one run at a time: wait for it to " +
+                               "end, or write to another folder\n");
+  BOOST_TEST(!fs::exists(out / "map.json"));
+  const Run free = run("map " + offset + " --contact bottom --grid 20 --samples 200 -o " + out.string());
+  BOOST_TEST(free.code == 0, free.err);
+  BOOST_TEST(fs::exists(out / "map.json"));
+  BOOST_TEST(!fs::exists(out / "map.partial"));  // the killed map's checkpoint, of another map, is cleared
+}
+
 BOOST_AUTO_TEST_CASE(MapBadInputWritesNothing) {
   const fs::path dir = scratch() / "map_bad";
   const std::vector<std::pair<std::string, std::string>> bad = {

@@ -5,10 +5,13 @@
 // splits the library by index modulo N, and `pushcert merge` joins the shards into
 // exactly what one unsharded run writes (run by hand and by GNU parallel).
 
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -33,12 +36,14 @@ Run run(const std::string& args) { return pushcert::test::run(PUSHCERT_BINARY, a
 const std::string kLibrary = std::string(PUSHCERT_CASES_DIR) + "/library";
 
 // Every regular file under `dir`, by relative path, with its bytes; the shard records
-// (top-level shard-K-of-N.json) left out if `without_shard_records`.
+// (top-level shard-K-of-N.json) left out if `without_shard_records`. The lock files
+// (.pushcert*.lock, which name the last holder if it was killed) are not outputs.
 std::map<std::string, std::string> tree(const fs::path& dir, bool without_shard_records = false) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     if (!e.is_regular_file()) continue;
     const fs::path rel = fs::relative(e.path(), dir);
+    if (rel.parent_path().empty() && rel.string().rfind(".pushcert", 0) == 0 && rel.extension() == ".lock") continue;
     if (without_shard_records && rel.parent_path().empty() && rel.string().rfind("shard-", 0) == 0) continue;
     files[rel.string()] = slurp(e.path());
   }
@@ -80,6 +85,95 @@ const Reference& reference() {
 const std::map<std::string, std::string>& single_run() { return reference().files; }
 
 }  // namespace
+
+// ---------------------------------------------------------------- one run per folder
+
+namespace {
+
+// Runs each of `commands` (arguments of pushcert) at the same moment, each with its
+// own output files in a folder of `where`, and waits for all; their Runs in order.
+std::vector<Run> run_together(const std::vector<std::string>& commands, const fs::path& where) {
+  std::string script;
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    const fs::path d = where / ("run" + std::to_string(i));
+    fs::create_directories(d);
+    script += "(" + std::string(PUSHCERT_BINARY) + " " + commands[i] + " >" + (d / "out").string() + " 2>" +
+              (d / "err").string() + " </dev/null; echo $? >" + (d / "rc").string() + ") & ";
+  }
+  script += "wait";
+  const int status = std::system(("sh -c '" + script + "'").c_str());
+  BOOST_TEST_REQUIRE((WIFEXITED(status) && WEXITSTATUS(status) == 0));
+  std::vector<Run> runs;
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    const fs::path d = where / ("run" + std::to_string(i));
+    runs.push_back(Run{std::stoi(slurp(d / "rc")), slurp(d / "out"), slurp(d / "err")});
+  }
+  return runs;
+}
+
+// Waits until the lock file `file` names `pid` (the run has taken its claim), or the
+// run has ended; true in the first case.
+bool wait_for_claim(const fs::path& file, pid_t pid) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < give_up && pushcert::test::still_running(pid)) {
+    if (slurp(file).rfind(std::to_string(pid) + " ", 0) == 0) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return false;
+}
+
+// Kills a run with SIGKILL and waits until the kernel has let go of its lock on
+// `lock_file` (its workers die with it, a moment later).
+void kill_and_wait_for_release(pid_t pid, const fs::path& lock_file) {
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < give_up) {
+    const int fd = ::open(lock_file.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0 && errno == ENOENT) return;  // killed before it made the lock file
+    const bool free = fd >= 0 && ::flock(fd, LOCK_EX | LOCK_NB) == 0;
+    if (fd >= 0) ::close(fd);
+    if (free) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  BOOST_TEST(false, lock_file << " is still held a minute after its run was killed");
+}
+
+// A checker that starts only after `seconds`: a run using it holds its claim while the
+// test looks (the real checker then does the work).
+fs::path slow_checker(double seconds) {
+  const fs::path p = scratch() / "slow_checker.sh";
+  const fs::path real = fs::path(PUSHCERT_BINARY).parent_path() / "pushcert-check";
+  std::ofstream(p) << "#!/bin/sh\nsleep " << seconds << "\nexec " << real.string() << " \"$@\"\n";
+  fs::permissions(p, fs::perms::owner_all);
+  return p;
+}
+
+// A generated library of 150 parts (a run of it takes a few seconds), and one run of it.
+const fs::path& generated_library() {
+  static const fs::path lib = [] {
+    const fs::path dir = scratch() / "generated";
+    const Run g = run("generate " + dir.string() + " --parts 150 --seed 28");
+    BOOST_TEST_REQUIRE(g.code == 0, g.err);
+    return dir;
+  }();
+  return lib;
+}
+
+const std::map<std::string, std::string>& generated_single_run() {
+  static const std::map<std::string, std::string> files = [] {
+    const fs::path out = scratch() / "generated_single";
+    const Run r = run("batch " + generated_library().string() + " -o " + out.string());
+    BOOST_TEST_REQUIRE(r.code == 0, r.err);
+    return tree(out);
+  }();
+  return files;
+}
+
+}  // namespace
+
+
 
 BOOST_AUTO_TEST_CASE(EveryOutputByteIsTheSameForOneAndTwoJobs) {
   const std::map<std::string, std::string>& one = single_run();
@@ -196,10 +290,9 @@ BOOST_AUTO_TEST_CASE(AKilledBatchResumesToTheSameOutputs) {
       const double at = std::uniform_real_distribution<double>(0.1, 0.8)(rng) * left * seconds;
       std::this_thread::sleep_for(std::chrono::duration<double>(at));
     }
-    ::kill(pid, SIGKILL);
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) ++killed;  // not finished before
+    const bool finished = !pushcert::test::still_running(pid);
+    kill_and_wait_for_release(pid, out / ".pushcert.lock");
+    if (!finished) ++killed;
     const std::size_t done = parts_done();
     if (done > 0 && done < 24) ++midway;
   }
@@ -329,4 +422,108 @@ BOOST_AUTO_TEST_CASE(InconsistentShardsAreNotMerged) {
   BOOST_TEST(r.code == 0, r.err);
   BOOST_TEST(fs::exists(out / "index.html"));
   BOOST_TEST(fs::exists(out / "square" / "report.html"));
+}
+
+// Two batches started together on one folder: one runs, the other is refused at once
+// (exit 2, naming the folder and the holder's pid), and the folder holds exactly what
+// one run writes. Before the claim, the second run read files that the first was
+// writing, and reported a valid certificate as rejected.
+BOOST_AUTO_TEST_CASE(TwoBatchesOnOneFolderOneRunsTheOtherIsRefused) {
+  const fs::path out = scratch() / "two_at_once";
+  const std::string args = "batch " + generated_library().string() + " -o " + out.string();
+  const std::vector<Run> runs = run_together({args, args}, scratch() / "two_at_once_logs");
+  const int winner = runs[0].code == 0 ? 0 : 1, loser = 1 - winner;
+  BOOST_TEST(runs[winner].code == 0, runs[winner].err);
+  BOOST_TEST(runs[winner].out.find("150 parts: 150 certified (0 already done)") == 0u, runs[winner].out);
+  BOOST_TEST(runs[loser].code == 2, runs[loser].err);
+  BOOST_TEST(runs[loser].out.empty());
+  BOOST_TEST(runs[loser].err.find("pushcert: error: " + out.string() + " is in use by another pushcert run (pid ") ==
+                 0u,
+             runs[loser].err);
+  BOOST_TEST(runs[loser].err.find(", batch); a folder takes one run at a time") != std::string::npos,
+             runs[loser].err);
+  same_tree(generated_single_run(), tree(out), "two batches started together");
+  BOOST_TEST(slurp(out / ".pushcert.lock").empty());  // a clean end names no holder
+}
+
+// A run that holds the folder is named by its pid, and a shard of the folder is
+// refused too; killed with SIGKILL, it lets go of the folder (the kernel releases the
+// lock, its workers die with it), and the next run resumes what it left.
+BOOST_AUTO_TEST_CASE(AKilledHolderReleasesTheFolderAndTheRerunResumes) {
+  const fs::path out = scratch() / "held", lock = out / ".pushcert.lock";
+  const pid_t pid = pushcert::test::spawn_quietly(
+      {PUSHCERT_BINARY, "batch", generated_library().string(), "-o", out.string()});
+  BOOST_TEST_REQUIRE(pid > 0);
+  BOOST_TEST_REQUIRE(wait_for_claim(lock, pid));
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(out / "part_00000" / "summary.json") && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  const Run refused = run("batch " + generated_library().string() + " -o " + out.string());
+  const Run shard = run("batch " + generated_library().string() + " -o " + out.string() + " --shard 0/2");
+  const bool held_throughout = pushcert::test::still_running(pid);
+  kill_and_wait_for_release(pid, lock);
+  BOOST_TEST_REQUIRE(held_throughout, "the run ended before the test could look; make the library bigger");
+  for (const Run& r : {refused, shard}) {
+    BOOST_TEST(r.code == 2, r.err);
+    BOOST_TEST(r.err.find(out.string() + " is in use by another pushcert run (pid " + std::to_string(pid) +
+                          ", batch)") != std::string::npos,
+               r.err);
+  }
+  BOOST_TEST(!fs::exists(out / "shard-0-of-2.json"));
+  const Run again = run("batch " + generated_library().string() + " -o " + out.string());
+  BOOST_TEST_REQUIRE(again.code == 0, again.err);
+  BOOST_TEST(again.out.find("150 parts: 150 certified (") == 0u, again.out);
+  BOOST_TEST(again.out.find("(0 already done)") == std::string::npos, again.out);  // it resumed
+  BOOST_TEST_MESSAGE("the rerun: " << again.out);
+  same_tree(generated_single_run(), tree(out), "killed while holding the folder, then resumed");
+  for (const auto& e : fs::recursive_directory_iterator(out)) BOOST_TEST(e.path().extension() != ".tmp", e.path());
+}
+
+// Four shards started together into one folder (array tasks writing a shared folder)
+// all run, and the merged folder is the single run's. While a shard runs, the same
+// shard again, a shard of another split, a whole-folder batch and a merge of the folder
+// are refused, naming it; another shard of its split runs beside it.
+BOOST_AUTO_TEST_CASE(FourShardsIntoOneFolderAtOnceAndWhatTheyRefuse) {
+  const fs::path out = scratch() / "four_at_once";
+  std::vector<std::string> shards;
+  for (int k = 0; k < 4; ++k)
+    shards.push_back("batch " + kLibrary + " -o " + out.string() + " --shard " + std::to_string(k) + "/4 --jobs 1");
+  const std::vector<Run> runs = run_together(shards, scratch() / "four_at_once_logs");
+  for (int k = 0; k < 4; ++k) BOOST_TEST(runs[k].code == 0, "shard " << k << ": " << runs[k].err);
+  const Run m = run("merge " + out.string() + " -o " + out.string());
+  BOOST_TEST_REQUIRE(m.code == 0, m.err);
+  same_tree(single_run(), tree(out, true), "4 shards at once into one folder");
+
+  const fs::path busy = scratch() / "busy_shard", lock = busy / ".pushcert-shard-1-of-4.lock";
+  const pid_t pid = pushcert::test::spawn_quietly({PUSHCERT_BINARY, "batch", kLibrary, "-o", busy.string(), "--shard",
+                                                   "1/4", "--jobs", "1", "--checker", slow_checker(60).string()});
+  BOOST_TEST_REQUIRE(pid > 0);
+  BOOST_TEST_REQUIRE(wait_for_claim(lock, pid));
+  const std::string holder = "(pid " + std::to_string(pid) + ", batch --shard 1/4)";
+  const Run same = run("batch " + kLibrary + " -o " + busy.string() + " --shard 1/4");
+  const Run other_split = run("batch " + kLibrary + " -o " + busy.string() + " --shard 0/3");
+  const Run whole = run("batch " + kLibrary + " -o " + busy.string());
+  const Run merge = run("merge " + busy.string() + " -o " + (scratch() / "busy_merged").string());
+  const Run neighbour = run("batch " + kLibrary + " -o " + busy.string() + " --shard 2/4 --jobs 1");
+  BOOST_TEST(pushcert::test::still_running(pid));
+  kill_and_wait_for_release(pid, lock);
+  BOOST_TEST(same.code == 2, same.err);
+  BOOST_TEST(same.err.find("shard 1/4 of " + busy.string() + " is being run by another pushcert run " + holder) !=
+                 std::string::npos,
+             same.err);
+  BOOST_TEST(other_split.code == 2, other_split.err);
+  BOOST_TEST(other_split.err.find("holds a shard of another split of the library " + holder) != std::string::npos,
+             other_split.err);
+  BOOST_TEST(whole.code == 2, whole.err);
+  BOOST_TEST(whole.err.find(busy.string() + " is in use by another pushcert run " + holder) != std::string::npos,
+             whole.err);
+  BOOST_TEST(merge.code == 2, merge.err);
+  BOOST_TEST(merge.err.find("pushcert merge: " + busy.string() + " is in use by another pushcert run " + holder) ==
+                 0u,
+             merge.err);
+  BOOST_TEST(!fs::exists(scratch() / "busy_merged" / "index.html"));
+  BOOST_TEST(neighbour.code == 0, neighbour.err);  // the same split shares the folder
+  const Run resumed = run("batch " + kLibrary + " -o " + busy.string() + " --shard 1/4");
+  BOOST_TEST(resumed.code == 0, resumed.err);
+  BOOST_TEST(resumed.out.find("shard 1/4: 6 of 24 parts: 6 certified (") == 0u, resumed.out);
 }
