@@ -12,6 +12,7 @@ add_library(pushcert_reports
   sha256.cpp
   certificate_json.cpp
   part_report.cpp
+  part_overview_svg.cpp
   markup.cpp
   scene_reader.cpp
   plan_json.cpp

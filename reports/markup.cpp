@@ -1,6 +1,9 @@
 #include "reports/markup.h"
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace pushcert {
 
@@ -34,6 +37,22 @@ std::string svg_px(double v) {
 std::string display_number(double v) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.4g", v);
+  std::string s(buf);
+  if (s == "-0") s = "0";
+  return s;
+}
+
+std::string svg_whole(double x) {
+  // printf's "%.0f" rounds to the nearest integer, ties to even, as nearbyint does in the
+  // default rounding mode; below 2^53 in magnitude the integer converts exactly.
+  const double r = std::nearbyint(x);
+  if (std::abs(r) < 9007199254740992.0) {
+    char buf[24];
+    const auto end = std::to_chars(buf, buf + sizeof buf, static_cast<long long>(r)).ptr;  // -0 becomes 0
+    return std::string(buf, end);
+  }
+  char buf[400];
+  std::snprintf(buf, sizeof buf, "%.0f", x);
   std::string s(buf);
   if (s == "-0") s = "0";
   return s;

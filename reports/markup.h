@@ -14,6 +14,11 @@ std::string markup_escape(const std::string& text);
 /// equal drawings give equal bytes.
 std::string svg_px(double v);
 
+/// A pixel coordinate in whole units, for figures a few hundred pixels wide where a
+/// fraction of a pixel is not visible (and costs bytes): rounded to the nearest
+/// integer, ties to even; "-0" written "0". Deterministic.
+std::string svg_whole(double v);
+
 /// A value shown to the reader in a figure: four significant digits, "-0" written "0"
 /// (the exact values are in the JSON beside it).
 std::string display_number(double v);

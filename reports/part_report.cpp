@@ -8,6 +8,7 @@
 
 #include "reports/certificate_json.h"
 #include "reports/markup.h"
+#include "reports/part_overview_svg.h"
 #include "reports/stable_json.h"
 
 namespace pushcert {
@@ -22,25 +23,6 @@ U3 unit(const Vec3& v) {
   const double x = to_double(v.x), y = to_double(v.y), z = to_double(v.z);
   const double n = std::sqrt(x * x + y * y + z * z);
   return {x / n, y / n, z / n};
-}
-
-/// A figure coordinate in whole units: the figures are a few hundred pixels (or map
-/// units) wide, so a fraction of a unit is not visible. "-0" is written "0".
-/// Deterministic.
-std::string num(double x) {
-  // printf's "%.0f" rounds to the nearest integer, ties to even, as nearbyint does in the
-  // default rounding mode; below 2^53 in magnitude the integer converts exactly.
-  const double r = std::nearbyint(x);
-  if (std::abs(r) < 9007199254740992.0) {
-    char buf[24];
-    const auto end = std::to_chars(buf, buf + sizeof buf, static_cast<long long>(r)).ptr;  // -0 becomes 0
-    return std::string(buf, end);
-  }
-  char buf[400];
-  std::snprintf(buf, sizeof buf, "%.0f", x);
-  std::string s(buf);
-  if (s == "-0") s = "0";
-  return s;
 }
 
 std::string show(const Vec3& v) { return "(" + to_string(v.x) + ", " + to_string(v.y) + ", " + to_string(v.z) + ")"; }
@@ -165,7 +147,7 @@ std::string cone_group(const PolyhedralCone& cone, std::size_t contact, const st
         const double x = (1 - f) * a.x + f * b.x, y = (1 - f) * a.y + f * b.y, z = (1 - f) * a.z + f * b.z;
         const double n = std::sqrt(x * x + y * y + z * z);
         const MapPoint p{map_x(std::atan2(y, x)), map_y(std::asin(std::max(-1.0, std::min(1.0, z / n))))};
-        const std::string at = num(p.x) + " " + num(p.y);
+        const std::string at = svg_whole(p.x) + " " + svg_whole(p.y);
         const bool jump = t == 0 || std::abs(p.x - last_x) > kMapWidth / 2;
         if (jump || at != last) d += (jump ? "M" : "L") + at;
         last_x = p.x;
@@ -177,7 +159,7 @@ std::string cone_group(const PolyhedralCone& cone, std::size_t contact, const st
   std::string dots;  // each ray a round dot: a zero-length segment with round caps
   for (const Vec3& ray : cone.rays()) {
     const MapPoint p = map_point(ray);
-    dots += "M" + num(p.x) + " " + num(p.y) + "h0";
+    dots += "M" + svg_whole(p.x) + " " + svg_whole(p.y) + "h0";
   }
   if (!dots.empty())
     s += "<path class=\"rays\" d=\"" + dots + "\" stroke=\"" + color + "\" stroke-width=\"10\" stroke-linecap=\"round\"/>";
@@ -221,14 +203,14 @@ std::string witness_marks(const SetVerdicts& v, double size, bool labels, const 
   for (std::size_t k = 0; k < marks.size(); ++k) {
     const MapPoint p = map_point(marks[k].first);
     if (mark) {
-      s += std::string("<use class=\"witness\" href=\"#") + mark + "\" x=\"" + num(p.x) + "\" y=\"" + num(p.y) + "\"/>";
+      s += std::string("<use class=\"witness\" href=\"#") + mark + "\" x=\"" + svg_whole(p.x) + "\" y=\"" + svg_whole(p.y) + "\"/>";
       continue;
     }
-    s += "<g class=\"witness\"><path d=\"M" + num(p.x - size) + " " + num(p.y - size) + "l" + num(2 * size) + " " +
-         num(2 * size) + "m0 " + num(-2 * size) + "l" + num(-2 * size) + " " + num(2 * size) +
-         "\" stroke=\"#000\" stroke-width=\"" + num(size / 2.5) + "\"/>";
+    s += "<g class=\"witness\"><path d=\"M" + svg_whole(p.x - size) + " " + svg_whole(p.y - size) + "l" + svg_whole(2 * size) + " " +
+         svg_whole(2 * size) + "m0 " + svg_whole(-2 * size) + "l" + svg_whole(-2 * size) + " " + svg_whole(2 * size) +
+         "\" stroke=\"#000\" stroke-width=\"" + svg_whole(size / 2.5) + "\"/>";
     if (labels)
-      s += "<text x=\"" + num(p.x + 6) + "\" y=\"" + num(p.y - 6 - 12 * (k % 2)) + "\">" + marks[k].second + "</text>";
+      s += "<text x=\"" + svg_whole(p.x + 6) + "\" y=\"" + svg_whole(p.y - 6 - 12 * (k % 2)) + "\">" + marks[k].second + "</text>";
     s += "</g>";
   }
   return s + "\n";
@@ -277,7 +259,7 @@ struct PlaneWindow {
   double size = 200;  // pixels
   double px(double x) const { return (x - xmin) / side * size; }
   double py(double y) const { return (ymin + side - y) / side * size; }
-  std::string at(const Vec2& p) const { return num(px(to_double(p.x))) + " " + num(py(to_double(p.y))); }
+  std::string at(const Vec2& p) const { return svg_whole(px(to_double(p.x))) + " " + svg_whole(py(to_double(p.y))); }
 };
 
 // The slider's box and squared radius about the COF (the origin), the same for every
@@ -320,7 +302,7 @@ std::string window_transform(const PlaneWindow& from, const PlaneWindow& to) {
   const double tx = (from.xmin - to.xmin) / to.side * to.size;
   const double ty = ((to.ymin + to.side) - (from.ymin + from.side)) / to.side * to.size;
   char buf[96];
-  std::snprintf(buf, sizeof buf, "translate(%s %s) scale(%.4g)", num(tx).c_str(), num(ty).c_str(), s);
+  std::snprintf(buf, sizeof buf, "translate(%s %s) scale(%.4g)", svg_whole(tx).c_str(), svg_whole(ty).c_str(), s);
   return buf;
 }
 
@@ -359,7 +341,7 @@ std::vector<std::pair<double, double>> rotation_centers(const PolyhedralCone& co
 
 std::string points_attr(const std::vector<std::pair<double, double>>& poly) {
   std::string s;
-  for (const auto& p : poly) s += (s.empty() ? "" : " ") + num(p.first) + "," + num(p.second);
+  for (const auto& p : poly) s += (s.empty() ? "" : " ") + svg_whole(p.first) + "," + svg_whole(p.second);
   return s;
 }
 
@@ -383,7 +365,7 @@ std::string shared_defs(const Case& c, const std::vector<ContactStable>& stable,
   const SupportRegion& support = c.slider.support();
   if (support.kind == SupportRegion::Kind::kPoints) {
     for (const Vec2& p : support.vertices)
-      s += "<rect x=\"" + num(w.px(to_double(p.x)) - 2) + "\" y=\"" + num(w.py(to_double(p.y)) - 2) +
+      s += "<rect x=\"" + svg_whole(w.px(to_double(p.x)) - 2) + "\" y=\"" + svg_whole(w.py(to_double(p.y)) - 2) +
            "\" width=\"4\" height=\"4\" fill=\"#2a7f2a\"/>";
   } else if (support.vertices != c.slider.vertices()) {
     s += "<path d=\"" + outline(w, support.vertices) +
@@ -445,15 +427,15 @@ std::string contacts_figure(const Case& c, const std::vector<ContactStable>& sta
         if (uy > 0) t = std::min(t, (w.size - oy) / uy);
         if (uy < 0) t = std::min(t, -oy / uy);
         const double tx = ox + t * ux, ty = oy + t * uy, bx = tx - 9 * ux, by = ty - 9 * uy;
-        s << "<path d=\"M" << num(tx) << " " << num(ty) << "L" << num(bx - 4 * uy) << " " << num(by + 4 * ux) << "L"
-          << num(bx + 4 * uy) << " " << num(by - 4 * ux) << "z\" fill=\""
+        s << "<path d=\"M" << svg_whole(tx) << " " << svg_whole(ty) << "L" << svg_whole(bx - 4 * uy) << " " << svg_whole(by + 4 * ux) << "L"
+          << svg_whole(bx + 4 * uy) << " " << svg_whole(by - 4 * ux) << "z\" fill=\""
           << (d.kind == MotionKind::kCounterclockwise ? "#173f8a" : "#9c3a06") << "\"/>";
         continue;
       }
-      s << "<circle cx=\"" << num(x) << "\" cy=\"" << num(y) << "\" r=\"3\" fill=\""
+      s << "<circle cx=\"" << svg_whole(x) << "\" cy=\"" << svg_whole(y) << "\" r=\"3\" fill=\""
         << (d.kind == MotionKind::kCounterclockwise ? "#173f8a" : "#9c3a06") << "\"/>";
     }
-    s << "<circle cx=\"" << num(w.px(0)) << "\" cy=\"" << num(w.py(0)) << "\" r=\"3\"/></svg></g>\n<g transform=\"translate(220 24) scale(.35)\"><use href=\"#map-grid\"/><use href=\"#cone-" << i << "\"/>";
+    s << "<circle cx=\"" << svg_whole(w.px(0)) << "\" cy=\"" << svg_whole(w.py(0)) << "\" r=\"3\"/></svg></g>\n<g transform=\"translate(220 24) scale(.35)\"><use href=\"#map-grid\"/><use href=\"#cone-" << i << "\"/>";
     for (const SetVerdicts& v : sets)
       if (v.contacts.size() == 1 && v.contacts[0] == i) s << witness_marks(v, 12, false, "mark");
     s << "</g></g>\n";
@@ -494,6 +476,18 @@ std::string ids(const Case& c, const std::vector<std::size_t>& set) {
   std::string out;
   for (std::size_t i : set) out += (out.empty() ? "" : ", ") + c.contacts[i].id;
   return "{" + out + "}";
+}
+
+// A set's name in headings and table rows: its ids, or for a large set the first few
+// and how many (the whole list is in its certificate and its section).
+std::string set_name(const Case& c, const std::vector<std::size_t>& set) {
+  if (set.size() <= 12) return ids(c, set);
+  std::size_t lines = 0;
+  for (const ContactSpec& spec : c.contacts) lines += spec.type == ContactSpec::Type::kLine;
+  if (set.size() == lines) return "all " + std::to_string(lines) + " line contacts";
+  std::string out = "{";
+  for (std::size_t k = 0; k < 6; ++k) out += c.contacts[set[k]].id + ", ";
+  return out + "... (" + std::to_string(set.size()) + " contacts)}";
 }
 
 std::string verdict_text(const Case& c, const SetVerdicts& v) {
@@ -580,6 +574,44 @@ std::string point_verdict_text(const Case& c, const PointSetVerdicts& v) {
   return s.str();
 }
 
+// Above this many contacts alone, their rows, panels and sections come folded.
+constexpr std::size_t kUnfoldedContacts = 12;
+
+// The contacts alone as a compact grid, folded: one cell per contact in its verdict's
+// colour, linking its certificate, with the checker's word; open when a certificate
+// was rejected, so that it is not missed.
+std::string singles_grid(const Case& c, const std::vector<ContactStable>& stable, const std::vector<SetVerdicts>& sets,
+                         const std::vector<CheckerResult>& checks) {
+  std::size_t stlc = 0, controllable = 0, total = 0, rejected = 0;
+  std::ostringstream cells;
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    const SetVerdicts& v = sets[k];
+    if (v.contacts.size() != 1) continue;
+    ++total;
+    stlc += v.stlc;
+    controllable += v.controllable;
+    const ContactAlone a = contact_alone(stable, sets, v.contacts[0]);
+    const char* cls = a == ContactAlone::kStlc           ? "stlc"
+                      : a == ContactAlone::kControllable ? "ctl"
+                      : a == ContactAlone::kNoDirection  ? "none"
+                                                         : "dirs";
+    const bool bad = k < checks.size() && checks[k].exit_code != 0;
+    rejected += bad;
+    cells << "<div class=\"cell " << cls << "\">" << markup_escape(c.contacts[v.contacts[0]].id) << "<br><small>"
+          << (v.stlc ? "STLC" : v.controllable ? "controllable" : "neither");
+    if (k < checks.size())
+      cells << " &middot; <a href=\"" << markup_escape(checks[k].certificate_file) << "\">"
+            << (bad ? "REJECTED" : "accepted") << "</a>";
+    cells << "</small></div>";
+  }
+  std::ostringstream s;
+  s << "<details" << (rejected ? " open" : "") << "><summary>Each of the " << total << " line contacts alone: " << stlc
+    << " STLC, " << controllable << " controllable; "
+    << (rejected ? std::to_string(rejected) + " certificate(s) REJECTED" : std::string("every certificate checked"))
+    << "</summary>\n<div class=\"grid\">" << cells.str() << "</div></details>\n";
+  return s.str();
+}
+
 const char* kStyle =
     "body{font-family:sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}"
     "h1{font-size:1.6em}h2{font-size:1.25em;border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:2em}"
@@ -588,7 +620,11 @@ const char* kStyle =
     "pre{background:#f6f8fa;padding:.8em;overflow:auto;font-size:.85em}"
     ".checked{background:#e7f5ea;padding:.4em .8em;border-left:4px solid #1a7f37}"
     ".unchecked{background:#fdecea;padding:.4em .8em;border-left:4px solid #b42318}"
-    "svg{max-width:100%;height:auto}";
+    "svg{max-width:100%;height:auto}figure{margin:1em 0}figcaption{font-size:.9em;color:#444}"
+    ".grid{display:grid;grid-template-columns:repeat(auto-fill,minmax(9em,1fr));gap:4px;margin:.5em 0}"
+    ".cell{border:1px solid #ddd;border-left:6px solid #888;padding:.2em .4em;font-size:.85em}"
+    ".cell.stlc{border-left-color:#1a7f37}.cell.ctl{border-left-color:#3b6fb6}.cell.dirs{border-left-color:#d08a2e}"
+    ".cell.none{border-left-color:#b42318}summary{cursor:pointer;margin:.4em 0}";
 
 }  // namespace
 
@@ -607,11 +643,30 @@ std::string part_report_html(const Case& c, const std::vector<ContactStable>& st
                           : "r<sup>2</sup> = " + to_string(c.slider.r2()))
     << ". All geometry below is in the slider frame (origin at the COF). Case fingerprint <code>"
     << c.fingerprint << "</code>.</p>\n";
-  s << "<h2>Summary</h2>\n<table><tr><th>contact set</th><th>controllable</th><th>STLC</th><th>certificate</th>"
+  // The overview first: the part, its contacts where they are, coloured by what each
+  // does alone, and the set that the index lists (the first minimal STLC set) marked.
+  const std::vector<std::size_t> marked = minimal.stlc.empty() ? std::vector<std::size_t>{} : minimal.stlc.front();
+  const std::string overview =
+      part_overview_svg(c, stable, sets, marked, "first minimal STLC set: " + ids(c, marked));
+  if (!overview.empty())
+    s << "<figure class=\"overview\">" << overview << "<figcaption>The part in the slider frame, every candidate "
+      << "contact where it is, coloured by its verdict alone (hover a contact for its name and verdict)"
+      << (marked.empty() ? std::string() : "; outlined in black: the first minimal STLC set, " +
+                                               markup_escape(ids(c, marked)) + ", whose margins the index lists")
+      << ".</figcaption></figure>\n";
+  // With many contacts the contacts alone come folded, as a compact grid, so that the
+  // sets of several contacts and the minimal sets are read first.
+  std::size_t singles = 0;
+  for (const SetVerdicts& v : sets) singles += v.contacts.size() == 1;
+  const bool fold = singles > kUnfoldedContacts;
+  s << "<h2>Summary</h2>\n";
+  if (fold) s << singles_grid(c, stable, sets, checks);
+  s << "<table><tr><th>contact set</th><th>controllable</th><th>STLC</th><th>certificate</th>"
        "<th>pushcert-check</th></tr>\n";
   for (std::size_t k = 0; k < sets.size(); ++k) {
     const SetVerdicts& v = sets[k];
-    s << "<tr><td>" << markup_escape(ids(c, v.contacts)) << "</td><td class=\"" << (v.controllable ? "yes" : "no") << "\">"
+    if (fold && v.contacts.size() == 1) continue;
+    s << "<tr><td>" << markup_escape(set_name(c, v.contacts)) << "</td><td class=\"" << (v.controllable ? "yes" : "no") << "\">"
       << (v.controllable ? "yes" : "no") << "</td><td class=\"" << (v.stlc ? "yes" : "no") << "\">" << (v.stlc ? "yes" : "no")
       << "</td>";
     if (k < checks.size())
@@ -646,7 +701,10 @@ std::string part_report_html(const Case& c, const std::vector<ContactStable>& st
     const SliderExtent extent = slider_extent(c.slider);
     const PlaneWindow w = plane_window(extent);
     s << shared_defs(c, stable, lines, w);
-    s << "<h2>Line contacts</h2>\n<p>Each line contact's Stable region (procedure Stable, Section 3.3.1, Fig. 11): "
+    s << "<h2>Line contacts</h2>\n";
+    if (lines.size() > kUnfoldedContacts)
+      s << "<details><summary>The Stable region of each of the " << lines.size() << " line contacts</summary>\n";
+    s << "<p>Each line contact's Stable region (procedure Stable, Section 3.3.1, Fig. 11): "
          "left, the rotation centers of its stable pushing directions in the slider frame (blue ccw, orange cw; dots: "
          "the extremal centers; red: the contact; black: the COF); right, the same directions on "
          "the velocity sphere (the map of the contact sets below) with the witnesses of the contact alone. Wedges "
@@ -654,10 +712,18 @@ std::string part_report_html(const Case& c, const std::vector<ContactStable>& st
          "detailed construction of each region (bands, bisectors, tip lines): <code>pushcert stable CASE.json --svg "
          "OUT.svg</code>.</p>\n"
       << contacts_figure(c, stable, lines, sets, w, extent) << contacts_table(c, stable, lines);
+    if (lines.size() > kUnfoldedContacts) s << "</details>\n";
   }
+  bool in_fold = false;
   for (std::size_t k = 0; k < sets.size(); ++k) {
     const SetVerdicts& v = sets[k];
-    s << "<h2>Contact set " << markup_escape(ids(c, v.contacts)) << "</h2>\n";
+    const bool folded = fold && v.contacts.size() == 1;
+    if (folded != in_fold)
+      s << (folded ? "<details><summary>The verdicts of each contact alone, with their witnesses</summary>\n"
+                   : "</details>\n");
+    in_fold = folded;
+    s << "<h2>Contact set " << markup_escape(set_name(c, v.contacts)) << "</h2>\n";
+    if (v.contacts.size() > 12) s << "<p>Its contacts: " << markup_escape(ids(c, v.contacts)) << ".</p>\n";
     if (v.contacts.size() > 1) s << sphere_plot(c, stable, v, !lines.empty());
     else s << "<p>Its directions: the panel of " << markup_escape(c.contacts[v.contacts[0]].id) << " above.</p>\n";
     s << verdict_text(c, v);
@@ -669,6 +735,7 @@ std::string part_report_html(const Case& c, const std::vector<ContactStable>& st
       s << "<details><summary>Certificate</summary><pre>" << markup_escape(format_json(certificate_json(c, stable, v)))
         << "</pre></details>\n";
   }
+  if (in_fold) s << "</details>\n";
   for (std::size_t k = 0; k < point_sets.size(); ++k) {
     const PointSetVerdicts& v = point_sets[k];
     s << "<h2>Point pushing: " << markup_escape(ids(c, v.contacts)) << "</h2>\n" << point_verdict_text(c, v);

@@ -51,9 +51,11 @@ BOOST_FIXTURE_TEST_CASE(TheReportStatesEachVerdictWithItsCheckerResult, Fixture)
   BOOST_TEST(html.find("<b>Small-time locally controllable</b>") != std::string::npos);
   BOOST_TEST(html.find("REJECTED (exit 3)") != std::string::npos);  // a rejection is shown, not hidden
   BOOST_TEST(html.find("Minimal STLC sets: {bottom, top}") != std::string::npos);
-  // The shared drawings, the contacts' figure and the sphere plot of the pair (a single
-  // contact's directions are in its panel of the contacts' figure).
-  BOOST_TEST(count(html, "<svg xmlns") == 3u);
+  // The overview of the part, the shared drawings, the contacts' figure and the sphere
+  // plot of the pair (a single contact's directions are in its panel of the contacts'
+  // figure).
+  BOOST_TEST(count(html, "<svg xmlns") == 4u);
+  BOOST_TEST(count(html, "class=\"overview\"") == 2u);  // the figure and its drawing
   BOOST_TEST(count(html, "class=\"sphere\"") == 1u);
   BOOST_TEST(count(html, "class=\"panel\"") == 2u);
   // Each checker result in words, linking its certificate; the certificates are files
