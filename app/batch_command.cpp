@@ -14,6 +14,7 @@
 #include <set>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 
 #include "analysis/controllability/controllability.h"
@@ -30,6 +31,8 @@
 #include "reports/output_files.h"
 #include "reports/output_lock.h"
 #include "reports/part_report.h"
+#include "reports/results_database.h"
+#include "reports/sha256.h"
 #include "reports/stable_json.h"
 
 namespace pushcert::cli {
@@ -44,7 +47,8 @@ const char* kBatchUsage =
     "Certifies every part (case file) in DIR: for each part OUT/<part>/ gets the\n"
     "certificates of each line contact alone, all together and the minimal STLC sets,\n"
     "each re-checked by pushcert-check, and report.html; OUT/index.html links them.\n"
-    "A bad part is listed with its error and the batch goes on. A part is done when\n"
+    "OUT/library.sqlite is the results database (pushcert query reads it; a shard writes\n"
+    "OUT/shard-K-of-N.sqlite). A bad part is listed with its error and the batch goes on. A part is done when\n"
     "its summary.json is written (atomically, after its other files), so a batch that\n"
     "was stopped resumes where it stopped. A folder takes one run at a time (one per\n"
     "shard with --shard): a run that finds it in use is refused (exit 2).\n"
@@ -66,7 +70,8 @@ const char* kMergeUsage =
     "copied (unless already in OUT) and OUT/index.html is written, byte for byte what\n"
     "one unsharded batch writes.\n";
 
-constexpr const char* kSummaryFormat = "pushcert-batch-summary-v1";
+// v2: with the part's database record (a v1 summary's part is redone).
+constexpr const char* kSummaryFormat = "pushcert-batch-summary-v2";
 
 std::string joined_ids(const Case& c, const std::vector<std::size_t>& set) {
   std::string out;
@@ -74,8 +79,14 @@ std::string joined_ids(const Case& c, const std::vector<std::size_t>& set) {
   return out;
 }
 
+// A finished part: its index row and its database record (summary.json keeps both).
+struct DonePart {
+  IndexRow row;
+  nlohmann::json record;
+};
+
 // A finished part's summary, if present and made from this very case (same fingerprint).
-std::optional<IndexRow> load_summary(const fs::path& file, const std::string& fingerprint) {
+std::optional<DonePart> load_summary(const fs::path& file, const std::string& fingerprint) {
   std::string text;
   if (read_file_whole(file.string(), &text) != ReadFailure::kNone) return std::nullopt;
   try {
@@ -89,7 +100,8 @@ std::optional<IndexRow> load_summary(const fs::path& file, const std::string& fi
       return n && n->type == JsonNode::Type::kBool && n->boolean;
     };
     if (str("format") != kSummaryFormat || str("case_fingerprint") != fingerprint) return std::nullopt;
-    IndexRow row;
+    DonePart done;
+    IndexRow& row = done.row;
     row.part = str("part");
     row.report_link = str("report");
     row.minimal_stlc = str("minimal_stlc");
@@ -100,7 +112,9 @@ std::optional<IndexRow> load_summary(const fs::path& file, const std::string& fi
     const JsonNode* n = doc.find("line_contacts");
     if (!n || n->type != JsonNode::Type::kNumber) return std::nullopt;
     row.line_contacts = static_cast<std::size_t>(std::stoul(n->text));
-    return row;
+    done.record = nlohmann::json::parse(text).at("record");
+    part_record_from_json(done.record);  // throws if it is not one
+    return done;
   } catch (const std::exception&) {
     return std::nullopt;  // an unreadable summary is redone
   }
@@ -137,8 +151,31 @@ IndexRow row_from_json(const nlohmann::json& j) {
 // Certifies one part into `dir`, each certificate checked by `checker`; returns its index
 // row. Throws CheckerFailure if the checker fails, std::runtime_error if a file cannot be
 // written (summary.json, the "part done" marker, is then not written).
+// The database record of a part's contacts (case frame: the frame of its case file).
+std::vector<ContactRecord> contact_records(const Case& c) {
+  static const char* const kTypes[] = {"line", "point", "point_edge", "boundary"};
+  std::vector<ContactRecord> out;
+  for (const ContactSpec& spec : c.contacts) {
+    ContactRecord r;
+    r.id = spec.id;
+    r.type = kTypes[static_cast<int>(spec.type)];
+    if (spec.type == ContactSpec::Type::kLine) {
+      const Vec2 a = spec.line.a + c.slider.cof_case(), b = spec.line.b + c.slider.cof_case();
+      r.ax = to_string(a.x), r.ay = to_string(a.y), r.bx = to_string(b.x), r.by = to_string(b.y);
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
+std::string members_text(const Case& c, const std::vector<std::size_t>& set) {
+  std::string out;
+  for (std::size_t i : set) out += (out.empty() ? "" : "+") + c.contacts[i].id;
+  return out;
+}
+
 IndexRow certify_part(const Case& c, const std::string& case_file, const std::string& part, const fs::path& dir,
-                      CheckerSession& checker) {
+                      CheckerSession& checker, PartRecord* record) {
   // A part that fails midway leaves no verdicts behind for the next part.
   struct Drain {
     CheckerSession& session;
@@ -176,9 +213,21 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
     verdicts.push_back(set == lines ? *whole : certify_set(c, stable, set));
     const std::string name = set_label(c, set) + ".cert.json";
     const fs::path cert = dir / name;
-    write_file_atomically(cert.string(), certificate_text(c, stable, verdicts.back()) + "\n");
+    const std::string text = certificate_text(c, stable, verdicts.back()) + "\n";
+    write_file_atomically(cert.string(), text);
     checker.submit(cert.string(), case_file);  // checked while the next one is computed
     checks.push_back(CheckerResult{name, -1, ""});
+    SetRecord r;
+    // sets: each line contact alone, then all of them, then the other minimal STLC sets.
+    r.role = verdicts.size() <= lines.size() ? "alone" : set == lines ? "all" : "minimal_stlc";
+    r.members = set;
+    r.members_text = members_text(c, set);
+    r.controllable = verdicts.back().controllable;
+    r.stlc = verdicts.back().stlc;
+    r.minimal_stlc = std::find(minimal.stlc.begin(), minimal.stlc.end(), set) != minimal.stlc.end();
+    r.certificate = part + "/" + name;
+    r.certificate_sha256 = sha256_hex(text);
+    record->sets.push_back(r);
   }
   std::vector<std::size_t> points;
   for (std::size_t i = 0; i < c.contacts.size(); ++i)
@@ -193,9 +242,19 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
       point_verdicts.push_back(certify_point_set(c, set));
       const std::string name = set_label(c, set) + ".cert.json";
       const fs::path cert = dir / name;
-      write_file_atomically(cert.string(), format_json(point_certificate_json(c, point_verdicts.back())) + "\n");
+      const std::string text = format_json(point_certificate_json(c, point_verdicts.back())) + "\n";
+      write_file_atomically(cert.string(), text);
       checker.submit(cert.string(), case_file);
       point_checks.push_back(CheckerResult{name, -1, ""});
+      SetRecord r;
+      r.role = point_verdicts.size() <= points.size() ? "point_alone" : "point_all";
+      r.members = set;
+      r.members_text = members_text(c, set);
+      r.controllable = point_verdicts.back().controllable;
+      r.stlc = point_verdicts.back().stlc;
+      r.certificate = part + "/" + name;
+      r.certificate_sha256 = sha256_hex(text);
+      record->sets.push_back(r);
     }
   }
   if (whole) {  // the whole set's verdicts are its properties (set_properties)
@@ -207,17 +266,30 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
     row.minimal_stlc = joined_ids(c, best);
     const FrictionMargin f = friction_margin(c, stable, best, DesignProperty::kStlc, 10);
     const CofMargin e = cof_margin(c, stable, best, DesignProperty::kStlc, 10);
+    for (SetRecord& r : record->sets)
+      if (r.members == best) r.friction_margin = to_string(f.delta), r.cof_margin = to_string(e.radius);
     char text[160];
     std::snprintf(text, sizeof text, "delta %.4g (mu %.4g), epsilon %.4g", to_double(f.delta), to_double(c.mu),
                   to_double(e.radius));
     row.margins = text;
   }
   // The verdicts, in submission order: the checker has worked on them meanwhile.
+  std::size_t k = 0;
   for (std::vector<CheckerResult>* list : {&checks, &point_checks})
     for (CheckerResult& check : *list) {
       check.exit_code = checker.receive(&check.message);
       row.all_checked = row.all_checked && check.exit_code == 0;
+      record->sets[k].checker_exit = check.exit_code;
+      record->sets[k++].checker_message = check.message;
     }
+  record->part = part;
+  record->fingerprint = c.fingerprint;
+  record->status = row.all_checked ? "certified" : "rejected";
+  record->vertices = c.slider.circle() ? 0 : c.slider.vertices().size();
+  record->line_contacts = lines.size();
+  record->controllable = row.controllable;
+  record->stlc = row.stlc;
+  record->contacts = contact_records(c);
   write_file_atomically((dir / "report.html").string(),
                       part_report_html(c, stable, verdicts, checks, minimal, point_verdicts, point_checks));
   nlohmann::ordered_json summary{{"format", kSummaryFormat},     {"part", part},
@@ -225,7 +297,8 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
                                  {"line_contacts", row.line_contacts}, {"controllable", row.controllable},
                                  {"stlc", row.stlc},                 {"minimal_stlc", row.minimal_stlc},
                                  {"margins", row.margins},
-                                 {"all_checked", row.all_checked}};
+                                 {"all_checked", row.all_checked},
+                                 {"record", part_record_json(*record)}};
   // Written last: its presence marks the part as done and the files above complete.
   write_file_atomically((dir / "summary.json").string(), format_json(summary) + "\n");
   return row;
@@ -235,6 +308,7 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
 struct PartOutcome {
   IndexRow row;
   bool resumed = false;
+  nlohmann::json record;  ///< the part's database record (part_record_json)
 };
 
 PartOutcome do_part(const fs::path& file, const fs::path& out_dir, CheckerSession& checker) {
@@ -243,19 +317,32 @@ PartOutcome do_part(const fs::path& file, const fs::path& out_dir, CheckerSessio
   try {
     const Case c = read_case_file(file.string());
     const fs::path dir = out_dir / part;
-    if (std::optional<IndexRow> done = load_summary(dir / "summary.json", c.fingerprint)) {
-      o.row = *done;
+    if (std::optional<DonePart> done = load_summary(dir / "summary.json", c.fingerprint)) {
+      o.row = done->row;
+      o.record = std::move(done->record);
       o.resumed = true;
     } else {
-      o.row = certify_part(c, file.string(), part, dir, checker);
+      PartRecord record;
+      o.row = certify_part(c, file.string(), part, dir, checker, &record);
+      o.record = part_record_json(record);
     }
   } catch (const CaseError& e) {
     o.row = IndexRow{};
     o.row.part = part;
     o.row.error = e.what();
+    PartRecord record;
+    record.part = part;
+    record.status = "bad_input";
+    record.error = e.what();
+    o.record = part_record_json(record);
   }
   return o;
 }
+
+// A failure to write the results database (the batch stops, exit 1).
+struct ResultsError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 struct Options {
   std::string in_dir, out_dir, checker;
@@ -310,6 +397,7 @@ int worker_main(int requests, int answers, const std::vector<fs::path>& files, c
       const PartOutcome p = do_part(files[k], o.out_dir, checker);
       answer["row"] = row_json(p.row);
       answer["resumed"] = p.resumed;
+      answer["record"] = p.record;
     } catch (const CheckerFailure& e) {
       answer["fatal"] = e.what();
       fatal = true;
@@ -343,11 +431,14 @@ void progress_bar(std::ostream& err, std::size_t done, std::size_t total, const 
 // the order of `selected`. Progress: on a terminal one bar, redrawn as parts finish;
 // otherwise "[i/total] part" for each part, in order (a part finished early waits for
 // those before it), so the log is the same for any number of workers. Returns the first
-// fatal failure (a checker or a worker that died or hung, an output failure), after the
-// other workers finished the part each had; no more parts are started after it.
+// fatal failure (a checker or a worker that died or hung, an output failure, or
+// `finished` throwing ResultsError), after the other workers finished the part each
+// had; no more parts are started after it. `finished(file index, outcome)` is called in
+// this process as each part comes back, in the order they finish.
 std::optional<std::string> run_workers(const std::vector<fs::path>& files, const std::vector<std::size_t>& selected,
                                        const Options& o, std::ostream& out, std::ostream& err,
-                                       std::vector<std::optional<PartOutcome>>* outcomes) {
+                                       std::vector<std::optional<PartOutcome>>* outcomes,
+                                       const std::function<void(std::size_t, const PartOutcome&)>& finished) {
   const bool tty = isatty(STDERR_FILENO) != 0;
   const std::size_t total = selected.size();
   outcomes->assign(total, std::nullopt);
@@ -448,9 +539,13 @@ std::optional<std::string> run_workers(const std::vector<fs::path>& files, const
           if (answer.contains("fatal")) {
             if (!fatal) fatal = answer.at("fatal").get<std::string>();
           } else {
-            (*outcomes)[position.at(k)] = PartOutcome{row_from_json(answer.at("row")), answer.at("resumed").get<bool>()};
+            PartOutcome& p = *((*outcomes)[position.at(k)] = PartOutcome{
+                row_from_json(answer.at("row")), answer.at("resumed").get<bool>(), answer.at("record")});
+            finished(k, p);
             ++done;
           }
+        } catch (const ResultsError& e) {
+          if (!fatal) fatal = e.what();
         } catch (const std::exception& e) {
           if (!fatal) fatal = std::string("a worker answered out of protocol: ") + e.what();
         }
@@ -478,6 +573,12 @@ constexpr const char* kShardFormat = "pushcert-batch-shard-v1";
 
 std::string shard_file_name(std::size_t k, std::size_t n) {
   return "shard-" + std::to_string(k) + "-of-" + std::to_string(n) + ".json";
+}
+
+// The results database of a whole library, and of one shard of it.
+constexpr const char* kDatabaseName = "library.sqlite";
+std::string shard_database_name(std::size_t k, std::size_t n) {
+  return "shard-" + std::to_string(k) + "-of-" + std::to_string(n) + ".sqlite";
 }
 
 // A whole number written in decimal digits only (no sign, no spaces), at most 9 digits.
@@ -588,8 +689,28 @@ int run_batch(const std::vector<std::string>& args, std::ostream& out, std::ostr
   std::vector<std::size_t> selected;
   for (std::size_t i = o.shard; i < files.size(); i += o.shards) selected.push_back(i);
 
+  // The results database, written as the parts come back, one transaction each: a
+  // shard writes its own (merge joins them), so that no two processes write one file.
+  std::optional<ResultsDatabase> db;
+  const std::string db_file =
+      (fs::path(o.out_dir) / (o.sharded ? shard_database_name(o.shard, o.shards) : std::string(kDatabaseName))).string();
+  try {
+    db.emplace(db_file, o.in_dir, o.sharded ? std::to_string(o.shard) + "/" + std::to_string(o.shards) : "");
+  } catch (const std::runtime_error& e) {
+    err << "pushcert: error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  const auto record = [&](std::size_t k, const PartOutcome& p) {
+    try {
+      PartRecord r = part_record_from_json(p.record);
+      r.file = files[k].string();
+      if (r.status == "bad_input" || db->recorded(r.part) != r.fingerprint) db->put(r);
+    } catch (const std::runtime_error& e) {
+      throw ResultsError(e.what());
+    }
+  };
   std::vector<std::optional<PartOutcome>> outcomes;
-  if (const std::optional<std::string> fatal = run_workers(files, selected, o, out, err, &outcomes)) {
+  if (const std::optional<std::string> fatal = run_workers(files, selected, o, out, err, &outcomes, record)) {
     err << "\npushcert: error: " << *fatal << "\n"
         << "pushcert: the batch stopped; finished parts keep their summary.json, the others are redone when it is "
            "run again\n";
@@ -605,6 +726,9 @@ int run_batch(const std::vector<std::string>& args, std::ostream& out, std::ostr
   }
   std::string written;
   try {
+    std::vector<std::string> names;  // the parts of this run: the database keeps no others
+    for (const IndexRow& r : rows) names.push_back(r.part);
+    db->keep_only(names);
     if (o.sharded) {
       nlohmann::ordered_json parts = nlohmann::ordered_json::array();
       for (const IndexRow& r : rows) parts.push_back(row_json(r));
@@ -687,6 +811,42 @@ void copy_part(const fs::path& from, const fs::path& to) {
     std::string text;
     if (read_file_whole(f.string(), &text) != ReadFailure::kNone) throw std::runtime_error(f.string() + ": cannot read");
     write_file_atomically((to / f.filename()).string(), text);
+  }
+}
+
+// OUT/library.sqlite from the shards' databases (SHARD_OUT/shard-K-of-N.sqlite): made
+// under a temporary name and renamed into place, so that a reader sees the old
+// database or the whole new one. Throws std::runtime_error naming a shard whose
+// database is missing or does not hold its parts (a shard run before databases were
+// written: run it again, it resumes).
+void write_merged_database(const std::vector<ShardRecord>& records, const std::string& out_dir) {
+  const fs::path final_path = fs::path(out_dir) / kDatabaseName;
+  const fs::path tmp = fs::path(out_dir) / (std::string(".") + kDatabaseName + "." + std::to_string(getpid()) + ".tmp");
+  std::error_code ec;
+  for (const char* extra : {"", "-wal", "-shm", "-journal"}) fs::remove(tmp.string() + extra, ec);
+  try {
+    {
+      ResultsDatabase db(tmp.string(), records.front().source, "");
+      for (const ShardRecord& r : records) {
+        const fs::path shard_db = r.dir / shard_database_name(r.shard, r.shards);
+        if (!fs::exists(shard_db))
+          throw std::runtime_error(shard_db.string() + " is missing: run shard " + std::to_string(r.shard) + "/" +
+                                   std::to_string(r.shards) + " again (it resumes and writes it)");
+        const std::size_t before = db.parts();
+        db.copy_from(shard_db.string());
+        if (db.parts() - before != r.rows.size())
+          throw std::runtime_error(shard_db.string() + " holds " + std::to_string(db.parts() - before) +
+                                   " parts, its shard record " + std::to_string(r.rows.size()) + ": run shard " +
+                                   std::to_string(r.shard) + "/" + std::to_string(r.shards) + " again");
+      }
+    }
+    // A log left by a killed writer of the old database must not be replayed onto the
+    // new one: it is the old one's (the folder is this run's, its claim).
+    for (const char* extra : {"-wal", "-shm", "-journal"}) fs::remove(final_path.string() + extra, ec);
+    fs::rename(tmp, final_path);
+  } catch (...) {
+    for (const char* extra : {"", "-wal", "-shm", "-journal"}) fs::remove(tmp.string() + extra, ec);
+    throw;
   }
 }
 
@@ -822,6 +982,7 @@ int run_merge(const std::vector<std::string>& args, std::ostream& out, std::ostr
       if (!fs::equivalent(from, to, ec)) copy_part(from, to);
     }
     write_file_atomically((fs::path(out_dir) / "index.html").string(), index_html(index_title(records.front().source), rows));
+    write_merged_database(records, out_dir);
   } catch (const std::exception& e) {
     err << "pushcert: error: " << e.what() << "\n";
     return kExitFailure;

@@ -28,6 +28,10 @@ int run_batch(const std::vector<std::string>& args, std::ostream& out, std::ostr
 /// `pushcert merge SHARD_OUT... -o OUT`: the index of a sharded batch, byte for byte that
 /// of one unsharded run.
 int run_merge(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+/// `pushcert query OUT "SQL" [--json | --csv] [--attach NAME=OUT2]...`: rows of the results
+/// database of a batch, read-only.
+int run_query(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
 /// `pushcert generate OUT --parts N --seed S [--min-edges A] [--max-edges B]
 /// [--convex-percent P]`: a seeded random part library.
 int run_generate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);

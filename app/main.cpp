@@ -22,6 +22,8 @@ const char* kUsage =
     "                                              a push sequence between two poses (Prop. 2)\n"
     "  batch DIR -o OUT [--jobs N] [--shard K/N]   certificates and reports for a part library\n"
     "  merge SHARD_OUT... -o OUT                   the index of a batch run in shards\n"
+    "  query OUT \"SQL\" [--json | --csv] [--attach NAME=OUT2]\n"
+    "                                              rows of a batch's results database\n"
     "  generate OUT --parts N --seed S [--min-edges 8] [--max-edges 64] [--convex-percent 50]\n"
     "                                              a seeded random part library (case files)\n"
     "  design CASE.json [--bits K] [--cap N] [--json]\n"
@@ -62,6 +64,7 @@ int main(int argc, char** argv) {
     if (command == "steer") return run_steer(args, std::cout, std::cerr);
     if (command == "batch") return run_batch(args, std::cout, std::cerr);
     if (command == "merge") return run_merge(args, std::cout, std::cerr);
+    if (command == "query") return run_query(args, std::cout, std::cerr);
     if (command == "generate") return run_generate(args, std::cout, std::cerr);
     if (command == "design") return run_design(args, std::cout, std::cerr);
     if (command == "plan") return run_plan(args, std::cout, std::cerr);

@@ -12,9 +12,9 @@ set -eu
 cd "$(dirname "$0")/.."
 
 packages="cmake make g++ pkg-config libgmp-dev libmpfr-dev libcgal-dev libeigen3-dev \
-libnlopt-cxx-dev coinor-libipopt-dev libboost-test-dev nlohmann-json3-dev \
+libnlopt-cxx-dev coinor-libipopt-dev libboost-test-dev nlohmann-json3-dev libsqlite3-dev \
 gfortran liblapack-dev libblas-dev parallel chromium \
-pybind11-dev python3-dev python3-pytest python3-numpy python3-matplotlib"
+pybind11-dev python3-dev python3-pytest python3-numpy python3-matplotlib python3-pandas"
 sh app/install_packages.sh $packages
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release

@@ -13,6 +13,7 @@ add_library(pushcert_reports
   certificate_json.cpp
   part_report.cpp
   part_overview_svg.cpp
+  results_database.cpp
   markup.cpp
   scene_reader.cpp
   plan_json.cpp
@@ -32,4 +33,4 @@ add_library(pushcert_reports
   region_svg.cpp)
 target_include_directories(pushcert_reports PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pushcert>)
-target_link_libraries(pushcert_reports PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(pushcert_reports PUBLIC nlohmann_json::nlohmann_json SQLite::SQLite3)

@@ -9,7 +9,7 @@
 set(PUSHCERT_PYTHON_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "")
 set(PUSHCERT_PYTHON_SOURCES binding.cpp CACHE INTERNAL "")
 set(PUSHCERT_PYTHON_LINKS pushcert_reports pushcert_checker CACHE INTERNAL "")
-set(package_files __init__.py _errors.py _exact.py plot.py _pushcert.pyi py.typed)
+set(package_files __init__.py _errors.py _exact.py plot.py library.py _pushcert.pyi py.typed)
 if(NOT PUSHCERT_PYTHON)
   return()
 endif()

@@ -18,8 +18,12 @@
 #include <fstream>
 #include <map>
 #include <random>
+#include <string>
+#include <vector>
+#include <algorithm>
 #include <thread>
 
+#include "reports/results_database.h"
 #include "tests/support/process.h"
 
 namespace fs = std::filesystem;
@@ -35,15 +39,62 @@ Run run(const std::string& args) { return pushcert::test::run(PUSHCERT_BINARY, a
 
 const std::string kLibrary = std::string(PUSHCERT_CASES_DIR) + "/library";
 
+// Every row of every table of a results database, sorted: its content, whatever order
+// the parts were written in (its bytes depend on that order).
+std::string database_rows(const fs::path& file) {
+  std::string dump;
+  for (const char* table : {"meta", "parts", "contacts", "contact_sets", "set_members"}) {
+    const pushcert::QueryResult r = pushcert::query_results(file.string(), std::string("SELECT * FROM ") + table, {});
+    std::vector<std::string> rows;
+    for (const auto& row : r.rows) {
+      std::string line = table;
+      for (const pushcert::QueryValue& v : row)
+        line += "|" + (v.type == pushcert::QueryValue::Type::kNull ? std::string("NULL") : v.text);
+      rows.push_back(line);
+    }
+    std::sort(rows.begin(), rows.end());
+    for (const std::string& line : rows) dump += line + "\n";
+  }
+  return dump;
+}
+
+// Whether the results database in `out` (if any yet) holds whole parts only: each part
+// it records has its summary.json, and as many sets as its folder has certificates.
+// Returns how many parts it records.
+std::size_t database_is_whole(const fs::path& out) {
+  if (!fs::exists(out / "library.sqlite")) return 0;
+  const pushcert::QueryResult r = pushcert::query_results(
+      (out / "library.sqlite").string(),
+      "SELECT p.part, (SELECT count(*) FROM contact_sets s WHERE s.part = p.part) FROM parts p WHERE status <> 'bad_input'",
+      {});
+  for (const auto& row : r.rows) {
+    const fs::path dir = out / row[0].text;
+    std::size_t certificates = 0;
+    if (fs::exists(dir))
+      for (const auto& e : fs::directory_iterator(dir))
+        certificates += e.path().filename().string().size() > 10 &&
+                        e.path().filename().string().rfind(".cert.json") == e.path().filename().string().size() - 10;
+    BOOST_TEST(fs::exists(dir / "summary.json"), row[0].text);
+    BOOST_TEST(std::to_string(certificates) == row[1].text, row[0].text);
+  }
+  return r.rows.size();
+}
+
 // Every regular file under `dir`, by relative path, with its bytes; the shard records
-// (top-level shard-K-of-N.json) left out if `without_shard_records`. The lock files
-// (.pushcert*.lock, which name the last holder if it was killed) are not outputs.
+// (top-level shard-K-of-N.json and .sqlite) left out if `without_shard_records`. The
+// lock files (.pushcert*.lock, which name the last holder if it was killed) are not
+// outputs; a results database is compared by its rows.
 std::map<std::string, std::string> tree(const fs::path& dir, bool without_shard_records = false) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     if (!e.is_regular_file()) continue;
     const fs::path rel = fs::relative(e.path(), dir);
     if (rel.parent_path().empty() && rel.string().rfind(".pushcert", 0) == 0 && rel.extension() == ".lock") continue;
+    if (rel.extension() == ".sqlite") {
+      if (!(without_shard_records && rel.string().rfind("shard-", 0) == 0))
+        files[rel.string() + " (rows)"] = database_rows(e.path());
+      continue;
+    }
     if (without_shard_records && rel.parent_path().empty() && rel.string().rfind("shard-", 0) == 0) continue;
     files[rel.string()] = slurp(e.path());
   }
@@ -293,6 +344,8 @@ BOOST_AUTO_TEST_CASE(AKilledBatchResumesToTheSameOutputs) {
     const bool finished = !pushcert::test::still_running(pid);
     kill_and_wait_for_release(pid, out / ".pushcert.lock");
     if (!finished) ++killed;
+    // Killed at any moment, the database holds whole parts, as many as are done or fewer.
+    BOOST_TEST(database_is_whole(out) <= parts_done());
     const std::size_t done = parts_done();
     if (done > 0 && done < 24) ++midway;
   }

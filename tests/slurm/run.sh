@@ -6,7 +6,8 @@
 # array of 4 shards writing one shared folder and the merge as a job that depends on
 # it (afterok), and checks that
 #   - every task and the merge succeed, and the merged folder is byte for byte what
-#     one unsharded `pushcert batch` writes (but for the shard records and lock files);
+#     one unsharded `pushcert batch` writes (but for the shard records and lock files),
+#     its results database row for row;
 #   - pushcert-check accepts every certificate in it;
 #   - one array task resubmitted after some of its outputs were deleted resumes its
 #     shard (redoes only what is missing), and the merge run again gives the same folder.
@@ -31,15 +32,15 @@ chmod 755 "$tmp/munge-run"
 SLURM_CONF="$tmp/slurm.conf"
 export SLURM_CONF
 
+daemons=""
 stop() {
   status=$?
   if [ -f "$tmp/slurmctld.pid" ] || [ -f "$tmp/slurmd.pid" ]; then
     scancel --quiet --user="$(id -un)" 2>/dev/null || true
     scontrol shutdown 2>/dev/null || true
   fi
-  for pidfile in "$tmp/slurmd.pid" "$tmp/slurmctld.pid" "$tmp/munge-run/munged.pid"; do
-    [ -f "$pidfile" ] || continue
-    pid=$(cat "$pidfile")
+  # The daemons' pids, read when they came up (their pid files go when they stop).
+  for pid in $daemons; do
     i=0
     while kill -0 "$pid" 2>/dev/null && [ $i -lt 50 ]; do
       [ $i -eq 10 ] && kill "$pid" 2>/dev/null
@@ -77,6 +78,7 @@ dd if=/dev/urandom of="$tmp/munge-key/munge.key" bs=1024 count=1 2>/dev/null
 chmod 400 "$tmp/munge-key/munge.key"
 munged --force --socket="$tmp/munge-run/munge.sock" --key-file="$tmp/munge-key/munge.key" \
   --log-file="$tmp/log/munged.log" --pid-file="$tmp/munge-run/munged.pid" --seed-file="$tmp/munge-run/seed"
+daemons="$(cat "$tmp/munge-run/munged.pid")"
 
 cat > "$SLURM_CONF" <<EOF
 ClusterName=pushcert-test
@@ -109,6 +111,7 @@ PartitionName=test Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 EOF
 slurmctld -c
 slurmd
+daemons="$(cat "$tmp/slurmd.pid") $(cat "$tmp/slurmctld.pid") $daemons"
 i=0
 until [ "$(sinfo -h -o %t 2>/dev/null)" = "idle" ]; do
   i=$((i + 1))
@@ -158,12 +161,24 @@ echo "slurm: 4 array tasks and the merge (afterok) in $(python3 -c "print(round(
 
 "$pushcert" batch "$library" -o "$tmp/single" >/dev/null 2>"$tmp/log/single.err" ||
   fail "the single run: $(cat "$tmp/log/single.err")"
+# The rows of a results database, each table in its key's order.
+rows() {
+  for query in "SELECT * FROM meta ORDER BY key" "SELECT * FROM parts ORDER BY part" \
+    "SELECT * FROM contacts ORDER BY part, contact_index" "SELECT * FROM contact_sets ORDER BY part, set_index" \
+    "SELECT * FROM set_members ORDER BY part, set_index, contact_index"; do
+    "$pushcert" query "$1" "$query" --csv
+  done
+}
 same_as_single() {
-  diff -r --exclude='shard-*-of-*.json' --exclude='.pushcert*.lock' "$tmp/single" "$out" >"$tmp/log/diff" ||
-    fail "$1: the merged folder differs from a single run's: $(head -n 20 "$tmp/log/diff")"
+  diff -r --exclude='shard-*-of-*.json' --exclude='*.sqlite' --exclude='.pushcert*.lock' "$tmp/single" "$out" \
+    >"$tmp/log/diff" || fail "$1: the merged folder differs from a single run's: $(head -n 20 "$tmp/log/diff")"
+  rows "$tmp/single" > "$tmp/log/rows-single"
+  rows "$out" > "$tmp/log/rows-merged"
+  cmp -s "$tmp/log/rows-single" "$tmp/log/rows-merged" ||
+    fail "$1: the merged library.sqlite differs from a single run's: $(diff "$tmp/log/rows-single" "$tmp/log/rows-merged" | head)"
 }
 same_as_single "the cluster run"
-echo "slurm: the merged folder equals a single run's byte for byte ($(find "$out" -type f -not -name '.*' | wc -l) files)"
+echo "slurm: the merged folder equals a single run's byte for byte ($(find "$out" -type f -not -name '.*' | wc -l) files), library.sqlite row for row ($(wc -l < "$tmp/log/rows-merged") rows)"
 
 # Every certificate, re-checked by pushcert-check in one process.
 : > "$tmp/list"

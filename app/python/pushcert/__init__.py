@@ -29,11 +29,12 @@ from . import _pushcert
 from ._errors import InputError, InternalError, PushcertError
 from ._exact import fraction as _fraction, fractions as _fractions, literal as _literal
 from ._exact import literals as _literals, to_json as _to_json
+from .library import library, query
 
 __all__ = [
     "Case", "load_case", "Region", "Extremal", "stable", "stable_document", "SetVerdicts", "certify",
     "certify_document", "CheckResult", "check", "design", "steer", "probe", "map", "plan", "to_json",
-    "InputError", "InternalError", "PushcertError",
+    "library", "query", "InputError", "InternalError", "PushcertError",
 ]
 
 Number = Union[int, Fraction, str, float]
