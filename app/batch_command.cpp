@@ -30,6 +30,7 @@
 #include "reports/json_document.h"
 #include "reports/output_files.h"
 #include "reports/output_lock.h"
+#include "reports/library_index.h"
 #include "reports/part_report.h"
 #include "reports/results_database.h"
 #include "reports/sha256.h"
@@ -107,6 +108,13 @@ std::optional<DonePart> load_summary(const fs::path& file, const std::string& fi
     row.minimal_stlc = str("minimal_stlc");
     row.margins = str("margins");
     row.controllable = flag("controllable");
+    auto number = [&](const char* k, double none) {
+      const JsonNode* n = doc.find(k);
+      return n && n->type == JsonNode::Type::kNumber ? std::stod(n->text) : none;
+    };
+    row.minimal_stlc_size = static_cast<std::size_t>(number("minimal_stlc_size", 0));
+    row.delta_fraction = number("delta_fraction", -1);
+    row.epsilon = number("epsilon", -1);
     row.stlc = flag("stlc");
     row.all_checked = flag("all_checked");
     const JsonNode* n = doc.find("line_contacts");
@@ -129,7 +137,10 @@ nlohmann::ordered_json row_json(const IndexRow& r) {
           {"controllable", r.controllable},
           {"stlc", r.stlc},
           {"minimal_stlc", r.minimal_stlc},
+          {"minimal_stlc_size", r.minimal_stlc_size},
           {"margins", r.margins},
+          {"delta_fraction", r.delta_fraction},
+          {"epsilon", r.epsilon},
           {"all_checked", r.all_checked}};
 }
 
@@ -143,7 +154,10 @@ IndexRow row_from_json(const nlohmann::json& j) {
   r.controllable = j.at("controllable").get<bool>();
   r.stlc = j.at("stlc").get<bool>();
   r.minimal_stlc = j.at("minimal_stlc").get<std::string>();
+  r.minimal_stlc_size = j.at("minimal_stlc_size").get<std::size_t>();
   r.margins = j.at("margins").get<std::string>();
+  r.delta_fraction = j.at("delta_fraction").get<double>();
+  r.epsilon = j.at("epsilon").get<double>();
   r.all_checked = j.at("all_checked").get<bool>();
   return r;
 }
@@ -264,6 +278,7 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
   if (!minimal.stlc.empty()) {
     const std::vector<std::size_t>& best = minimal.stlc.front();
     row.minimal_stlc = joined_ids(c, best);
+    row.minimal_stlc_size = best.size();
     const FrictionMargin f = friction_margin(c, stable, best, DesignProperty::kStlc, 10);
     const CofMargin e = cof_margin(c, stable, best, DesignProperty::kStlc, 10);
     for (SetRecord& r : record->sets)
@@ -272,6 +287,10 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
     std::snprintf(text, sizeof text, "delta %.4g (mu %.4g), epsilon %.4g", to_double(f.delta), to_double(c.mu),
                   to_double(e.radius));
     row.margins = text;
+    // For the index's histograms (drawing only): the share of mu that may be lost, the
+    // COF margin.
+    row.delta_fraction = sign(c.mu) > 0 ? to_double(f.delta) / to_double(c.mu) : 0;
+    row.epsilon = to_double(e.radius);
   }
   // The verdicts, in submission order: the checker has worked on them meanwhile.
   std::size_t k = 0;
@@ -296,7 +315,9 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
                                  {"case_fingerprint", c.fingerprint}, {"report", row.report_link},
                                  {"line_contacts", row.line_contacts}, {"controllable", row.controllable},
                                  {"stlc", row.stlc},                 {"minimal_stlc", row.minimal_stlc},
+                                 {"minimal_stlc_size", row.minimal_stlc_size},
                                  {"margins", row.margins},
+                                 {"delta_fraction", row.delta_fraction}, {"epsilon", row.epsilon},
                                  {"all_checked", row.all_checked},
                                  {"record", part_record_json(*record)}};
   // Written last: its presence marks the part as done and the files above complete.
@@ -569,7 +590,8 @@ std::optional<std::string> run_workers(const std::vector<fs::path>& files, const
 
 // ---------------------------------------------------------------- arguments
 
-constexpr const char* kShardFormat = "pushcert-batch-shard-v1";
+// v2: rows with the smallest STLC set's size and margins as numbers (the histograms).
+constexpr const char* kShardFormat = "pushcert-batch-shard-v2";
 
 std::string shard_file_name(std::size_t k, std::size_t n) {
   return "shard-" + std::to_string(k) + "-of-" + std::to_string(n) + ".json";
@@ -640,6 +662,26 @@ std::optional<std::string> parse_batch_args(const std::vector<std::string>& args
 }
 
 std::string index_title(const std::string& in_dir) { return "pushcert part library: " + in_dir; }
+
+// The index and its pages, each written atomically, the pages first so that the index
+// never links a page that is not there; pages of an earlier, larger library are removed
+// (the folder is this run's, its claim).
+void write_index(const std::string& out_dir, const std::string& title, const std::vector<IndexRow>& rows) {
+  const std::vector<IndexPage> pages = library_index(title, rows);
+  std::set<std::string> written;
+  for (std::size_t k = pages.size(); k-- > 0;) {
+    write_file_atomically((fs::path(out_dir) / pages[k].path).string(), pages[k].html);
+    written.insert(pages[k].path);
+  }
+  std::error_code ec;
+  for (fs::directory_iterator it(out_dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind("index-page-", 0) == 0 && it->path().extension() == ".html" && !written.count(name)) {
+      std::error_code gone;
+      fs::remove(it->path(), gone);
+    }
+  }
+}
 
 }  // namespace
 
@@ -739,7 +781,7 @@ int run_batch(const std::vector<std::string>& args, std::ostream& out, std::ostr
       write_file_atomically(written, format_json(record) + "\n");
     } else {
       written = (fs::path(o.out_dir) / "index.html").string();
-      write_file_atomically(written, index_html(index_title(o.in_dir), rows));
+      write_index(o.out_dir, index_title(o.in_dir), rows);
     }
   } catch (const std::runtime_error& e) {
     err << "\npushcert: error: " << e.what() << "\n";
@@ -981,7 +1023,7 @@ int run_merge(const std::vector<std::string>& args, std::ostream& out, std::ostr
       const fs::path from = owner[i]->dir / rows[i].part, to = fs::path(out_dir) / rows[i].part;
       if (!fs::equivalent(from, to, ec)) copy_part(from, to);
     }
-    write_file_atomically((fs::path(out_dir) / "index.html").string(), index_html(index_title(records.front().source), rows));
+    write_index(out_dir, index_title(records.front().source), rows);
     write_merged_database(records, out_dir);
   } catch (const std::exception& e) {
     err << "pushcert: error: " << e.what() << "\n";

@@ -13,6 +13,7 @@ add_library(pushcert_reports
   certificate_json.cpp
   part_report.cpp
   part_overview_svg.cpp
+  library_index.cpp
   results_database.cpp
   markup.cpp
   scene_reader.cpp

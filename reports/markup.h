@@ -19,6 +19,10 @@ std::string svg_px(double v);
 /// integer, ties to even; "-0" written "0". Deterministic.
 std::string svg_whole(double v);
 
+/// The stylesheet of the HTML reports (a part's report, a library's index), for one
+/// <style> element: they look alike.
+const char* report_stylesheet();
+
 /// A value shown to the reader in a figure: four significant digits, "-0" written "0"
 /// (the exact values are in the JSON beside it).
 std::string display_number(double v);

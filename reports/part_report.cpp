@@ -612,20 +612,6 @@ std::string singles_grid(const Case& c, const std::vector<ContactStable>& stable
   return s.str();
 }
 
-const char* kStyle =
-    "body{font-family:sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}"
-    "h1{font-size:1.6em}h2{font-size:1.25em;border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:2em}"
-    "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:.3em .6em;text-align:left}"
-    ".yes{color:#1a7f37;font-weight:bold}.no{color:#b42318;font-weight:bold}"
-    "pre{background:#f6f8fa;padding:.8em;overflow:auto;font-size:.85em}"
-    ".checked{background:#e7f5ea;padding:.4em .8em;border-left:4px solid #1a7f37}"
-    ".unchecked{background:#fdecea;padding:.4em .8em;border-left:4px solid #b42318}"
-    "svg{max-width:100%;height:auto}figure{margin:1em 0}figcaption{font-size:.9em;color:#444}"
-    ".grid{display:grid;grid-template-columns:repeat(auto-fill,minmax(9em,1fr));gap:4px;margin:.5em 0}"
-    ".cell{border:1px solid #ddd;border-left:6px solid #888;padding:.2em .4em;font-size:.85em}"
-    ".cell.stlc{border-left-color:#1a7f37}.cell.ctl{border-left-color:#3b6fb6}.cell.dirs{border-left-color:#d08a2e}"
-    ".cell.none{border-left-color:#b42318}summary{cursor:pointer;margin:.4em 0}";
-
 }  // namespace
 
 std::string part_report_html(const Case& c, const std::vector<ContactStable>& stable,
@@ -634,7 +620,7 @@ std::string part_report_html(const Case& c, const std::vector<ContactStable>& st
                              const std::vector<CheckerResult>& point_checks) {
   std::ostringstream s;
   s << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>pushcert: "
-    << markup_escape(c.name) << "</title><style>" << kStyle << "</style></head><body>\n";
+    << markup_escape(c.name) << "</title><style>" << report_stylesheet() << "</style></head><body>\n";
   s << "<h1>Part " << markup_escape(c.name) << "</h1>\n";
   if (!c.comment.empty()) s << "<p>" << markup_escape(c.comment) << "</p>\n";
   s << "<p>Pusher-slider friction &mu; = " << to_string(c.mu) << "; center of friction "
@@ -751,42 +737,5 @@ std::string part_report_html(const Case& c, const std::vector<ContactStable>& st
   return s.str();
 }
 
-std::string index_html(const std::string& title, const std::vector<IndexRow>& rows) {
-  std::ostringstream s;
-  s << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << markup_escape(title)
-    << "</title><style>" << kStyle << "</style></head><body>\n<h1>" << markup_escape(title) << "</h1>\n";
-  std::size_t good = 0, stlc = 0;
-  for (const IndexRow& r : rows) {
-    good += r.error.empty();
-    stlc += r.error.empty() && r.stlc;
-  }
-  s << "<p>" << rows.size() << " parts: " << good << " analysed, " << rows.size() - good << " rejected as bad input; "
-    << stlc << " STLC with all their line contacts. Verdicts with all line contacts together; every certificate "
-       "was re-checked by pushcert-check.</p>\n";
-  s << "<table><tr><th>part</th><th>line contacts</th><th>controllable</th><th>STLC</th><th>minimal STLC set</th>"
-       "<th>margins</th><th>certificates</th></tr>\n";
-  for (const IndexRow& r : rows) {
-    s << "<tr><td>";
-    if (r.report_link.empty())
-      s << markup_escape(r.part);
-    else
-      s << "<a href=\"" << markup_escape(r.report_link) << "\">" << markup_escape(r.part) << "</a>";
-    s << "</td>";
-    if (!r.error.empty()) {
-      s << "<td colspan=\"6\" class=\"no\">bad input: " << markup_escape(r.error) << "</td></tr>\n";
-      continue;
-    }
-    s << "<td>" << r.line_contacts << "</td><td class=\"" << (r.controllable ? "yes" : "no") << "\">"
-      << (r.controllable ? "yes" : "no") << "</td><td class=\"" << (r.stlc ? "yes" : "no") << "\">"
-      << (r.stlc ? "yes" : "no") << "</td><td>" << (r.minimal_stlc.empty() ? "none" : markup_escape(r.minimal_stlc))
-      << "</td><td>" << (r.margins.empty() ? "&mdash;" : markup_escape(r.margins)) << "</td><td>"
-      << (r.all_checked ? "all accepted" : "REJECTED") << "</td></tr>\n";
-  }
-  s << "</table>\n<p>Margins of the minimal STLC set (<code>pushcert design</code>): STLC holds with Stable's "
-       "guaranteed pushes for every friction coefficient down to mu - delta, and for every center of friction "
-       "within epsilon of the nominal one (a sound lower bound); bisection to mu/1024 and to the hull limit/1024.</p>\n"
-       "</body></html>\n";
-  return s.str();
-}
 
 }  // namespace pushcert

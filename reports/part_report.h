@@ -1,5 +1,6 @@
 #pragma once
-// Human reports: one self-contained HTML page per part, and the index of a batch.
+// Human reports: one self-contained HTML page per part (the index of a library is
+// reports/library_index.h).
 
 #include <string>
 #include <vector>
@@ -41,21 +42,5 @@ std::string part_report_html(const Case& c, const std::vector<ContactStable>& st
                              const std::vector<SetVerdicts>& sets, const std::vector<CheckerResult>& checks,
                              const MinimalSets& minimal, const std::vector<PointSetVerdicts>& point_sets = {},
                              const std::vector<CheckerResult>& point_checks = {});
-
-/// One row of a batch index.
-struct IndexRow {
-  std::string part;         ///< file stem of the case
-  std::string report_link;  ///< relative link to its report (empty for a bad part)
-  std::string error;        ///< the reader's message for a bad part (else empty)
-  std::size_t line_contacts = 0;
-  bool controllable = false;  ///< with all line contacts together
-  bool stlc = false;          ///< with all line contacts together
-  std::string minimal_stlc;   ///< the smallest minimal STLC set, ids joined by ", "
-  std::string margins;        ///< its friction and COF margins, in words (empty if none)
-  bool all_checked = false;   ///< every certificate accepted by pushcert-check
-};
-
-/// The batch index page: a table of the parts linking to their reports.
-std::string index_html(const std::string& title, const std::vector<IndexRow>& rows);
 
 }  // namespace pushcert

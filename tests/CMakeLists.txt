@@ -71,6 +71,7 @@ pushcert_test(library_cases_test reports/library_cases_test.cpp pushcert_reports
 pushcert_test(part_report_test reports/part_report_test.cpp pushcert_reports)
 pushcert_test(part_overview_svg_test reports/part_overview_svg_test.cpp pushcert_reports)
 pushcert_test(results_database_test reports/results_database_test.cpp pushcert_reports)
+pushcert_test(library_index_test reports/library_index_test.cpp pushcert_reports)
 pushcert_test(stable_svg_test reports/stable_svg_test.cpp pushcert_reports)
 pushcert_test(format_json_test reports/format_json_test.cpp pushcert_reports)
 pushcert_test(json_text_test reports/json_text_test.cpp pushcert_reports)

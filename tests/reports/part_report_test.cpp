@@ -125,17 +125,3 @@ BOOST_AUTO_TEST_CASE(AGeneratedPartsReportStaysSmall) {
   BOOST_TEST(count(html, "controllable</b>") + count(html, "Controllable</b>") == 82u);  // two verdicts per set
   BOOST_TEST(html.size() < 100000u, html.size());
 }
-BOOST_AUTO_TEST_CASE(TheIndexListsBadPartsWithTheirErrors) {
-  std::vector<IndexRow> rows(2);
-  rows[0].part = "good";
-  rows[0].report_link = "good/report.html";
-  rows[0].line_contacts = 2;
-  rows[0].controllable = rows[0].stlc = rows[0].all_checked = true;
-  rows[0].minimal_stlc = "a, b";
-  rows[1].part = "bad";
-  rows[1].error = "mu: the friction coefficient must be >= 0";
-  const std::string html = index_html("library", rows);
-  BOOST_TEST(html.find("<a href=\"good/report.html\">good</a>") != std::string::npos);
-  BOOST_TEST(html.find("bad input: mu: the friction coefficient must be &gt;= 0") != std::string::npos);
-  BOOST_TEST(html.find("2 parts: 1 analysed, 1 rejected as bad input") != std::string::npos);
-}
