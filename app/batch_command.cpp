@@ -868,7 +868,7 @@ void write_merged_database(const std::vector<ShardRecord>& records, const std::s
   for (const char* extra : {"", "-wal", "-shm", "-journal"}) fs::remove(tmp.string() + extra, ec);
   try {
     {
-      ResultsDatabase db(tmp.string(), records.front().source, "");
+      ResultsDatabase db(tmp.string(), records.front().source, "", ResultsDatabase::Durability::kScratch);
       for (const ShardRecord& r : records) {
         const fs::path shard_db = r.dir / shard_database_name(r.shard, r.shards);
         if (!fs::exists(shard_db))
@@ -975,12 +975,13 @@ int run_merge(const std::vector<std::string>& args, std::ostream& out, std::ostr
                          " is missing (run pushcert batch ... --shard " + std::to_string(k) + "/" +
                          std::to_string(first.shards) + " first)");
     // By file name (the part and ".json"), the order batch sorts the library in.
-    std::map<std::string, const ShardRecord*> part_owner;
+    // file name -> its shard's record and its row there
+    std::map<std::string, std::pair<const ShardRecord*, const IndexRow*>> part_owner;
     for (const ShardRecord& r : records)
       for (const IndexRow& row : r.rows) {
-        const auto [it, fresh] = part_owner.emplace(row.part + ".json", &r);
+        const auto [it, fresh] = part_owner.emplace(row.part + ".json", std::make_pair(&r, &row));
         if (!fresh)
-          throw MergeError("duplicate part \"" + row.part + "\": in " + it->second->file.string() + " and " +
+          throw MergeError("duplicate part \"" + row.part + "\": in " + it->second.first->file.string() + " and " +
                            r.file.string());
       }
     if (part_owner.size() != first.library_parts)
@@ -988,16 +989,17 @@ int run_merge(const std::vector<std::string>& args, std::ostream& out, std::ostr
                        " parts, the library has " + std::to_string(first.library_parts));
     // The part with sorted index i belongs to shard i mod N, as batch --shard chose.
     std::size_t i = 0;
-    for (const auto& [file, r] : part_owner) {
+    for (const auto& [file, owner_row] : part_owner) {
+      const ShardRecord* r = owner_row.first;
       const std::string part = file.substr(0, file.size() - 5);
       if (i % first.shards != r->shard)
         throw MergeError("inconsistent shards: part \"" + part + "\" is in shard " + std::to_string(r->shard) +
                          ", its place in the library puts it in shard " + std::to_string(i % first.shards));
       ++i;
     }
-    for (const auto& [file, r] : part_owner) {
+    for (const auto& [file, owner_row] : part_owner) {
+      const auto [r, it] = owner_row;
       const std::string part = file.substr(0, file.size() - 5);
-      const auto it = std::find_if(r->rows.begin(), r->rows.end(), [&](const IndexRow& x) { return x.part == part; });
       if (it->error.empty() && !fs::exists(r->dir / part / "summary.json"))
         throw MergeError(r->file.string() + ": part \"" + part + "\" has no " + (r->dir / part / "summary.json").string() +
                          " (was the shard's folder changed after it ran?)");

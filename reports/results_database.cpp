@@ -46,7 +46,7 @@ CREATE TABLE IF NOT EXISTS contact_sets(
   certificate TEXT NOT NULL,
   certificate_sha256 TEXT NOT NULL,
   checker_exit INTEGER NOT NULL,
-  checker_message TEXT NOT NULL,
+  checker_message TEXT,
   PRIMARY KEY (part, set_index)) WITHOUT ROWID;
 CREATE TABLE IF NOT EXISTS set_members(
   part TEXT NOT NULL,
@@ -244,7 +244,8 @@ PartRecord part_record_from_json(const nlohmann::json& j) {
   return r;
 }
 
-ResultsDatabase::ResultsDatabase(const std::string& path, const std::string& source, const std::string& shard)
+ResultsDatabase::ResultsDatabase(const std::string& path, const std::string& source, const std::string& shard,
+                                 Durability durability)
     : path_(path) {
   if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX | SQLITE_OPEN_URI,
                       nullptr) !=
@@ -260,7 +261,10 @@ ResultsDatabase::ResultsDatabase(const std::string& path, const std::string& sou
     // but never leaves a part half-written, and the rerun writes them again.
     // The foreign keys document the schema; they are not enforced (a check per row
     // would double the cost of writing), since this writer removes a part's rows itself.
-    exec(db_, path_, "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA foreign_keys=OFF;");
+    exec(db_, path_,
+         durability == Durability::kJournaled
+             ? "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA foreign_keys=OFF;"
+             : "PRAGMA journal_mode=OFF; PRAGMA synchronous=OFF; PRAGMA foreign_keys=OFF; PRAGMA cache_size=-65536;");
     exec(db_, path_, kSchema);
     Statement format(db_, path_, "SELECT value FROM meta WHERE key = 'format'");
     if (format.step()) {
@@ -344,7 +348,7 @@ void ResultsDatabase::put(const PartRecord& r) {
           .text(13, s.certificate)
           .text(14, s.certificate_sha256)
           .integer(15, s.checker_exit)
-          .text(16, s.checker_message)
+          .text_or_null(16, s.checker_exit == 0 ? std::string() : s.checker_message)
           .run();
       for (std::size_t i : s.members)
         st.member.text(1, r.part).integer(2, static_cast<long long>(k)).integer(3, static_cast<long long>(i)).run();

@@ -39,7 +39,7 @@ struct SetRecord {
   std::string certificate;                  ///< path relative to OUT ("part/x.cert.json")
   std::string certificate_sha256;
   int checker_exit = -1;  ///< pushcert-check's exit code: 0 accepted
-  std::string checker_message;
+  std::string checker_message;  ///< its verdict line (the database keeps it only when not accepted)
 };
 
 /// One part of a library.
@@ -66,11 +66,18 @@ PartRecord part_record_from_json(const nlohmann::json& j);
 /// caller holds the folder's claim, reports/output_lock.h).
 class ResultsDatabase final {
  public:
+  /// How writes survive a crash: kJournaled, each transaction whole or not at all (the
+  /// database that a batch updates part by part); kScratch, no journal and no sync, for
+  /// a new file that is renamed into place only once it is complete (merge's), about
+  /// twice as fast.
+  enum class Durability { kJournaled, kScratch };
+
   /// Opens `path`, creating it and its tables if missing, and records `source` (the
   /// library folder as given) and `shard` ("" or "K/N") in its meta table. Throws
   /// std::runtime_error naming the path if it cannot be opened or is not a database
   /// of this format.
-  ResultsDatabase(const std::string& path, const std::string& source, const std::string& shard);
+  ResultsDatabase(const std::string& path, const std::string& source, const std::string& shard,
+                  Durability durability = Durability::kJournaled);
   ~ResultsDatabase();
   ResultsDatabase(const ResultsDatabase&) = delete;
   ResultsDatabase& operator=(const ResultsDatabase&) = delete;

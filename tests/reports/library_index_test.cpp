@@ -9,16 +9,13 @@
 #include <vector>
 
 #include "reports/library_index.h"
+#include "tests/support/text.h"
 
 using namespace pushcert;
 
 namespace {
 
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
-  return n;
-}
+using pushcert::test::count;
 
 IndexRow part(const std::string& name, std::size_t contacts, bool stlc, std::size_t stlc_size = 2) {
   IndexRow r;

@@ -15,16 +15,13 @@
 #include "analysis/controllability/controllability.h"
 #include "reports/case_reader.h"
 #include "reports/part_overview_svg.h"
+#include "tests/support/text.h"
 
 using namespace pushcert;
 
 namespace {
 
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
-  return n;
-}
+using pushcert::test::count;
 
 // Each contact of the drawing, in the order drawn: its colour, its segment (pixels; a
 // dot has equal ends) and its label's anchor, turn and text.

@@ -4,16 +4,13 @@
 #include "reports/case_reader.h"
 #include "reports/part_report.h"
 #include "reports/random_case.h"
+#include "tests/support/text.h"
 
 using namespace pushcert;
 
 namespace {
 
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
-  return n;
-}
+using pushcert::test::count;
 
 struct Fixture {
   Case c = read_case(R"({"name": "sq <&> part", "comment": "a \"square\" & more",
