@@ -881,6 +881,7 @@ void write_merged_database(const std::vector<ShardRecord>& records, const std::s
                                    " parts, its shard record " + std::to_string(r.rows.size()) + ": run shard " +
                                    std::to_string(r.shard) + "/" + std::to_string(r.shards) + " again");
       }
+      db.create_keys();
     }
     // A log left by a killed writer of the old database must not be replayed onto the
     // new one: it is the old one's (the folder is this run's, its claim).

@@ -32,7 +32,7 @@ struct IndexPage {
 };
 
 /// The most rows index.html lists itself; a library with more gets pages of this many.
-inline constexpr std::size_t kIndexRowsPerPage = 2000;
+inline constexpr std::size_t kIndexRowsPerPage = 1000;
 
 /// The index of `rows` (in the order given: the library's, by file name), titled
 /// `title`. index.html holds the summary (how many parts are analysed, bad, rejected by

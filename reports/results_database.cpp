@@ -11,11 +11,12 @@ namespace {
 constexpr const char* kFormat = "pushcert-results-v1";
 
 // The tables (docs/reports.md, "The results database"). Text keys, so that the
-// databases of shards merge by plain copying.
+// databases of shards merge by plain copying; the foreign keys document the schema and
+// are not enforced.
 constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL) WITHOUT ROWID;
 CREATE TABLE IF NOT EXISTS parts(
-  part TEXT PRIMARY KEY,
+  part TEXT NOT NULL,
   file TEXT NOT NULL,
   fingerprint TEXT NOT NULL,
   status TEXT NOT NULL CHECK (status IN ('certified', 'rejected', 'bad_input')),
@@ -24,14 +25,13 @@ CREATE TABLE IF NOT EXISTS parts(
   contacts INTEGER NOT NULL,
   line_contacts INTEGER NOT NULL,
   controllable INTEGER NOT NULL,
-  stlc INTEGER NOT NULL) WITHOUT ROWID;
+  stlc INTEGER NOT NULL);
 CREATE TABLE IF NOT EXISTS contacts(
   part TEXT NOT NULL REFERENCES parts(part) ON DELETE CASCADE,
   contact_index INTEGER NOT NULL,
   id TEXT NOT NULL,
   type TEXT NOT NULL,
-  ax TEXT, ay TEXT, bx TEXT, by TEXT,
-  PRIMARY KEY (part, contact_index)) WITHOUT ROWID;
+  ax TEXT, ay TEXT, bx TEXT, by TEXT);
 CREATE TABLE IF NOT EXISTS contact_sets(
   part TEXT NOT NULL REFERENCES parts(part) ON DELETE CASCADE,
   set_index INTEGER NOT NULL,
@@ -46,14 +46,22 @@ CREATE TABLE IF NOT EXISTS contact_sets(
   certificate TEXT NOT NULL,
   certificate_sha256 TEXT NOT NULL,
   checker_exit INTEGER NOT NULL,
-  checker_message TEXT,
-  PRIMARY KEY (part, set_index)) WITHOUT ROWID;
+  checker_message TEXT);
 CREATE TABLE IF NOT EXISTS set_members(
   part TEXT NOT NULL,
   set_index INTEGER NOT NULL,
   contact_index INTEGER NOT NULL,
-  PRIMARY KEY (part, set_index, contact_index),
-  FOREIGN KEY (part, set_index) REFERENCES contact_sets(part, set_index) ON DELETE CASCADE) WITHOUT ROWID;
+  FOREIGN KEY (part, set_index) REFERENCES contact_sets(part, set_index) ON DELETE CASCADE);
+)sql";
+
+// The keys, unique: made with the tables for a database written part by part, and
+// after the bulk copies for a merged one (an index built at the end is sorted once; one
+// kept up while the shards' interleaved parts go in costs a random page per row).
+constexpr const char* kKeys = R"sql(
+CREATE UNIQUE INDEX IF NOT EXISTS parts_key ON parts(part);
+CREATE UNIQUE INDEX IF NOT EXISTS contacts_key ON contacts(part, contact_index);
+CREATE UNIQUE INDEX IF NOT EXISTS contact_sets_key ON contact_sets(part, set_index);
+CREATE UNIQUE INDEX IF NOT EXISTS set_members_key ON set_members(part, set_index, contact_index);
 )sql";
 
 [[noreturn]] void fail(sqlite3* db, const std::string& path, const std::string& what) {
@@ -246,7 +254,7 @@ PartRecord part_record_from_json(const nlohmann::json& j) {
 
 ResultsDatabase::ResultsDatabase(const std::string& path, const std::string& source, const std::string& shard,
                                  Durability durability)
-    : path_(path) {
+    : path_(path), durability_(durability) {
   if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX | SQLITE_OPEN_URI,
                       nullptr) !=
       SQLITE_OK) {
@@ -266,6 +274,7 @@ ResultsDatabase::ResultsDatabase(const std::string& path, const std::string& sou
              ? "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA foreign_keys=OFF;"
              : "PRAGMA journal_mode=OFF; PRAGMA synchronous=OFF; PRAGMA foreign_keys=OFF; PRAGMA cache_size=-65536;");
     exec(db_, path_, kSchema);
+    if (durability == Durability::kJournaled) exec(db_, path_, kKeys);
     Statement format(db_, path_, "SELECT value FROM meta WHERE key = 'format'");
     if (format.step()) {
       if (column_text(format.get(), 0) != kFormat)
@@ -389,11 +398,13 @@ void ResultsDatabase::copy_from(const std::string& other) {
       throw std::runtime_error(other + ": not a results database of pushcert (" + kFormat + ")");
     exec(db_, path_, "BEGIN IMMEDIATE");
     try {
+      if (durability_ == Durability::kJournaled)
+        exec(db_, path_,
+             "DELETE FROM set_members WHERE part IN (SELECT part FROM other.parts);"
+             "DELETE FROM contact_sets WHERE part IN (SELECT part FROM other.parts);"
+             "DELETE FROM contacts WHERE part IN (SELECT part FROM other.parts);"
+             "DELETE FROM parts WHERE part IN (SELECT part FROM other.parts);");
       exec(db_, path_,
-           "DELETE FROM set_members WHERE part IN (SELECT part FROM other.parts);"
-           "DELETE FROM contact_sets WHERE part IN (SELECT part FROM other.parts);"
-           "DELETE FROM contacts WHERE part IN (SELECT part FROM other.parts);"
-           "DELETE FROM parts WHERE part IN (SELECT part FROM other.parts);"
            "INSERT INTO parts SELECT * FROM other.parts;"
            "INSERT INTO contacts SELECT * FROM other.contacts;"
            "INSERT INTO contact_sets SELECT * FROM other.contact_sets;"
@@ -409,6 +420,8 @@ void ResultsDatabase::copy_from(const std::string& other) {
   }
   exec(db_, path_, "DETACH DATABASE other");
 }
+
+void ResultsDatabase::create_keys() { exec(db_, path_, kKeys); }
 
 std::size_t ResultsDatabase::parts() const {
   Statement s(db_, path_, "SELECT count(*) FROM parts");

@@ -90,14 +90,20 @@ class ResultsDatabase final {
   /// the library or no longer in this shard).
   void keep_only(const std::vector<std::string>& parts);
   /// Copies every part of the database at `other` (another file of this format) into
-  /// this one, in one transaction.
+  /// this one, in one transaction: replacing the parts recorded in both (kJournaled),
+  /// or appending (kScratch, where the caller makes sure that no part comes twice).
   void copy_from(const std::string& other);
+  /// Makes the unique indexes of the keys of a kScratch database, once its copies are
+  /// done (a kJournaled database has them from the start). Throws std::runtime_error if
+  /// a key is not unique.
+  void create_keys();
   /// The number of parts recorded.
   std::size_t parts() const;
 
  private:
   struct Statements;  // the writing statements, prepared once
   std::string path_;
+  Durability durability_;
   sqlite3* db_ = nullptr;
   std::unique_ptr<Statements> statements_;
 };

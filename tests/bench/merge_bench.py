@@ -7,15 +7,16 @@ generated library of 100 parts gives the rows, summaries and database rows, whic
 repeated under new part names (part i is real part i mod 100) into the shard records
 (shard-K-of-N.json), the part folders (a summary.json each: what merge checks is
 there) and the shards' databases (shard-K-of-N.sqlite). Then times `pushcert merge OUT
--o OUT` (wall time and peak memory, from /usr/bin/time), and the first paint of the
-index in Debian's chromium (headless; its time to a screenshot of index.html, less
-its time for an empty page). Not a test: run it by hand,
+-o OUT` (wall time and peak memory, from /usr/bin/time), and how long Debian's
+chromium (headless) takes to load index.html and a page of rows (which bounds their
+first paint). Not a test: run it by hand,
 
     python3 tests/bench/merge_bench.py build/pushcert PARTS [SHARDS] [WORK]
 """
 
 import json
 import os
+import re
 import shutil
 import sqlite3
 import subprocess
@@ -39,7 +40,8 @@ summaries = {n: json.load(open(os.path.join(real, n, "summary.json"))) for n in 
 db = sqlite3.connect(os.path.join(real, "library.sqlite"))
 tables = ["parts", "contacts", "contact_sets", "set_members"]
 template = {t: {n: db.execute(f"SELECT * FROM {t} WHERE part = ?", (n,)).fetchall() for n in names} for t in tables}
-schema = [r[0] for r in db.execute("SELECT sql FROM sqlite_master WHERE type = 'table'")]
+schema = [r[0] for r in db.execute("SELECT sql FROM sqlite_master WHERE type IN ('table', 'index') AND sql IS NOT NULL "
+                                   "ORDER BY type DESC")]
 db.close()
 
 out = os.path.join(work, "out")
@@ -101,21 +103,26 @@ print(f"merge: {seconds} s, peak memory {int(kb) / 1024:.0f} MB; index.html {siz
       f"library.sqlite {os.path.getsize(os.path.join(out, 'library.sqlite')) / 1e6:.0f} MB")
 
 
-def paint(url):
+def load_ms(target):
+    """Milliseconds from the start of a page that frames `target` to the frame's load
+    event (parsed, laid out, its figures in: the first paint comes before), in headless
+    chromium."""
+    wrapper = os.path.join(os.path.dirname(target), ".load_timing.html")
+    with open(wrapper, "w") as f:
+        f.write("<!DOCTYPE html><html><body><script>var t0 = performance.now();</script>"
+                "<iframe style='width:1200px;height:900px' src='" + os.path.basename(target) + "' "
+                "onload=\"document.body.setAttribute('data-ms', String(performance.now() - t0))\"></iframe>"
+                "</body></html>")
     flags = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
              "--disable-background-networking", "--disable-component-update", "--disable-sync",
-             f"--user-data-dir={work}/chromium", "--window-size=1200,900", f"--screenshot={work}/shot.png"]
-    t = time.time()
-    subprocess.run(["chromium", *flags, url], check=True, capture_output=True)
-    return time.time() - t
+             f"--user-data-dir={work}/chromium", "--dump-dom"]
+    dom = subprocess.run(["chromium", *flags, "file://" + wrapper], capture_output=True, text=True).stdout
+    os.remove(wrapper)
+    found = re.search(r'data-ms="([0-9.]+)"', dom)
+    return float(found.group(1)) if found else float("nan")
 
 
 if shutil.which("chromium"):
-    blank = os.path.join(work, "blank.html")
-    open(blank, "w").write("<!DOCTYPE html><title>blank</title>")
-    paint("file://" + blank)  # a first start, to warm the caches
-    empty = min(paint("file://" + blank) for _ in range(3))
-    index = min(paint("file://" + os.path.join(out, "index.html")) for _ in range(3))
-    page = min(paint("file://" + os.path.join(out, "index-page-0001.html")) for _ in range(3))
-    print(f"chromium to a screenshot: empty page {empty:.2f} s, index.html {index:.2f} s (+{index - empty:.2f} s), "
-          f"a page of rows {page:.2f} s (+{page - empty:.2f} s)")
+    for name in ("index.html", "index-page-0001.html"):
+        times = [load_ms(os.path.join(out, name)) for _ in range(3)]
+        print(f"chromium: {name} loaded in " + ", ".join(f"{t:.0f}" for t in times) + " ms (three loads)")

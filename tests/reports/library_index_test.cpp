@@ -112,7 +112,7 @@ BOOST_AUTO_TEST_CASE(AHundredThousandPartsGiveASmallIndex) {
   rows[777].error = "slider.vertices: not a simple polygon";
   rows[777].report_link.clear();
   const std::vector<IndexPage> pages = library_index("lib", rows);
-  BOOST_TEST(pages.size() == 1u + 50u);
+  BOOST_TEST(pages.size() == 1u + 100u);  // pages of 1,000
   BOOST_TEST(pages[0].html.size() < 100000u, pages[0].html.size());  // opens at once: no rows of its own
   BOOST_TEST(pages[0].html.find("<li>part_100777: slider.vertices: not a simple polygon</li>") != std::string::npos);
   std::size_t largest = 0;
