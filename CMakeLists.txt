@@ -7,8 +7,9 @@ project(pushcert VERSION 0.1.0 LANGUAGES CXX)
 # between the libraries is written once, below the add_subdirectory calls, and drawn
 # in docs/architecture.md; tests/layout checks every #include against it.
 # geometry: exact predicates and constructions (CGAL, GMP rationals); no I/O.
-# analysis: mechanics, controllability, the adversary and the planner; no I/O; only
-#           the adversary links the optimizers (NLopt, Ipopt).
+# analysis: mechanics, controllability, the adversary, the planner and the physics
+#           engine; no I/O; only the adversary links the optimizers (NLopt, Ipopt), only
+#           physics links Box2D.
 # reports:  readers and writers (JSON case files, JSON results, SVG figures, HTML).
 # app:      flag parsing, exit codes; app/check is the independent checker.
 
@@ -59,20 +60,21 @@ target_link_libraries(pushcert_controllability PUBLIC pushcert_analysis)
 target_link_libraries(pushcert_design PUBLIC pushcert_controllability)
 target_link_libraries(pushcert_adversary PUBLIC pushcert_analysis)
 target_link_libraries(pushcert_planning PUBLIC pushcert_analysis)
+target_link_libraries(pushcert_physics PUBLIC pushcert_adversary)
 target_link_libraries(pushcert_reproduction PUBLIC pushcert_design pushcert_adversary pushcert_planning)
 target_link_libraries(pushcert_reports PUBLIC pushcert_design pushcert_adversary pushcert_planning
-  pushcert_reproduction)
+  pushcert_physics pushcert_reproduction)
 target_link_libraries(pushcert PRIVATE pushcert_reports pushcert_gmp_pool)
 if(PUSHCERT_FREE_LISTS)
   target_link_libraries(pushcert PRIVATE pushcert_new_delete)
   target_link_libraries(pushcert-check PRIVATE pushcert_new_delete)
 endif()
 set(PUSHCERT_LIBRARIES pushcert_geometry pushcert_analysis pushcert_controllability pushcert_design
-  pushcert_adversary pushcert_planning pushcert_reproduction pushcert_reports)
+  pushcert_adversary pushcert_planning pushcert_physics pushcert_reproduction pushcert_reports)
 
 # Installation: headers, libraries, the two executables and a CMake package, so that
 # find_package(pushcert) gives pushcert::pushcert_geometry, _analysis, _controllability,
-# _design, _adversary, _planning, _reproduction and _reports.
+# _design, _adversary, _planning, _physics, _reproduction and _reports.
 include(CMakePackageConfigHelpers)
 install(TARGETS ${PUSHCERT_LIBRARIES} EXPORT pushcertTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
@@ -90,6 +92,8 @@ find_dependency(CGAL)
 find_dependency(NLopt)
 find_dependency(Threads)
 find_dependency(nlohmann_json 3.10)
+find_dependency(box2d 2.4)
+find_dependency(Eigen3 3.3 NO_MODULE)
 find_dependency(PkgConfig)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 include("${CMAKE_CURRENT_LIST_DIR}/pushcertTargets.cmake")

@@ -52,6 +52,9 @@ pushcert_test(quasistatic_test analysis/adversary/quasistatic_test.cpp pushcert_
 # analysis/planning/
 pushcert_test(plan_test analysis/planning/plan_test.cpp pushcert_reports)
 
+# analysis/physics/
+pushcert_test(push_simulation_test analysis/physics/push_simulation_test.cpp pushcert_reports)
+
 # analysis/reproduction/ (the readers of pushcert_reports give it the bundled inputs)
 # The three tests that rerun the reproduction's experiments whole (about 90 s in
 # Release) can be left out of a tree, as the sanitizer run does (fifteen times slower there).
