@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "app/checker_process.h"
+#include "geometry/velocity.h"
 #include "reports/case_reader.h"
 #include "reports/rational_literal.h"
 #include "reports/stable_json.h"
@@ -150,6 +151,73 @@ std::optional<std::size_t> find_line_contact(const Case& c, const std::string& i
   err << "pushcert " << command << ": error: --contact: no contact with id '" << id << "' (the case has: " << known
       << ")\n";
   return std::nullopt;
+}
+
+int DirectionFlags::read(ArgCursor& a) {
+  std::optional<std::string>* slot = a.flag() == "--direction"     ? &direction
+                                     : a.flag() == "--cor"         ? &cor
+                                     : a.flag() == "--sense"       ? &sense
+                                     : a.flag() == "--translation" ? &translation
+                                                                   : nullptr;
+  if (slot == nullptr) return 0;
+  *slot = a.value();
+  return slot->has_value() ? 1 : -1;
+}
+
+bool DirectionFlags::check(const std::string& command, std::ostream& err) const {
+  const int given = (direction ? 1 : 0) + (cor ? 1 : 0) + (translation ? 1 : 0);
+  if (given != 1) {
+    err << "pushcert " << command << ": give exactly one of --direction, --cor (with --sense), --translation\n";
+    return false;
+  }
+  if (cor && !sense) {
+    err << "pushcert " << command << ": --cor needs --sense ccw|cw\n";
+    return false;
+  }
+  if (sense && !cor) {
+    err << "pushcert " << command << ": --sense goes with --cor\n";
+    return false;
+  }
+  if (sense && *sense != "ccw" && *sense != "cw") {
+    err << "pushcert " << command << ": --sense: '" << *sense << "' is not ccw or cw\n";
+    return false;
+  }
+  return true;
+}
+
+std::optional<Vec3> DirectionFlags::resolve(const std::string& command, std::ostream& err) const {
+  std::string why;
+  if (direction) {
+    const auto v = parse_rational_list(*direction, 3, &why);
+    if (!v) {
+      err << "pushcert " << command << ": --direction: " << why << "\n";
+      return std::nullopt;
+    }
+    const Vec3 d{(*v)[0], (*v)[1], (*v)[2]};
+    if (is_zero(d)) {
+      err << "pushcert " << command << ": --direction: the zero twist is not a direction\n";
+      return std::nullopt;
+    }
+    return d;
+  }
+  if (translation) {
+    const auto v = parse_rational_list(*translation, 2, &why);
+    if (!v) {
+      err << "pushcert " << command << ": --translation: " << why << "\n";
+      return std::nullopt;
+    }
+    if (sign((*v)[0]) == 0 && sign((*v)[1]) == 0) {
+      err << "pushcert " << command << ": --translation: the zero vector is not a direction\n";
+      return std::nullopt;
+    }
+    return Vec3{(*v)[0], (*v)[1], Rational(0)};
+  }
+  const auto c = parse_rational_list(*cor, 2, &why);
+  if (!c) {
+    err << "pushcert " << command << ": --cor: " << why << "\n";
+    return std::nullopt;
+  }
+  return rotation_about(Vec2{(*c)[0], (*c)[1]}, Rational(*sense == "ccw" ? 1 : -1));
 }
 
 bool wants_help(const std::vector<std::string>& args) {

@@ -70,6 +70,21 @@ class ArgCursor {
 /// `err` (a bad value).
 int map_flag(ArgCursor& a, const std::string& command, MapOptions& map, std::ostream& err);
 
+/// The direction flags of probe and simulate: --direction vx,vy,w | --cor x,y --sense
+/// ccw|cw | --translation dx,dy, exact rationals in the slider frame.
+struct DirectionFlags {
+  std::optional<std::string> direction, cor, sense, translation;
+  /// Reads one of the four flags at the cursor: 1 when it read one, 0 when the argument
+  /// is none of them, -1 after a message (a missing value).
+  int read(ArgCursor& a);
+  /// Whether exactly one direction is given, with --sense going with --cor; false after
+  /// "pushcert <command>: ..." on `err`.
+  bool check(const std::string& command, std::ostream& err) const;
+  /// The exact direction (after check()), or nullopt after "pushcert <command>: --flag:
+  /// ..." on `err`: a bad number, the zero twist or the zero translation.
+  std::optional<Vec3> resolve(const std::string& command, std::ostream& err) const;
+};
+
 /// Parses "a,b" (count 2) or "a,b,c" (count 3) of exact rational literals ("-3", "1/2",
 /// "0.25"). On failure returns nullopt and sets *why.
 std::optional<std::vector<Rational>> parse_rational_list(const std::string& text, std::size_t count,

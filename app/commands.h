@@ -52,6 +52,12 @@ int run_enlarge(const std::vector<std::string>& args, std::ostream& out, std::os
 /// searched for counterexamples.
 int run_audit(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
+/// `pushcert simulate CASE.json --contact ID (--direction vx,vy,w | --cor x,y --sense
+/// ccw|cw | --translation dx,dy) [--feet FILE.json | --feet random:N [--seed S] |
+/// --witness CERT.json] [--mu-support M] [--distance D] [--json] [-o DIR]`: one push in
+/// the physics engine.
+int run_simulate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
 /// `pushcert reproduce [-o DIR] [--item IDS] [--json] [--seed S] [--cases DIR]`: every
 /// claim of the paper as an experiment, in one report.
 int run_reproduce(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);

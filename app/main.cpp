@@ -35,6 +35,9 @@ const char* kUsage =
     "                                              certified stable directions beyond Stable\n"
     "  audit CASE.json --contact ID --claim CLAIM.json [--json]\n"
     "                                              search a claimed region for counterexamples\n"
+    "  simulate CASE.json --contact ID (--direction ... | --cor ... --sense ... | --translation ...)\n"
+    "        [--feet FILE.json | --feet random:N [--seed S] | --witness CERT.json] [--json] [-o DIR]\n"
+    "                                              one push in the Box2D physics engine: stuck or slipped\n"
     "  reproduce [-o DIR] [--item ID] [--json]     every claim of the paper as an experiment, one report\n"
     "\n"
     "See docs/cli.md. Exit codes: 0 success, 1 internal or output failure, 2 bad input.\n";
@@ -69,6 +72,7 @@ int main(int argc, char** argv) {
     if (command == "map") return run_map(args, std::cout, std::cerr);
     if (command == "enlarge") return run_enlarge(args, std::cout, std::cerr);
     if (command == "audit") return run_audit(args, std::cout, std::cerr);
+    if (command == "simulate") return run_simulate(args, std::cout, std::cerr);
     if (command == "reproduce") return run_reproduce(args, std::cout, std::cerr);
     std::cerr << "pushcert: unknown command '" << command << "'\n\n" << kUsage;
     return kExitBadInput;

@@ -7,7 +7,6 @@
 #include "analysis/stable_analysis.h"
 #include "app/adversary_cli.h"
 #include "app/commands.h"
-#include "geometry/velocity.h"
 #include "reports/case_reader.h"
 #include "reports/stable_json.h"
 
@@ -36,7 +35,7 @@ const char* kProbeUsage =
 struct Options {
   std::string case_file;
   std::string contact;
-  std::optional<std::string> direction, cor, sense, translation;
+  DirectionFlags direction;
   bool json = false;
   ProbeOptions probe;
 };
@@ -50,14 +49,8 @@ std::optional<Options> parse(const std::vector<std::string>& args, std::ostream&
       o.json = true;
     } else if (a.flag() == "--contact") {
       if (!(contact = a.value())) return std::nullopt;
-    } else if (a.flag() == "--direction") {
-      if (!(o.direction = a.value())) return std::nullopt;
-    } else if (a.flag() == "--cor") {
-      if (!(o.cor = a.value())) return std::nullopt;
-    } else if (a.flag() == "--sense") {
-      if (!(o.sense = a.value())) return std::nullopt;
-    } else if (a.flag() == "--translation") {
-      if (!(o.translation = a.value())) return std::nullopt;
+    } else if (const int d = o.direction.read(a); d != 0) {
+      if (d < 0) return std::nullopt;
     } else if (a.flag() == "--samples") {
       const auto n = a.count(3, 10000000);
       if (!n) return std::nullopt;
@@ -77,60 +70,8 @@ std::optional<Options> parse(const std::vector<std::string>& args, std::ostream&
   if (!a.required(!o.case_file.empty(), "a case file")) return std::nullopt;
   if (!a.required(contact.has_value(), "--contact ID")) return std::nullopt;
   o.contact = *contact;
-  const int given = (o.direction ? 1 : 0) + (o.cor ? 1 : 0) + (o.translation ? 1 : 0);
-  if (given != 1) {
-    err << "pushcert probe: give exactly one of --direction, --cor (with --sense), --translation\n";
-    return std::nullopt;
-  }
-  if (o.cor && !o.sense) {
-    err << "pushcert probe: --cor needs --sense ccw|cw\n";
-    return std::nullopt;
-  }
-  if (o.sense && !o.cor) {
-    err << "pushcert probe: --sense goes with --cor\n";
-    return std::nullopt;
-  }
-  if (o.sense && *o.sense != "ccw" && *o.sense != "cw") {
-    err << "pushcert probe: --sense: '" << *o.sense << "' is not ccw or cw\n";
-    return std::nullopt;
-  }
+  if (!o.direction.check("probe", err)) return std::nullopt;
   return o;
-}
-
-// The direction from the options, or nullopt after a message.
-std::optional<Vec3> direction_of(const Options& o, std::ostream& err) {
-  std::string why;
-  if (o.direction) {
-    const auto v = parse_rational_list(*o.direction, 3, &why);
-    if (!v) {
-      err << "pushcert probe: --direction: " << why << "\n";
-      return std::nullopt;
-    }
-    const Vec3 d{(*v)[0], (*v)[1], (*v)[2]};
-    if (is_zero(d)) {
-      err << "pushcert probe: --direction: the zero twist is not a direction\n";
-      return std::nullopt;
-    }
-    return d;
-  }
-  if (o.translation) {
-    const auto v = parse_rational_list(*o.translation, 2, &why);
-    if (!v) {
-      err << "pushcert probe: --translation: " << why << "\n";
-      return std::nullopt;
-    }
-    if (sign((*v)[0]) == 0 && sign((*v)[1]) == 0) {
-      err << "pushcert probe: --translation: the zero vector is not a direction\n";
-      return std::nullopt;
-    }
-    return Vec3{(*v)[0], (*v)[1], Rational(0)};
-  }
-  const auto c = parse_rational_list(*o.cor, 2, &why);
-  if (!c) {
-    err << "pushcert probe: --cor: " << why << "\n";
-    return std::nullopt;
-  }
-  return rotation_about(Vec2{(*c)[0], (*c)[1]}, Rational(*o.sense == "ccw" ? 1 : -1));
 }
 
 }  // namespace
@@ -145,7 +86,7 @@ int run_probe(const std::vector<std::string>& args, std::ostream& out, std::ostr
     err << "\n" << kProbeUsage;
     return kExitBadInput;
   }
-  const std::optional<Vec3> v = direction_of(*o, err);
+  const std::optional<Vec3> v = o->direction.resolve("probe", err);
   if (!v) return kExitBadInput;
   const std::optional<LineContactCase> loaded = load_line_contact(o->case_file, o->contact, "probe", err);
   if (!loaded) return kExitBadInput;

@@ -27,7 +27,11 @@ add_library(pushcert_reports
   map_json.cpp
   cor_plane_svg.cpp
   region_json.cpp
-  region_svg.cpp)
+  region_svg.cpp
+  feet_reader.cpp
+  simulation_json.cpp
+  simulation_plot_svg.cpp
+  simulation_animation.cpp)
 target_include_directories(pushcert_reports PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pushcert>)
 target_link_libraries(pushcert_reports PUBLIC nlohmann_json::nlohmann_json)
