@@ -105,6 +105,7 @@ add_dependencies(report_browser_test pushcert pushcert-check)
 pushcert_test(plan_cli_test app/plan_cli_test.cpp pushcert_reports)
 add_dependencies(plan_cli_test pushcert)
 pushcert_test(adversary_cli_test app/adversary_cli_test.cpp pushcert_reports)
+pushcert_test(simulate_cli_test app/simulate_cli_test.cpp pushcert_reports)
 pushcert_test(enlarge_cli_test app/enlarge_cli_test.cpp pushcert_reports)
 target_compile_definitions(enlarge_cli_test PRIVATE PUSHCERT_CHECK_BINARY="$<TARGET_FILE:pushcert-check>")
 add_dependencies(enlarge_cli_test pushcert pushcert-check)
@@ -123,6 +124,7 @@ if(PUSHCERT_FREE_LISTS)
   pushcert_test(new_delete_test app/alloc/new_delete_test.cpp pushcert_new_delete)
 endif()
 add_dependencies(adversary_cli_test pushcert pushcert-check)
+add_dependencies(simulate_cli_test pushcert pushcert-check)
 
 # The layout: every #include of the sources resolves, respects the order between the
 # libraries written in the top-level CMakeLists.txt, and no include loop exists. The
