@@ -170,6 +170,9 @@ if(PUSHCERT_BENCHMARKS)
   target_link_libraries(differential_bench PRIVATE pushcert_reports)
   add_executable(adversary_bench bench/adversary_bench.cpp)
   target_link_libraries(adversary_bench PRIVATE pushcert_adversary)
+  add_executable(physics_calibration_bench bench/physics_calibration_bench.cpp)
+  target_link_libraries(physics_calibration_bench PRIVATE pushcert_reports)
+  target_compile_definitions(physics_calibration_bench PRIVATE PUSHCERT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 endif()
 
 # The part-library generator (pushcert generate).

@@ -1,0 +1,184 @@
+#include "analysis/physics/validation_campaign.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <random>
+#include <utility>
+#include <stdexcept>
+#include <thread>
+
+#include "analysis/adversary/probe.h"
+#include "analysis/physics/feet.h"
+#include "analysis/stable_analysis.h"
+#include "geometry/polygon.h"
+#include "geometry/velocity.h"
+
+namespace pushcert {
+
+const char* to_string(CampaignClass k) {
+  switch (k) {
+    case CampaignClass::kStableRay:
+      return "stable_ray";
+    case CampaignClass::kStableInterior:
+      return "stable_interior";
+    case CampaignClass::kRefuted:
+      return "refuted";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// One push to simulate, fixed before any simulation runs.
+struct Job {
+  const Case* c = nullptr;
+  std::size_t contact = 0;
+  std::vector<PointMass> feet;
+  Rational distance;
+  CampaignRun run;
+};
+
+// Whether both contact end points move into the slider (n . u > 0): the pusher
+// presses on the whole segment rather than pulling away from part of it.
+bool presses(const LineContact& line, const Vec3& v) {
+  return sign(dot(line.normal, point_velocity(v, line.a))) > 0 && sign(dot(line.normal, point_velocity(v, line.b))) > 0;
+}
+
+}  // namespace
+
+CampaignResult run_validation_campaign(const std::vector<CampaignCase>& cases, const CampaignOptions& o) {
+  if (o.random_feet_sets < 0 || o.feet_per_set < 1 || o.interior_directions < 0 || o.refuted_directions < 0 ||
+      o.refutation_grid < 2 || o.threads < 1)
+    throw std::invalid_argument("campaign options: counts out of range");
+  std::mt19937_64 draws(o.seed);
+  std::vector<Job> jobs;
+  CampaignResult result;
+  ProbeOptions worst_search;
+  worst_search.samples = o.adversary_samples;
+  worst_search.global_evaluations = o.adversary_evaluations;
+  worst_search.seed = static_cast<unsigned>(o.seed);
+  ProbeOptions lp_only = worst_search;
+  lp_only.global_evaluations = 0;
+  lp_only.refine = false;
+
+  for (const CampaignCase& named : cases) {
+    const Case& c = *named.value;
+    if (c.slider.circle()) continue;
+    const BoundingBox box = bounding_box(c.slider.vertices());
+    const Rational extent = std::max(box.xhi - box.xlo, box.yhi - box.ylo);
+    const std::vector<ContactStable> stable = analyze_stable(c);
+    for (std::size_t k = 0; k < c.contacts.size(); ++k) {
+      if (c.contacts[k].type != ContactSpec::Type::kLine || !stable[k].region) continue;
+      const StableRegion& region = *stable[k].region;
+      ++result.contacts;
+      auto add = [&](CampaignClass kind, const Vec3& v, const std::string& feet_name, std::vector<PointMass> feet,
+                     double slack) {
+        Job j;
+        j.c = &c;
+        j.contact = k;
+        j.feet = std::move(feet);
+        j.distance = extent;
+        j.run.case_name = named.name;
+        j.run.contact = c.contacts[k].id;
+        j.run.kind = kind;
+        j.run.direction = v;
+        j.run.feet = feet_name;
+        j.run.slack = slack;
+        j.run.expected_stuck = kind != CampaignClass::kRefuted;
+        jobs.push_back(std::move(j));
+      };
+      // Stable's directions: its rays and random positive combinations of them.
+      std::vector<std::pair<CampaignClass, Vec3>> inside;
+      for (const ExtremalDirection& e : region.extremal) inside.push_back({CampaignClass::kStableRay, e.v});
+      if (!region.extremal.empty())
+        for (int i = 0; i < o.interior_directions; ++i) {
+          Vec3 v;
+          for (const ExtremalDirection& e : region.extremal) {
+            const Rational w = Rational(1) + Rational(static_cast<long>(draws() >> 56)) / Rational(64);
+            v = Vec3{v.x + w * e.v.x, v.y + w * e.v.y, v.z + w * e.v.z};
+          }
+          inside.push_back({CampaignClass::kStableInterior, primitive(v)});
+        }
+      for (const auto& [kind, v] : inside) {
+        const ProbeResult worst = probe(c.slider, region.composite, v, worst_search);
+        // A refutation of a Stable direction would be a finding against Stable; the
+        // simulation then runs it as predicted by the exact witness.
+        add(worst.refuted ? CampaignClass::kRefuted : kind, v, "worst", worst.witness, worst.slack);
+        for (int s = 0; s < o.random_feet_sets; ++s) {
+          const std::uint64_t seed = draws();
+          add(kind, v, "random seed " + std::to_string(seed), random_feet(c.slider, o.feet_per_set, seed), worst.slack);
+        }
+      }
+      // Refuted directions: rotation centers on a grid about the COF, both senses,
+      // pressing on the whole contact, refuted by the LP's exact witness; a seeded
+      // shuffle picks which.
+      std::vector<Vec3> candidates;
+      const int g = o.refutation_grid;
+      for (int sense : {1, -1})
+        for (int ix = 0; ix < g; ++ix)
+          for (int iy = 0; iy < g; ++iy) {
+            const Vec2 center{extent * Rational(4 * ix - 2 * (g - 1), 2 * (g - 1)),
+                              extent * Rational(4 * iy - 2 * (g - 1), 2 * (g - 1))};
+            const Vec3 v = rotation_about(center, Rational(sense));
+            if (presses(region.contact, v) && !region.cone.contains(v)) candidates.push_back(v);
+          }
+      for (std::size_t i = candidates.size(); i > 1; --i) std::swap(candidates[i - 1], candidates[draws() % i]);
+      int found = 0;
+      for (const Vec3& v : candidates) {
+        if (found >= o.refuted_directions) break;
+        const ProbeResult r = probe(c.slider, region.composite, v, lp_only);
+        if (!r.refuted) continue;
+        add(CampaignClass::kRefuted, v, "witness", r.witness, r.slack);
+        ++found;
+      }
+    }
+  }
+
+  const auto t0 = std::chrono::steady_clock::now();
+  std::atomic<std::size_t> next{0};
+  std::vector<std::string> errors(jobs.size());
+  auto work = [&] {
+    for (std::size_t i = next++; i < jobs.size(); i = next++) {
+      Job& j = jobs[i];
+      try {
+        const PushSimulation r = simulate_push(*j.c, j.contact, j.run.direction, j.feet, o.mu_support, j.distance,
+                                               o.simulation);
+        j.run.stuck = r.stuck;
+        j.run.max_drift = r.max_drift;
+        j.run.tolerance = r.tolerance;
+      } catch (const std::exception& e) {
+        errors[i] = e.what();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < o.threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    if (!errors[i].empty())
+      throw std::invalid_argument("campaign: " + jobs[i].run.case_name + ", contact " + jobs[i].run.contact + ": " +
+                                  errors[i]);
+
+  result.smallest_slip_drift = 1e300;
+  for (Job& j : jobs) {
+    const CampaignRun& r = j.run;
+    const double ratio = r.max_drift / r.tolerance;
+    if (r.expected_stuck) {
+      ++result.stuck_total;
+      result.stuck_agree += r.stuck ? 1 : 0;
+      if (r.stuck) result.largest_stuck_drift = std::max(result.largest_stuck_drift, ratio);
+    } else {
+      ++result.slip_total;
+      result.slip_agree += r.stuck ? 0 : 1;
+      if (!r.stuck) result.smallest_slip_drift = std::min(result.smallest_slip_drift, ratio);
+    }
+    result.runs.push_back(r);
+  }
+  if (result.slip_agree == 0) result.smallest_slip_drift = 0;
+  return result;
+}
+
+}  // namespace pushcert

@@ -1,0 +1,85 @@
+#pragma once
+// The model's verdicts held against the engine for many pushes (docs/simulate.md,
+// "The validation campaign"): for each line contact, Stable's extreme directions and
+// random directions inside Stable's cone, each under random feet and under the
+// adversary's worst distribution for that direction, where the theory says "stuck";
+// and directions the adversary refutes, under their exact witnesses, where it says
+// "slips". Every run is simulated with one fixed calibration; a run whose outcome
+// differs from the theory's is a disagreement, listed with its numbers for diagnosis.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "analysis/case.h"
+#include "analysis/physics/push_simulation.h"
+#include "geometry/exact.h"
+
+namespace pushcert {
+
+/// What the campaign runs per line contact.
+struct CampaignOptions {
+  PushSimulationOptions simulation;  ///< the calibration, fixed for the whole campaign
+  int random_feet_sets = 3;          ///< random foot sets per direction (besides the worst one)
+  int feet_per_set = 6;              ///< feet of each random set
+  int interior_directions = 2;       ///< random directions inside Stable's cone per contact
+  int refuted_directions = 4;        ///< refuted directions sought per contact (at most)
+  int refutation_grid = 9;           ///< rotation centers per axis searched for refutations, per sense
+  std::size_t adversary_samples = 1500;  ///< the adversary's support sample
+  int adversary_evaluations = 3000;      ///< its global search budget
+  Rational mu_support{1, 2};
+  std::uint64_t seed = 1;
+  unsigned threads = 2;              ///< simulations in parallel (each engine world is its own)
+};
+
+/// Why a direction is in the campaign, and so what the theory predicts.
+enum class CampaignClass {
+  kStableRay,       ///< an extreme ray of Stable's cone: stuck
+  kStableInterior,  ///< a random direction inside Stable's cone: stuck
+  kRefuted,         ///< refuted by the adversary's exact witness: slips under it
+};
+
+/// "stable_ray", "stable_interior", "refuted".
+const char* to_string(CampaignClass k);
+
+/// One simulated push.
+struct CampaignRun {
+  std::string case_name;
+  std::string contact;
+  CampaignClass kind = CampaignClass::kStableRay;
+  Vec3 direction;           ///< slider frame
+  std::string feet;         ///< "worst", "random seed S" or "witness"
+  double slack = 0;         ///< the adversary's slack for the direction (negative: refuted)
+  bool expected_stuck = true;
+  bool stuck = true;        ///< the engine's verdict
+  double max_drift = 0;     ///< case units
+  double tolerance = 0;     ///< case units
+  bool agrees() const { return expected_stuck == stuck; }
+};
+
+/// The campaign's runs and their summary.
+struct CampaignResult {
+  std::vector<CampaignRun> runs;
+  std::size_t contacts = 0;
+  double seconds = 0;             ///< wall-clock time of the simulations
+  /// Runs predicted stuck that stuck, of those predicted stuck; runs predicted to slip
+  /// that slipped, of those.
+  std::size_t stuck_agree = 0, stuck_total = 0, slip_agree = 0, slip_total = 0;
+  double largest_stuck_drift = 0;   ///< as a fraction of the tolerance
+  double smallest_slip_drift = 0;   ///< as a fraction of the tolerance (over the refuted runs that slipped)
+};
+
+/// A named case for the campaign.
+struct CampaignCase {
+  std::string name;
+  const Case* value = nullptr;
+};
+
+/// Runs the campaign over every line contact of the cases whose Stable region is not
+/// empty (others contribute only refuted directions). Deterministic for given
+/// options, whatever the thread count (each run's inputs are fixed before any runs).
+/// Throws std::invalid_argument for options out of range (as simulate_push).
+CampaignResult run_validation_campaign(const std::vector<CampaignCase>& cases, const CampaignOptions& options);
+
+}  // namespace pushcert
