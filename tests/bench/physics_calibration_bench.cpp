@@ -3,19 +3,50 @@
 // of its settings changed (half the time step, twice the iterations, half the speed,
 // twice the slider size), printed as a Markdown table of verdict counts, drifts and
 // time per simulation. Run by hand: build/tests/physics_calibration_bench [CASE...]
-// (file names in cases/ without .json; default square triangle offset_cof legs l_shape).
+// (file names in cases/ without .json; default square triangle offset_cof legs l_shape);
+// with --resolution instead, the table of ever smaller refutations below.
 
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "analysis/adversary/probe.h"
 #include "analysis/physics/validation_campaign.h"
+#include "analysis/stable_analysis.h"
+#include "geometry/velocity.h"
 #include "reports/case_reader.h"
 
 using namespace pushcert;
 
+// How small a refutation the engine resolves: on the square's bottom contact the
+// rotations ccw about (x, 0) are refuted exactly for x > -2 (at x = -2 the adversary's
+// slack is exactly 0); the centers (-2 + 1/k, 0) are refuted by ever smaller margins,
+// and each is simulated under its own witness.
+void resolution(const PushSimulationOptions& o) {
+  const Case c = read_case_file(std::string(PUSHCERT_CASES_DIR) + "/square.json");
+  const std::vector<ContactStable> st = analyze_stable(c, {0});
+  std::printf("\n| center x | slack | witness feet | verdict | drift / tol |\n|---|---|---|---|---|\n");
+  for (long k : {4L, 10L, 30L, 100L, 300L, 1000L, 3000L, 10000L}) {
+    const Rational x = Rational(-2) + Rational(1, k);
+    const Vec3 v = rotation_about({x, Rational(0)}, Rational(1));
+    const ProbeResult r = probe(c.slider, st[0].region->composite, v);
+    if (!r.refuted) {
+      std::printf("| -2 + 1/%ld | %.3g | not refuted | | |\n", k, r.slack);
+      continue;
+    }
+    const PushSimulation sim = simulate_push(c, 0, v, r.witness, Rational(1, 2), Rational(2), o);
+    std::printf("| -2 + 1/%ld | %.3g | %zu | %s | %.3g |\n", k, r.slack, r.witness.size(),
+                sim.stuck ? "stuck" : "slipped", sim.max_drift / sim.tolerance);
+    std::fflush(stdout);
+  }
+}
+
 int main(int argc, char** argv) {
   std::vector<std::string> names(argv + 1, argv + argc);
+  if (names.size() == 1 && names[0] == "--resolution") {
+    resolution({});
+    return 0;
+  }
   if (names.empty()) names = {"square", "triangle", "offset_cof", "legs", "l_shape"};
   std::vector<Case> cases;
   for (const std::string& n : names) cases.push_back(read_case_file(std::string(PUSHCERT_CASES_DIR) + "/" + n + ".json"));
