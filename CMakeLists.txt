@@ -61,7 +61,8 @@ target_link_libraries(pushcert_design PUBLIC pushcert_controllability)
 target_link_libraries(pushcert_adversary PUBLIC pushcert_analysis)
 target_link_libraries(pushcert_planning PUBLIC pushcert_analysis)
 target_link_libraries(pushcert_physics PUBLIC pushcert_adversary)
-target_link_libraries(pushcert_reproduction PUBLIC pushcert_design pushcert_adversary pushcert_planning)
+target_link_libraries(pushcert_reproduction PUBLIC pushcert_design pushcert_adversary pushcert_planning
+  pushcert_physics)
 target_link_libraries(pushcert_reports PUBLIC pushcert_design pushcert_adversary pushcert_planning
   pushcert_physics pushcert_reproduction)
 target_link_libraries(pushcert PRIVATE pushcert_reports pushcert_gmp_pool)

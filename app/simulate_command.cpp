@@ -1,5 +1,4 @@
 // pushcert simulate: one push simulated in the physics engine (docs/simulate.md).
-#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -12,7 +11,6 @@
 #include "analysis/physics/push_simulation.h"
 #include "app/adversary_cli.h"
 #include "app/commands.h"
-#include "geometry/polygon.h"
 #include "reports/feet_reader.h"
 #include "reports/output_files.h"
 #include "reports/rational_literal.h"
@@ -135,8 +133,7 @@ int run_simulate(const std::vector<std::string>& args, std::ostream& out, std::o
   if (o->distance) {
     if (!(distance = positive("--distance", *o->distance, err))) return kExitBadInput;
   } else {
-    const BoundingBox box = bounding_box(c.slider.vertices());
-    distance = std::max(box.xhi - box.xlo, box.yhi - box.ylo);
+    distance = default_push_distance(c.slider);
   }
 
   SimulationRequest request{o->contact, *v, *mu_support, *distance, ""};

@@ -54,6 +54,7 @@ pushcert_test(plan_test analysis/planning/plan_test.cpp pushcert_reports)
 
 # analysis/physics/
 pushcert_test(push_simulation_test analysis/physics/push_simulation_test.cpp pushcert_reports)
+pushcert_test(validation_campaign_test analysis/physics/validation_campaign_test.cpp pushcert_reports)
 
 # analysis/reproduction/ (the readers of pushcert_reports give it the bundled inputs)
 # The three tests that rerun the reproduction's experiments whole (about 90 s in

@@ -91,6 +91,11 @@ double gyration_squared(const std::vector<Vec2>& vertices, double scale) {
 // reads 2.4.0.
 std::string engine_version() { return std::string("Box2D ") + PUSHCERT_BOX2D_VERSION; }
 
+Rational default_push_distance(const Slider& slider) {
+  const BoundingBox box = bounding_box(slider.vertices());
+  return std::max(box.xhi - box.xlo, box.yhi - box.ylo);
+}
+
 PushSimulation simulate_push(const Case& c, std::size_t contact, const Vec3& v, const std::vector<PointMass>& feet,
                              const Rational& mu_support, const Rational& distance,
                              const PushSimulationOptions& options) {

@@ -111,6 +111,10 @@ struct PushSimulation {
 /// The engine and the version of the library linked: "Box2D 2.4.1".
 std::string engine_version();
 
+/// The push distance the command line and the campaign default to: the slider's larger
+/// bounding-box side (case units), exact.
+Rational default_push_distance(const Slider& slider);
+
 /// Simulates pushing `c`'s line contact `contact` (an index into c.contacts) with the
 /// pusher twist direction `v` (slider frame; only its direction counts) until the
 /// faster contact end point has travelled `distance` (case units), the slider resting

@@ -11,7 +11,6 @@
 #include "analysis/adversary/probe.h"
 #include "analysis/physics/feet.h"
 #include "analysis/stable_analysis.h"
-#include "geometry/polygon.h"
 #include "geometry/velocity.h"
 
 namespace pushcert {
@@ -65,8 +64,7 @@ CampaignResult run_validation_campaign(const std::vector<CampaignCase>& cases, c
   for (const CampaignCase& named : cases) {
     const Case& c = *named.value;
     if (c.slider.circle()) continue;
-    const BoundingBox box = bounding_box(c.slider.vertices());
-    const Rational extent = std::max(box.xhi - box.xlo, box.yhi - box.ylo);
+    const Rational extent = default_push_distance(c.slider);
     const std::vector<ContactStable> stable = analyze_stable(c);
     for (std::size_t k = 0; k < c.contacts.size(); ++k) {
       if (c.contacts[k].type != ContactSpec::Type::kLine || !stable[k].region) continue;

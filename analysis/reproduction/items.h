@@ -25,6 +25,8 @@ std::vector<Experiment> stable_controllability_experiments();
 std::vector<Experiment> planning_experiments();
 /// Findings beyond the paper.
 std::vector<Experiment> finding_experiments();
+/// physics: the model's verdicts held against the Box2D engine (docs/simulate.md).
+std::vector<Experiment> physics_experiments();
 
 /// A case with the given slider polygon (case frame, either orientation), COF
 /// (nullopt: the area centroid) and friction coefficient, whose contacts are line

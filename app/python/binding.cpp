@@ -25,6 +25,8 @@
 #include "analysis/controllability/point_contact.h"
 #include "analysis/controllability/steering.h"
 #include "analysis/design/fixture_design.h"
+#include "analysis/physics/feet.h"
+#include "analysis/physics/push_simulation.h"
 #include "analysis/planning/refine.h"
 #include "analysis/planning/search.h"
 #include "analysis/planning/verify.h"
@@ -34,11 +36,13 @@
 #include "reports/case_reader.h"
 #include "reports/certify_document.h"
 #include "reports/design_json.h"
+#include "reports/feet_reader.h"
 #include "reports/map_json.h"
 #include "reports/plan_json.h"
 #include "reports/rational_literal.h"
 #include "reports/refutation_json.h"
 #include "reports/scene_reader.h"
+#include "reports/simulation_json.h"
 #include "reports/stable_json.h"
 #include "reports/steer_json.h"
 
@@ -221,6 +225,83 @@ std::string probe_document(const Case& c, const std::string& contact, const std:
   return refutation_document(c, contact, v, r, region.cone.contains(v), region.composite).dump();
 }
 
+// A matrix of the trajectory as a numpy array of the same shape.
+py::array_t<double> array_of(const Eigen::MatrixXd& m) {
+  py::array_t<double> out({static_cast<py::ssize_t>(m.rows()), static_cast<py::ssize_t>(m.cols())});
+  auto a = out.mutable_unchecked<2>();
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j) a(i, j) = m(i, j);
+  return out;
+}
+py::array_t<double> array_of(const Eigen::VectorXd& v) {
+  py::array_t<double> out(static_cast<py::ssize_t>(v.size()));
+  auto a = out.mutable_unchecked<1>();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a(i) = v[i];
+  return out;
+}
+
+// `pushcert simulate --json`'s document and the whole trajectory as numpy arrays. The
+// feet as the command chooses them: "adversary" (the adversary's worst distribution),
+// "random" (`count` feet from `seed`), "file" (`text` is a feet file) or "witness"
+// (`text` is a refutation certificate).
+py::tuple simulate_document(const Case& c, const std::string& contact, const std::string& kind,
+                            const std::vector<std::string>& texts, const std::string& sense, const std::string& feet_kind,
+                            const std::string& text, long count, long seed, const std::string& mu_support,
+                            const std::string& distance) {
+  const Vec3 v = probe_direction(kind, texts, sense);
+  const Rational mu_s = exact_of(mu_support, "mu_support");
+  if (sign(mu_s) <= 0) throw CaseError("mu_support", to_string(mu_s) + " is not positive");
+  if (seed < 0 || seed > 4294967295L) throw CaseError("seed", "an integer in [0, 4294967295]");
+  PushSimulation r;
+  SimulationRequest request{contact, v, mu_s, Rational(0), ""};
+  {
+    py::gil_scoped_release release;
+    const std::size_t index = line_contact_index(c, contact);
+    request.distance = distance.empty() ? default_push_distance(c.slider) : exact_of(distance, "distance");
+    if (sign(request.distance) <= 0) throw CaseError("distance", to_string(request.distance) + " is not positive");
+    std::vector<PointMass> feet;
+    if (feet_kind == "random") {
+      if (count < 1 || count > static_cast<long>(kMaxFeet))
+        throw CaseError("feet", "random feet: a count in [1, " + std::to_string(kMaxFeet) + "]");
+      try {
+        feet = random_feet(c.slider, static_cast<std::size_t>(count), static_cast<std::uint64_t>(seed));
+      } catch (const std::invalid_argument& e) {
+        throw CaseError("feet", e.what());
+      }
+      request.feet_source = "random:" + std::to_string(count) + " seed " + std::to_string(seed);
+    } else if (feet_kind == "file") {
+      feet = read_feet(text, c);
+      request.feet_source = "feet";
+    } else if (feet_kind == "witness") {
+      feet = read_witness_feet(text, c);
+      request.feet_source = "witness";
+    } else {
+      const std::vector<ContactStable> stable = analyze_stable(c, {index});
+      feet = probe(c.slider, stable[index].region->composite, v).witness;
+      request.feet_source = "adversary";
+    }
+    try {
+      r = simulate_push(c, index, v, feet, mu_s, request.distance);
+    } catch (const std::invalid_argument& e) {
+      throw CaseError("", e.what());
+    }
+  }
+  const PushSimulationOptions options;
+  const PushTrajectory& t = r.trajectory;
+  py::dict arrays;
+  arrays["time"] = array_of(t.time);
+  arrays["slider_pose"] = array_of(Eigen::MatrixXd(t.slider_pose));
+  arrays["pusher_pose"] = array_of(Eigen::MatrixXd(t.pusher_pose));
+  arrays["distance"] = array_of(t.distance);
+  arrays["slip"] = array_of(t.slip);
+  arrays["rotation"] = array_of(t.rotation);
+  arrays["separation"] = array_of(t.separation);
+  arrays["foot_force"] = array_of(t.foot_force);
+  arrays["foot_velocity"] = array_of(t.foot_velocity);
+  arrays["foot_force_cap"] = array_of(t.foot_force_cap);
+  return py::make_tuple(simulation_document(c, request, options, r).dump(), arrays);
+}
+
 // The map's cells as a grid (row 0 at the lowest y), one value per cell.
 py::array_t<double> slack_grid(const ConservatismMap& map, const std::vector<MapCell>& cells) {
   py::array_t<double> out({map.grid, map.grid});
@@ -349,6 +430,10 @@ PYBIND11_MODULE(_pushcert, m) {
   m.def("map_document", &map_document, py::arg("case"), py::arg("contact"), py::arg("grid"), py::arg("samples"),
         py::arg("translations"), py::arg("window"), py::arg("threads"),
         "`pushcert map`'s map.json as JSON text, and the ccw and cw LP slacks (row 0 at the lowest y).");
+  m.def("simulate_document", &simulate_document, py::arg("case"), py::arg("contact"), py::arg("kind"),
+        py::arg("numbers"), py::arg("sense"), py::arg("feet_kind"), py::arg("text"), py::arg("count"), py::arg("seed"),
+        py::arg("mu_support"), py::arg("distance"),
+        "`pushcert simulate --json` as JSON text, and the trajectory as numpy arrays.");
   m.def("plan_document", &plan_document, py::arg("file"), py::arg("text"), py::arg("base_dir"), py::arg("search"),
         py::arg("exact_goal"), "`pushcert plan --json` as JSON text.");
 }

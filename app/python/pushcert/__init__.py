@@ -32,7 +32,7 @@ from ._exact import literals as _literals, to_json as _to_json
 
 __all__ = [
     "Case", "load_case", "Region", "Extremal", "stable", "stable_document", "SetVerdicts", "certify",
-    "certify_document", "CheckResult", "check", "design", "steer", "probe", "map", "plan", "to_json",
+    "certify_document", "CheckResult", "check", "design", "steer", "probe", "map", "simulate", "plan", "to_json",
     "InputError", "InternalError", "PushcertError",
 ]
 
@@ -456,6 +456,66 @@ def map(case: Case, contact: str, grid: int = 200, samples: int = 4000, translat
         doc[f"{sense}_class"] = np.array([list(r) for r in rows], dtype="<U1").reshape(len(rows), grid)
     doc["ccw_slack"] = ccw_slack
     doc["cw_slack"] = cw_slack
+    return doc
+
+
+# --- the physics engine ---------------------------------------------------------------
+
+def simulate(case: Case, contact: str, direction: Optional[Sequence[Number]] = None,
+             cor: Optional[Sequence[Number]] = None, sense: Optional[str] = None,
+             translation: Optional[Sequence[Number]] = None,
+             feet: Optional[Sequence[Sequence[Number]]] = None, random_feet: Optional[int] = None,
+             seed: int = 1, witness: Optional[Dict[str, Any]] = None, mu_support: Number = Fraction(1, 2),
+             distance: Optional[Number] = None) -> Dict[str, Any]:
+    """One push simulated in the Box2D physics engine (``pushcert simulate --json``,
+    docs/simulate.md).
+
+    The direction as for ``probe``. The feet: ``feet=[(x, y, weight), ...]`` in the case
+    frame (exact numbers; weighted mean the COF, inside the support region),
+    ``random_feet=N`` (seeded by ``seed``), or ``witness=`` a refutation certificate
+    (``probe``'s result); none of them: the adversary's worst distribution for the
+    direction. ``mu_support`` (default 1/2) and ``distance`` (the path of the faster
+    contact end point, case units; default the slider's larger bounding-box side) are
+    exact. Returns the document: ``stuck``, ``max_slip``, ``max_rotation``,
+    ``max_separation``, ``max_drift``, ``tolerance`` and the calibration as floats,
+    ``direction`` and ``feet`` as Fractions, and ``trajectory`` as numpy arrays
+    (``time`` F, ``slider_pose`` and ``pusher_pose`` F x 3, ``distance``, ``slip``,
+    ``rotation``, ``separation`` F, ``foot_force`` and ``foot_velocity`` F x 2n,
+    ``foot_force_cap`` n). Raises InputError naming the field and the reason. Releases
+    the GIL while it simulates.
+    """
+    given = [name for name, x in (("direction", direction), ("cor", cor), ("translation", translation))
+             if x is not None]
+    if len(given) != 1:
+        raise InputError("give exactly one of direction, cor (with sense), translation", "",
+                         "give exactly one of direction, cor (with sense), translation")
+    if (cor is None) != (sense is None):
+        reason = "cor needs sense='ccw' or 'cw'" if cor is not None else "sense goes with cor"
+        raise InputError(f"sense: {reason}", "sense", reason)
+    if sum(x is not None for x in (feet, random_feet, witness)) > 1:
+        raise InputError("feet: give feet, random_feet or witness, not several", "feet",
+                         "give feet, random_feet or witness, not several")
+    kind = given[0]
+    numbers = {"direction": direction, "cor": cor, "translation": translation}[kind]
+    c = _case(case)
+    feet_kind, text, count = "adversary", "", 0
+    if feet is not None:
+        feet_kind = "file"
+        text = json.dumps({"feet": [_literals(f, f"feet[{i}]") for i, f in enumerate(feet)]})
+    elif random_feet is not None:
+        feet_kind, count = "random", _int(random_feet, "random_feet")
+    elif witness is not None:
+        feet_kind, text = "witness", json.dumps(_to_json(witness))
+    doc_text, arrays = _pushcert.simulate_document(
+        c._native, str(contact), kind, _literals(numbers, kind), sense or "", feet_kind, text, count,
+        _int(seed, "seed"), _literal(mu_support, "mu_support"),
+        "" if distance is None else _literal(distance, "distance"))
+    doc = json.loads(doc_text)
+    doc["direction"] = _fractions(doc["direction"])
+    doc["feet"] = [_fractions(f) for f in doc["feet"]]
+    for name in ("mu", "mu_support", "distance"):
+        doc[name] = _fraction(doc[name])
+    doc["trajectory"] = dict(arrays)
     return doc
 
 

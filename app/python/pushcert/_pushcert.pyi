@@ -1,6 +1,6 @@
 # Type stubs of the extension module (app/python/binding.cpp). The documents are JSON
 # text, parsed by the package (pushcert/__init__.py), numbers as exact strings.
-from typing import List, Optional, Tuple
+from typing import Dict, List, Optional, Tuple
 
 import numpy as np
 import numpy.typing as npt
@@ -29,4 +29,7 @@ def probe_document(case: NativeCase, contact: str, kind: str, numbers: List[str]
 def map_document(case: NativeCase, contact: str, grid: int, samples: int, translations: int,
                  window: Optional[List[str]], threads: int
                  ) -> Tuple[str, npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+def simulate_document(case: NativeCase, contact: str, kind: str, numbers: List[str], sense: str, feet_kind: str,
+                      text: str, count: int, seed: int, mu_support: str, distance: str
+                      ) -> Tuple[str, Dict[str, npt.NDArray[np.float64]]]: ...
 def plan_document(file: Optional[str], text: bytes, base_dir: str, search: str, exact_goal: bool) -> str: ...

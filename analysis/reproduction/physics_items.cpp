@@ -1,0 +1,98 @@
+// A finding beyond the paper, from a physics engine nobody here wrote (docs/simulate.md):
+// Stable's directions stick in Box2D under random and worst-case feet, and directions
+// the adversary refutes slip under their witnesses (physics).
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "analysis/physics/validation_campaign.h"
+#include "analysis/reproduction/items.h"
+
+namespace pushcert::reproduction {
+
+namespace {
+
+// The bundled cases of the campaign (those of the calibration's sensitivity table,
+// docs/simulate.md): symmetric, asymmetric, an off-center COF, legs, non-convex.
+const char* const kCampaignCases[] = {"square", "triangle", "offset_cof", "legs", "l_shape"};
+
+void run_physics(const Inputs& in, ItemResult& r) {
+  std::vector<CampaignCase> cases;
+  for (const char* name : kCampaignCases) cases.push_back({name, &in.find_case(name)});
+  CampaignOptions o;  // the calibration, fixed before the campaign (docs/simulate.md)
+  o.seed = in.seed;
+  const CampaignResult c = run_validation_campaign(cases, o);
+  in.report(1);
+  long by_class[3] = {0, 0, 0};
+  Series stuck_runs{"predicted stuck", Series::Style::kMarkers, 0, {}};
+  Series slip_runs{"refuted: predicted to slip", Series::Style::kMarkers, 1, {}};
+  std::string disagreements;
+  for (std::size_t i = 0; i < c.runs.size(); ++i) {
+    const CampaignRun& run = c.runs[i];
+    ++by_class[static_cast<int>(run.kind)];
+    const double ratio = std::max(run.max_drift / run.tolerance, 1e-3);
+    (run.expected_stuck ? stuck_runs : slip_runs).points.push_back({static_cast<double>(i), std::log10(ratio)});
+    if (!run.agrees())
+      disagreements += (disagreements.empty() ? "" : "; ") + run.case_name + "/" + run.contact + " " +
+                       pushcert::to_string(run.kind) + " (" + pushcert::to_string(run.direction.x) + ", " +
+                       pushcert::to_string(run.direction.y) +
+                       ", " + pushcert::to_string(run.direction.z) + ") feet " + run.feet + ": drift " +
+                       fmt(run.max_drift / run.tolerance) + " tolerances";
+  }
+  const bool all_agree = c.stuck_agree == c.stuck_total && c.slip_agree == c.slip_total;
+  r.experiment = "The validation campaign of docs/simulate.md in Box2D with its fixed calibration (time step 1/600 s, "
+                 "20 + 10 iterations, 0.05 m/s, slider 1.5 m, stuck within 1 mm): every line contact of " +
+                 std::to_string(cases.size()) + " bundled cases (" + count(static_cast<long long>(c.contacts)) +
+                 " contacts), Stable's extreme rays and " + std::to_string(o.interior_directions) +
+                 " random directions inside its cone, each under the adversary's worst feet and " +
+                 std::to_string(o.random_feet_sets) + " random sets of " + std::to_string(o.feet_per_set) +
+                 " feet (predicted stuck), and up to " + std::to_string(o.refuted_directions) +
+                 " directions per contact refuted by the LP's exact witness on a grid of rotation centers pressing "
+                 "on the whole contact, simulated under the witness (predicted to slip); one slider length of push each.";
+  r.instances = static_cast<long>(c.runs.size());
+  r.status = all_agree && c.stuck_total > 0 && c.slip_total > 0 ? Status::kReproduced : Status::kFailed;
+  r.result = count(static_cast<long long>(c.stuck_agree)) + " of " + count(static_cast<long long>(c.stuck_total)) +
+             " pushes predicted stuck stuck (largest drift " + fmt(c.largest_stuck_drift) + " of the tolerance), " +
+             count(static_cast<long long>(c.slip_agree)) + " of " + count(static_cast<long long>(c.slip_total)) +
+             " refuted pushes slipped (smallest drift " + fmt(c.smallest_slip_drift) + " tolerances). " +
+             (disagreements.empty() ? "No disagreement." : "Disagreements: " + disagreements + ".");
+  r.detail = "stuck " + count(static_cast<long long>(c.stuck_agree)) + "/" +
+             count(static_cast<long long>(c.stuck_total)) + ", slipped " + count(static_cast<long long>(c.slip_agree)) +
+             "/" + count(static_cast<long long>(c.slip_total)) + ", " + fixed(c.seconds, 1) + " s of simulation";
+  r.facts = {{"pushes at Stable's extreme rays", count(by_class[0])},
+             {"pushes at random directions inside Stable's cone", count(by_class[1])},
+             {"refuted pushes under their witnesses", count(by_class[2])},
+             {"predicted stuck: stuck", count(static_cast<long long>(c.stuck_agree)) + " of " +
+                                            count(static_cast<long long>(c.stuck_total))},
+             {"predicted to slip: slipped", count(static_cast<long long>(c.slip_agree)) + " of " +
+                                                count(static_cast<long long>(c.slip_total))},
+             {"largest drift of a stuck push / tolerance", fmt(c.largest_stuck_drift)},
+             {"smallest drift of a slipped push / tolerance", fmt(c.smallest_slip_drift)},
+             {"simulations per second (" + std::to_string(o.threads) + " threads)",
+              fmt(static_cast<double>(c.runs.size()) / c.seconds)}};
+  Figure fig;
+  fig.kind = Figure::Kind::kPlot;
+  fig.title = "Drift against the rigid stuck motion, every push";
+  fig.caption = "log10 of the largest drift of a contact end point as a multiple of the stuck tolerance (1 mm at the "
+                "engine's scale), per push in campaign order; the dashed line is the tolerance. Pushes predicted "
+                "stuck lie below it, refuted ones above.";
+  fig.x_label = "push";
+  fig.y_label = "log10(drift / tolerance)";
+  const double last = static_cast<double>(c.runs.size());
+  fig.series = {stuck_runs, slip_runs, {"tolerance", Series::Style::kDashed, 2, {{0, 0}, {last, 0}}}};
+  r.figures.push_back(std::move(fig));
+}
+
+}  // namespace
+
+std::vector<Experiment> physics_experiments() {
+  return {{"physics",
+           "Held against an independent physics engine (Box2D), Stable's pushing directions keep the slider stuck "
+           "under random and worst-case support feet, and the directions the adversary refutes slip under their "
+           "witnesses.",
+           "Beyond the paper (Sections 3.1 and 3.3.1: the quasistatic model and Stable)", run_physics}};
+}
+
+}  // namespace pushcert::reproduction

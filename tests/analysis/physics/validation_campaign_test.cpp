@@ -1,0 +1,67 @@
+#define BOOST_TEST_MODULE validation_campaign
+#include <boost/test/unit_test.hpp>
+
+// A small validation campaign (analysis/physics/validation_campaign.h) on two bundled
+// cases: every push the theory predicts stuck sticks in the engine, every refuted one
+// slips under its witness, the classes are all present, and the result does not depend
+// on the number of threads.
+
+#include <string>
+#include <vector>
+
+#include "analysis/physics/validation_campaign.h"
+#include "reports/case_reader.h"
+
+using namespace pushcert;
+
+namespace {
+
+Case read(const std::string& name) { return read_case_file(std::string(PUSHCERT_CASES_DIR) + "/" + name + ".json"); }
+
+CampaignOptions small() {
+  CampaignOptions o;
+  o.random_feet_sets = 1;
+  o.feet_per_set = 4;
+  o.interior_directions = 1;
+  o.refuted_directions = 2;
+  o.refutation_grid = 5;
+  return o;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(StableDirectionsStickAndRefutedOnesSlip) {
+  // square: 4 rays + 1 interior direction, each under the worst and one random set (10
+  // pushes), and 2 refuted directions; triangle (cases/triangle.json): its rays the same.
+  const Case square = read("square"), triangle = read("triangle");
+  const CampaignResult r = run_validation_campaign({{"square", &square}, {"triangle", &triangle}}, small());
+  BOOST_TEST(r.contacts == 3u);  // the square's bottom and top, the triangle's bottom
+  BOOST_TEST(r.stuck_total >= 30u);
+  BOOST_TEST(r.slip_total == 6u);
+  BOOST_TEST(r.stuck_agree == r.stuck_total);
+  BOOST_TEST(r.slip_agree == r.slip_total);
+  BOOST_TEST(r.largest_stuck_drift < 1);
+  BOOST_TEST(r.smallest_slip_drift > 1);
+  bool interior = false, ray = false;
+  for (const CampaignRun& run : r.runs) {
+    interior = interior || run.kind == CampaignClass::kStableInterior;
+    ray = ray || run.kind == CampaignClass::kStableRay;
+    if (run.kind == CampaignClass::kRefuted) BOOST_TEST(run.slack < 0);
+  }
+  BOOST_TEST(interior);
+  BOOST_TEST(ray);
+}
+
+BOOST_AUTO_TEST_CASE(TheCampaignDoesNotDependOnTheThreadCount) {
+  const Case square = read("square");
+  CampaignOptions one = small(), two = small();
+  one.threads = 1;
+  two.threads = 2;
+  const CampaignResult a = run_validation_campaign({{"square", &square}}, one);
+  const CampaignResult b = run_validation_campaign({{"square", &square}}, two);
+  BOOST_REQUIRE(a.runs.size() == b.runs.size());
+  for (std::size_t i = 0; i < a.runs.size(); ++i) {
+    BOOST_TEST(a.runs[i].max_drift == b.runs[i].max_drift);
+    BOOST_TEST((a.runs[i].direction == b.runs[i].direction));
+  }
+}
