@@ -57,6 +57,9 @@ run audit_centers "$P" audit "$C/square.json" --contact bottom --claim "$OUT/cla
 run audit_bad "$P" audit "$C/square.json" --contact bottom --claim "$OUT/claim_bad.json" --json
 run map_two_threads "$P" map "$C/square.json" --contact bottom -o "$OUT/map_square" --grid 60 --threads 2
 run map_one_thread "$P" map "$C/triangle.json" --contact bottom -o "$OUT/map_triangle" --grid 40 --threads 1 --samples 3000
+run simulate_json "$P" simulate "$C/square.json" --contact bottom --direction 0,3,1 --feet random:6 --seed 2 --json
+run simulate_witness "$P" simulate "$C/square.json" --contact bottom --cor=-11/10,-1 --sense ccw -o "$OUT/simulate_square"
+run simulate_text "$P" simulate "$C/triangle.json" --contact bottom --translation 0,1 --distance 2
 # The reproduction: its records are seeded and exact, but its times (an item's
 # "seconds", the planning times in sec4's facts and text) differ from run to run.
 run reproduce "$P" reproduce --cases "$C" -o "$OUT/reproduce" --json
