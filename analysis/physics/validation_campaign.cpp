@@ -7,7 +7,9 @@
 #include <utility>
 #include <stdexcept>
 #include <thread>
+#include <tuple>
 
+#include "analysis/adversary/certified_region.h"
 #include "analysis/adversary/probe.h"
 #include "analysis/physics/feet.h"
 #include "analysis/stable_analysis.h"
@@ -23,6 +25,10 @@ const char* to_string(CampaignClass k) {
       return "stable_interior";
     case CampaignClass::kRefuted:
       return "refuted";
+    case CampaignClass::kCertified:
+      return "certified";
+    case CampaignClass::kStrip:
+      return "strip";
   }
   return "unknown";
 }
@@ -48,7 +54,8 @@ bool presses(const LineContact& line, const Vec3& v) {
 
 CampaignResult run_validation_campaign(const std::vector<CampaignCase>& cases, const CampaignOptions& o) {
   if (o.random_feet_sets < 0 || o.feet_per_set < 1 || o.interior_directions < 0 || o.refuted_directions < 0 ||
-      o.refutation_grid < 2 || o.threads < 1)
+      o.refutation_grid < 2 || o.certified_directions < 0 || o.strip_directions < 0 || o.certified_grid < 2 ||
+      o.certified_samples < 3 || o.threads < 1)
     throw std::invalid_argument("campaign options: counts out of range");
   std::mt19937_64 draws(o.seed);
   std::vector<Job> jobs;
@@ -98,6 +105,26 @@ CampaignResult run_validation_campaign(const std::vector<CampaignCase>& cases, c
           }
           inside.push_back({CampaignClass::kStableInterior, primitive(v)});
         }
+      // Beyond Stable: the certified region's generators (envelope certificates) and
+      // the grid directions of Theorem 4's strip, seeded picks of each. A strip center
+      // projects into the contact, so one end point moves away from the slider: the
+      // pusher recedes there, and only the support's wrench keeps the end on it.
+      if (o.certified_directions > 0 || o.strip_directions > 0) {
+        EnlargeOptions enlarge;
+        enlarge.map.grid = o.certified_grid;
+        enlarge.map.samples = o.certified_samples;
+        enlarge.map.threads = static_cast<int>(o.threads);
+        const CertifiedRegion cr = certified_region(c.slider, region, enlarge);
+        std::vector<Vec3> certified = envelope_generators(cr), strip;
+        for (const auto& [cells, classes] : {std::make_pair(&cr.map.ccw, &cr.ccw), std::make_pair(&cr.map.cw, &cr.cw)})
+          for (std::size_t i = 0; i < cells->size(); ++i)
+            if ((*classes)[i] == RegionClass::kStrip) strip.push_back((*cells)[i].v);
+        for (auto [list, kind, want] : {std::make_tuple(&certified, CampaignClass::kCertified, o.certified_directions),
+                                        std::make_tuple(&strip, CampaignClass::kStrip, o.strip_directions)}) {
+          for (std::size_t i = list->size(); i > 1; --i) std::swap((*list)[i - 1], (*list)[draws() % i]);
+          for (int i = 0; i < want && i < static_cast<int>(list->size()); ++i) inside.push_back({kind, (*list)[i]});
+        }
+      }
       for (const auto& [kind, v] : inside) {
         const ProbeResult worst = probe(c.slider, region.composite, v, worst_search);
         // A refutation of a Stable direction would be a finding against Stable; the
@@ -164,7 +191,10 @@ CampaignResult run_validation_campaign(const std::vector<CampaignCase>& cases, c
   for (Job& j : jobs) {
     const CampaignRun& r = j.run;
     const double ratio = r.max_drift / r.tolerance;
-    if (r.expected_stuck) {
+    if (!r.predicted()) {
+      ++result.strip_total;
+      result.strip_stuck += r.stuck ? 1 : 0;
+    } else if (r.expected_stuck) {
       ++result.stuck_total;
       result.stuck_agree += r.stuck ? 1 : 0;
       if (r.stuck) result.largest_stuck_drift = std::max(result.largest_stuck_drift, ratio);

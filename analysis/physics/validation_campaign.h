@@ -3,9 +3,14 @@
 // "The validation campaign"): for each line contact, Stable's extreme directions and
 // random directions inside Stable's cone, each under random feet and under the
 // adversary's worst distribution for that direction, where the theory says "stuck";
-// and directions the adversary refutes, under their exact witnesses, where it says
-// "slips". Every run is simulated with one fixed calibration; a run whose outcome
-// differs from the theory's is a disagreement, listed with its numbers for diagnosis.
+// certified directions beyond Stable (envelope certificates: in V_F for every
+// distribution, outside Theorem 4's strip), under the same feet, where it also says
+// "stuck"; directions the adversary refutes, under their exact witnesses, where it says
+// "slips"; and directions of Theorem 4's strip whose f(v) lies in F for every
+// distribution, where the theory does not decide (sticking is consistent, but not the
+// only consistent mode): what the engine does there is reported, not judged. Every run
+// is simulated with one fixed calibration; a run whose outcome differs from the
+// theory's is a disagreement, listed with its numbers for diagnosis.
 
 #include <cstddef>
 #include <cstdint>
@@ -26,6 +31,10 @@ struct CampaignOptions {
   int interior_directions = 2;       ///< random directions inside Stable's cone per contact
   int refuted_directions = 4;        ///< refuted directions sought per contact (at most)
   int refutation_grid = 9;           ///< rotation centers per axis searched for refutations, per sense
+  int certified_directions = 2;      ///< certified directions beyond Stable per contact (at most)
+  int strip_directions = 2;          ///< strip directions per contact (at most)
+  int certified_grid = 40;           ///< the certified region's grid (MapOptions::grid)
+  std::size_t certified_samples = 2000;  ///< its support sample
   std::size_t adversary_samples = 1500;  ///< the adversary's support sample
   int adversary_evaluations = 3000;      ///< its global search budget
   Rational mu_support{1, 2};
@@ -38,9 +47,11 @@ enum class CampaignClass {
   kStableRay,       ///< an extreme ray of Stable's cone: stuck
   kStableInterior,  ///< a random direction inside Stable's cone: stuck
   kRefuted,         ///< refuted by the adversary's exact witness: slips under it
+  kCertified,       ///< certified beyond Stable (an envelope certificate): stuck
+  kStrip,           ///< in Theorem 4's strip with f(v) in F: not predicted
 };
 
-/// "stable_ray", "stable_interior", "refuted".
+/// "stable_ray", "stable_interior", "refuted", "certified", "strip".
 const char* to_string(CampaignClass k);
 
 /// One simulated push.
@@ -51,11 +62,14 @@ struct CampaignRun {
   Vec3 direction;           ///< slider frame
   std::string feet;         ///< "worst", "random seed S" or "witness"
   double slack = 0;         ///< the adversary's slack for the direction (negative: refuted)
-  bool expected_stuck = true;
+  bool expected_stuck = true;  ///< the prediction (strip runs have none: see predicted())
   bool stuck = true;        ///< the engine's verdict
   double max_drift = 0;     ///< case units
   double tolerance = 0;     ///< case units
-  bool agrees() const { return expected_stuck == stuck; }
+  /// Whether the theory predicts this run's outcome (all classes but the strip).
+  bool predicted() const { return kind != CampaignClass::kStrip; }
+  /// A predicted run whose outcome is the prediction (strip runs always agree).
+  bool agrees() const { return !predicted() || expected_stuck == stuck; }
 };
 
 /// The campaign's runs and their summary.
@@ -66,6 +80,8 @@ struct CampaignResult {
   /// Runs predicted stuck that stuck, of those predicted stuck; runs predicted to slip
   /// that slipped, of those.
   std::size_t stuck_agree = 0, stuck_total = 0, slip_agree = 0, slip_total = 0;
+  /// Strip runs that stuck, of the strip runs.
+  std::size_t strip_stuck = 0, strip_total = 0;
   double largest_stuck_drift = 0;   ///< as a fraction of the tolerance
   double smallest_slip_drift = 0;   ///< as a fraction of the tolerance (over the refuted runs that slipped)
 };
@@ -77,7 +93,7 @@ struct CampaignCase {
 };
 
 /// Runs the campaign over every line contact of the cases whose Stable region is not
-/// empty (others contribute only refuted directions). Deterministic for given
+/// empty. Deterministic for given
 /// options, whatever the thread count (each run's inputs are fixed before any runs).
 /// Throws std::invalid_argument for options out of range (as simulate_push).
 CampaignResult run_validation_campaign(const std::vector<CampaignCase>& cases, const CampaignOptions& options);

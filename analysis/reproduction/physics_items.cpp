@@ -1,6 +1,7 @@
 // A finding beyond the paper, from a physics engine nobody here wrote (docs/simulate.md):
-// Stable's directions stick in Box2D under random and worst-case feet, and directions
-// the adversary refutes slip under their witnesses (physics).
+// Stable's directions and the certified ones beyond it stick in Box2D under random and
+// worst-case feet, directions the adversary refutes slip under their witnesses, and
+// what the engine does in Theorem 4's strip (physics).
 
 #include <algorithm>
 #include <cmath>
@@ -25,15 +26,17 @@ void run_physics(const Inputs& in, ItemResult& r) {
   o.seed = in.seed;
   const CampaignResult c = run_validation_campaign(cases, o);
   in.report(1);
-  long by_class[3] = {0, 0, 0};
+  long by_class[5] = {0, 0, 0, 0, 0};
   Series stuck_runs{"predicted stuck", Series::Style::kMarkers, 0, {}};
   Series slip_runs{"refuted: predicted to slip", Series::Style::kMarkers, 1, {}};
+  Series strip_runs{"Theorem 4's strip: not predicted", Series::Style::kMarkers, 3, {}};
   std::string disagreements;
   for (std::size_t i = 0; i < c.runs.size(); ++i) {
     const CampaignRun& run = c.runs[i];
     ++by_class[static_cast<int>(run.kind)];
     const double ratio = std::max(run.max_drift / run.tolerance, 1e-3);
-    (run.expected_stuck ? stuck_runs : slip_runs).points.push_back({static_cast<double>(i), std::log10(ratio)});
+    (!run.predicted() ? strip_runs : run.expected_stuck ? stuck_runs : slip_runs)
+        .points.push_back({static_cast<double>(i), std::log10(ratio)});
     if (!run.agrees())
       disagreements += (disagreements.empty() ? "" : "; ") + run.case_name + "/" + run.contact + " " +
                        pushcert::to_string(run.kind) + " (" + pushcert::to_string(run.direction.x) + ", " +
@@ -46,17 +49,26 @@ void run_physics(const Inputs& in, ItemResult& r) {
                  "20 + 10 iterations, 0.05 m/s, slider 1.5 m, stuck within 1 mm): every line contact of " +
                  std::to_string(cases.size()) + " bundled cases (" + count(static_cast<long long>(c.contacts)) +
                  " contacts), Stable's extreme rays and " + std::to_string(o.interior_directions) +
-                 " random directions inside its cone, each under the adversary's worst feet and " +
+                 " random directions inside its cone and up to " + std::to_string(o.certified_directions) +
+                 " certified directions beyond Stable (the generators of the certified region on a " +
+                 std::to_string(o.certified_grid) + " x " + std::to_string(o.certified_grid) +
+                 " grid, each with an envelope certificate), each under the adversary's worst feet and " +
                  std::to_string(o.random_feet_sets) + " random sets of " + std::to_string(o.feet_per_set) +
                  " feet (predicted stuck), and up to " + std::to_string(o.refuted_directions) +
                  " directions per contact refuted by the LP's exact witness on a grid of rotation centers pressing "
-                 "on the whole contact, simulated under the witness (predicted to slip); one slider length of push each.";
+                 "on the whole contact, simulated under the witness (predicted to slip); and up to " +
+                 std::to_string(o.strip_directions) +
+                 " grid directions per contact in Theorem 4's strip with f(v) in F for every distribution, under the "
+                 "same feet (not predicted: sticking is consistent there but not the only mode); one slider length of "
+                 "push each.";
   r.instances = static_cast<long>(c.runs.size());
   r.status = all_agree && c.stuck_total > 0 && c.slip_total > 0 ? Status::kReproduced : Status::kFailed;
   r.result = count(static_cast<long long>(c.stuck_agree)) + " of " + count(static_cast<long long>(c.stuck_total)) +
              " pushes predicted stuck stuck (largest drift " + fmt(c.largest_stuck_drift) + " of the tolerance), " +
              count(static_cast<long long>(c.slip_agree)) + " of " + count(static_cast<long long>(c.slip_total)) +
-             " refuted pushes slipped (smallest drift " + fmt(c.smallest_slip_drift) + " tolerances). " +
+             " refuted pushes slipped (smallest drift " + fmt(c.smallest_slip_drift) + " tolerances); in the strip " +
+             count(static_cast<long long>(c.strip_stuck)) + " of " + count(static_cast<long long>(c.strip_total)) +
+             " pushes stuck. " +
              (disagreements.empty() ? "No disagreement." : "Disagreements: " + disagreements + ".");
   r.detail = "stuck " + count(static_cast<long long>(c.stuck_agree)) + "/" +
              count(static_cast<long long>(c.stuck_total)) + ", slipped " + count(static_cast<long long>(c.slip_agree)) +
@@ -64,6 +76,9 @@ void run_physics(const Inputs& in, ItemResult& r) {
   r.facts = {{"pushes at Stable's extreme rays", count(by_class[0])},
              {"pushes at random directions inside Stable's cone", count(by_class[1])},
              {"refuted pushes under their witnesses", count(by_class[2])},
+             {"pushes at certified directions beyond Stable", count(by_class[3])},
+             {"pushes in Theorem 4's strip (not predicted): stuck", count(static_cast<long long>(c.strip_stuck)) + " of " +
+                                                                      count(static_cast<long long>(c.strip_total))},
              {"predicted stuck: stuck", count(static_cast<long long>(c.stuck_agree)) + " of " +
                                             count(static_cast<long long>(c.stuck_total))},
              {"predicted to slip: slipped", count(static_cast<long long>(c.slip_agree)) + " of " +
@@ -81,7 +96,7 @@ void run_physics(const Inputs& in, ItemResult& r) {
   fig.x_label = "push";
   fig.y_label = "log10(drift / tolerance)";
   const double last = static_cast<double>(c.runs.size());
-  fig.series = {stuck_runs, slip_runs, {"tolerance", Series::Style::kDashed, 2, {{0, 0}, {last, 0}}}};
+  fig.series = {stuck_runs, slip_runs, strip_runs, {"tolerance", Series::Style::kDashed, 2, {{0, 0}, {last, 0}}}};
   r.figures.push_back(std::move(fig));
 }
 

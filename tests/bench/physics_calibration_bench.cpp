@@ -108,9 +108,9 @@ int main(int argc, char** argv) {
     o.refuted_directions = 2;
     const CampaignResult r = run_validation_campaign(named, o);
     std::printf("benchmark shapes: %zu cases, %zu contacts, %zu simulations in %.1f s: stuck %zu of %zu (largest drift "
-                "%.3g tol), slipped %zu of %zu (smallest drift %.3g tol)\n",
+                "%.3g tol), slipped %zu of %zu (smallest drift %.3g tol), strip stuck %zu of %zu\n",
                 shapes.size(), r.contacts, r.runs.size(), r.seconds, r.stuck_agree, r.stuck_total,
-                r.largest_stuck_drift, r.slip_agree, r.slip_total, r.smallest_slip_drift);
+                r.largest_stuck_drift, r.slip_agree, r.slip_total, r.smallest_slip_drift, r.strip_stuck, r.strip_total);
     for (const CampaignRun& run : r.runs)
       if (!run.agrees())
         std::printf("  disagreement: %s %s %s (%s, %s, %s) feet %s slack %.3g drift/tol %.3g\n", run.case_name.c_str(),
@@ -155,7 +155,8 @@ int main(int argc, char** argv) {
     std::printf("| %s | %zu of %zu | %zu of %zu | %.3g | %.3g | %.3g |", s.name, r.stuck_agree, r.stuck_total,
                 r.slip_agree, r.slip_total, r.largest_stuck_drift, r.smallest_slip_drift,
                 r.seconds * o.threads / static_cast<double>(r.runs.size()));
-    std::printf(" verdicts changed from the calibration: %zu\n", changed);
+    std::printf(" verdicts changed from the calibration: %zu; strip stuck %zu of %zu\n", changed, r.strip_stuck,
+                r.strip_total);
     for (const CampaignRun& run : r.runs)
       if (!run.agrees())
         std::printf("  disagreement: %s %s %s (%s, %s, %s) feet %s slack %.3g drift/tol %.3g\n", run.case_name.c_str(),

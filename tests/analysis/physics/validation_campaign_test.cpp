@@ -31,8 +31,9 @@ CampaignOptions small() {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(StableDirectionsStickAndRefutedOnesSlip) {
-  // square: 4 rays + 1 interior direction, each under the worst and one random set (10
-  // pushes), and 2 refuted directions; triangle (cases/triangle.json): its rays the same.
+  // square: 4 rays, 1 interior and up to 2 certified directions beyond Stable, each
+  // under the worst and one random set, and 2 refuted directions per contact; triangle
+  // (cases/triangle.json) the same.
   const Case square = read("square"), triangle = read("triangle");
   const CampaignResult r = run_validation_campaign({{"square", &square}, {"triangle", &triangle}}, small());
   BOOST_TEST(r.contacts == 3u);  // the square's bottom and top, the triangle's bottom
@@ -42,14 +43,16 @@ BOOST_AUTO_TEST_CASE(StableDirectionsStickAndRefutedOnesSlip) {
   BOOST_TEST(r.slip_agree == r.slip_total);
   BOOST_TEST(r.largest_stuck_drift < 1);
   BOOST_TEST(r.smallest_slip_drift > 1);
-  bool interior = false, ray = false;
+  bool interior = false, ray = false, certified = false;
   for (const CampaignRun& run : r.runs) {
     interior = interior || run.kind == CampaignClass::kStableInterior;
     ray = ray || run.kind == CampaignClass::kStableRay;
+    certified = certified || run.kind == CampaignClass::kCertified;
     if (run.kind == CampaignClass::kRefuted) BOOST_TEST(run.slack < 0);
   }
   BOOST_TEST(interior);
   BOOST_TEST(ray);
+  BOOST_TEST(certified);  // the square's contacts have certified directions beyond Stable
 }
 
 BOOST_AUTO_TEST_CASE(TheCampaignDoesNotDependOnTheThreadCount) {
