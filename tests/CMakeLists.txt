@@ -52,6 +52,10 @@ pushcert_test(quasistatic_test analysis/adversary/quasistatic_test.cpp pushcert_
 # analysis/planning/
 pushcert_test(plan_test analysis/planning/plan_test.cpp pushcert_reports)
 
+# analysis/physics/
+pushcert_test(push_simulation_test analysis/physics/push_simulation_test.cpp pushcert_reports)
+pushcert_test(validation_campaign_test analysis/physics/validation_campaign_test.cpp pushcert_reports)
+
 # analysis/reproduction/ (the readers of pushcert_reports give it the bundled inputs)
 # The three tests that rerun the reproduction's experiments whole (about 90 s in
 # Release) can be left out of a tree, as the sanitizer run does (fifteen times slower there).
@@ -107,6 +111,7 @@ add_dependencies(report_browser_test pushcert pushcert-check)
 pushcert_test(plan_cli_test app/plan_cli_test.cpp pushcert_reports)
 add_dependencies(plan_cli_test pushcert)
 pushcert_test(adversary_cli_test app/adversary_cli_test.cpp pushcert_reports)
+pushcert_test(simulate_cli_test app/simulate_cli_test.cpp pushcert_reports)
 pushcert_test(enlarge_cli_test app/enlarge_cli_test.cpp pushcert_reports)
 target_compile_definitions(enlarge_cli_test PRIVATE PUSHCERT_CHECK_BINARY="$<TARGET_FILE:pushcert-check>")
 add_dependencies(enlarge_cli_test pushcert pushcert-check)
@@ -125,6 +130,7 @@ if(PUSHCERT_FREE_LISTS)
   pushcert_test(new_delete_test app/alloc/new_delete_test.cpp pushcert_new_delete)
 endif()
 add_dependencies(adversary_cli_test pushcert pushcert-check)
+add_dependencies(simulate_cli_test pushcert pushcert-check)
 
 # The layout: every #include of the sources resolves, respects the order between the
 # libraries written in the top-level CMakeLists.txt, and no include loop exists. The
@@ -172,6 +178,9 @@ if(PUSHCERT_BENCHMARKS)
   target_link_libraries(results_database_bench PRIVATE pushcert_reports)
   add_executable(adversary_bench bench/adversary_bench.cpp)
   target_link_libraries(adversary_bench PRIVATE pushcert_adversary)
+  add_executable(physics_calibration_bench bench/physics_calibration_bench.cpp)
+  target_link_libraries(physics_calibration_bench PRIVATE pushcert_reports)
+  target_compile_definitions(physics_calibration_bench PRIVATE PUSHCERT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 endif()
 
 # The part-library generator (pushcert generate).
