@@ -71,7 +71,7 @@ const char* kMergeUsage =
     "copied (unless already in OUT) and OUT/index.html is written, byte for byte what\n"
     "one unsharded batch writes.\n";
 
-// v2: with the part's database record (a v1 summary's part is redone).
+// v2: with the smallest STLC set's size and margins as numbers (the index's histograms).
 constexpr const char* kSummaryFormat = "pushcert-batch-summary-v2";
 
 std::string joined_ids(const Case& c, const std::vector<std::size_t>& set) {
@@ -80,14 +80,8 @@ std::string joined_ids(const Case& c, const std::vector<std::size_t>& set) {
   return out;
 }
 
-// A finished part: its index row and its database record (summary.json keeps both).
-struct DonePart {
-  IndexRow row;
-  nlohmann::json record;
-};
-
 // A finished part's summary, if present and made from this very case (same fingerprint).
-std::optional<DonePart> load_summary(const fs::path& file, const std::string& fingerprint) {
+std::optional<IndexRow> load_summary(const fs::path& file, const std::string& fingerprint) {
   std::string text;
   if (read_file_whole(file.string(), &text) != ReadFailure::kNone) return std::nullopt;
   try {
@@ -101,8 +95,7 @@ std::optional<DonePart> load_summary(const fs::path& file, const std::string& fi
       return n && n->type == JsonNode::Type::kBool && n->boolean;
     };
     if (str("format") != kSummaryFormat || str("case_fingerprint") != fingerprint) return std::nullopt;
-    DonePart done;
-    IndexRow& row = done.row;
+    IndexRow row;
     row.part = str("part");
     row.report_link = str("report");
     row.minimal_stlc = str("minimal_stlc");
@@ -120,9 +113,7 @@ std::optional<DonePart> load_summary(const fs::path& file, const std::string& fi
     const JsonNode* n = doc.find("line_contacts");
     if (!n || n->type != JsonNode::Type::kNumber) return std::nullopt;
     row.line_contacts = static_cast<std::size_t>(std::stoul(n->text));
-    done.record = nlohmann::json::parse(text).at("record");
-    part_record_from_json(done.record);  // throws if it is not one
-    return done;
+    return row;
   } catch (const std::exception&) {
     return std::nullopt;  // an unreadable summary is redone
   }
@@ -318,8 +309,7 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
                                  {"minimal_stlc_size", row.minimal_stlc_size},
                                  {"margins", row.margins},
                                  {"delta_fraction", row.delta_fraction}, {"epsilon", row.epsilon},
-                                 {"all_checked", row.all_checked},
-                                 {"record", part_record_json(*record)}};
+                                 {"all_checked", row.all_checked}};
   // Written last: its presence marks the part as done and the files above complete.
   write_file_atomically((dir / "summary.json").string(), format_json(summary) + "\n");
   return row;
@@ -329,23 +319,28 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
 struct PartOutcome {
   IndexRow row;
   bool resumed = false;
-  nlohmann::json record;  ///< the part's database record (part_record_json)
+  std::string record;  ///< the part's database record (part_record_text); empty when resumed
 };
 
-PartOutcome do_part(const fs::path& file, const fs::path& out_dir, CheckerSession& checker) {
+// `recorded`: the fingerprint the results database holds for the part ("" if none). A
+// part is taken as done only when its summary and the database both hold this very
+// case; otherwise it is certified (again), which also records it.
+PartOutcome do_part(const fs::path& file, const fs::path& out_dir, const std::string& recorded,
+                    CheckerSession& checker) {
   PartOutcome o;
   const std::string part = file.stem().string();
   try {
     const Case c = read_case_file(file.string());
     const fs::path dir = out_dir / part;
-    if (std::optional<DonePart> done = load_summary(dir / "summary.json", c.fingerprint)) {
-      o.row = done->row;
-      o.record = std::move(done->record);
+    std::optional<IndexRow> done;
+    if (recorded == c.fingerprint) done = load_summary(dir / "summary.json", c.fingerprint);
+    if (done) {
+      o.row = *done;
       o.resumed = true;
     } else {
       PartRecord record;
       o.row = certify_part(c, file.string(), part, dir, checker, &record);
-      o.record = part_record_json(record);
+      o.record = part_record_text(record);
     }
   } catch (const CaseError& e) {
     o.row = IndexRow{};
@@ -355,7 +350,7 @@ PartOutcome do_part(const fs::path& file, const fs::path& out_dir, CheckerSessio
     record.part = part;
     record.status = "bad_input";
     record.error = e.what();
-    o.record = part_record_json(record);
+    o.record = part_record_text(record);
   }
   return o;
 }
@@ -411,14 +406,20 @@ int worker_main(int requests, int answers, const std::vector<fs::path>& files, c
   CheckerSession checker(o.checker, o.timeout_seconds);
   std::string buffer, line;
   while (read_line(requests, &buffer, &line)) {
-    const std::size_t k = std::stoul(line);
+    // "K<TAB>FINGERPRINT": the part, and what the results database holds for it.
+    const std::size_t tab = line.find('\t');
+    const std::size_t k = std::stoul(line.substr(0, tab));
+    const std::string recorded = tab == std::string::npos ? "" : line.substr(tab + 1);
     nlohmann::ordered_json answer{{"index", k}};
+    std::string record;
     bool fatal = false;
     try {
-      const PartOutcome p = do_part(files[k], o.out_dir, checker);
+      const PartOutcome p = do_part(files[k], o.out_dir, recorded, checker);
       answer["row"] = row_json(p.row);
       answer["resumed"] = p.resumed;
-      answer["record"] = p.record;
+      // The record's lines follow the answer's.
+      answer["record_lines"] = static_cast<std::size_t>(std::count(p.record.begin(), p.record.end(), '\n'));
+      record = p.record;
     } catch (const CheckerFailure& e) {
       answer["fatal"] = e.what();
       fatal = true;
@@ -426,7 +427,7 @@ int worker_main(int requests, int answers, const std::vector<fs::path>& files, c
       answer["fatal"] = files[k].filename().string() + ": " + e.what();
       fatal = true;
     }
-    if (!write_all(answers, answer.dump() + "\n") || fatal) return kExitFailure;
+    if (!write_all(answers, answer.dump() + "\n" + record) || fatal) return kExitFailure;
   }
   return kExitOk;
 }
@@ -436,6 +437,10 @@ struct Worker {
   int requests = -1, answers = -1;  // the parent's ends
   std::string buffer;
   std::optional<std::size_t> busy;  // the part being certified
+  // An answer whose record lines have not all come yet: the answer, and the lines so far.
+  std::optional<nlohmann::json> answer;
+  std::string record;
+  std::size_t record_left = 0;
 };
 
 std::string describe_exit(int status) {
@@ -459,6 +464,7 @@ void progress_bar(std::ostream& err, std::size_t done, std::size_t total, const 
 std::optional<std::string> run_workers(const std::vector<fs::path>& files, const std::vector<std::size_t>& selected,
                                        const Options& o, std::ostream& out, std::ostream& err,
                                        std::vector<std::optional<PartOutcome>>* outcomes,
+                                       const std::function<std::string(std::size_t)>& recorded,
                                        const std::function<void(std::size_t, const PartOutcome&)>& finished) {
   const bool tty = isatty(STDERR_FILENO) != 0;
   const std::size_t total = selected.size();
@@ -507,7 +513,8 @@ std::optional<std::string> run_workers(const std::vector<fs::path>& files, const
   std::optional<std::string> fatal;
   std::size_t next = 0, done = 0, reported = 0;
   auto dispatch = [&](Worker& w) {
-    if (!fatal && next < total && write_all(w.requests, std::to_string(selected[next]) + "\n")) {
+    if (!fatal && next < total &&
+        write_all(w.requests, std::to_string(selected[next]) + "\t" + recorded(selected[next]) + "\n")) {
       w.busy = selected[next++];
       return;
     }
@@ -548,20 +555,41 @@ std::optional<std::string> run_workers(const std::vector<fs::path>& files, const
         continue;
       }
       w.buffer.append(chunk, static_cast<std::size_t>(n));
-      std::size_t end;
-      while ((end = w.buffer.find('\n')) != std::string::npos) {
-        const std::string line = w.buffer.substr(0, end);
-        w.buffer.erase(0, end + 1);
+      // Answers: a JSON line, then as many lines of the part's record as it says.
+      for (;;) {
+        std::size_t end;
+        if (!w.answer) {
+          if ((end = w.buffer.find('\n')) == std::string::npos) break;
+          const std::string line = w.buffer.substr(0, end);
+          w.buffer.erase(0, end + 1);
+          try {
+            w.answer = nlohmann::json::parse(line);
+            w.record_left = w.answer->value("record_lines", std::size_t{0});
+          } catch (const std::exception& e) {
+            w.answer = nlohmann::json{{"out_of_protocol", e.what()}};
+            w.record_left = 0;
+          }
+        }
+        while (w.record_left > 0 && (end = w.buffer.find('\n')) != std::string::npos) {
+          w.record.append(w.buffer, 0, end + 1);
+          w.buffer.erase(0, end + 1);
+          --w.record_left;
+        }
+        if (w.record_left > 0) break;  // the rest of the record is still on its way
+        const nlohmann::json answer = std::move(*w.answer);
+        const std::string record = std::move(w.record);
+        w.answer.reset();
+        w.record.clear();
         const std::size_t k = w.busy.value_or(files.size());
         w.busy.reset();
         try {
-          const nlohmann::json answer = nlohmann::json::parse(line);
+          if (answer.contains("out_of_protocol")) throw std::runtime_error(answer.at("out_of_protocol").get<std::string>());
           if (answer.at("index").get<std::size_t>() != k) throw std::runtime_error("answer for another part");
           if (answer.contains("fatal")) {
             if (!fatal) fatal = answer.at("fatal").get<std::string>();
           } else {
-            PartOutcome& p = *((*outcomes)[position.at(k)] = PartOutcome{
-                row_from_json(answer.at("row")), answer.at("resumed").get<bool>(), answer.at("record")});
+            PartOutcome& p = *((*outcomes)[position.at(k)] =
+                                   PartOutcome{row_from_json(answer.at("row")), answer.at("resumed").get<bool>(), record});
             finished(k, p);
             ++done;
           }
@@ -742,17 +770,26 @@ int run_batch(const std::vector<std::string>& args, std::ostream& out, std::ostr
     err << "pushcert: error: " << e.what() << "\n";
     return kExitFailure;
   }
-  const auto record = [&](std::size_t k, const PartOutcome& p) {
+  const auto recorded = [&](std::size_t k) {
     try {
-      PartRecord r = part_record_from_json(p.record);
+      return db->recorded(files[k].stem().string()).value_or("");
+    } catch (const std::runtime_error&) {
+      return std::string();  // read again when the part is written
+    }
+  };
+  const auto record = [&](std::size_t k, const PartOutcome& p) {
+    if (p.resumed) return;  // the database holds it already
+    try {
+      PartRecord r = part_record_from_text(p.record);
       r.file = files[k].string();
-      if (r.status == "bad_input" || db->recorded(r.part) != r.fingerprint) db->put(r);
-    } catch (const std::runtime_error& e) {
-      throw ResultsError(e.what());
+      db->put(r);
+    } catch (const std::exception& e) {
+      throw ResultsError(db_file + ": " + e.what());
     }
   };
   std::vector<std::optional<PartOutcome>> outcomes;
-  if (const std::optional<std::string> fatal = run_workers(files, selected, o, out, err, &outcomes, record)) {
+  if (const std::optional<std::string> fatal =
+          run_workers(files, selected, o, out, err, &outcomes, recorded, record)) {
     err << "\npushcert: error: " << *fatal << "\n"
         << "pushcert: the batch stopped; finished parts keep their summary.json, the others are redone when it is "
            "run again\n";

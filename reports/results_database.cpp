@@ -2,6 +2,7 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace pushcert {
@@ -182,72 +183,139 @@ struct ResultsDatabase::Statements {
   Statement gone_members, gone_sets, gone_contacts, gone, part, contact, set, member, recorded, begin, commit;
 };
 
-nlohmann::ordered_json part_record_json(const PartRecord& r) {
-  nlohmann::ordered_json contacts = nlohmann::ordered_json::array(), sets = nlohmann::ordered_json::array();
-  for (const ContactRecord& c : r.contacts) {
-    nlohmann::ordered_json j{{"id", c.id}, {"type", c.type}};
-    if (!c.ax.empty()) j["line"] = {c.ax, c.ay, c.bx, c.by};
-    contacts.push_back(j);
+namespace {
+
+void field(std::string* out, const std::string& text) {
+  out->push_back('\t');
+  for (char ch : text) {
+    if (ch == '\\') *out += "\\\\";
+    else if (ch == '\t') *out += "\\t";
+    else if (ch == '\n') *out += "\\n";
+    else out->push_back(ch);
   }
-  for (const SetRecord& s : r.sets) {
-    nlohmann::ordered_json j{{"role", s.role},
-                             {"members", s.members},
-                             {"members_text", s.members_text},
-                             {"controllable", s.controllable}};
-    j["stlc"] = s.stlc ? nlohmann::ordered_json(*s.stlc) : nlohmann::ordered_json();
-    j["minimal_stlc"] = s.minimal_stlc;
-    j["friction_margin"] = s.friction_margin;
-    j["cof_margin"] = s.cof_margin;
-    j["certificate"] = s.certificate;
-    j["certificate_sha256"] = s.certificate_sha256;
-    j["checker_exit"] = s.checker_exit;
-    j["checker_message"] = s.checker_message;
-    sets.push_back(j);
-  }
-  return {{"part", r.part},
-          {"fingerprint", r.fingerprint}, {"status", r.status},
-          {"error", r.error},       {"vertices", r.vertices},
-          {"line_contacts", r.line_contacts}, {"controllable", r.controllable},
-          {"stlc", r.stlc},         {"contacts", contacts},
-          {"sets", sets}};
 }
 
-PartRecord part_record_from_json(const nlohmann::json& j) {
-  PartRecord r;
-  r.part = j.at("part").get<std::string>();
-  r.fingerprint = j.at("fingerprint").get<std::string>();
-  r.status = j.at("status").get<std::string>();
-  r.error = j.at("error").get<std::string>();
-  r.vertices = j.at("vertices").get<std::size_t>();
-  r.line_contacts = j.at("line_contacts").get<std::size_t>();
-  r.controllable = j.at("controllable").get<bool>();
-  r.stlc = j.at("stlc").get<bool>();
-  for (const nlohmann::json& c : j.at("contacts")) {
-    ContactRecord x;
-    x.id = c.at("id").get<std::string>();
-    x.type = c.at("type").get<std::string>();
-    if (c.contains("line")) {
-      const nlohmann::json& l = c.at("line");
-      x.ax = l.at(0).get<std::string>(), x.ay = l.at(1).get<std::string>();
-      x.bx = l.at(2).get<std::string>(), x.by = l.at(3).get<std::string>();
+void field(std::string* out, std::size_t n) {
+  out->push_back('\t');
+  *out += std::to_string(n);
+}
+
+// The fields of one line, unescaped; the first is the line's kind.
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> out(1);
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char ch = line[i];
+    if (ch == '\t') {
+      out.emplace_back();
+    } else if (ch == '\\' && i + 1 < line.size()) {
+      const char next = line[++i];
+      out.back().push_back(next == 't' ? '\t' : next == 'n' ? '\n' : next);
+    } else {
+      out.back().push_back(ch);
     }
-    r.contacts.push_back(x);
   }
-  for (const nlohmann::json& s : j.at("sets")) {
-    SetRecord x;
-    x.role = s.at("role").get<std::string>();
-    x.members = s.at("members").get<std::vector<std::size_t>>();
-    x.members_text = s.at("members_text").get<std::string>();
-    x.controllable = s.at("controllable").get<bool>();
-    if (!s.at("stlc").is_null()) x.stlc = s.at("stlc").get<bool>();
-    x.minimal_stlc = s.at("minimal_stlc").get<bool>();
-    x.friction_margin = s.at("friction_margin").get<std::string>();
-    x.cof_margin = s.at("cof_margin").get<std::string>();
-    x.certificate = s.at("certificate").get<std::string>();
-    x.certificate_sha256 = s.at("certificate_sha256").get<std::string>();
-    x.checker_exit = s.at("checker_exit").get<int>();
-    x.checker_message = s.at("checker_message").get<std::string>();
-    r.sets.push_back(x);
+  return out;
+}
+
+std::size_t count_of(const std::string& text) {
+  if (text.empty() || text.size() > 18 || text.find_first_not_of("0123456789") != std::string::npos)
+    throw std::invalid_argument("a part record: '" + text + "' is not a count");
+  return static_cast<std::size_t>(std::stoull(text));
+}
+
+bool flag_of(const std::string& text) {
+  if (text != "0" && text != "1") throw std::invalid_argument("a part record: '" + text + "' is not 0 or 1");
+  return text == "1";
+}
+
+}  // namespace
+
+std::string part_record_text(const PartRecord& r) {
+  std::string out = "part";
+  field(&out, r.part);
+  field(&out, r.fingerprint);
+  field(&out, r.status);
+  field(&out, r.error);
+  field(&out, r.vertices);
+  field(&out, r.line_contacts);
+  field(&out, r.controllable);
+  field(&out, r.stlc);
+  field(&out, r.contacts.size());
+  field(&out, r.sets.size());
+  out.push_back('\n');
+  for (const ContactRecord& c : r.contacts) {
+    out += "contact";
+    for (const std::string* f : {&c.id, &c.type, &c.ax, &c.ay, &c.bx, &c.by}) field(&out, *f);
+    out.push_back('\n');
+  }
+  for (const SetRecord& s : r.sets) {
+    out += "set";
+    field(&out, s.role);
+    std::string members;
+    for (std::size_t i : s.members) members += (members.empty() ? "" : ",") + std::to_string(i);
+    field(&out, members);
+    field(&out, s.members_text);
+    field(&out, s.controllable);
+    field(&out, s.stlc ? (*s.stlc ? "1" : "0") : "-");
+    field(&out, s.minimal_stlc);
+    field(&out, s.friction_margin);
+    field(&out, s.cof_margin);
+    field(&out, s.certificate);
+    field(&out, s.certificate_sha256);
+    field(&out, std::to_string(s.checker_exit));
+    field(&out, s.checker_message);
+    out.push_back('\n');
+  }
+  return out;
+}
+
+PartRecord part_record_from_text(const std::string& text) {
+  std::vector<std::string> lines;
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t end = text.find('\n', at);
+    if (end == std::string::npos) throw std::invalid_argument("a part record: its last line has no end");
+    lines.push_back(text.substr(at, end - at));
+    at = end + 1;
+  }
+  if (lines.empty()) throw std::invalid_argument("a part record: empty");
+  const std::vector<std::string> p = fields(lines[0]);
+  if (p.size() != 11 || p[0] != "part") throw std::invalid_argument("a part record: no part line first");
+  PartRecord r;
+  r.part = p[1], r.fingerprint = p[2], r.status = p[3], r.error = p[4];
+  r.vertices = count_of(p[5]);
+  r.line_contacts = count_of(p[6]);
+  r.controllable = flag_of(p[7]);
+  r.stlc = flag_of(p[8]);
+  const std::size_t contacts = count_of(p[9]), sets = count_of(p[10]);
+  if (lines.size() != 1 + contacts + sets)
+    throw std::invalid_argument("a part record: " + std::to_string(lines.size() - 1) + " lines after its part line, not " +
+                                std::to_string(contacts + sets));
+  for (std::size_t k = 1; k <= contacts; ++k) {
+    const std::vector<std::string> c = fields(lines[k]);
+    if (c.size() != 7 || c[0] != "contact") throw std::invalid_argument("a part record: line " + std::to_string(k + 1));
+    r.contacts.push_back({c[1], c[2], c[3], c[4], c[5], c[6]});
+  }
+  for (std::size_t k = 1 + contacts; k < lines.size(); ++k) {
+    const std::vector<std::string> f = fields(lines[k]);
+    if (f.size() != 13 || f[0] != "set") throw std::invalid_argument("a part record: line " + std::to_string(k + 1));
+    SetRecord s;
+    s.role = f[1];
+    for (std::size_t at = 0; at < f[2].size();) {
+      const std::size_t comma = std::min(f[2].find(',', at), f[2].size());
+      s.members.push_back(count_of(f[2].substr(at, comma - at)));
+      at = comma + 1;
+    }
+    s.members_text = f[3];
+    s.controllable = flag_of(f[4]);
+    if (f[5] != "-") s.stlc = flag_of(f[5]);
+    s.minimal_stlc = flag_of(f[6]);
+    s.friction_margin = f[7], s.cof_margin = f[8], s.certificate = f[9], s.certificate_sha256 = f[10];
+    const std::string& code = f[11];
+    if (code.empty() || code.find_first_not_of("-0123456789") != std::string::npos || code.size() > 6)
+      throw std::invalid_argument("a part record: '" + code + "' is not an exit code");
+    s.checker_exit = std::stoi(code);
+    s.checker_message = f[12];
+    r.sets.push_back(std::move(s));
   }
   return r;
 }

@@ -12,8 +12,6 @@
 #include <utility>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 struct sqlite3;
 
 namespace pushcert {
@@ -55,12 +53,14 @@ struct PartRecord {
   std::vector<SetRecord> sets;
 };
 
-/// The record as JSON (summary.json keeps it, so that a resumed part is recorded
-/// without being redone) and back, without `file` (where the library lies is the run's,
-/// not the part's); part_record_from_json throws nlohmann::json::exception on a missing
-/// or mistyped field.
-nlohmann::ordered_json part_record_json(const PartRecord& r);
-PartRecord part_record_from_json(const nlohmann::json& j);
+/// The record as lines of text, for a worker's answer to its batch (a cheap protocol:
+/// building and reading it costs a fraction of JSON's): a line per part, per contact
+/// and per set, fields separated by tabs, backslash, tab and newline escaped as \\,
+/// \t and \n; without `file` (where the library lies is the run's, not the part's).
+/// part_record_from_text reads it back exactly; it throws std::invalid_argument on
+/// text that is not such a record.
+std::string part_record_text(const PartRecord& r);
+PartRecord part_record_from_text(const std::string& text);
 
 /// A results database open for writing. Not thread-safe; one writer per file (the
 /// caller holds the folder's claim, reports/output_lock.h).

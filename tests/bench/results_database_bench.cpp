@@ -1,7 +1,7 @@
 // The cost of the results database per part (docs/performance.md, "The results
-// database"): reads the database records that a finished `pushcert batch OUT` kept in
-// each part's summary.json, then writes them into a fresh database in one transaction
-// each, as the batch does, and prints the time per part, the file's size per part, and
+// database"): reads the records of a finished `pushcert batch OUT` from its
+// OUT/library.sqlite, then writes them into a fresh database in one transaction each,
+// as the batch does, and prints the time per part, the file's size per part, and
 // the ratio to a batch time per part given on the command line. Not a test: run it by
 // hand,
 //
@@ -12,9 +12,8 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include <map>
 
-#include "reports/output_files.h"
 #include "reports/results_database.h"
 
 int main(int argc, char** argv) {
@@ -24,17 +23,35 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path out = argv[1];
-  std::vector<pushcert::PartRecord> records;
-  for (const auto& e : fs::directory_iterator(out)) {
-    std::string text;
-    if (!e.is_directory() || pushcert::read_file_whole((e.path() / "summary.json").string(), &text) !=
-                                 pushcert::ReadFailure::kNone)
-      continue;
-    records.push_back(pushcert::part_record_from_json(nlohmann::json::parse(text).at("record")));
-    records.back().file = e.path().filename().string() + ".json";
+  // The records as the batch wrote them, read back from its database.
+  const std::string source = (out / "library.sqlite").string();
+  std::map<std::string, pushcert::PartRecord> by_part;
+  for (const auto& row : pushcert::query_results(source, "SELECT * FROM parts", {}).rows) {
+    pushcert::PartRecord& r = by_part[row[0].text];
+    r.part = row[0].text, r.file = row[1].text, r.fingerprint = row[2].text, r.status = row[3].text;
+    r.error = row[4].text, r.vertices = std::stoul(row[5].text), r.line_contacts = std::stoul(row[7].text);
+    r.controllable = row[8].text == "1", r.stlc = row[9].text == "1";
   }
+  for (const auto& row :
+       pushcert::query_results(source, "SELECT * FROM contacts ORDER BY part, contact_index", {}).rows)
+    by_part[row[0].text].contacts.push_back({row[2].text, row[3].text, row[4].text, row[5].text, row[6].text,
+                                             row[7].text});
+  for (const auto& row : pushcert::query_results(source, "SELECT * FROM contact_sets ORDER BY part, set_index", {}).rows) {
+    pushcert::SetRecord s;
+    s.role = row[2].text, s.members_text = row[3].text, s.controllable = row[5].text == "1";
+    if (row[6].type != pushcert::QueryValue::Type::kNull) s.stlc = row[6].text == "1";
+    s.minimal_stlc = row[7].text == "1";
+    s.friction_margin = row[9].text, s.cof_margin = row[11].text, s.certificate = row[12].text;
+    s.certificate_sha256 = row[13].text, s.checker_exit = std::stoi(row[14].text), s.checker_message = row[15].text;
+    by_part[row[0].text].sets.push_back(s);
+  }
+  for (const auto& row :
+       pushcert::query_results(source, "SELECT * FROM set_members ORDER BY part, set_index, contact_index", {}).rows)
+    by_part[row[0].text].sets[std::stoul(row[1].text)].members.push_back(std::stoul(row[2].text));
+  std::vector<pushcert::PartRecord> records;
+  for (auto& [name, r] : by_part) records.push_back(std::move(r));
   if (records.empty()) {
-    std::fprintf(stderr, "results_database_bench: no part with a summary.json in %s\n", argv[1]);
+    std::fprintf(stderr, "results_database_bench: no part in %s\n", source.c_str());
     return 1;
   }
   const fs::path db_file = fs::temp_directory_path() / "pushcert_results_database_bench.sqlite";

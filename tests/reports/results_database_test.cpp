@@ -87,13 +87,14 @@ BOOST_AUTO_TEST_CASE(APartIsWrittenWholeAndReadBackAsItWasPut) {
   BOOST_TEST(one(file, "SELECT cof_margin_exact FROM contact_sets WHERE members = 'bottom'") == "NULL");
   BOOST_TEST(one(file, "SELECT value FROM meta WHERE key = 'format'") == "pushcert-results-v1");
   BOOST_TEST(one(file, "SELECT value FROM meta WHERE key = 'source'") == "lib");
-  // The JSON form (summary.json's) gives the same record back, but for the file.
-  PartRecord r = square("sq", "f1");
-  const PartRecord back = part_record_from_json(part_record_json(r));
+  // The text form (a worker's answer) gives the same record back, but for the file.
+  const PartRecord r = square("sq", "f1");
+  const PartRecord back = part_record_from_text(part_record_text(r));
   BOOST_TEST(back.file.empty());
-  BOOST_TEST(part_record_json(back) == part_record_json(r));
+  BOOST_TEST(part_record_text(back) == part_record_text(r));
   BOOST_TEST(back.sets[2].friction_margin == "1023/2048");
   BOOST_TEST(!back.sets[0].minimal_stlc);
+  BOOST_TEST((back.sets[2].members == std::vector<std::size_t>{0, 1}));
   // No log files are left beside a closed database.
   BOOST_TEST(!fs::exists(file.string() + "-wal"));
   BOOST_TEST(!fs::exists(file.string() + "-shm"));
@@ -196,4 +197,29 @@ BOOST_AUTO_TEST_CASE(QueriesAreReadOnlyAndNameTheirErrors) {
   BOOST_TEST((typed.rows[0][1].type == QueryValue::Type::kReal));
   BOOST_TEST((typed.rows[0][2].type == QueryValue::Type::kText));
   BOOST_TEST((typed.rows[0][3].type == QueryValue::Type::kNull));
+}
+
+BOOST_AUTO_TEST_CASE(ARecordsTextKeepsTabsNewlinesAndBackslashesAndRefusesWhatIsNotOne) {
+  PartRecord r = square("odd\tname", "f");
+  r.error = "line one\nline two \\ with a backslash\\";
+  r.contacts[0].id = "a\\tb";  // a backslash and a t, not a tab
+  r.sets[0].stlc.reset();      // unknown: a point set's
+  r.sets[1].checker_exit = -1;
+  r.sets[1].checker_message = "killed\t(signal 9)\n";
+  const std::string text = part_record_text(r);
+  const PartRecord back = part_record_from_text(text);
+  BOOST_TEST(back.part == "odd\tname");
+  BOOST_TEST(back.error == r.error);
+  BOOST_TEST(back.contacts[0].id == "a\\tb");
+  BOOST_TEST(!back.sets[0].stlc);
+  BOOST_TEST(back.sets[1].checker_exit == -1);
+  BOOST_TEST(back.sets[1].checker_message == "killed\t(signal 9)\n");
+  BOOST_TEST(part_record_text(back) == text);
+  // Negative controls: a line cut off, a line too many, a count or a flag that is not one.
+  BOOST_CHECK_THROW(part_record_from_text(text.substr(0, text.size() - 1)), std::invalid_argument);
+  BOOST_CHECK_THROW(part_record_from_text(text + "set\tx\n"), std::invalid_argument);
+  BOOST_CHECK_THROW(part_record_from_text(""), std::invalid_argument);
+  std::string flag = text;
+  flag.replace(flag.find("\t1\t1\t2\t3\n"), 9, "\t2\t1\t2\t3\n");  // controllable "2"
+  BOOST_CHECK_THROW(part_record_from_text(flag), std::invalid_argument);
 }
