@@ -32,6 +32,10 @@ int run_merge(const std::vector<std::string>& args, std::ostream& out, std::ostr
 /// [--convex-percent P]`: a seeded random part library.
 int run_generate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
+/// `pushcert import FILE... -o DIR --mu M [--units U] [--tolerance T] [--chord-tolerance T]
+/// [--contact-layer NAME] [--cof-layer NAME] [--keep-going] [--json]`: drawings to case files.
+int run_import(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
 /// `pushcert design CASE.json [--bits K] [--json]`.
 int run_design(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 

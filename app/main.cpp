@@ -24,6 +24,8 @@ const char* kUsage =
     "  merge SHARD_OUT... -o OUT                   the index of a batch run in shards\n"
     "  generate OUT --parts N --seed S [--min-edges 8] [--max-edges 64] [--convex-percent 50]\n"
     "                                              a seeded random part library (case files)\n"
+    "  import FILE... -o DIR --mu M [--units U] [--keep-going] [--json]\n"
+    "                                              case files from drawings (DXF, SVG, outline points)\n"
     "  design CASE.json [--bits K] [--cap N] [--json]\n"
     "                                              minimum contact sets ranked by their margins\n"
     "  plan SCENE.json [--json] [--svg OUT.svg] [--search astar|paper] [--exact-goal]\n"
@@ -63,6 +65,7 @@ int main(int argc, char** argv) {
     if (command == "batch") return run_batch(args, std::cout, std::cerr);
     if (command == "merge") return run_merge(args, std::cout, std::cerr);
     if (command == "generate") return run_generate(args, std::cout, std::cerr);
+    if (command == "import") return run_import(args, std::cout, std::cerr);
     if (command == "design") return run_design(args, std::cout, std::cerr);
     if (command == "plan") return run_plan(args, std::cout, std::cerr);
     if (command == "probe") return run_probe(args, std::cout, std::cerr);

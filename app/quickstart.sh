@@ -12,7 +12,7 @@ set -eu
 cd "$(dirname "$0")/.."
 
 packages="cmake make g++ pkg-config libgmp-dev libmpfr-dev libcgal-dev libeigen3-dev \
-libnlopt-cxx-dev coinor-libipopt-dev libboost-test-dev nlohmann-json3-dev \
+libnlopt-cxx-dev coinor-libipopt-dev libboost-test-dev nlohmann-json3-dev libpugixml-dev \
 gfortran liblapack-dev libblas-dev parallel chromium \
 pybind11-dev python3-dev python3-pytest python3-numpy python3-matplotlib"
 sh app/install_packages.sh $packages

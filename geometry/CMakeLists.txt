@@ -13,6 +13,13 @@ add_library(pushcert_geometry
   velocity.cpp
   wrench_pieces.cpp
   triangulation.cpp
+  boundary_piece.cpp
+  outward_flattening.cpp
+  b_spline.cpp
+  loop_chaining.cpp
+  hull_line_contacts.cpp
+  drawing_assembly.cpp
+  affine_map.cpp
   random_polygon.cpp)
 target_include_directories(pushcert_geometry PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pushcert>)

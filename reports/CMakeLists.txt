@@ -27,7 +27,15 @@ add_library(pushcert_reports
   map_json.cpp
   cor_plane_svg.cpp
   region_json.cpp
-  region_svg.cpp)
+  region_svg.cpp
+  length_unit.cpp
+  read_drawing.cpp
+  dxf_reader.cpp
+  svg_reader.cpp
+  outline_reader.cpp
+  drawing_reader.cpp
+  part_case.cpp
+  drawing_import.cpp)
 target_include_directories(pushcert_reports PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pushcert>)
-target_link_libraries(pushcert_reports PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(pushcert_reports PUBLIC nlohmann_json::nlohmann_json PRIVATE pugixml::pugixml)

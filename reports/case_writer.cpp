@@ -65,14 +65,25 @@ std::string case_number_literal(const Rational& q) {
 std::string case_document_json(const CaseDocument& doc) {
   std::string s = "{\n  \"name\": " + quoted(doc.name) + ",\n";
   if (!doc.comment.empty()) s += "  \"comment\": " + quoted(doc.comment) + ",\n";
-  s += "  \"slider\": {\n    \"vertices\": [";
-  for (std::size_t k = 0; k < doc.vertices.size(); ++k) s += (k ? ", " : "") + point(doc.vertices[k]);
-  s += "]";
+  s += "  \"slider\": {\n    ";
+  if (doc.circle) {
+    s += "\"circle\": {\"center\": " + point(doc.circle->center) + ", \"radius\": " +
+         quoted(case_number_literal(doc.circle->radius)) + "}";
+  } else {
+    s += "\"vertices\": [";
+    for (std::size_t k = 0; k < doc.vertices.size(); ++k) s += (k ? ", " : "") + point(doc.vertices[k]);
+    s += "]";
+  }
   if (doc.center_of_friction) s += ",\n    \"center_of_friction\": " + point(*doc.center_of_friction);
   s += "\n  },\n  \"mu\": " + quoted(to_string(doc.mu)) + ",\n  \"contacts\": [";
   for (std::size_t k = 0; k < doc.contacts.size(); ++k) {
     const CaseDocumentContact& c = doc.contacts[k];
-    s += std::string(k ? "," : "") + "\n    {\"id\": " + quoted(c.id) + ", \"type\": \"line\", ";
+    s += std::string(k ? "," : "") + "\n    {\"id\": " + quoted(c.id) + ", ";
+    if (c.boundary) {
+      s += "\"type\": \"boundary\"}";
+      continue;
+    }
+    s += "\"type\": \"line\", ";
     if (c.edge)
       s += "\"edge\": " + std::to_string(*c.edge) + "}";
     else

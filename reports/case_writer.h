@@ -8,15 +8,18 @@
 #include <vector>
 
 #include "geometry/exact.h"
+#include "geometry/slider.h"
 
 namespace pushcert {
 
-/// One line contact of a case document: a polygon edge by index, or a segment on a
-/// hull edge given by its end points (case frame).
+/// One contact of a case document: a line contact on a polygon edge by index, or a
+/// segment on a hull edge given by its end points (case frame); or, with `boundary`, a
+/// point pusher anywhere on the boundary (the contact of a disk).
 struct CaseDocumentContact {
   std::string id;
   std::optional<std::size_t> edge;  ///< polygon edge index; else `from`, `to`
   Vec2 from, to;
+  bool boundary = false;            ///< {"type": "boundary"}; edge, from, to unused
 };
 
 /// The fields of a case file that a writer sets. Nothing is validated here: read the
@@ -24,7 +27,8 @@ struct CaseDocumentContact {
 struct CaseDocument {
   std::string name;
   std::string comment;                      ///< omitted when empty
-  std::vector<Vec2> vertices;               ///< case frame
+  std::vector<Vec2> vertices;               ///< case frame (a polygon slider)
+  std::optional<Circle> circle;             ///< a disk slider instead (vertices unused)
   std::optional<Vec2> center_of_friction;  ///< omitted: the area centroid
   Rational mu;
   std::vector<CaseDocumentContact> contacts;
