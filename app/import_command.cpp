@@ -145,7 +145,7 @@ nlohmann::ordered_json summary_json(const std::string& file, const DrawingImport
   for (const ImportedPart& p : d.parts)
     parts.push_back({{"case", (dir / p.file_name).string()}, {"name", p.name}, {"source", p.source},
                      {"slider", p.disk ? "disk" : "polygon"}, {"vertices", p.vertices}, {"holes", p.holes},
-                     {"contacts", p.contacts}, {"contacts_from_layer", p.designer_contacts},
+                     {"contacts", p.contacts}, {"contacts_left_out", p.contacts_dropped}, {"contacts_from_layer", p.designer_contacts},
                      {"cof_from_drawing", p.cof_from_drawing}, {"curves_flattened", p.curves}});
   j["parts"] = parts;
   nlohmann::ordered_json gaps = nlohmann::ordered_json::array();
@@ -254,6 +254,7 @@ int run_import(const std::vector<std::string>& args, std::ostream& out, std::ost
         else
           out << p.vertices << " vertices, " << p.holes << " hole(s), " << p.contacts << " line contact(s)"
               << (p.designer_contacts ? " from the contact layer" : "");
+        if (p.contacts_dropped) out << " (the longest; " << p.contacts_dropped << " shorter left out: the case format's limit)";
         if (p.curves) out << ", " << p.curves << " curve(s) flattened";
         out << "\n";
       }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <utility>
 #include <sstream>
 
 namespace pushcert {
@@ -12,8 +13,6 @@ namespace {
 const Vec2& end_point(const std::vector<BoundaryPiece>& pieces, std::size_t e) {
   return e % 2 == 0 ? pieces[e / 2].from : pieces[e / 2].to;
 }
-
-bool lex_less(const Vec2& a, const Vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
 
 std::string point_text(const Vec2& p) {
   std::ostringstream s;
@@ -37,8 +36,18 @@ LoopChaining chain_loops(const std::vector<BoundaryPiece>& pieces, const Rationa
       ends.push_back(2 * i);
       ends.push_back(2 * i + 1);
     }
+  // Lexicographic order, decided by the nearest doubles where they differ (rounding
+  // is monotone, so differing doubles order the rationals the same way) and exactly
+  // where they tie.
+  std::vector<std::pair<double, double>> key(2 * m);
+  for (std::size_t e : ends) key[e] = {to_double(end_point(pieces, e).x), to_double(end_point(pieces, e).y)};
   std::stable_sort(ends.begin(), ends.end(), [&](std::size_t a, std::size_t b) {
-    return lex_less(end_point(pieces, a), end_point(pieces, b));
+    const Vec2& pa = end_point(pieces, a);
+    const Vec2& pb = end_point(pieces, b);
+    if (key[a].first != key[b].first) return key[a].first < key[b].first;
+    if (pa.x != pb.x) return pa.x < pb.x;
+    if (key[a].second != key[b].second) return key[a].second < key[b].second;
+    return pa.y < pb.y;
   });
   std::vector<std::size_t> leftover;
   for (std::size_t i = 0; i < ends.size();) {

@@ -103,6 +103,22 @@ DrawingImport import_drawing(const std::string& file_name, const std::string& te
                                               "bridging two pieces of its boundary)"});
       continue;
     }
+    DrawnPart kept = part;
+    std::size_t dropped = 0;
+    if (kept.contacts.size() > kMaxCaseContacts) {
+      // The case format's limit: the longest contacts are kept, in their hull order.
+      std::vector<std::size_t> order(kept.contacts.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::vector<Rational> len;
+      for (const PartContact& c : kept.contacts) len.push_back(squared_length(c.to - c.from));
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return len[a] > len[b]; });
+      order.resize(kMaxCaseContacts);
+      std::sort(order.begin(), order.end());
+      std::vector<PartContact> chosen;
+      for (std::size_t i : order) chosen.push_back(kept.contacts[i]);
+      dropped = kept.contacts.size() - chosen.size();
+      kept.contacts = std::move(chosen);
+    }
     ImportedPart out;
     out.name = base;
     out.file_name = base + ".json";
@@ -113,8 +129,11 @@ DrawingImport import_drawing(const std::string& file_name, const std::string& te
       comment += "; " + std::to_string(part.holes.size()) +
                  " hole(s) in the drawing, not in this case: the support region is the whole outline" +
                  (part.cof_mark ? "" : ", the COF the area centroid with the holes removed");
+    if (dropped)
+      comment += "; the " + std::to_string(kMaxCaseContacts) + " longest of its " +
+                 std::to_string(kMaxCaseContacts + dropped) + " line contacts (the case format's limit)";
     if (part.curves && !part.disk) comment += "; curves flattened outward within " + to_string(result.chord_tolerance);
-    out.text = case_document_json(part_case_document(part, base, options.mu, comment));
+    out.text = case_document_json(part_case_document(kept, base, options.mu, comment));
     try {
       read_case(out.text);
     } catch (const CaseError& e) {
@@ -124,7 +143,8 @@ DrawingImport import_drawing(const std::string& file_name, const std::string& te
     taken.insert(base);
     out.vertices = part.disk ? 0 : part.outline.size();
     out.holes = part.holes.size();
-    out.contacts = part.disk ? 1 : part.contacts.size();
+    out.contacts = part.disk ? 1 : kept.contacts.size();
+    out.contacts_dropped = dropped;
     out.curves = part.curves;
     out.disk = part.disk.has_value();
     out.designer_contacts = part.designer_contacts;

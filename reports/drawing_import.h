@@ -30,6 +30,8 @@ struct ImportedPart {
   std::string text;       ///< the case file, read back by read_case without error
   std::string source;     ///< the drawing entity it starts at
   std::size_t vertices = 0, holes = 0, contacts = 0, curves = 0;
+  /// Qualifying line contacts left out beyond the case format's limit (the shortest).
+  std::size_t contacts_dropped = 0;
   bool disk = false, designer_contacts = false, cof_from_drawing = false;
 };
 

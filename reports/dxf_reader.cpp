@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <map>
 #include <optional>
+#include <string_view>
 #include <utility>
 
 #include "geometry/affine_map.h"
@@ -18,48 +19,69 @@ constexpr double kPi = 3.14159265358979323846;
 
 struct Group {
   int code = 0;
-  std::string value;  // trailing '\r' and, for numbers, surrounding blanks removed by users
+  std::string_view value;  // into the file's text; trailing '\r' removed
   std::size_t line = 0;
+};
+
+// The groups of one entity after its (0, type) group: a range of the file's groups.
+struct GroupRange {
+  const Group* first = nullptr;
+  const Group* last = nullptr;
+  const Group* begin() const { return first; }
+  const Group* end() const { return last; }
 };
 
 struct Entity {
   std::string type;
   std::size_t line = 0;
-  std::vector<Group> groups;  // after the (0, type) group
+  GroupRange groups;
 };
 
-std::string trim(const std::string& s) {
+std::string_view trim_view(std::string_view s) {
   const std::size_t a = s.find_first_not_of(" \t\r");
-  if (a == std::string::npos) return "";
+  if (a == std::string_view::npos) return {};
   const std::size_t b = s.find_last_not_of(" \t\r");
   return s.substr(a, b - a + 1);
 }
 
+std::string trim(std::string_view s) { return std::string(trim_view(s)); }
+
 std::vector<Group> groups_of(const std::string& text) {
   std::vector<Group> groups;
+  groups.reserve(text.size() / 12);
+  const std::string_view all(text);
   std::size_t pos = 0, line = 0;
-  auto next_line = [&](std::string* out) {
-    if (pos >= text.size()) return false;
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string::npos) end = text.size();
-    *out = text.substr(pos, end - pos);
-    if (!out->empty() && out->back() == '\r') out->pop_back();
+  auto next_line = [&](std::string_view* out) {
+    if (pos >= all.size()) return false;
+    std::size_t end = all.find('\n', pos);
+    if (end == std::string_view::npos) end = all.size();
+    *out = all.substr(pos, end - pos);
+    if (!out->empty() && out->back() == '\r') out->remove_suffix(1);
     pos = end + 1;
     ++line;
     return true;
   };
-  std::string code_text, value;
+  std::string_view code_text, value;
   while (next_line(&code_text)) {
-    const std::string c = trim(code_text);
-    if (c.empty() && pos >= text.size()) break;
+    const std::string_view c = trim_view(code_text);
+    if (c.empty() && pos >= all.size()) break;
     const std::size_t code_line = line;
-    char* end = nullptr;
-    const long code = std::strtol(c.c_str(), &end, 10);
-    if (c.empty() || *end != '\0' || code < -5 || code > 1071)
-      throw DrawingReadError(code_line, "'" + c.substr(0, 40) + "' is not a DXF group code");
-    if (!next_line(&value)) throw DrawingReadError(code_line, "group code " + c + " has no value");
+    long code = 0;
+    bool ok = !c.empty() && c.size() <= 5;
+    std::size_t i = 0;
+    const bool negative = ok && c[0] == '-';
+    if (negative) i = 1;
+    ok = ok && i < c.size();
+    for (; ok && i < c.size(); ++i) {
+      ok = c[i] >= '0' && c[i] <= '9';
+      code = code * 10 + (c[i] - '0');
+    }
+    if (negative) code = -code;
+    if (!ok || code < -5 || code > 1071)
+      throw DrawingReadError(code_line, "'" + std::string(c.substr(0, 40)) + "' is not a DXF group code");
+    if (!next_line(&value)) throw DrawingReadError(code_line, "group code " + std::string(c) + " has no value");
     groups.push_back(Group{static_cast<int>(code), value, code_line + 1});
-    if (code == 0 && trim(value) == "EOF") break;
+    if (code == 0 && trim_view(value) == "EOF") break;
   }
   return groups;
 }
@@ -107,7 +129,7 @@ long integer(const Entity& e, int code, long fallback) {
 
 std::string text_of(const Entity& e, int code) {
   const Group* g = find(e, code);
-  return g ? g->value : std::string();
+  return g ? std::string(g->value) : std::string();
 }
 
 // MTEXT's inline formatting removed: \P (paragraph) as a space, \X...; codes, braces.
@@ -181,6 +203,8 @@ class DxfReader {
       i = j + 1;
     }
     scale_units(insunits, groups);
+    result_.contents.pieces.reserve(entities.size());
+    result_.contents.piece_names.reserve(entities.size());
     std::size_t k = 0;
     while (k < entities.size()) add_entity(entities, &k, unit_map_, "", "", 0);
     return std::move(result_);
@@ -190,11 +214,11 @@ class DxfReader {
   static std::vector<Entity> split(const std::vector<Group>& groups, std::size_t from, std::size_t to) {
     std::vector<Entity> list;
     for (std::size_t i = from; i < to; ++i) {
-      if (groups[i].code == 0) {
-        list.push_back(Entity{trim(groups[i].value), groups[i].line - 1, {}});
-      } else if (!list.empty()) {
-        list.back().groups.push_back(groups[i]);
-      }
+      if (groups[i].code != 0) continue;
+      std::size_t j = i + 1;
+      while (j < to && groups[j].code != 0) ++j;
+      list.push_back(Entity{trim(groups[i].value), groups[i].line - 1, GroupRange{&groups[i + 1], &groups[0] + j}});
+      i = j - 1;
     }
     return list;
   }
