@@ -20,6 +20,8 @@ pushcert_test(stable_test geometry/stable_test.cpp pushcert_geometry)
 pushcert_test(stable_property_test geometry/stable_property_test.cpp pushcert_geometry)
 pushcert_test(cone_kernel_test geometry/cone_kernel_test.cpp pushcert_geometry)
 pushcert_test(triangulation_test geometry/triangulation_test.cpp pushcert_geometry)
+pushcert_test(outward_flattening_test geometry/outward_flattening_test.cpp pushcert_geometry)
+pushcert_test(drawing_assembly_test geometry/drawing_assembly_test.cpp pushcert_geometry)
 
 # analysis/
 pushcert_test(pose_test analysis/pose_test.cpp pushcert_analysis)
