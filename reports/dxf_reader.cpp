@@ -248,7 +248,7 @@ class DxfReader {
       if (!known) {
         std::size_t line = 0;
         for (std::size_t k = 0; k < groups.size(); ++k)
-          if (groups[k].code == 9 && trim(groups[k].value) == "$INSUNITS") line = groups[k].line;
+          if (groups[k].code == 9 && trim(groups[k].value) == "$INSUNITS" && k + 1 < groups.size()) line = groups[k + 1].line;
         throw DrawingReadError(line, "unknown unit: $INSUNITS = " + std::to_string(*insunits) +
                                          " (read are 0 unitless, 1 in, 2 ft, 4 mm, 5 cm, 6 m, 7 km, 10 yd, 13 um)");
       }

@@ -75,6 +75,9 @@ pushcert_test(stable_svg_test reports/stable_svg_test.cpp pushcert_reports)
 pushcert_test(format_json_test reports/format_json_test.cpp pushcert_reports)
 pushcert_test(json_text_test reports/json_text_test.cpp pushcert_reports)
 pushcert_test(scene_reader_test reports/scene_reader_test.cpp pushcert_reports)
+pushcert_test(dxf_reader_test reports/dxf_reader_test.cpp pushcert_reports)
+pushcert_test(svg_reader_test reports/svg_reader_test.cpp pushcert_reports)
+pushcert_test(outline_reader_test reports/outline_reader_test.cpp pushcert_reports)
 
 # app/: the command line and the checker, run as processes.
 pushcert_test(cli_test app/cli_test.cpp pushcert_reports)
