@@ -178,6 +178,10 @@ pushcert_test(random_case_test reports/random_case_test.cpp pushcert_reports)
 pushcert_test(generate_cli_test app/generate_cli_test.cpp pushcert_reports)
 add_dependencies(generate_cli_test pushcert pushcert-check)
 
+# Drawings in (pushcert import, docs/import.md).
+pushcert_test(import_cli_test app/import_cli_test.cpp pushcert_reports)
+add_dependencies(import_cli_test pushcert pushcert-check)
+
 # The Python package (app/python/, docs/python.md): its pytest files, one ctest test per
 # file, run by the interpreter the module is built for against build/python.
 if(TARGET pushcert_python)

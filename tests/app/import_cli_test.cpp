@@ -1,0 +1,182 @@
+#define BOOST_TEST_MODULE import_cli
+#include <boost/test/unit_test.hpp>
+
+// `pushcert import` as a user runs it: drawings of several parts through import and
+// then batch with every certificate accepted, every written coordinate the file's own
+// decimal, each kind of bad input with its message and exit code and nothing written,
+// --keep-going, --json.
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "reports/case_reader.h"
+#include "reports/rational_literal.h"
+#include "tests/support/process.h"
+
+namespace fs = std::filesystem;
+using pushcert::test::Run;
+using pushcert::test::slurp;
+
+namespace {
+
+const fs::path kDrawings = fs::path(PUSHCERT_CASES_DIR) / ".." / "tests" / "reports" / "drawings";
+
+fs::path scratch() { return pushcert::test::scratch("pushcert_import_cli"); }
+
+Run run(const std::string& args) { return pushcert::test::run(PUSHCERT_BINARY, args, scratch()); }
+
+fs::path write(const std::string& name, const std::string& text) {
+  const fs::path p = scratch() / name;
+  std::ofstream(p, std::ios::binary) << text;
+  return p;
+}
+
+std::string dxf(const std::string& header, const std::string& entities) {
+  return "  0\nSECTION\n  2\nHEADER\n" + header + "  0\nENDSEC\n  0\nSECTION\n  2\nENTITIES\n" + entities +
+         "  0\nENDSEC\n  0\nEOF\n";
+}
+
+std::string line(const std::string& handle, const std::string& x0, const std::string& y0, const std::string& x1,
+                 const std::string& y1, const std::string& layer = "PART") {
+  return "  0\nLINE\n  5\n" + handle + "\n  8\n" + layer + "\n 10\n" + x0 + "\n 20\n" + y0 + "\n 11\n" + x1 + "\n 21\n" +
+         y1 + "\n";
+}
+
+// A closed polygon of LINEs through the given points (strings), handles prefix + k.
+std::string polygon(const std::string& prefix, const std::vector<std::pair<std::string, std::string>>& p) {
+  std::string s;
+  for (std::size_t k = 0; k < p.size(); ++k)
+    s += line(prefix + std::to_string(k), p[k].first, p[k].second, p[(k + 1) % p.size()].first, p[(k + 1) % p.size()].second);
+  return s;
+}
+
+pushcert::Rational Q(const std::string& text) {
+  std::string why;
+  return *pushcert::parse_rational_literal(text, &why);
+}
+
+// Runs import of `file` into a new folder and checks the refusal: exit code 2, the
+// message's words on stderr, and no folder written.
+void refused(const fs::path& file, const std::string& words, const std::string& extra = "") {
+  const fs::path out = scratch() / ("refused_" + file.stem().string());
+  const Run r = run("import " + file.string() + " -o " + out.string() + " --mu 1/4 " + extra);
+  BOOST_TEST(r.code == 2, file);
+  BOOST_TEST(r.err.find(words) != std::string::npos, r.err);
+  BOOST_TEST(!fs::exists(out), out);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(DrawingsOfSeveralPartsImportAndBatchAcceptsEveryCertificate) {
+  const fs::path parts = scratch() / "parts", out = scratch() / "library";
+  const Run r = run("import " + (kDrawings / "parts_with_holes.dxf").string() + " " +
+                    (kDrawings / "rounded_corner.dxf").string() + " " + (kDrawings / "tab_relative.svg").string() +
+                    " -o " + parts.string() + " --mu 1/4");
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(r.out.find("parts_with_holes.dxf: dxf, units in, 3 part(s), 0 gap(s) closed") != std::string::npos, r.out);
+  const auto files = pushcert::test::json_files(parts);
+  BOOST_TEST(files.size() == 6u);
+  BOOST_TEST(fs::exists(parts / "bracket.json"));  // named by the TEXT inside it
+  BOOST_TEST(fs::exists(parts / "parts_with_holes-1.json"));
+  for (const fs::path& f : files) BOOST_CHECK_NO_THROW(pushcert::read_case_file(f.string()));
+  // The square with holes: the designer's two contacts, one named by its TEXT; its COF
+  // the drawing's POINT.
+  const nlohmann::json square = nlohmann::json::parse(slurp(parts / "parts_with_holes-1.json"));
+  BOOST_TEST(square["contacts"].size() == 2u);
+  BOOST_TEST(square["contacts"][0]["id"] == "fence");
+  BOOST_TEST(square["slider"]["center_of_friction"] == nlohmann::json({"4", "8"}));
+  const nlohmann::json disk = nlohmann::json::parse(slurp(parts / "parts_with_holes-3.json"));
+  BOOST_TEST(disk["slider"]["circle"]["radius"] == "3");
+  const Run b = run("batch " + parts.string() + " -o " + out.string());
+  BOOST_TEST(b.code == 0, b.err);
+  BOOST_TEST(b.out.find("6 parts: 6 certified (0 already done), 0 bad input") != std::string::npos, b.out);
+  BOOST_TEST(slurp(out / "index.html").find("REJECTED") == std::string::npos);
+}
+
+// Decimals with more digits than a double holds, "-0" and an exponent: the case holds
+// each as the same rational, and the COF is the exact centroid.
+BOOST_AUTO_TEST_CASE(EveryWrittenCoordinateIsTheFilesDecimalExactly) {
+  const std::vector<std::pair<std::string, std::string>> pts = {
+      {"-0", "0.1"}, {"12.3456789012345678901", "0.1"}, {"1.23456789012345678901E+01", "7.000000000000000000003"},
+      {"0", "7.000000000000000000003"}};
+  const fs::path f = write("exact.dxf", dxf("", polygon("E", pts)));
+  const fs::path out = scratch() / "exact";
+  const Run r = run("import " + f.string() + " -o " + out.string() + " --mu 0.3");
+  BOOST_TEST(r.code == 0, r.err);
+  const nlohmann::json c = nlohmann::json::parse(slurp(out / "exact-1.json"));
+  const nlohmann::json& v = c["slider"]["vertices"];
+  BOOST_REQUIRE(v.size() == 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    BOOST_TEST((Q(v[k][0]) == Q(pts[k].first)), k);
+    BOOST_TEST((Q(v[k][1]) == Q(pts[k].second)), k);
+  }
+  BOOST_TEST(c["mu"] == "3/10");
+}
+
+BOOST_AUTO_TEST_CASE(EveryBadInputIsRefusedWithItsMessageAndNothingWritten) {
+  const std::string square = polygon("S", {{"0", "0"}, {"10", "0"}, {"10", "10"}, {"0", "10"}});
+  refused(scratch() / "missing.dxf", "missing.dxf: cannot be read");
+  refused(write("open.dxf", dxf("", line("L1", "0", "0", "10", "0") + line("L2", "10", "0", "10", "10"))),
+          "open.dxf: LINE L1 (line 11): open outline: the end (0, 0) meets no other end");
+  refused(write("bowtie.dxf", dxf("", polygon("B", {{"0", "0"}, {"4", "4"}, {"4", "0"}, {"0", "4"}}))),
+          "self-intersecting outline: LINE B0");
+  refused(write("contact.dxf", dxf("", square + line("C1", "2", "5", "8", "5", "CONTACTS"))),
+          "contact.dxf: LINE C1 (line 67): the contact segment lies on no hull edge of a part");
+  refused(write("overlap.dxf", dxf("", square + polygon("T", {{"5", "5"}, {"15", "5"}, {"15", "15"}, {"5", "15"}}))),
+          "overlapping outlines");
+  refused(write("unit.dxf", dxf("  9\n$INSUNITS\n 70\n3\n", square)), "unit.dxf: line 8: unknown unit: $INSUNITS = 3");
+  refused(write("binary.dxf", "AutoCAD Binary DXF\r\n"), "a binary DXF");
+  refused(write("words.txt", "hello\nworld\n"), "words.txt: line 2: 'world' is not a point");
+  refused(write("note.md", "# notes\n"), "not a drawing pushcert reads");
+  refused(write("ok.dxf", dxf("", square)), "unknown unit 'km'", "--units km");
+  const fs::path out = scratch() / "no_mu";
+  const Run r = run("import " + write("ok2.dxf", dxf("", square)).string() + " -o " + out.string());
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(r.err.find("--mu M (the friction coefficient is physics, not a default)") != std::string::npos, r.err);
+  BOOST_TEST(!fs::exists(out));
+}
+
+// One good part and one open chain: without --keep-going nothing is written; with it
+// the good part is written, the bad one listed, and the exit code is 1.
+BOOST_AUTO_TEST_CASE(KeepGoingWritesTheGoodPartsAndListsTheBad) {
+  const fs::path f = write("mixed.dxf", dxf("", polygon("S", {{"0", "0"}, {"10", "0"}, {"10", "10"}, {"0", "10"}}) +
+                                                    line("X1", "20", "0", "30", "0")));
+  const fs::path out = scratch() / "mixed";
+  BOOST_TEST(run("import " + f.string() + " -o " + out.string() + " --mu 1/4").code == 2);
+  BOOST_TEST(!fs::exists(out));
+  const Run r = run("import " + f.string() + " -o " + out.string() + " --mu 1/4 --keep-going");
+  BOOST_TEST(r.code == 1, r.err);
+  BOOST_TEST(r.err.find("LINE X1") != std::string::npos, r.err);
+  BOOST_TEST(r.out.find("left out: LINE X1") != std::string::npos, r.out);
+  BOOST_TEST(pushcert::test::json_files(out).size() == 1u);
+}
+
+BOOST_AUTO_TEST_CASE(JsonSaysWhatWasRead) {
+  const fs::path out = scratch() / "json";
+  const Run r = run("import " + (kDrawings / "rounded_corner.dxf").string() + " -o " + out.string() + " --mu 1/4 --json");
+  BOOST_TEST(r.code == 0, r.err);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json& d = j["drawings"][0];
+  BOOST_TEST(d["format"] == "dxf");
+  BOOST_TEST(d["units"] == "mm");
+  BOOST_TEST(d["tolerance"] == "1/25000");  // the drawing's size 40 / 10^6
+  BOOST_TEST(d["chord_tolerance"] == "1/25");
+  BOOST_TEST(d["parts"][0]["contacts"] == 4);
+  BOOST_TEST(d["parts"][0]["curves_flattened"] == 1);
+  BOOST_TEST(d["gaps_closed"].empty());
+  // Run again into the same folder: the same files, byte for byte.
+  const std::string first = slurp(out / "rounded_corner-1.json");
+  BOOST_TEST(run("import " + (kDrawings / "rounded_corner.dxf").string() + " -o " + out.string() + " --mu 1/4").code == 0);
+  BOOST_TEST(slurp(out / "rounded_corner-1.json") == first);
+}
+
+BOOST_AUTO_TEST_CASE(AFolderHoldingOtherCaseFilesIsRefused) {
+  const fs::path out = scratch() / "occupied";
+  fs::create_directories(out);
+  write("occupied/other.json", "{}");
+  const Run r = run("import " + (kDrawings / "rectangle_lines.dxf").string() + " -o " + out.string() + " --mu 1/4");
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(r.err.find("holds other case files (other.json)") != std::string::npos, r.err);
+}
