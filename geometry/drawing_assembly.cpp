@@ -9,6 +9,7 @@
 #include "geometry/hull_line_contacts.h"
 #include "geometry/outward_flattening.h"
 #include "geometry/polygon.h"
+#include "geometry/polygons_meet.h"
 
 namespace pushcert {
 
@@ -52,29 +53,6 @@ bool box_inside(const BoundingBox& inner, const BoundingBox& outer) {
 
 bool boxes_meet(const BoundingBox& a, const BoundingBox& b) {
   return !(a.xhi < b.xlo || b.xhi < a.xlo || a.yhi < b.ylo || b.yhi < a.ylo);
-}
-
-// An edge of a that meets an edge of b (indices), if any: the edges of each within the
-// other's box, pairwise.
-std::optional<std::pair<std::size_t, std::size_t>> loops_meet(const LoopPolygon& a, const LoopPolygon& b) {
-  auto edges_in = [](const LoopPolygon& p, const BoundingBox& box) {
-    std::vector<std::size_t> list;
-    const std::size_t n = p.vertices.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      const Vec2& s = p.vertices[i];
-      const Vec2& t = p.vertices[(i + 1) % n];
-      const BoundingBox e{std::min(s.x, t.x), std::max(s.x, t.x), std::min(s.y, t.y), std::max(s.y, t.y)};
-      if (boxes_meet(e, box)) list.push_back(i);
-    }
-    return list;
-  };
-  const std::vector<std::size_t> ea = edges_in(a, b.box), eb = edges_in(b, a.box);
-  const std::size_t na = a.vertices.size(), nb = b.vertices.size();
-  for (std::size_t i : ea)
-    for (std::size_t j : eb)
-      if (segments_meet(a.vertices[i], a.vertices[(i + 1) % na], b.vertices[j], b.vertices[(j + 1) % nb]))
-        return std::make_pair(i, j);
-  return std::nullopt;
 }
 
 void make_counterclockwise(LoopPolygon* p) {
@@ -197,7 +175,7 @@ DrawingAssembly assemble_parts(const DrawingContents& contents, const AssemblyOp
   for (std::size_t i = 0; i < nl; ++i)
     for (std::size_t j = i + 1; j < nl; ++j) {
       if (bad[i] || bad[j] || !boxes_meet(polys[i].box, polys[j].box)) continue;
-      if (const auto hit = loops_meet(polys[i], polys[j])) {
+      if (const auto hit = polygons_meet(polys[i].vertices, polys[j].vertices)) {
         const std::string a = pieces[polys[i].edge_piece[hit->first]].source;
         const std::string b = pieces[polys[j].edge_piece[hit->second]].source;
         out.problems.push_back({a, "overlapping outlines: " + a + " meets " + b});

@@ -58,6 +58,8 @@ void Slider::build(std::vector<Vec2> vertices_case, const Vec2& cof_case,
     support_.kind = support_case->kind;
     support_.vertices = support_case->vertices;
     shift(&support_.vertices, cof_case_);
+    support_.holes = support_case->holes;
+    for (std::vector<Vec2>& h : support_.holes) shift(&h, cof_case_);
     if (support_.vertices.empty()) throw std::invalid_argument("Slider: the support region is empty");
     if (support_.kind == SupportRegion::Kind::kPolygon && !checked) {
       const PolygonCheck sc = check_simple_polygon(support_.vertices);

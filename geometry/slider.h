@@ -16,6 +16,11 @@ struct SupportRegion {
   enum class Kind { kPolygon, kPoints };
   Kind kind = Kind::kPolygon;
   std::vector<Vec2> vertices;  ///< polygon vertices, or the support points
+  /// Holes of a polygon region: simple polygons strictly inside it, disjoint, none in
+  /// another. Support friction acts nowhere strictly inside a hole (a hole's boundary
+  /// belongs to the region). They leave the convex hull, the farthest support point and
+  /// so Stable unchanged; they matter where a support distribution is searched for.
+  std::vector<std::vector<Vec2>> holes;
 };
 
 /// An edge of the slider's convex hull, with its inward normal (not unit length).

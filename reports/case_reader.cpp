@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "geometry/polygon.h"
+#include "geometry/polygons_meet.h"
 #include "reports/json_document.h"
 #include "reports/output_files.h"
 #include "reports/rational_literal.h"
@@ -203,6 +204,39 @@ SliderInput read_circle_slider(const JsonNode& s) {
 // most of the document's memory; freed, it is reused by what is built next).
 void release(JsonNode* n) { std::vector<JsonNode>().swap(n->items); }
 
+// "holes": [[...], ...] of a support polygon: each a simple polygon with every vertex
+// strictly inside the support polygon and no edge meeting its edges; no two holes meet
+// and none lies inside another. The COF must be given (the outline's centroid, the
+// default, would ignore the holes).
+std::vector<std::vector<Vec2>> read_holes(JsonNode* holes, const std::string& spath, const SupportRegion& region,
+                                          bool cof_given) {
+  const std::string hpath = child(spath, "holes");
+  if (region.kind != SupportRegion::Kind::kPolygon) throw CaseError(hpath, "holes belong to a support polygon");
+  if (!cof_given)
+    throw CaseError(hpath, "a support region with holes needs slider.center_of_friction (the default, the "
+                           "outline's centroid, would ignore the holes)");
+  expect(*holes, Type::kArray, hpath);
+  std::vector<std::vector<Vec2>> out;
+  for (std::size_t k = 0; k < holes->items.size(); ++k) {
+    const std::string path = index(hpath, k);
+    std::vector<Vec2> h = read_points(holes->items[k], path);
+    check_polygon(h, path);
+    for (std::size_t i = 0; i < h.size(); ++i)
+      if (locate_in_polygon(region.vertices, h[i]) != Location::kInside)
+        throw CaseError(index(path, i), show(h[i]) + " is not strictly inside the support polygon");
+    if (const auto hit = polygons_meet(h, region.vertices))
+      throw CaseError(path, "edge " + std::to_string(hit->first) + " meets the support polygon's edge " +
+                                std::to_string(hit->second));
+    for (std::size_t j = 0; j < out.size(); ++j)
+      if (polygons_meet(h, out[j]) || locate_in_polygon(out[j], h[0]) != Location::kOutside ||
+          locate_in_polygon(h, out[j][0]) != Location::kOutside)
+        throw CaseError(path, "meets or contains hole " + std::to_string(j));
+    out.push_back(std::move(h));
+  }
+  release(holes);
+  return out;
+}
+
 SliderInput read_slider(JsonNode& s) {
   const std::string path = "slider";
   expect(s, Type::kObject, path);
@@ -222,7 +256,7 @@ SliderInput read_slider(JsonNode& s) {
   if (JsonNode* sup = s.find("support")) {
     const std::string spath = child(path, "support");
     expect(*sup, Type::kObject, spath);
-    only_keys(*sup, spath, {"polygon", "points"});
+    only_keys(*sup, spath, {"polygon", "points", "holes"});
     JsonNode* poly = sup->find("polygon");
     JsonNode* pts = sup->find("points");
     if ((poly != nullptr) == (pts != nullptr))
@@ -237,6 +271,7 @@ SliderInput read_slider(JsonNode& s) {
     for (std::size_t i = 0; i < region.vertices.size(); ++i)
       if (locate_in_polygon(in.vertices, region.vertices[i]) == Location::kOutside)
         throw CaseError(index(ppath, i), show(region.vertices[i]) + " lies outside the slider polygon");
+    if (JsonNode* holes = sup->find("holes")) region.holes = read_holes(holes, spath, region, in.cof.has_value());
     in.support = region;
   }
   const Vec2 cof = in.cof ? *in.cof : area_centroid(in.vertices);
@@ -427,6 +462,9 @@ Case read_case(const std::string& json_text) {
     canonical += std::string("support ") +
                  (in.support->kind == SupportRegion::Kind::kPolygon ? "polygon " : "points ") +
                  canon(in.support->vertices) + "\n";
+  // Holes add lines only where there are some: fingerprints of cases without are as before.
+  if (in.support)
+    for (const std::vector<Vec2>& h : in.support->holes) canonical += "support hole " + canon(h) + "\n";
 
   const JsonNode& contacts = required(root, "contacts", "");
   expect(contacts, Type::kArray, "contacts");

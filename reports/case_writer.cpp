@@ -75,6 +75,17 @@ std::string case_document_json(const CaseDocument& doc) {
     s += "]";
   }
   if (doc.center_of_friction) s += ",\n    \"center_of_friction\": " + point(*doc.center_of_friction);
+  if (!doc.holes.empty()) {
+    s += ",\n    \"support\": {\"polygon\": [";
+    for (std::size_t k = 0; k < doc.vertices.size(); ++k) s += (k ? ", " : "") + point(doc.vertices[k]);
+    s += "],\n      \"holes\": [";
+    for (std::size_t h = 0; h < doc.holes.size(); ++h) {
+      s += std::string(h ? ",\n        " : "\n        ") + "[";
+      for (std::size_t k = 0; k < doc.holes[h].size(); ++k) s += (k ? ", " : "") + point(doc.holes[h][k]);
+      s += "]";
+    }
+    s += "]}";
+  }
   s += "\n  },\n  \"mu\": " + quoted(to_string(doc.mu)) + ",\n  \"contacts\": [";
   for (std::size_t k = 0; k < doc.contacts.size(); ++k) {
     const CaseDocumentContact& c = doc.contacts[k];
@@ -163,6 +174,9 @@ std::string case_json_from_canonical(const std::string& canonical) {
         slider["center_of_friction"] = {t[1], t[2]};
       else if (t.size() != 2 || t[1] != "default")
         not_canonical(line);
+    } else if (key == "support" && t.size() >= 3 && t[1] == "hole") {
+      if (!slider.contains("support") || !slider["support"].contains("polygon")) not_canonical(line);
+      slider["support"]["holes"].push_back(points(t, 3, count(t[2], line), line));
     } else if (key == "support") {
       if (t.size() >= 3 && (t[1] == "polygon" || t[1] == "points"))
         slider["support"] = {{t[1], points(t, 3, count(t[2], line), line)}};

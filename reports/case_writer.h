@@ -30,6 +30,9 @@ struct CaseDocument {
   std::vector<Vec2> vertices;               ///< case frame (a polygon slider)
   std::optional<Circle> circle;             ///< a disk slider instead (vertices unused)
   std::optional<Vec2> center_of_friction;  ///< omitted: the area centroid
+  /// Holes of the footprint: written as "support": {"polygon": vertices, "holes": ...}
+  /// (the case format asks for the COF then). Empty: no support field.
+  std::vector<std::vector<Vec2>> holes;
   Rational mu;
   std::vector<CaseDocumentContact> contacts;
 };

@@ -126,8 +126,7 @@ DrawingImport import_drawing(const std::string& file_name, const std::string& te
     std::string comment = "imported from " + std::filesystem::path(file_name).filename().string() + " (" + part.source +
                           (result.units.empty() ? ", no units" : ", in " + result.units) + ")";
     if (!part.holes.empty())
-      comment += "; " + std::to_string(part.holes.size()) +
-                 " hole(s) in the drawing, not in this case: the support region is the whole outline" +
+      comment += "; " + std::to_string(part.holes.size()) + " hole(s)" +
                  (part.cof_mark ? "" : ", the COF the area centroid with the holes removed");
     if (dropped)
       comment += "; the " + std::to_string(kMaxCaseContacts) + " longest of its " +

@@ -19,6 +19,7 @@ CaseDocument part_case_document(const DrawnPart& part, const std::string& name, 
   }
   doc.vertices = part.outline;
   doc.center_of_friction = part.cof_mark ? *part.cof_mark : part.centroid;
+  doc.holes = part.holes;
   for (const PartContact& pc : part.contacts) {
     CaseDocumentContact c;
     c.id = pc.id;

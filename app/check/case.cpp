@@ -505,7 +505,7 @@ Case read_case(const Json& root) {
   if (const Json* cof = slider.find("center_of_friction")) c.cof_given = point(*cof, "slider.center_of_friction");
   if (const Json* sup = slider.find("support")) {
     expect(*sup, Json::Type::kObject, "slider.support");
-    only_keys(*sup, "slider.support", {"polygon", "points"});
+    only_keys(*sup, "slider.support", {"polygon", "points", "holes"});
     const Json* poly = sup->find("polygon");
     const Json* pts = sup->find("points");
     if ((poly != nullptr) == (pts != nullptr))
@@ -515,6 +515,16 @@ Case read_case(const Json& root) {
     c.support_given = points(poly ? *poly : *pts, path);
     if (poly) check_polygon(c.support_given, path);
     if (c.support_given.empty()) malformed(path + ": at least one support point is required");
+    if (const Json* holes = sup->find("holes")) {
+      if (!poly) malformed("slider.support.holes: holes belong to a support polygon");
+      if (!c.cof_given) malformed("slider.support.holes: a support region with holes needs slider.center_of_friction");
+      expect(*holes, Json::Type::kArray, "slider.support.holes");
+      for (std::size_t k = 0; k < holes->items.size(); ++k) {
+        const std::string hpath = at("slider.support.holes", k);
+        c.holes_given.push_back(points(holes->items[k], hpath));
+        check_polygon(c.holes_given.back(), hpath);
+      }
+    }
   }
 
   c.mu = number(required(root, "mu", ""), "mu");
@@ -564,6 +574,10 @@ Case read_case(const Json& root) {
     const Q d2 = dot(c.support.back(), c.support.back());
     if (d2 > c.r2) c.r2 = d2;
   }
+  for (const std::vector<Vec2>& h : c.holes_given) {
+    c.holes.emplace_back();
+    for (const Vec2& p : h) c.holes.back().push_back(sub(p, c.cof));
+  }
   c.vertices_z = scaled_to_integers(c.vertices);
   c.support_z = scaled_to_integers(sup);
   return c;
@@ -586,6 +600,11 @@ std::string canonical_text(const Case& c) {
   } else {
     out += c.support_kind == Case::Support::kPolygon ? "support polygon " : "support points ";
     append_points(out, c.support_given);
+    out += "\n";
+  }
+  for (const std::vector<Vec2>& h : c.holes_given) {
+    out += "support hole ";
+    append_points(out, h);
     out += "\n";
   }
   for (const CaseContact& k : c.contacts) {

@@ -100,10 +100,13 @@ struct Case {
   std::optional<Vec2> cof_given;
   Support support_kind = Support::kDefault;
   std::vector<Vec2> support_given;
+  // Holes of a support polygon (case frame): no support point lies strictly inside one.
+  std::vector<std::vector<Vec2>> holes_given;
   std::vector<CaseContact> contacts;
   // Derived.
   Vec2 cof;                   // case frame
   std::vector<Vec2> support;  // support vertices or points, slider frame (polygon sliders)
+  std::vector<std::vector<Vec2>> holes;  // the holes, slider frame
   Q r2;                       // max |x - COF|^2 over the support (polygon sliders; 0 for a disk)
   // The vertices and the support points (case frame) scaled to integers, each list by
   // its own positive factor: the signs of orientations and the order of dot products

@@ -821,6 +821,17 @@ bool in_closed_polygon(const std::vector<Vec2>& poly, const Vec2& p) {
   return inside;
 }
 
+// Whether p lies in the polygon and on none of its edges.
+bool strictly_inside_polygon(const std::vector<Vec2>& poly, const Vec2& p) {
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Vec2& a = poly[i];
+    const Vec2& b = poly[(i + 1) % poly.size()];
+    const Q cr = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+    if (sgn(cr) == 0 && sgn((p.x - a.x) * (p.x - b.x) + (p.y - a.y) * (p.y - b.y)) <= 0) return false;
+  }
+  return in_closed_polygon(poly, p);
+}
+
 // sign(sqrt(b) + sqrt(c) - sqrt(a)) for a, b, c >= 0.
 int two_roots_minus_one(const Q& b, const Q& c, const Q& a) {
   // (sqrt b + sqrt c)^2 - a = 2 sqrt(bc) - e with e = a - b - c.
@@ -890,6 +901,9 @@ int check_refutation(const Json& root, const Case& c, std::ostream& out) {
                                               [&](const Vec2& s) { return s.x == p[i].x && s.y == p[i].y; })
                                 : in_closed_polygon(c.support, p[i]);
     if (!in_support) refuted(at("witness.points", i) + ": " + str(p[i]) + " is not in the support region");
+    for (const std::vector<Vec2>& h : c.holes)
+      if (strictly_inside_polygon(h, p[i]))
+        refuted(at("witness.points", i) + ": " + str(p[i]) + " lies in a hole of the support region");
   }
   if (total != 1) refuted("witness.weights: they sum to " + str(total) + ", not 1");
   if (sgn(mx) != 0 || sgn(my) != 0)

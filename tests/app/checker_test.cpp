@@ -1819,6 +1819,38 @@ BOOST_AUTO_TEST_CASE(BrokenRefutationsAreRefused) {
   run_checks(jobs);  // one at a time and in one --batch run
 }
 
+// A support region with a hole (docs/case-format.md): a witness with mass strictly in
+// the hole is no distribution of the part. The square's refutation along (1, 1) at the
+// bottom holds as well with its two masses moved halfway in, to (1/2, -1/2) and
+// (-1/2, 1/2): each mass still moves along (1, 1), the moments still cancel. Established
+// for the plain square; refused for the square whose support has the hole
+// [1/4, 3/4] x [-3/4, -1/4] around (1/2, -1/2).
+BOOST_AUTO_TEST_CASE(AWitnessWithMassInAHoleOfTheSupportIsRefused) {
+  const std::string holed = write_file("square_hole.json", R"({
+  "name": "square_hole",
+  "slider": {"vertices": [[-1, -1], [1, -1], [1, 1], [-1, 1]], "center_of_friction": [0, 0],
+             "support": {"polygon": [[-1, -1], [1, -1], [1, 1], [-1, 1]],
+                         "holes": [[["1/4", "-3/4"], ["3/4", "-3/4"], ["3/4", "-1/4"], ["1/4", "-1/4"]]]}},
+  "mu": "1/2",
+  "contacts": [{"id": "bottom", "type": "line", "edge": 0}]
+})").string();
+  auto moved_in = [](const std::string& cert) {
+    return replaced(replaced(cert, "[\"1\", \"-1\"]", "[\"1/2\", \"-1/2\"]"), "[\"-1\", \"1\"]", "[\"-1/2\", \"1/2\"]");
+  };
+  const std::string args = " --contact bottom --translation 1,1 --json";
+  const Run plain = run_binary(PUSHCERT_BINARY, "probe " + bundled("square") + args);
+  BOOST_TEST_REQUIRE(plain.code == 0, plain.err);
+  const Run established = check(moved_in(plain.out), bundled("square"));
+  BOOST_TEST(established.code == 0, established.err);
+  const Run with_hole = run_binary(PUSHCERT_BINARY, "probe " + holed + args);
+  BOOST_TEST_REQUIRE(with_hole.code == 0, with_hole.err);
+  const Run refused = check(moved_in(with_hole.out), holed);
+  BOOST_TEST(refused.code == 3, refused.out << refused.err);
+  BOOST_TEST((refused.out + refused.err).find("witness.points[0]: (1/2, -1/2) lies in a hole of the support region") !=
+                 std::string::npos,
+             refused.out << refused.err);
+}
+
 // ---------------------------------------------------------------- --batch
 //
 // `pushcert-check --batch LIST`: one verdict line "CODE MESSAGE" per line of LIST, in

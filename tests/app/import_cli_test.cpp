@@ -87,6 +87,15 @@ BOOST_AUTO_TEST_CASE(DrawingsOfSeveralPartsImportAndBatchAcceptsEveryCertificate
   BOOST_TEST(square["contacts"].size() == 2u);
   BOOST_TEST(square["contacts"][0]["id"] == "fence");
   BOOST_TEST(square["slider"]["center_of_friction"] == nlohmann::json({"4", "8"}));
+  // Its holes in the support region: the square one as drawn, the round one inscribed
+  // in its circle (radius 2 about (5, 5)), so that no support point lies in a hole.
+  const nlohmann::json& holes = square["slider"]["support"]["holes"];
+  BOOST_REQUIRE(holes.size() == 2u);
+  BOOST_TEST(holes[1] == nlohmann::json::parse(R"([["7","1"],["9","1"],["9","2.5"],["7","2.5"]])"));
+  for (const nlohmann::json& v : holes[0]) {
+    const pushcert::Rational dx = Q(v[0]) - pushcert::Rational(5), dy = Q(v[1]) - pushcert::Rational(5);
+    BOOST_TEST(dx * dx + dy * dy <= pushcert::Rational(4));
+  }
   const nlohmann::json disk = nlohmann::json::parse(slurp(parts / "parts_with_holes-3.json"));
   BOOST_TEST(disk["slider"]["circle"]["radius"] == "3");
   const Run b = run("batch " + parts.string() + " -o " + out.string());

@@ -163,3 +163,37 @@ BOOST_AUTO_TEST_CASE(EveryBundledCasePrintsAndReadsBackToTheSameCanonicalText) {
   BOOST_CHECK_THROW(case_json_from_canonical("pushcert-case-v2\n"), std::invalid_argument);
   BOOST_CHECK_THROW(case_json_from_canonical(square.canonical + "contact 61 line edge x\n"), std::invalid_argument);
 }
+
+// Holes of a support polygon (docs/case-format.md): read into the slider frame, named in
+// the canonical text only when there are some (older fingerprints stay), printed back by
+// case_json_from_canonical to the same canonical text; refused outside the polygon,
+// overlapping each other, or without a given COF.
+BOOST_AUTO_TEST_CASE(SupportHolesAreReadCanonicalAndRefusedWhereTheyCannotBe) {
+  auto text = [](const std::string& cof, const std::string& holes) {
+    return R"({"name": "ring", "slider": {"vertices": [[0, 0], [10, 0], [10, 10], [0, 10]],)" + cof +
+           R"( "support": {"polygon": [[0, 0], [10, 0], [10, 10], [0, 10]], "holes": )" + holes +
+           R"(}}, "mu": "1/2", "contacts": [{"id": "a", "type": "line", "edge": 0}]})";
+  };
+  const std::string cof = R"( "center_of_friction": [5, 5],)";
+  const Case c = read_case(text(cof, "[[[4, 4], [6, 4], [6, 6], [4, 6]]]"));
+  BOOST_REQUIRE(c.slider.support().holes.size() == 1u);
+  BOOST_TEST((c.slider.support().holes[0][0] == P(Rational(-1), Rational(-1))));  // slider frame: COF at (5, 5)
+  BOOST_TEST(c.canonical.find("support hole 4 4 4 6 4 6 6 4 6\n") != std::string::npos, c.canonical);
+  BOOST_TEST(read_case(case_json_from_canonical(c.canonical)).canonical == c.canonical);
+  BOOST_TEST(read_case(text(cof, "[]")).canonical.find("hole") == std::string::npos);
+
+  auto refused = [&](const std::string& json, const std::string& path, const std::string& words) {
+    try {
+      read_case(json);
+      BOOST_ERROR("accepted: " << json);
+    } catch (const CaseError& e) {
+      BOOST_TEST(e.path() == path);
+      BOOST_TEST(e.reason().find(words) != std::string::npos, e.reason());
+    }
+  };
+  refused(text("", "[[[4, 4], [6, 4], [6, 6], [4, 6]]]"), "slider.support.holes", "needs slider.center_of_friction");
+  refused(text(cof, "[[[4, 4], [12, 4], [6, 6]]]"), "slider.support.holes[0][1]", "not strictly inside the support polygon");
+  refused(text(cof, "[[[0, 4], [6, 4], [6, 6]]]"), "slider.support.holes[0][0]", "not strictly inside");
+  refused(text(cof, "[[[4, 4], [6, 4], [6, 6], [4, 6]], [[5, 5], [7, 5], [7, 7]]]"), "slider.support.holes[1]",
+          "meets or contains hole 0");
+}
