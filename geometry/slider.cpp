@@ -2,6 +2,7 @@
 
 #include <gmp.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
@@ -41,6 +42,15 @@ void shift(std::vector<Vec2>* points, const Vec2& offset) {
 }
 
 }  // namespace
+
+bool in_support_region(const SupportRegion& region, const Vec2& p) {
+  if (region.kind == SupportRegion::Kind::kPoints)
+    return std::find(region.vertices.begin(), region.vertices.end(), p) != region.vertices.end();
+  if (locate_in_polygon(region.vertices, p) == Location::kOutside) return false;
+  for (const std::vector<Vec2>& h : region.holes)
+    if (locate_in_polygon(h, p) == Location::kInside) return false;
+  return true;
+}
 
 void Slider::build(std::vector<Vec2> vertices_case, const Vec2& cof_case,
                    const std::optional<SupportRegion>& support_case, const PolygonCheck* check) {

@@ -23,6 +23,11 @@ struct SupportRegion {
   std::vector<std::vector<Vec2>> holes;
 };
 
+/// Whether p (the region's frame) lies in the support region: for a polygon, in the
+/// closed polygon and strictly inside none of its holes; for points, one of them.
+/// Exact; O(n) per polygon (CGAL's crossing test).
+bool in_support_region(const SupportRegion& region, const Vec2& p);
+
 /// An edge of the slider's convex hull, with its inward normal (not unit length).
 struct HullEdge {
   Vec2 from;    ///< hull vertex, slider frame; the hull is counterclockwise

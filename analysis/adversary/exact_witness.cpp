@@ -30,11 +30,9 @@ namespace {
 // A double coordinate rounded to a multiple of 2^-bits, as an exact rational.
 Rational dyadic(double v, int bits) { return Rational(std::ldexp(std::nearbyint(std::ldexp(v, bits)), -bits)); }
 
-// Inside or on the support polygon, or one of the support points: exact.
-bool in_support(const SupportRegion& region, const Vec2& p) {
-  if (region.kind == SupportRegion::Kind::kPolygon) return locate_in_polygon(region.vertices, p) != Location::kOutside;
-  return std::find(region.vertices.begin(), region.vertices.end(), p) != region.vertices.end();
-}
+// Inside or on the support polygon and in none of its holes, or one of the support
+// points: exact.
+bool in_support(const SupportRegion& region, const Vec2& p) { return in_support_region(region, p); }
 
 // check_witness; verified[i] != 0 says that masses[i].at was already found in the
 // support region by in_support (so the test is not repeated). verified may be null.

@@ -250,7 +250,8 @@ SupportSample sample_support(const SupportRegion& region, std::size_t target) {
   if (region.kind == SupportRegion::Kind::kPolygon && !vs.empty() && target > vs.size()) {
     const BoundingBox bb = bounding_box(vs);
     const Rational &xlo = bb.xlo, &xhi = bb.xhi, &ylo = bb.ylo, &yhi = bb.yhi;
-    const double area = std::abs(to_double(twice_signed_area(vs))) / 2;
+    double area = std::abs(to_double(twice_signed_area(vs))) / 2;
+    for (const std::vector<Vec2>& h : region.holes) area -= std::abs(to_double(twice_signed_area(h))) / 2;
     const double box = to_double((xhi - xlo) * (yhi - ylo));
     // Interior grid: about 85% of the target; edge points: the rest.
     const double interior = 0.85 * static_cast<double>(target);
@@ -259,22 +260,29 @@ SupportSample sample_support(const SupportRegion& region, std::size_t target) {
       const Rational x = xlo + Rational(i) * (xhi - xlo) / Rational(k);
       for (long j = 0; j <= k; ++j) {
         const Vec2 p{x, ylo + Rational(j) * (yhi - ylo) / Rational(k)};
-        if (locate_in_polygon(vs, p) != Location::kOutside) chosen.insert(p);
+        if (in_support_region(region, p)) chosen.insert(p);
       }
     }
+    // Points along the boundary: the outline's edges and the holes' (which belong to the
+    // region), by length.
+    std::vector<const std::vector<Vec2>*> rings{&vs};
+    for (const std::vector<Vec2>& h : region.holes) rings.push_back(&h);
     double perimeter = 0;
-    for (std::size_t i = 0; i < vs.size(); ++i) {
-      const Vec2 d = vs[(i + 1) % vs.size()] - vs[i];
-      perimeter += std::sqrt(to_double(squared_length(d)));
-    }
+    for (const std::vector<Vec2>* r : rings)
+      for (std::size_t i = 0; i < r->size(); ++i) {
+        const Vec2 d = (*r)[(i + 1) % r->size()] - (*r)[i];
+        perimeter += std::sqrt(to_double(squared_length(d)));
+      }
     const double edge_points = 0.15 * static_cast<double>(target);
-    for (std::size_t i = 0; i < vs.size(); ++i) {
-      const Vec2& a = vs[i];
-      const Vec2& b = vs[(i + 1) % vs.size()];
-      const double len = std::sqrt(to_double(squared_length(b - a)));
-      const long pieces = std::max<long>(1, std::lround(edge_points * len / perimeter));
-      for (long t = 1; t < pieces; ++t) chosen.insert(a + (Rational(t) / Rational(pieces)) * (b - a));
-    }
+    for (const std::vector<Vec2>* r : rings)
+      for (std::size_t i = 0; i < r->size(); ++i) {
+        const Vec2& a = (*r)[i];
+        const Vec2& b = (*r)[(i + 1) % r->size()];
+        if (r != &vs) chosen.insert(a);
+        const double len = std::sqrt(to_double(squared_length(b - a)));
+        const long pieces = std::max<long>(1, std::lround(edge_points * len / perimeter));
+        for (long t = 1; t < pieces; ++t) chosen.insert(a + (Rational(t) / Rational(pieces)) * (b - a));
+      }
   }
   SupportSample s;
   s.points.assign(chosen.begin(), chosen.end());

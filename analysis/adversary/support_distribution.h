@@ -82,8 +82,9 @@ struct MotionForWrench {
 MotionForWrench motion_for_wrench(const std::vector<PointMass>& masses, const Wrench& f);
 
 /// A finite sample of a support region: exact points and their double coordinates.
-/// For a polygon region: its vertices, points spaced along its edges and the points
-/// of a regular grid that lie inside or on the polygon (decided exactly). For a
+/// For a polygon region: its vertices, points spaced along its edges and its holes'
+/// edges, and the points of a regular grid that lie in the region (inside or on the
+/// polygon and strictly inside no hole, decided exactly). For a
 /// point-set region (legs): exactly its points, so the discrete adversary over this
 /// sample is the exact adversary over all distributions on the legs.
 struct SupportSample {

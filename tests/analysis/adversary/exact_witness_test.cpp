@@ -102,3 +102,26 @@ BOOST_AUTO_TEST_CASE(KnownInsidePointsAreNotLocatedAgain) {
   BOOST_CHECK_THROW(check_witness(region, s.facets, v, outside, {1}), std::invalid_argument);
   BOOST_CHECK_THROW(check_witness(region, s.facets, Vec3{}, outside, {1, 1}), std::invalid_argument);
 }
+
+// A support region with a hole [1/4, 3/4] x [-3/4, -1/4] in the square: the genuine
+// witness moved halfway in, masses 1/2 at (1/2, -1/2) and (-1/2, 1/2), still refutes
+// (1, 1, 0) in the square without the hole and is outside the support with it; the
+// support sample has no point strictly inside the hole and has the hole's corners.
+BOOST_AUTO_TEST_CASE(AWitnessWithMassInAHoleIsOutsideTheSupportAndSamplesAvoidHoles) {
+  Square s;
+  const Vec3 v{q(1), q(1), q(0)};
+  const std::vector<PointMass> inner = {{{q(1, 2), q(-1, 2)}, q(1, 2)}, {{q(-1, 2), q(1, 2)}, q(1, 2)}};
+  SupportRegion region = s.slider.support();
+  BOOST_TEST((check_witness(region, s.facets, v, inner).status == WitnessStatus::kRefutes));
+  const std::vector<Vec2> hole = {{q(1, 4), q(-3, 4)}, {q(3, 4), q(-3, 4)}, {q(3, 4), q(-1, 4)}, {q(1, 4), q(-1, 4)}};
+  region.holes.push_back(hole);
+  BOOST_TEST((check_witness(region, s.facets, v, inner).status == WitnessStatus::kOutsideSupport));
+  const SupportSample sample = sample_support(region, 2000);
+  std::size_t corners = 0;
+  for (const Vec2& p : sample.points) {
+    BOOST_TEST((locate_in_polygon(hole, p) != Location::kInside), p.x << " " << p.y);
+    corners += std::count(hole.begin(), hole.end(), p);
+  }
+  BOOST_TEST(corners == 4u);
+  BOOST_TEST(sample.size() > 1000u);
+}
