@@ -7,7 +7,9 @@
 # reports to out/library/ (open out/library/index.html), and `pushcert stable` over
 # the cases in cases/, writing out/stable/<case>.json and .svg, and `pushcert plan` on
 # the scenes of cases/scenes/ (the paper's five experiments), each plan verified,
-# writing out/scenes/<scene>.json and .svg.
+# writing out/scenes/<scene>.json and .svg, and imports the bundled drawing
+# cases/cad/fixture_parts.dxf (`pushcert import`, docs/import.md) into out/cad/parts/
+# and batches those parts into out/cad/library/.
 set -eu
 cd "$(dirname "$0")/.."
 
@@ -20,6 +22,8 @@ sh app/install_packages.sh $packages
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j2
 build/pushcert batch cases/library -o out/library
+build/pushcert import cases/cad/fixture_parts.dxf --mu 1/4 -o out/cad/parts
+build/pushcert batch out/cad/parts -o out/cad/library
 build/pushcert stable cases/*.json -o out/stable
 mkdir -p out/scenes
 for scene in cases/scenes/*.json; do

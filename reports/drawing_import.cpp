@@ -144,7 +144,7 @@ DrawingImport import_drawing(const std::string& file_name, const std::string& te
     out.holes = part.holes.size();
     out.contacts = part.disk ? 1 : kept.contacts.size();
     out.contacts_dropped = dropped;
-    out.curves = part.curves;
+    out.curves = part.disk ? 0 : part.curves;
     out.disk = part.disk.has_value();
     out.designer_contacts = part.designer_contacts;
     out.cof_from_drawing = part.cof_mark.has_value();

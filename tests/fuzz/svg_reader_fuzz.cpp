@@ -1,0 +1,8 @@
+// libFuzzer target: the SVG reader and the assembly of what it reads
+// (tests/fuzz/drawing_fuzz.h says what passes).
+#include "reports/svg_reader.h"
+#include "tests/fuzz/drawing_fuzz.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return pushcert::fuzz::fuzz_drawing(data, size, pushcert::read_svg);
+}
