@@ -173,6 +173,7 @@ int run_import(const std::vector<std::string>& args, std::ostream& out, std::ost
 
   // Every file is read and checked before anything is written.
   std::vector<DrawingImport> imports;
+  std::vector<bool> readable;  // per file: read at all (else only its error is printed)
   bool bad = false, unreadable = false;
   for (const std::string& file : o.files) {
     std::string text;
@@ -182,6 +183,7 @@ int run_import(const std::vector<std::string>& args, std::ostream& out, std::ost
           << (failure == ReadFailure::kTooLarge ? "larger than 256 MiB" : "cannot be read") << "\n";
       unreadable = true;
       imports.emplace_back();
+      readable.push_back(false);
       continue;
     }
     try {
@@ -190,11 +192,13 @@ int run_import(const std::vector<std::string>& args, std::ostream& out, std::ost
       err << "pushcert: error: " << file << ": " << e.what() << "\n";
       unreadable = true;
       imports.emplace_back();
+      readable.push_back(false);
       continue;
     } catch (const std::invalid_argument& e) {
       err << "pushcert import: " << e.what() << "\n";
       return kExitBadInput;
     }
+    readable.push_back(true);
     for (const DrawingProblem& p : imports.back().problems) {
       err << "pushcert: error: " << file << ": " << p.source << ": " << p.reason << "\n";
       bad = true;
@@ -239,10 +243,15 @@ int run_import(const std::vector<std::string>& args, std::ostream& out, std::ost
 
   if (o.json) {
     nlohmann::ordered_json files = nlohmann::ordered_json::array();
-    for (std::size_t f = 0; f < imports.size(); ++f) files.push_back(summary_json(o.files[f], imports[f], o.out_dir));
+    for (std::size_t f = 0; f < imports.size(); ++f)
+      if (readable[f]) files.push_back(summary_json(o.files[f], imports[f], o.out_dir));
     out << nlohmann::ordered_json{{"drawings", files}}.dump(2) << "\n";
   } else {
     for (std::size_t f = 0; f < imports.size(); ++f) {
+      if (!readable[f]) {
+        out << o.files[f] << ": not read (above)\n";
+        continue;
+      }
       const DrawingImport& d = imports[f];
       out << o.files[f] << ": " << format_name(d.format) << (d.units.empty() ? ", no units" : ", units " + d.units) << ", "
           << d.parts.size() << " part(s), " << d.gaps.size() << " gap(s) closed, " << d.skipped.size()

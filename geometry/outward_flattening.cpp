@@ -60,7 +60,9 @@ struct ConicFrame {
 int unit_tolerance_bits(const ConicFrame& f, const Rational& tol, const std::string& source) {
   const Rational scale2 = squared_length(f.u) + squared_length(f.v);
   const double estimate = to_double(tol) / std::sqrt(to_double(scale2));
-  int k = std::max(1, static_cast<int>(std::ceil(-std::log2(estimate))));
+  if (!std::isfinite(estimate) || !(estimate > 0))
+    throw std::invalid_argument(source + ": the curve's size or the chord tolerance is out of range");
+  int k = estimate >= 0.5 ? 1 : static_cast<int>(std::ceil(-std::log2(estimate)));
   const Rational tol2 = tol * tol;
   for (;; ++k) {
     if (k > kMaxGridBits - 8)
