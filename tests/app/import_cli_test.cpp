@@ -137,6 +137,10 @@ BOOST_AUTO_TEST_CASE(EveryBadInputIsRefusedWithItsMessageAndNothingWritten) {
           "overlapping outlines");
   refused(write("unit.dxf", dxf("  9\n$INSUNITS\n 70\n3\n", square)), "unit.dxf: line 8: unknown unit: $INSUNITS = 3");
   refused(write("binary.dxf", "AutoCAD Binary DXF\r\n"), "a binary DXF");
+  refused(write("cof.dxf", dxf("", square + "  0\nPOINT\n  5\nP1\n  8\nCOF\n 10\n20\n 20\n5\n")),
+          "cof.dxf: POINT P1 (line 67): the center-of-friction point lies inside no part");
+  refused(write("ellipse.dxf", dxf("", "  0\nELLIPSE\n  5\nE1\n  8\n0\n 10\n0\n 20\n0\n 11\n4\n 21\n0\n 40\n0.5\n")),
+          "ellipse.dxf: ELLIPSE E1 (line 11): the part has no line contact");
   refused(write("words.txt", "hello\nworld\n"), "words.txt: line 2: 'world' is not a point");
   refused(write("note.md", "# notes\n"), "not a drawing pushcert reads");
   refused(write("ok.dxf", dxf("", square)), "unknown unit 'km'", "--units km");
@@ -188,4 +192,25 @@ BOOST_AUTO_TEST_CASE(AFolderHoldingOtherCaseFilesIsRefused) {
   const Run r = run("import " + (kDrawings / "rectangle_lines.dxf").string() + " -o " + out.string() + " --mu 1/4");
   BOOST_TEST(r.code == 2);
   BOOST_TEST(r.err.find("holds other case files (other.json)") != std::string::npos, r.err);
+}
+
+// The bundled drawing (cases/cad/fixture_parts.dxf, the main job's): six parts, the
+// plate with its designer's contacts, its hole and its COF mark, two inserts of one
+// block, a slot with a hole, a disk and a spline cam; all certified by batch.
+BOOST_AUTO_TEST_CASE(TheBundledDrawingImportsIntoSixPartsThatBatchCertifies) {
+  const fs::path parts = scratch() / "cad_parts", out = scratch() / "cad_library";
+  const Run r = run("import " + (fs::path(PUSHCERT_CASES_DIR) / "cad" / "fixture_parts.dxf").string() + " -o " +
+                    parts.string() + " --mu 1/4");
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(pushcert::test::json_files(parts).size() == 6u);
+  const nlohmann::json plate = nlohmann::json::parse(slurp(parts / "plate.json"));
+  BOOST_TEST(plate["contacts"][0]["id"] == "fence");
+  BOOST_TEST(plate["contacts"][1]["id"] == "pusher");
+  BOOST_TEST(plate["slider"]["center_of_friction"] == nlohmann::json({"24", "15"}));
+  BOOST_TEST(plate["slider"]["support"]["holes"].size() == 1u);
+  BOOST_TEST(nlohmann::json::parse(slurp(parts / "disk.json"))["slider"]["circle"]["radius"] == "10");
+  const Run b = run("batch " + parts.string() + " -o " + out.string());
+  BOOST_TEST(b.code == 0, b.err);
+  BOOST_TEST(b.out.find("6 parts: 6 certified (0 already done), 0 bad input") != std::string::npos, b.out);
+  BOOST_TEST(slurp(out / "index.html").find("REJECTED") == std::string::npos);
 }
