@@ -20,7 +20,7 @@ struct SupportRegion {
   /// another. Support friction acts nowhere strictly inside a hole (a hole's boundary
   /// belongs to the region). They leave the convex hull, the farthest support point and
   /// so Stable unchanged; they matter where a support distribution is searched for.
-  std::vector<std::vector<Vec2>> holes;
+  std::vector<std::vector<Vec2>> holes{};
 };
 
 /// Whether p (the region's frame) lies in the support region: for a polygon, in the
