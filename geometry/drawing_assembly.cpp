@@ -10,6 +10,7 @@
 #include "geometry/outward_flattening.h"
 #include "geometry/polygon.h"
 #include "geometry/polygons_meet.h"
+#include "geometry/segment_distance.h"
 
 namespace pushcert {
 
@@ -51,10 +52,6 @@ bool box_inside(const BoundingBox& inner, const BoundingBox& outer) {
   return outer.xlo <= inner.xlo && inner.xhi <= outer.xhi && outer.ylo <= inner.ylo && inner.yhi <= outer.yhi;
 }
 
-bool boxes_meet(const BoundingBox& a, const BoundingBox& b) {
-  return !(a.xhi < b.xlo || b.xhi < a.xlo || a.yhi < b.ylo || b.yhi < a.ylo);
-}
-
 void make_counterclockwise(LoopPolygon* p) {
   if (p->check.orientation > 0) return;
   const std::size_t n = p->vertices.size();
@@ -91,16 +88,6 @@ bool on_hull_edge(const std::vector<Vec2>& hull, const Vec2& p, const Vec2& q) {
     if (on_segment(a, b, p) && on_segment(a, b, q)) return true;
   }
   return false;
-}
-
-Rational squared_distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const Rational dd = squared_length(d);
-  if (sign(dd) == 0) return squared_length(p - a);
-  Rational s = dot(p - a, d) / dd;
-  if (sign(s) < 0) s = 0;
-  if (s > Rational(1)) s = 1;
-  return squared_length(p - (a + s * d));
 }
 
 }  // namespace

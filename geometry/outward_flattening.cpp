@@ -8,6 +8,7 @@
 #include <string>
 
 #include "geometry/polygon.h"
+#include "geometry/segment_distance.h"
 
 namespace pushcert {
 
@@ -26,23 +27,6 @@ Rational dyadic(long long m, int k) {
 
 // x rounded to the grid 2^-k (x is a double of magnitude below 2^(62 - k)).
 Rational on_grid(double x, int k) { return dyadic(std::llround(std::ldexp(x, k)), k); }
-
-// Min of |a + s (b - a)|^2 over s in [0, 1]: the squared distance from the origin to the
-// segment [a, b]. Exact.
-Rational min_squared_norm(const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const Rational dd = squared_length(d);
-  if (sign(dd) == 0) return squared_length(a);
-  Rational s = -dot(a, d) / dd;
-  if (sign(s) < 0) s = 0;
-  if (s > Rational(1)) s = 1;
-  return squared_length(a + s * d);
-}
-
-// Squared distance from p to the segment [a, b]. Exact.
-Rational squared_distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  return min_squared_norm(a - p, b - p);
-}
 
 // The affine frame of a conic: x = c + a u + b v, the conic being a^2 + b^2 = 1.
 struct ConicFrame {
@@ -146,7 +130,7 @@ std::vector<Vec2> conic_chain(const BoundaryPiece& piece, bool material_on_left,
     for (std::size_t j = 0; ok && j + 1 < chain.size(); ++j) {
       const bool at_s = j == 0, at_e = j + 2 == chain.size();
       if (outside && ((at_s && !s_on) || (at_e && !e_on))) continue;
-      const Rational m = min_squared_norm(chain[j], chain[j + 1]);
+      const Rational m = squared_distance_to_segment(Vec2{}, chain[j], chain[j + 1]);
       if (outside ? m < one : m < lo) ok = false;
     }
     if (!ok) continue;

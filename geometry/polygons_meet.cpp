@@ -2,15 +2,14 @@
 
 #include <algorithm>
 
-#include "geometry/polygon.h"
 
 namespace pushcert {
-
-namespace {
 
 bool boxes_meet(const BoundingBox& a, const BoundingBox& b) {
   return !(a.xhi < b.xlo || b.xhi < a.xlo || a.yhi < b.ylo || b.yhi < a.ylo);
 }
+
+namespace {
 
 std::vector<std::size_t> edges_in(const std::vector<Vec2>& p, const BoundingBox& box) {
   std::vector<std::size_t> list;

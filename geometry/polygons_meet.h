@@ -7,8 +7,12 @@
 #include <vector>
 
 #include "geometry/exact.h"
+#include "geometry/polygon.h"
 
 namespace pushcert {
+
+/// Whether two closed axis-aligned boxes share a point. Exact.
+bool boxes_meet(const BoundingBox& a, const BoundingBox& b);
 
 /// An edge of `a` and an edge of `b` (indices; edge i joins vertices i and i+1) whose
 /// closed segments share a point, if any: the edges of each polygon that reach into the

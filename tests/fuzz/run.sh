@@ -34,7 +34,7 @@ reports/output_files.cpp reports/case_writer.cpp"
 # The drawing readers and the assembly of parts (geometry, no analysis).
 DRAWINGS="geometry/exact.cpp geometry/cone_kernel.cpp geometry/polygon.cpp geometry/polygons_meet.cpp geometry/boundary_piece.cpp
 geometry/affine_map.cpp geometry/b_spline.cpp geometry/outward_flattening.cpp geometry/loop_chaining.cpp
-geometry/hull_line_contacts.cpp geometry/drawing_assembly.cpp reports/dxf_reader.cpp reports/svg_reader.cpp
+geometry/hull_line_contacts.cpp geometry/drawing_assembly.cpp geometry/segment_distance.cpp reports/dxf_reader.cpp reports/svg_reader.cpp
 reports/read_drawing.cpp reports/length_unit.cpp reports/rational_literal.cpp"
 CHECKER="app/check/checker.cpp app/check/region_check.cpp app/check/case.cpp app/check/json.cpp app/check/sha256.cpp"
 SOURCES=$(for s in $READERS $CHECKER $DRAWINGS; do echo "$s"; done | sort -u)
