@@ -20,6 +20,8 @@ pushcert_test(stable_test geometry/stable_test.cpp pushcert_geometry)
 pushcert_test(stable_property_test geometry/stable_property_test.cpp pushcert_geometry)
 pushcert_test(cone_kernel_test geometry/cone_kernel_test.cpp pushcert_geometry)
 pushcert_test(triangulation_test geometry/triangulation_test.cpp pushcert_geometry)
+pushcert_test(outward_flattening_test geometry/outward_flattening_test.cpp pushcert_geometry)
+pushcert_test(drawing_assembly_test geometry/drawing_assembly_test.cpp pushcert_geometry)
 
 # analysis/
 pushcert_test(pose_test analysis/pose_test.cpp pushcert_analysis)
@@ -80,6 +82,9 @@ pushcert_test(stable_svg_test reports/stable_svg_test.cpp pushcert_reports)
 pushcert_test(format_json_test reports/format_json_test.cpp pushcert_reports)
 pushcert_test(json_text_test reports/json_text_test.cpp pushcert_reports)
 pushcert_test(scene_reader_test reports/scene_reader_test.cpp pushcert_reports)
+pushcert_test(dxf_reader_test reports/dxf_reader_test.cpp pushcert_reports)
+pushcert_test(svg_reader_test reports/svg_reader_test.cpp pushcert_reports)
+pushcert_test(outline_reader_test reports/outline_reader_test.cpp pushcert_reports)
 
 # app/: the command line and the checker, run as processes.
 pushcert_test(cli_test app/cli_test.cpp pushcert_reports)
@@ -188,6 +193,10 @@ pushcert_test(random_polygon_test geometry/random_polygon_test.cpp pushcert_geom
 pushcert_test(random_case_test reports/random_case_test.cpp pushcert_reports)
 pushcert_test(generate_cli_test app/generate_cli_test.cpp pushcert_reports)
 add_dependencies(generate_cli_test pushcert pushcert-check)
+
+# Drawings in (pushcert import, docs/import.md).
+pushcert_test(import_cli_test app/import_cli_test.cpp pushcert_reports)
+add_dependencies(import_cli_test pushcert pushcert-check)
 
 # The Python package (app/python/, docs/python.md): its pytest files, one ctest test per
 # file, run by the interpreter the module is built for against build/python.
