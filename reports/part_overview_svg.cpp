@@ -206,6 +206,9 @@ std::string part_overview_svg(const Case& c, const std::vector<ContactStable>& s
     s << "<path class=\"support\" d=\"" << path_of(m, support.vertices)
       << "\" fill=\"none\" stroke=\"#2a7f2a\" stroke-dasharray=\"6 3\"/>\n";
   }
+  // Holes: the part's material is not there (no support friction either).
+  for (const std::vector<Vec2>& hole : support.holes)
+    s << "<path class=\"hole\" d=\"" << path_of(m, hole) << "\" fill=\"#fff\" stroke=\"#333\"/>\n";
   const double cof_x = m.x(0), cof_y = m.y(0);
   s << "<path class=\"cof\" d=\"M" << svg_whole(cof_x - 6) << " " << svg_whole(cof_y) << "h12M" << svg_whole(cof_x) << " "
     << svg_whole(cof_y - 6) << "v12\" stroke=\"#000\" stroke-width=\"1.5\"/>\n";
@@ -268,6 +271,9 @@ std::string part_overview_svg(const Case& c, const std::vector<ContactStable>& s
     item("<rect x=\"8\" y=\"-3\" width=\"6\" height=\"6\" fill=\"#2a7f2a\"/>", "support legs");
   else if (support.vertices != vertices)
     item("<path d=\"M0 0h22\" stroke=\"#2a7f2a\" stroke-dasharray=\"6 3\"/>", "support region");
+  if (!support.holes.empty())
+    item("<rect x=\"4\" y=\"-5\" width=\"14\" height=\"10\" fill=\"#fff\" stroke=\"#333\"/>",
+         std::to_string(support.holes.size()) + (support.holes.size() == 1 ? " hole" : " holes"));
   const double height = y + 16;
   std::ostringstream svg;
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"overview\" viewBox=\"0 0 " << kWidth << " "

@@ -28,7 +28,8 @@ ContactAlone contact_alone(const std::vector<ContactStable>& stable, const std::
                            std::size_t contact);
 
 /// The overview of a polygon part, an SVG drawing in the slider frame (origin at the
-/// COF, y up): the slider polygon, the support region when it is not the polygon (dashed, or the legs as squares), the convex hull (dotted), the
+/// COF, y up): the slider polygon and its holes (white), the support region when it
+/// is not the polygon (dashed, or the legs as squares), the convex hull (dotted), the
 /// COF; each line contact as a thick segment on its hull edge coloured by
 /// contact_alone, point contacts as dots; `marked` (a set of contact indices, e.g. a
 /// minimal STLC set) outlined in black, with `marked_caption` in the legend. Labels sit

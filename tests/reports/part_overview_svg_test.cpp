@@ -225,6 +225,25 @@ BOOST_AUTO_TEST_CASE(LabelsNeverOverlapOnSeededRandomParts) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(HolesAreDrawnAndCounted) {
+  // A 4 x 4 plate with a 2 x 2 window: the window is drawn white, inside the outline.
+  const Case c = read_case(R"({"name": "plate", "slider": {"vertices": [[-2,-2],[2,-2],[2,2],[-2,2]],
+      "center_of_friction": [0, 0], "support": {"polygon": [[-2,-2],[2,-2],[2,2],[-2,2]],
+      "holes": [[[-1,-1],[1,-1],[1,1],[-1,1]]]}},
+      "mu": "1/2", "contacts": [{"id": "bottom", "type": "line", "edge": 0}]})");
+  const std::vector<ContactStable> stable = analyze_stable(c);
+  const std::string svg = part_overview_svg(c, stable, singles(c, stable), {}, "");
+  BOOST_TEST(count(svg, "class=\"hole\"") == 1u);
+  BOOST_TEST(svg.find(">1 hole</text>") != std::string::npos);
+  const std::size_t hole = svg.find("class=\"hole\" d=\"M");
+  double x = 0, y = 0;
+  std::sscanf(svg.c_str() + hole + 17, "%lf %lf", &x, &y);
+  // (-1, -1) is a quarter of the way in from the plate's corner (-2, -2), the window's
+  // lower left, below the figure's middle (y grows downwards).
+  BOOST_TEST(x < 440);
+  BOOST_TEST(y > 430);
+}
+
 BOOST_AUTO_TEST_CASE(ADiskHasNoOverview) {
   const Case c = read_case_file(std::string(PUSHCERT_CASES_DIR) + "/disk.json");
   BOOST_TEST(part_overview_svg(c, analyze_stable(c), {}, {}, "").empty());
