@@ -459,8 +459,10 @@ void progress_bar(std::ostream& err, std::size_t done, std::size_t total, const 
 // those before it), so the log is the same for any number of workers. Returns the first
 // fatal failure (a checker or a worker that died or hung, an output failure, or
 // `finished` throwing ResultsError), after the other workers finished the part each
-// had; no more parts are started after it. `finished(file index, outcome)` is called in
-// this process as each part comes back, in the order they finish.
+// had (a worker may have been given its next part just before: it finishes that one
+// too); no more parts are started after it. `finished(file index, outcome)` is called
+// in this process as each part comes back, in the order they finish, after its worker
+// has been given its next part.
 std::optional<std::string> run_workers(const std::vector<fs::path>& files, const std::vector<std::size_t>& selected,
                                        const Options& o, std::ostream& out, std::ostream& err,
                                        std::vector<std::optional<PartOutcome>>* outcomes,
@@ -582,6 +584,7 @@ std::optional<std::string> run_workers(const std::vector<fs::path>& files, const
         w.record.clear();
         const std::size_t k = w.busy.value_or(files.size());
         w.busy.reset();
+        bool dispatched = false;
         try {
           if (answer.contains("out_of_protocol")) throw std::runtime_error(answer.at("out_of_protocol").get<std::string>());
           if (answer.at("index").get<std::size_t>() != k) throw std::runtime_error("answer for another part");
@@ -590,8 +593,11 @@ std::optional<std::string> run_workers(const std::vector<fs::path>& files, const
           } else {
             PartOutcome& p = *((*outcomes)[position.at(k)] =
                                    PartOutcome{row_from_json(answer.at("row")), answer.at("resumed").get<bool>(), record});
-            finished(k, p);
             ++done;
+            // The worker's next part first: it certifies while this one is recorded.
+            dispatch(w);
+            dispatched = true;
+            finished(k, p);
           }
         } catch (const ResultsError& e) {
           if (!fatal) fatal = e.what();
@@ -603,7 +609,7 @@ std::optional<std::string> run_workers(const std::vector<fs::path>& files, const
           err << "[" << reported + 1 << "/" << total << "] " << files[selected[reported]].stem().string() << "\n";
           ++reported;
         }
-        dispatch(w);
+        if (!dispatched) dispatch(w);
       }
     }
   }
