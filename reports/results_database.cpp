@@ -136,9 +136,9 @@ class Statement {
   sqlite3_stmt* s_ = nullptr;
 };
 
-// A file name as an SQLite URI opened read-only ("file:...?mode=ro"), with the
-// characters that URIs give a meaning percent-encoded.
-std::string read_only_uri(const std::string& path) {
+// A file name as an SQLite URI ("file:...?mode=ro", or "rw": an existing file only),
+// with the characters that URIs give a meaning percent-encoded.
+std::string file_uri(const std::string& path, const char* mode) {
   std::string out = "file:";
   for (char ch : path) {
     if (ch == '%' || ch == '?' || ch == '#') {
@@ -150,7 +150,24 @@ std::string read_only_uri(const std::string& path) {
       out += ch;
     }
   }
-  return out + "?mode=ro";
+  return out + "?mode=" + mode;
+}
+
+// Attaches `file` as `name` for reading: opened for writing where it may be (never
+// created), so that SQLite can first apply the log a killed writer left, else read-only.
+// The caller keeps its statements from writing (query_only, or reading only).
+void attach_for_reading(sqlite3* db, const std::string& path, const std::string& file, const std::string& name) {
+  for (const char* mode : {"rw", "ro"}) {
+    const std::string statement = "ATTACH DATABASE ? AS \"" + name + "\"";
+    sqlite3_stmt* s = nullptr;
+    if (sqlite3_prepare_v2(db, statement.c_str(), -1, &s, nullptr) != SQLITE_OK) fail(db, path, "cannot attach");
+    const std::string uri = file_uri(file, mode);
+    sqlite3_bind_text(s, 1, uri.data(), static_cast<int>(uri.size()), SQLITE_TRANSIENT);
+    const int rc = sqlite3_step(s);
+    sqlite3_finalize(s);
+    if (rc == SQLITE_DONE) return;
+  }
+  throw std::runtime_error(file + ": cannot attach as " + name + ": " + sqlite3_errmsg(db));
 }
 
 std::string column_text(sqlite3_stmt* s, int i) {
@@ -456,10 +473,7 @@ void ResultsDatabase::keep_only(const std::vector<std::string>& parts) {
 }
 
 void ResultsDatabase::copy_from(const std::string& other) {
-  {
-    Statement attach(db_, path_, "ATTACH DATABASE ? AS other");
-    attach.text(1, read_only_uri(other)).run();
-  }
+  attach_for_reading(db_, path_, other, "other");
   try {
     Statement format(db_, path_, "SELECT value FROM other.meta WHERE key = 'format'");
     if (!format.step() || column_text(format.get(), 0) != kFormat)
@@ -500,27 +514,32 @@ std::size_t ResultsDatabase::parts() const {
 QueryResult query_results(const std::string& path, const std::string& sql,
                           const std::vector<std::pair<std::string, std::string>>& attach) {
   sqlite3* db = nullptr;
-  // Read-only, and no file created: a missing database is an error, not an empty one.
-  if (sqlite3_open_v2(read_only_uri(path).c_str(), &db,
-                      SQLITE_OPEN_READONLY | SQLITE_OPEN_URI | SQLITE_OPEN_NOMUTEX, nullptr) != SQLITE_OK) {
-    const std::string why = db ? sqlite3_errmsg(db) : "out of memory";
+  // No file created (a missing database is an error, not an empty one), and no
+  // statement may write (query_only, below). Opened for writing where it may be, so
+  // that SQLite first applies the log a killed batch left (a read-only connection
+  // cannot), else read-only.
+  std::string why;
+  for (const char* mode : {"rw", "ro"}) {
+    const int flags = (mode[1] == 'w' ? SQLITE_OPEN_READWRITE : SQLITE_OPEN_READONLY) | SQLITE_OPEN_URI |
+                      SQLITE_OPEN_NOMUTEX;
+    if (sqlite3_open_v2(file_uri(path, mode).c_str(), &db, flags, nullptr) == SQLITE_OK) break;
+    why = db ? sqlite3_errmsg(db) : "out of memory";
     sqlite3_close(db);
-    throw std::runtime_error(path + ": cannot open the results database: " + why);
+    db = nullptr;
   }
+  if (!db) throw std::runtime_error(path + ": cannot open the results database: " + why);
   struct Closer {
     sqlite3* db;
     ~Closer() { sqlite3_close(db); }
   } closer{db};
   sqlite3_busy_timeout(db, 10000);
-  for (const auto& [name, file] : attach) {
-    const std::string statement = "ATTACH DATABASE ? AS \"" + name + "\"";
-    Statement a(db, path, statement.c_str());
-    a.text(1, read_only_uri(file));
-    try {
-      a.run();
-    } catch (const std::runtime_error&) {
-      throw std::runtime_error(file + ": cannot attach as " + name + ": " + sqlite3_errmsg(db));
-    }
+  for (const auto& [name, file] : attach) attach_for_reading(db, path, file, name);
+  // Every database of the connection read-only for the statements that follow (SQLite
+  // answers a write with "attempt to write a readonly database").
+  char* message = nullptr;
+  if (sqlite3_exec(db, "PRAGMA query_only = 1", nullptr, nullptr, &message) != SQLITE_OK) {
+    sqlite3_free(message);
+    fail(db, path, "cannot make the connection read-only");
   }
   QueryResult result;
   const char* rest = sql.c_str();

@@ -6,6 +6,7 @@
 // read-only; a database of another kind is refused.
 
 #include <sqlite3.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -222,4 +223,31 @@ BOOST_AUTO_TEST_CASE(ARecordsTextKeepsTabsNewlinesAndBackslashesAndRefusesWhatIs
   std::string flag = text;
   flag.replace(flag.find("\t1\t1\t2\t3\n"), 9, "\t2\t1\t2\t3\n");  // controllable "2"
   BOOST_CHECK_THROW(part_record_from_text(flag), std::invalid_argument);
+}
+
+// A batch killed while its database is open leaves the write-ahead log beside it: a
+// query applies it and reads every part that was committed (a read-only connection
+// could not, "attempt to write a readonly database").
+BOOST_AUTO_TEST_CASE(ADatabaseLeftByAKilledWriterIsRead) {
+  const fs::path file = scratch() / "killed.sqlite";
+  const pid_t child = ::fork();
+  BOOST_TEST_REQUIRE(child >= 0);
+  if (child == 0) {
+    try {
+      auto* db = new ResultsDatabase(file.string(), "lib", "");  // never closed: the process dies with it open
+      db->put(square("a", "fa"));
+      db->put(square("b", "fb"));
+    } catch (...) {
+      ::_exit(3);
+    }
+    ::_exit(0);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  BOOST_TEST_REQUIRE((WIFEXITED(status) && WEXITSTATUS(status) == 0));
+  BOOST_TEST_REQUIRE(fs::exists(file.string() + "-wal"));  // the log is there, not yet applied
+  BOOST_TEST(one(file, "SELECT count(*) FROM parts") == "2");
+  BOOST_TEST(one(file, "SELECT count(*) FROM contact_sets") == "6");
+  BOOST_CHECK_THROW(query_results(file.string(), "DELETE FROM parts", {}), std::runtime_error);
+  BOOST_TEST(one(file, "SELECT count(*) FROM parts") == "2");
 }
