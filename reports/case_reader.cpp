@@ -17,6 +17,10 @@
 
 namespace pushcert {
 
+void expect_json_type(const JsonNode& n, JsonNode::Type t, const std::string& path) {
+  if (n.type != t) throw CaseError(path, std::string("expected ") + describe(t) + ", got " + describe(n.type));
+}
+
 CaseError::CaseError(std::string path, std::string reason)
     : std::runtime_error(path.empty() ? reason : path + ": " + reason),
       path_(std::move(path)),
@@ -27,11 +31,6 @@ namespace {
 using Type = JsonNode::Type;
 
 std::string show(const Vec2& p) { return "(" + to_string(p.x) + ", " + to_string(p.y) + ")"; }
-
-void expect(const JsonNode& n, Type t, const std::string& path) {
-  if (n.type != t)
-    throw CaseError(path, std::string("expected ") + describe(t) + ", got " + describe(n.type));
-}
 
 void only_keys(const JsonNode& obj, const std::string& path, const std::set<std::string>& allowed) {
   for (const auto& m : obj.members)
@@ -68,7 +67,7 @@ Rational read_number(const JsonNode& n, const std::string& path) {
 }
 
 Vec2 read_point(const JsonNode& n, const std::string& path) {
-  expect(n, Type::kArray, path);
+  expect_json_type(n, Type::kArray, path);
   if (n.items.size() != 2)
     throw CaseError(path, "expected a point [x, y], got " + std::to_string(n.items.size()) +
                               " numbers");
@@ -81,7 +80,7 @@ bool is_scalar_number(const JsonNode& n) { return n.type == Type::kNumber || n.t
 // (a large slider has hundreds of thousands of them); a point that fails is read again
 // by read_point, which names the field in its error.
 std::vector<Vec2> read_points(const JsonNode& n, const std::string& path) {
-  expect(n, Type::kArray, path);
+  expect_json_type(n, Type::kArray, path);
   if (n.items.size() > kMaxCaseVertices)
     throw CaseError(path, "more than " + std::to_string(kMaxCaseVertices) + " points (got " +
                               std::to_string(n.items.size()) + "): beyond the case format's limit");
@@ -112,7 +111,7 @@ PolygonCheck check_polygon(const std::vector<Vec2>& v, const std::string& path) 
 }
 
 std::string read_string(const JsonNode& n, const std::string& path) {
-  expect(n, Type::kString, path);
+  expect_json_type(n, Type::kString, path);
   return n.text;
 }
 
@@ -184,7 +183,7 @@ SliderInput read_circle_slider(const JsonNode& s) {
   only_keys(s, path, {"circle", "center_of_friction"});
   const std::string cpath = child(path, "circle");
   const JsonNode& c = *s.find("circle");
-  expect(c, Type::kObject, cpath);
+  expect_json_type(c, Type::kObject, cpath);
   only_keys(c, cpath, {"center", "radius"});
   SliderInput in;
   in.circle = Circle{read_point(required(c, "center", cpath), child(cpath, "center")),
@@ -215,7 +214,7 @@ std::vector<std::vector<Vec2>> read_holes(JsonNode* holes, const std::string& sp
   if (!cof_given)
     throw CaseError(hpath, "a support region with holes needs slider.center_of_friction (the default, the "
                            "outline's centroid, would ignore the holes)");
-  expect(*holes, Type::kArray, hpath);
+  expect_json_type(*holes, Type::kArray, hpath);
   std::vector<std::vector<Vec2>> out;
   for (std::size_t k = 0; k < holes->items.size(); ++k) {
     const std::string path = index(hpath, k);
@@ -239,7 +238,7 @@ std::vector<std::vector<Vec2>> read_holes(JsonNode* holes, const std::string& sp
 
 SliderInput read_slider(JsonNode& s) {
   const std::string path = "slider";
-  expect(s, Type::kObject, path);
+  expect_json_type(s, Type::kObject, path);
   if (s.find("circle")) {
     if (s.find("vertices")) throw CaseError(path, "give either \"vertices\" or \"circle\", not both");
     return read_circle_slider(s);
@@ -255,7 +254,7 @@ SliderInput read_slider(JsonNode& s) {
     in.cof = read_point(*c, child(path, "center_of_friction"));
   if (JsonNode* sup = s.find("support")) {
     const std::string spath = child(path, "support");
-    expect(*sup, Type::kObject, spath);
+    expect_json_type(*sup, Type::kObject, spath);
     only_keys(*sup, spath, {"polygon", "points", "holes"});
     JsonNode* poly = sup->find("polygon");
     JsonNode* pts = sup->find("points");
@@ -430,7 +429,7 @@ Case read_case(const std::string& json_text) {
   } catch (const JsonSyntaxError& e) {
     throw CaseError("", std::string("malformed JSON: ") + e.what());
   }
-  expect(root, Type::kObject, "(document)");
+  expect_json_type(root, Type::kObject, "(document)");
   only_keys(root, "", {"name", "comment", "slider", "mu", "contacts", "expected"});
   const std::string name = read_string(required(root, "name", ""), "name");
   if (name.empty()) throw CaseError("name", "the name must not be empty");
@@ -467,7 +466,7 @@ Case read_case(const std::string& json_text) {
     for (const std::vector<Vec2>& h : in.support->holes) canonical += "support hole " + canon(h) + "\n";
 
   const JsonNode& contacts = required(root, "contacts", "");
-  expect(contacts, Type::kArray, "contacts");
+  expect_json_type(contacts, Type::kArray, "contacts");
   if (contacts.items.empty()) throw CaseError("contacts", "at least one contact is required");
   if (contacts.items.size() > kMaxCaseContacts)
     throw CaseError("contacts", "more than " + std::to_string(kMaxCaseContacts) + " contacts (got " +
@@ -477,7 +476,7 @@ Case read_case(const std::string& json_text) {
   for (std::size_t i = 0; i < contacts.items.size(); ++i) {
     const std::string path = index("contacts", i);
     const JsonNode& c = contacts.items[i];
-    expect(c, Type::kObject, path);
+    expect_json_type(c, Type::kObject, path);
     const std::string id = read_string(required(c, "id", path), child(path, "id"));
     if (id.empty()) throw CaseError(child(path, "id"), "the id must not be empty");
     if (!ids.insert(id).second) throw CaseError(child(path, "id"), "duplicate contact id \"" + id + "\"");

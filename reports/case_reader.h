@@ -23,6 +23,10 @@ class CaseError : public std::runtime_error {
   std::string reason_;
 };
 
+/// Throws CaseError(path, "expected <t>, got <n's type>") unless `n` has type `t`: the
+/// type check of the readers whose errors are CaseErrors (cases, claims, feet).
+void expect_json_type(const JsonNode& n, JsonNode::Type t, const std::string& path);
+
 /// The case format's size limits (docs/case-format.md): beyond them a case is
 /// refused with a message rather than computed for minutes.
 inline constexpr std::size_t kMaxCaseVertices = 1000000;       ///< slider vertices, and support points

@@ -9,10 +9,6 @@ namespace {
 
 using Type = JsonNode::Type;
 
-void expect(const JsonNode& n, Type t, const std::string& path) {
-  if (n.type != t) throw CaseError(path, std::string("expected ") + describe(t) + ", got " + describe(n.type));
-}
-
 std::string at(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
 [[noreturn]] void too_many(const JsonNode& n, const std::string& path) {
@@ -21,7 +17,7 @@ std::string at(const std::string& path, std::size_t i) { return path + "[" + std
 }
 
 std::vector<Vec2> read_points(const JsonNode& n, const std::string& path) {
-  expect(n, Type::kArray, path);
+  expect_json_type(n, Type::kArray, path);
   std::vector<Vec2> out;
   if (n.items.size() > kMaxClaimItems) too_many(n, path);
   for (std::size_t i = 0; i < n.items.size(); ++i) out.push_back(read_exact_point(n.items[i], at(path, i)));
@@ -45,21 +41,21 @@ ClaimedRegion read_claim(const std::string& json_text) {
   } catch (const JsonSyntaxError& e) {
     throw CaseError("", std::string("malformed JSON: ") + e.what());
   }
-  expect(doc, Type::kObject, "");
+  expect_json_type(doc, Type::kObject, "");
   ClaimedRegion claim;
   bool any = false;
   for (const auto& [key, node] : doc.members) {
     if (key == "comment" || key == "name") {
-      expect(node, Type::kString, key);
+      expect_json_type(node, Type::kString, key);
     } else if (key == "halfspaces") {
-      expect(node, Type::kArray, key);
+      expect_json_type(node, Type::kArray, key);
       if (node.items.empty()) throw CaseError(key, "no half-spaces given");
       if (node.items.size() > kMaxClaimItems) too_many(node, key);
       std::vector<Vec3> hs;
       for (std::size_t i = 0; i < node.items.size(); ++i) {
         const JsonNode& h = node.items[i];
         const std::string path = at(key, i);
-        expect(h, Type::kArray, path);
+        expect_json_type(h, Type::kArray, path);
         if (h.items.size() != 3)
           throw CaseError(path, "expected a half-space [A, B, C], got " + std::to_string(h.items.size()) + " numbers");
         const Vec3 v{read_exact_number(h.items[0], at(path, 0)), read_exact_number(h.items[1], at(path, 1)),
@@ -70,7 +66,7 @@ ClaimedRegion read_claim(const std::string& json_text) {
       claim.halfspaces = hs;
       any = true;
     } else if (key == "rotation_centers") {
-      expect(node, Type::kObject, key);
+      expect_json_type(node, Type::kObject, key);
       for (const auto& [sense, poly] : node.members) {
         const std::string path = key + "." + sense;
         if (sense == "ccw") claim.ccw_centers = read_center_polygon(poly, path);

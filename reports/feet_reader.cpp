@@ -11,10 +11,6 @@ namespace {
 
 using Type = JsonNode::Type;
 
-void expect(const JsonNode& n, Type t, const std::string& path) {
-  if (n.type != t) throw CaseError(path, std::string("expected ") + describe(t) + ", got " + describe(n.type));
-}
-
 std::string at(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
 JsonNode parse(const std::string& json_text) {
@@ -47,21 +43,21 @@ void check_count(const JsonNode& n, const std::string& path) {
 
 std::vector<PointMass> read_feet(const std::string& json_text, const Case& c) {
   const JsonNode doc = parse(json_text);
-  expect(doc, Type::kObject, "");
+  expect_json_type(doc, Type::kObject, "");
   const JsonNode* list = nullptr;
   for (const auto& [key, node] : doc.members) {
-    if (key == "comment" || key == "name") expect(node, Type::kString, key);
+    if (key == "comment" || key == "name") expect_json_type(node, Type::kString, key);
     else if (key == "feet") list = &node;
     else throw CaseError(key, "unknown field (a feet file has \"feet\" and optionally \"name\", \"comment\")");
   }
   if (list == nullptr) throw CaseError("", "a feet file needs \"feet\": [[x, y, weight], ...]");
-  expect(*list, Type::kArray, "feet");
+  expect_json_type(*list, Type::kArray, "feet");
   check_count(*list, "feet");
   std::vector<PointMass> feet;
   for (std::size_t i = 0; i < list->items.size(); ++i) {
     const JsonNode& f = list->items[i];
     const std::string path = at("feet", i);
-    expect(f, Type::kArray, path);
+    expect_json_type(f, Type::kArray, path);
     if (f.items.size() != 3)
       throw CaseError(path, "expected a foot [x, y, weight], got " + std::to_string(f.items.size()) + " numbers");
     const Vec2 p_case{read_exact_number(f.items[0], at(path, 0)), read_exact_number(f.items[1], at(path, 1))};
@@ -77,7 +73,7 @@ std::vector<PointMass> read_feet(const std::string& json_text, const Case& c) {
 
 std::vector<PointMass> read_witness_feet(const std::string& json_text, const Case& c) {
   const JsonNode doc = parse(json_text);
-  expect(doc, Type::kObject, "");
+  expect_json_type(doc, Type::kObject, "");
   const JsonNode* kind = doc.find("kind");
   if (kind == nullptr || kind->type != Type::kString || kind->text != "refutation")
     throw CaseError("kind", "not a refutation certificate (its \"kind\" must be \"refutation\")");
@@ -87,13 +83,13 @@ std::vector<PointMass> read_witness_feet(const std::string& json_text, const Cas
     throw CaseError("case_fingerprint", "the certificate is about another case (fingerprint " + fp->text + ")");
   const JsonNode* witness = doc.find("witness");
   if (witness == nullptr) throw CaseError("witness", "missing");
-  expect(*witness, Type::kObject, "witness");
+  expect_json_type(*witness, Type::kObject, "witness");
   const JsonNode* points = witness->find("points");
   const JsonNode* weights = witness->find("weights");
   if (points == nullptr) throw CaseError("witness.points", "missing");
   if (weights == nullptr) throw CaseError("witness.weights", "missing");
-  expect(*points, Type::kArray, "witness.points");
-  expect(*weights, Type::kArray, "witness.weights");
+  expect_json_type(*points, Type::kArray, "witness.points");
+  expect_json_type(*weights, Type::kArray, "witness.weights");
   check_count(*points, "witness.points");
   if (weights->items.size() != points->items.size())
     throw CaseError("witness.weights", std::to_string(weights->items.size()) + " weights for " +
