@@ -43,7 +43,8 @@ const char* kCertifyUsage =
     "  --directions certified  each contact's certified region (pushcert enlarge: Stable's cone\n"
     "               and the directions proved stable beyond it, docs/adversary.md); the\n"
     "               certificates carry the regions' certificates\n"
-    "  --grid N, --samples N   the regions' grid and support sample (default 200, 10000)\n";
+    "  --grid N, --samples N   the regions by the map with this grid and support sample\n"
+    "               (default 200, 10000) instead of the boundary method\n";
 
 struct Options {
   std::string case_file;
@@ -54,6 +55,7 @@ struct Options {
   bool certified = false;
   int grid = 200;
   std::size_t samples = 10000;
+  bool map_settings = false;  // --grid or --samples: the regions by the map
 };
 
 std::optional<Options> parse(const std::vector<std::string>& args, std::ostream& err) {
@@ -104,6 +106,7 @@ std::optional<Options> parse(const std::vector<std::string>& args, std::ostream&
         o.grid = static_cast<int>(n);
       else
         o.samples = static_cast<std::size_t>(n);
+      o.map_settings = true;
     } else if (a.size() > 1 && a[0] == '-') {
       err << "pushcert certify: unknown option '" << a << "'\n";
       return std::nullopt;
@@ -243,6 +246,7 @@ int run_certify(const std::vector<std::string>& args, std::ostream& out, std::os
     EnlargeOptions eo;
     eo.map.grid = o->grid;
     eo.map.samples = o->samples;
+    if (o->map_settings) eo.method = RegionMethod::kReferenceMap;
     std::vector<std::size_t> used;
     for (const std::vector<std::size_t>& set : sets->line) used.insert(used.end(), set.begin(), set.end());
     RegionProgress progress;

@@ -30,19 +30,22 @@ const char* kDesignUsage =
     "bisection to mu/2^K (default K = 12); and their COF margin: the largest distance the\n"
     "center of friction may move with the property still guaranteed (a sound lower bound).\n"
     "--directions certified designs over each contact's certified region (pushcert enlarge:\n"
-    "Stable's cone and the directions proved stable beyond it, docs/adversary.md) on a grid\n"
-    "of N x N centers per sense (default 100) with N support samples (default 4000): the\n"
-    "friction margin is bisected over the regions certified for mu - delta (each facet of\n"
-    "F(mu - delta) holds for every mu' above it), with Stable's robust directions; COF margins\n"
-    "are not computed (the certificates are for the nominal COF).\n";
+    "Stable's cone and at most 12 directions proved stable beyond it, docs/adversary.md), by\n"
+    "the boundary method, or by the map when --grid N (centers per side) or --samples N\n"
+    "(support samples) is given: the friction margin is bisected over the regions certified\n"
+    "for mu - delta (each facet of F(mu - delta) holds for every mu' above it), with Stable's\n"
+    "robust directions; the COF margin over Stable's COF-robust directions and the nominal\n"
+    "region's certified directions whose certificates hold for every COF within that\n"
+    "distance (alpha_k >= eps |beta_k|, docs/certificates.md).\n";
 
 // The certified regions of a design: nominal ones for the minimal sets, and those for
 // mu - delta (cached per contact and delta) for the friction margins.
 class CertifiedDesign {
  public:
-  CertifiedDesign(const Case& c, int grid, std::size_t samples) : c_(c), paper_(analyze_stable(c)) {
+  CertifiedDesign(const Case& c, int grid, std::size_t samples, bool map) : c_(c), paper_(analyze_stable(c)) {
     options_.map.grid = grid;
     options_.map.samples = samples;
+    if (map) options_.method = RegionMethod::kReferenceMap;
     std::vector<const CertifiedRegion*> regions(c.contacts.size(), nullptr);
     for (std::size_t k : line_contact_indices(c)) regions[k] = region(k, Rational(0));
     directions_.nominal = with_certified_cones(paper_, regions);
@@ -54,6 +57,27 @@ class CertifiedDesign {
         std::vector<Vec3> g = robust[k].region->cone.rays();
         if (const CertifiedRegion* r = region(k, delta))
           for (const Vec3& v : envelope_generators(*r)) g.push_back(v);
+        out.push_back(std::move(g));
+      }
+      return out;
+    };
+    // Stable's directions for every COF in the square of half-width eps, and the
+    // nominal region's certified directions whose certificates hold for every COF
+    // within eps (cof_radius_holds).
+    directions_.cof_robust = [this](const std::vector<std::size_t>& set, const Rational& eps) {
+      std::vector<std::vector<Vec3>> out;
+      for (std::size_t k : set) {
+        const std::vector<std::size_t> only{k};
+        std::vector<Vec3> g;
+        if (sign(eps) == 0) {
+          g = paper_[k].region->cone.rays();
+        } else {
+          const std::vector<ContactStable> robust = robust_stable_cof(c_, eps, &only);
+          g = robust[k].region->cone.rays();
+        }
+        if (const CertifiedRegion* r = region(k, Rational(0)))
+          for (const RegionDirection& d : r->extreme)
+            if (d.envelope && cof_radius_holds(*d.envelope, eps)) g.push_back(d.v);
         out.push_back(std::move(g));
       }
       return out;
@@ -92,6 +116,7 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
   bool certified = false;
   int grid = 100;
   std::size_t samples = 4000;
+  bool map_settings = false;  // --grid or --samples: the regions by the map
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--help" || a == "-h") {
@@ -133,6 +158,7 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
         grid = static_cast<int>(std::stoul(v));
       else
         samples = std::stoul(v);
+      map_settings = true;
     } else if (!a.empty() && a[0] != '-' && file.empty()) {
       file = a;
     } else {
@@ -154,7 +180,7 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
   FixtureDesign design;
   try {
     if (certified) {
-      CertifiedDesign cd(*c, grid, samples);
+      CertifiedDesign cd(*c, grid, samples, map_settings);
       design = design_fixtures(*c, cap, bits, cd.directions());
     } else {
       design = design_fixtures(*c, cap, bits);

@@ -32,20 +32,22 @@ const char* kPlanUsage =
     "which one stable push reaches the goal itself (Section 4.5). Exit 0 when the search ran (found or no_path), 2 for a\n"
     "bad scene or an invalid start or goal, 1 if the verifier rejects the plan.\n"
     "--directions certified plans with each contact's certified region (pushcert enlarge:\n"
-    "Stable's cone and the directions proved stable beyond it, docs/adversary.md) in place\n"
-    "of Stable's cone, on a grid of N x N centers per sense (default 200) with a support\n"
-    "sample of N points (default 10000); a car keeps the individually certified directions\n"
+    "Stable's cone and at most 12 directions proved stable beyond it, docs/adversary.md) in\n"
+    "place of Stable's cone, by the boundary method, or by the map when --grid N (centers\n"
+    "per side, default 200) or --samples N (default 10000) is given; a car keeps the individually certified directions\n"
     "of its feasible family; Stable's own extreme directions stay controls beside the\n"
     "region's.\n";
 
 // The planner over the certified regions of the pusher's contacts. The check of single
 // directions is used while the planner is built (its car controls), not kept.
-std::unique_ptr<Planner> certified_planner(Scene scene, int grid, std::size_t samples, std::ostream& err) {
+std::unique_ptr<Planner> certified_planner(Scene scene, int grid, std::size_t samples, bool map,
+                                           std::ostream& err) {
   const Case c = scene.slider_case;  // a copy: the scene moves into the planner below
   const std::vector<ContactStable> paper = analyze_stable(c);
   EnlargeOptions eo;
   eo.map.grid = grid;
   eo.map.samples = samples;
+  if (map) eo.method = RegionMethod::kReferenceMap;
   RegionProgress progress;
   if (isatty(STDERR_FILENO) != 0)
     progress = [&err, &c](std::size_t k, const char* phase, std::size_t done, std::size_t total) {
@@ -80,6 +82,7 @@ int run_plan(const std::vector<std::string>& args, std::ostream& out, std::ostre
   std::string scene_file, svg_file;
   bool json = false, exact_goal = false, certified = false;
   int grid = 200;
+  bool map_settings = false;  // --grid or --samples: the regions by the map
   std::size_t samples = 10000;
   SearchOrder order = SearchOrder::kAStar;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -137,6 +140,7 @@ int run_plan(const std::vector<std::string>& args, std::ostream& out, std::ostre
         grid = static_cast<int>(n);
       else
         samples = static_cast<std::size_t>(n);
+      map_settings = true;
     } else if (!a.empty() && a[0] == '-') {
       err << "pushcert plan: unknown option '" << a << "'\n\n" << kPlanUsage;
       return kExitBadInput;
@@ -154,7 +158,7 @@ int run_plan(const std::vector<std::string>& args, std::ostream& out, std::ostre
   std::unique_ptr<Planner> planner;
   try {
     Scene scene = read_scene_file(scene_file);
-    planner = certified ? certified_planner(std::move(scene), grid, samples, err)
+    planner = certified ? certified_planner(std::move(scene), grid, samples, map_settings, err)
                         : std::make_unique<Planner>(std::move(scene));
   } catch (const SceneError& e) {
     err << "pushcert: error: " << scene_file << ": " << e.what() << "\n";

@@ -128,22 +128,38 @@ nlohmann::ordered_json enlarge_json(const Case& c, const std::string& contact, c
     dirs.push_back(e);
   }
   doc["directions"] = dirs;
+  doc["method"] = r.method == RegionMethod::kBoundary ? "boundary" : "map";
   doc["counts"] = counts(r);
-  doc["share_certified"] = r.share_certified();
-  doc["share_found_by_stable"] = r.map.share_found_by_stable();
+  doc["extreme_found"] = r.extreme_found;
+  doc["area_kept"] = r.area_found > 0 ? r.area_kept / r.area_found : 1.0;
+  if (r.method == RegionMethod::kReferenceMap) {
+    doc["share_certified"] = r.share_certified();
+    doc["share_found_by_stable"] = r.map.share_found_by_stable();
+  }
   doc["polygons"] = {{"ccw", polygon_json(r.ccw_polygon)}, {"cw", polygon_json(r.cw_polygon)}};
   nlohmann::ordered_json why;
   for (EnvelopeFailure f : {EnvelopeFailure::kLpNotPositive, EnvelopeFailure::kCoverTooDeep,
                             EnvelopeFailure::kDipPersists})
     why[to_string(f)] = r.failures[static_cast<std::size_t>(f)];
   doc["undecided_because"] = why;
+  doc["window"] = {exact_json(r.map.xmin), exact_json(r.map.ymin), exact_json(r.map.side)};
+  if (r.method == RegionMethod::kBoundary) {
+    doc["samples"] = r.map.samples;
+    nlohmann::ordered_json probes = nlohmann::ordered_json::array();
+    for (const RegionProbe& p : r.probes)
+      probes.push_back({exact_json(p.center.x), exact_json(p.center.y), p.sense > 0 ? "ccw" : "cw",
+                        std::string(1, letter(p.cls))});
+    doc["probes"] = probes;
+    doc["legend"] = "probes: [x, y, sense, class] in the order tested; S in Stable, C certified beyond Stable, T "
+                    "certified for V_F but inside Theorem 4's strip, U not certified";
+    return doc;
+  }
   std::size_t tr_stable = 0, tr_refuted = 0;
   for (RegionClass t : r.translations) {
     tr_stable += t == RegionClass::kStable;
     tr_refuted += t == RegionClass::kRefuted;
   }
   doc["translations"] = {{"count", r.translations.size()}, {"in_stable", tr_stable}, {"refuted", tr_refuted}};
-  doc["window"] = {exact_json(r.map.xmin), exact_json(r.map.ymin), exact_json(r.map.side)};
   doc["grid"] = r.map.grid;
   doc["samples"] = r.map.samples;
   doc["legend"] = "rows top (largest y) first; S in Stable, C certified beyond Stable, T certified for V_F but "
@@ -151,6 +167,25 @@ nlohmann::ordered_json enlarge_json(const Case& c, const std::string& contact, c
   doc["ccw_rows"] = class_rows(r.map.grid, r.ccw);
   doc["cw_rows"] = class_rows(r.map.grid, r.cw);
   return doc;
+}
+
+nlohmann::ordered_json reference_json(const CertifiedRegion& reference, const RegionCoverage& region,
+                                      const RegionCoverage& region_found, const RegionCoverage& own,
+                                      const RegionCoverage& own_found) {
+  auto cover = [](const RegionCoverage& c) {
+    return nlohmann::ordered_json{{"covered", c.covered}, {"share", c.share()}, {"refuted_inside", c.refuted_inside}};
+  };
+  return {{"grid", reference.map.grid},
+          {"samples", reference.map.samples},
+          {"counts", counts(reference)},
+          {"share_certified", reference.share_certified()},
+          {"extreme", reference.extreme.size()},
+          {"extreme_found", reference.found.size()},
+          {"not_refuted", region.not_refuted},
+          {"region", cover(region)},
+          {"region_found", cover(region_found)},
+          {"map_region", cover(own)},
+          {"map_region_found", cover(own_found)}};
 }
 
 }  // namespace pushcert

@@ -46,4 +46,11 @@ nlohmann::ordered_json certified_set_certificate(const Case& c, const std::vecto
 /// Theorem 4's strip, R refuted, U undecided).
 nlohmann::ordered_json enlarge_json(const Case& c, const std::string& contact, const CertifiedRegion& r);
 
+/// The reference map's numbers beside a region: its counts and share, and how much of
+/// its not-refuted set the region's cone (`region`; before the compact choice
+/// `region_found`) and the map region's own cone (`own`, `own_found`) cover.
+nlohmann::ordered_json reference_json(const CertifiedRegion& reference, const RegionCoverage& region,
+                                      const RegionCoverage& region_found, const RegionCoverage& own,
+                                      const RegionCoverage& own_found);
+
 }  // namespace pushcert

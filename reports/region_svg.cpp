@@ -33,9 +33,19 @@ void panel(std::ostringstream& o, const CorFrame& f, const CertifiedRegion& r, b
            const StableRegion& region) {
   const int n = r.map.grid;
   const std::vector<RegionClass>& cls = ccw ? r.ccw : r.cw;
-  const double cell = kCorPlot / n;
+  const double cell = n > 0 ? kCorPlot / n : 0;
+  const int sense = ccw ? 1 : -1;
   o << "<rect x=\"" << px(f.x0) << "\" y=\"" << px(f.y0) << "\" width=\"" << px(kCorPlot) << "\" height=\""
     << px(kCorPlot) << "\" fill=\"#ffffff\" stroke=\"#999999\"/>\n";
+  // The kept region's section (the cone of its extreme directions), under the classes.
+  const std::vector<Vec2> kept = cone_section(certified_cone(r), sense, MapWindow{r.map.xmin, r.map.ymin, r.map.side});
+  if (kept.size() >= 3)
+    o << cor_polygon(f, kept, "fill=\"#cfe9d6\" stroke=\"#2a8c4a\" stroke-width=\"1.5\" fill-opacity=\"0.7\"");
+  for (const RegionProbe& p : r.probes) {
+    if (p.sense != sense) continue;
+    o << "<circle cx=\"" << px(f.X(to_double(p.center.x))) << "\" cy=\"" << px(f.Y(to_double(p.center.y)))
+      << "\" r=\"2\" fill=\"" << colour(p.cls, ccw) << "\"/>\n";
+  }
   for (int i = 0; i < n; ++i) {
     int j = 0;
     while (j < n) {
@@ -62,7 +72,6 @@ void panel(std::ostringstream& o, const CorFrame& f, const CertifiedRegion& r, b
   }
   const std::vector<Vec2>& poly = ccw ? r.ccw_polygon : r.cw_polygon;
   if (poly.size() >= 3) o << cor_polygon(f, poly, "fill=\"none\" stroke=\"#0b4d22\" stroke-width=\"2\"");
-  const int sense = ccw ? 1 : -1;
   for (const RegionDirection& d : r.extreme) {
     if (sign(d.v.z) != sense) continue;
     const Vec2 c = rotation_center(d.v);
@@ -103,7 +112,8 @@ std::string region_svg(const Case& c, const std::string& contact_id, const Stabl
       {RegionClass::kCertified, "certified beyond Stable (envelope certificate, outside Theorem 4's strip)"},
       {RegionClass::kStrip, "f(v) in F for every distribution, but inside Theorem 4's strip: not certified"},
       {RegionClass::kRefuted, "refuted (exact witness)"},
-      {RegionClass::kUndecided, "undecided: neither refuted nor certified"}};
+      {RegionClass::kUndecided, r.method == RegionMethod::kBoundary ? "tested, not certified"
+                                                                     : "undecided: neither refuted nor certified"}};
   for (const auto& [k, label] : legend) {
     o << "<rect x=\"" << px(kPad) << "\" y=\"" << px(y - 11) << "\" width=\"14\" height=\"14\" fill=\""
       << colour(k, true) << "\"/>\n";
@@ -112,21 +122,35 @@ std::string region_svg(const Case& c, const std::string& contact_id, const Stabl
     y += 20;
   }
   o << "<text x=\"" << px(kPad) << "\" y=\"" << px(y) << "\" font-size=\"12\">"
-    << markup_escape("dark green outline: hull of the certified centers; dots: extreme directions (black Stable's, "
-                     "white certified); dashed: Theorem 4's strip")
+    << markup_escape(std::string(r.method == RegionMethod::kBoundary ? "small dots: the centers tested; " : "") +
+                     "pale green: the region (cone of its extreme directions); dark green outline: hull of the "
+                     "certified centers; large dots: extreme directions (black Stable's, white certified); dashed: "
+                     "Theorem 4's strip")
     << "</text>\n";
   double y2 = kTitle + kPad + kCorPlot + 26;
   const double x2 = 2 * kPad + kCorPlot;
-  const std::vector<std::string> lines = {
-      "directions: " + std::to_string(r.directions) + " (" + std::to_string(r.map.grid) + " x " +
-          std::to_string(r.map.grid) + " centers per sense, " + std::to_string(r.translations.size()) +
-          " translations, " + std::to_string(r.map.samples) + " support samples)",
-      "in Stable " + std::to_string(r.stable) + ", certified " + std::to_string(r.certified) + " (Stable's included)",
-      "strip " + std::to_string(r.strip) + ", refuted " + std::to_string(r.refuted) + ", undecided " +
-          std::to_string(r.undecided),
-      "certified / not refuted: " + share(r.share_certified()) + " (Stable alone: " +
-          share(r.map.share_found_by_stable()) + ")",
-      "extreme directions: " + std::to_string(r.extreme.size())};
+  const std::string kept_share = display_number(r.area_found > 0 ? r.area_kept / r.area_found : 1.0);
+  const std::vector<std::string> lines =
+      r.method == RegionMethod::kReferenceMap
+          ? std::vector<std::string>{
+                "the map: " + std::to_string(r.directions) + " directions (" + std::to_string(r.map.grid) + " x " +
+                    std::to_string(r.map.grid) + " centers per sense, " + std::to_string(r.translations.size()) +
+                    " translations, " + std::to_string(r.map.samples) + " support samples)",
+                "in Stable " + std::to_string(r.stable) + ", certified " + std::to_string(r.certified) +
+                    " (Stable's included)",
+                "strip " + std::to_string(r.strip) + ", refuted " + std::to_string(r.refuted) + ", undecided " +
+                    std::to_string(r.undecided),
+                "certified / not refuted: " + share(r.share_certified()) + " (Stable alone: " +
+                    share(r.map.share_found_by_stable()) + ")",
+                "extreme directions: " + std::to_string(r.extreme.size()) + " of " + std::to_string(r.extreme_found) +
+                    " (keeping " + kept_share + " of the area)"}
+          : std::vector<std::string>{
+                "the boundary method: " + std::to_string(r.directions) + " rotation centers tested",
+                "in Stable " + std::to_string(r.stable) + ", certified beyond Stable " +
+                    std::to_string(r.certified - r.stable),
+                "strip " + std::to_string(r.strip) + ", not certified " + std::to_string(r.undecided),
+                "extreme directions: " + std::to_string(r.extreme.size()) + " of " + std::to_string(r.extreme_found) +
+                    " (keeping " + kept_share + " of the area)"};
   cor_text_lines(o, x2, y2, lines);
   o << "</svg>\n";
   return o.str();

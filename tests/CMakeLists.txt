@@ -48,6 +48,7 @@ pushcert_test(probe_test analysis/adversary/probe_test.cpp pushcert_adversary)
 pushcert_test(adversary_campaign_test analysis/adversary/adversary_campaign_test.cpp pushcert_adversary)
 pushcert_test(conservatism_map_test analysis/adversary/conservatism_map_test.cpp pushcert_adversary)
 pushcert_test(envelope_test analysis/adversary/envelope_test.cpp pushcert_adversary)
+pushcert_test(region_boundary_test analysis/adversary/region_boundary_test.cpp pushcert_adversary)
 pushcert_test(certified_region_campaign_test analysis/adversary/certified_region_campaign_test.cpp pushcert_reports)
 pushcert_test(quasistatic_test analysis/adversary/quasistatic_test.cpp pushcert_adversary)
 

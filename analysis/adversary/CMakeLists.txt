@@ -17,6 +17,8 @@ add_library(pushcert_adversary
   conservatism_map.cpp
   envelope.cpp
   certified_region.cpp
+  region_boundary.cpp
+  compact_region.cpp
   audit.cpp
   quasistatic.cpp
   kernels.cpp)

@@ -7,6 +7,7 @@
 #include <string>
 #include <thread>
 
+#include "analysis/adversary/region_boundary.h"
 #include "geometry/polyhedral_cone.h"
 #include "geometry/velocity.h"
 
@@ -73,18 +74,14 @@ std::vector<Vec2> certified_hull(int grid, const std::vector<MapCell>& cells, co
   return hull(std::move(pts));
 }
 
-bool vec3_less(const Vec3& a, const Vec3& b) {
-  if (a.x != b.x) return a.x < b.x;
-  if (a.y != b.y) return a.y < b.y;
-  return a.z < b.z;
-}
-
 }  // namespace
 
 CertifiedRegion certified_region(const Slider& slider, const StableRegion& region, const EnlargeOptions& options) {
+  if (options.method == RegionMethod::kBoundary) return boundary_region(slider, region, options);
   if (region.composite.cone.empty())
     throw std::invalid_argument("certified_region: the composite friction cone is {0}");
   CertifiedRegion out;
+  out.method = RegionMethod::kReferenceMap;
   out.map = conservatism_map(slider, region, options.map);
   const ConservatismMap& map = out.map;
   const int grid = map.grid;
@@ -174,51 +171,31 @@ CertifiedRegion certified_region(const Slider& slider, const StableRegion& regio
 
   // Tallies.
   for (const auto* cls : {&out.ccw, &out.cw, &out.translations})
-    for (RegionClass c : *cls) {
-      ++out.directions;
-      switch (c) {
-        case RegionClass::kStable: ++out.stable; ++out.certified; break;
-        case RegionClass::kCertified: ++out.certified; break;
-        case RegionClass::kStrip: ++out.strip; break;
-        case RegionClass::kRefuted: ++out.refuted; break;
-        case RegionClass::kUndecided: ++out.undecided; break;
-      }
-    }
-  out.not_refuted = out.certified + out.strip + out.undecided;
+    for (RegionClass c : *cls) count_direction(out, c);
 
   // Per sense, the hull of the certified centers, Stable's included.
   out.ccw_polygon = certified_hull(grid, map.ccw, out.ccw, false);
   out.cw_polygon = certified_hull(grid, map.cw, out.cw, false);
 
   // The region's generators: Stable's rays and the hull vertices of the certified
-  // (non-Stable) centers of each sense, as directions of their sense.
-  std::vector<Vec3> generators = region.cone.rays();
-  std::vector<std::pair<Vec3, std::size_t>> certified_dirs;  // primitive direction, candidate index
-  for (std::size_t i = 0; i < candidates.size(); ++i)
-    if (certs[i] && candidates[i].outside_strip) certified_dirs.push_back({primitive(candidates[i].cell->v), i});
-  std::sort(certified_dirs.begin(), certified_dirs.end(),
-            [](const auto& a, const auto& b) { return vec3_less(a.first, b.first); });
-  for (const Vec3& g : envelope_generators(out)) generators.push_back(g);
-  if (generators.empty()) return out;
-  const PolyhedralCone cone = PolyhedralCone::FromGenerators(generators);
-  std::vector<Vec3> stable_rays = region.cone.rays();
-  for (Vec3& r : stable_rays) r = primitive(r);
-  for (const Vec3& r : cone.rays()) {
-    RegionDirection d;
-    d.v = r;
-    if (std::find(stable_rays.begin(), stable_rays.end(), r) == stable_rays.end()) {
-      const auto it = std::lower_bound(certified_dirs.begin(), certified_dirs.end(), r,
-                                       [](const auto& a, const Vec3& b) { return vec3_less(a.first, b); });
-      if (it == certified_dirs.end() || it->first != r)
-        throw std::logic_error("certified_region: an extreme ray is neither Stable's nor certified");
-      d.envelope = certs[it->second];
-    }
-    out.extreme.push_back(std::move(d));
+  // (non-Stable) centers of each sense, as directions of their sense, each with its
+  // certificate; then the compact choice.
+  std::vector<std::pair<Vec3, EnvelopeCertificate>> certified_dirs;
+  for (const int s : {1, -1}) {
+    const std::vector<Vec2> h = certified_hull(grid, s > 0 ? map.ccw : map.cw, s > 0 ? out.ccw : out.cw, true);
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+      if (certs[i] && candidates[i].outside_strip && sign(candidates[i].cell->v.z) == s &&
+          std::find(h.begin(), h.end(), rotation_center(candidates[i].cell->v)) != h.end())
+        certified_dirs.emplace_back(candidates[i].cell->v, *certs[i]);
   }
-  std::stable_sort(out.extreme.begin(), out.extreme.end(), [](const RegionDirection& a, const RegionDirection& b) {
-    if (a.envelope.has_value() != b.envelope.has_value()) return !a.envelope.has_value();
-    return vec3_less(a.v, b.v);
-  });
+  set_extreme_directions(out, region, std::move(certified_dirs), MapWindow{map.xmin, map.ymin, map.side},
+                         options.max_directions);
+  bool envelopes = false;
+  for (const RegionDirection& d : out.extreme) envelopes = envelopes || d.envelope.has_value();
+  if (envelopes) {
+    EnvelopeCertifier certifier(slider, region, options.envelope);
+    strengthen_for_cof(out, certifier);
+  }
   return out;
 }
 
@@ -249,15 +226,41 @@ std::vector<const CertifiedRegion*> region_pointers(const std::vector<std::optio
 
 std::vector<Vec3> envelope_generators(const CertifiedRegion& r) {
   std::vector<Vec3> g;
-  for (const int s : {1, -1})
-    for (const Vec2& c : certified_hull(r.map.grid, s > 0 ? r.map.ccw : r.map.cw, s > 0 ? r.ccw : r.cw, true))
-      g.push_back(rotation_about(c, Rational(s)));
+  for (const RegionDirection& d : r.extreme)
+    if (d.envelope) g.push_back(d.v);
   return g;
+}
+
+RegionCoverage coverage(const CertifiedRegion& reference, const PolyhedralCone& cone) {
+  if (reference.method != RegionMethod::kReferenceMap)
+    throw std::invalid_argument("coverage: the reference is not a map's region");
+  RegionCoverage out;
+  const std::pair<const std::vector<MapCell>*, const std::vector<RegionClass>*> parts[] = {
+      {&reference.map.ccw, &reference.ccw}, {&reference.map.cw, &reference.cw},
+      {&reference.map.translations, &reference.translations}};
+  for (const auto& [cells, cls] : parts)
+    for (std::size_t i = 0; i < cells->size(); ++i) {
+      const bool refuted = (*cls)[i] == RegionClass::kRefuted;
+      const bool inside = !cone.empty() && cone.contains((*cells)[i].v);
+      if (!refuted) {
+        ++out.not_refuted;
+        out.covered += inside;
+      } else {
+        out.refuted_inside += inside;
+      }
+    }
+  return out;
 }
 
 PolyhedralCone certified_cone(const CertifiedRegion& r) {
   std::vector<Vec3> g;
   for (const RegionDirection& d : r.extreme) g.push_back(d.v);
+  return PolyhedralCone::FromGenerators(g);
+}
+
+PolyhedralCone found_cone(const CertifiedRegion& r) {
+  std::vector<Vec3> g;
+  for (const RegionDirection& d : r.found) g.push_back(d.v);
   return PolyhedralCone::FromGenerators(g);
 }
 

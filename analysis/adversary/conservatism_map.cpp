@@ -68,6 +68,23 @@ class Phase {
 
 }  // namespace
 
+MapWindow default_map_window(const Slider& slider, const StableRegion& region) {
+  // The slider, the COF and Stable's extremal rotation centers that are not far
+  // (within six slider radii), doubled around their middle.
+  std::vector<Vec2> vs = slider.vertices();
+  vs.push_back(Vec2{});
+  Rational radius2(0);
+  for (const Vec2& p : slider.vertices()) radius2 = std::max(radius2, squared_length(p));
+  for (const ExtremalDirection& d : region.extremal)
+    if (d.cor && squared_length(*d.cor) <= Rational(36) * radius2) vs.push_back(*d.cor);
+  const BoundingBox bb = bounding_box(vs);
+  MapWindow w;
+  w.side = Rational(2) * std::max(bb.xhi - bb.xlo, bb.yhi - bb.ylo);
+  w.xmin = (bb.xlo + bb.xhi) / Rational(2) - w.side / Rational(2);
+  w.ymin = (bb.ylo + bb.yhi) / Rational(2) - w.side / Rational(2);
+  return w;
+}
+
 ConservatismMap conservatism_map(const Slider& slider, const StableRegion& region, const MapOptions& options) {
   if (options.grid < 1) throw std::invalid_argument("conservatism_map: grid must be at least 1");
   if (sign(options.side) < 0) throw std::invalid_argument("conservatism_map: negative window side");
@@ -78,19 +95,10 @@ ConservatismMap conservatism_map(const Slider& slider, const StableRegion& regio
     map.ymin = options.ymin;
     map.side = options.side;
   } else {
-    // The slider, the COF and Stable's extremal rotation centers that are not far
-    // (within six slider radii), doubled around their middle.
-    std::vector<Vec2> vs = slider.vertices();
-    vs.push_back(Vec2{});
-    Rational radius2(0);
-    for (const Vec2& p : slider.vertices()) radius2 = std::max(radius2, squared_length(p));
-    for (const ExtremalDirection& d : region.extremal)
-      if (d.cor && squared_length(*d.cor) <= Rational(36) * radius2) vs.push_back(*d.cor);
-    const BoundingBox bb = bounding_box(vs);
-    const Rational &xlo = bb.xlo, &xhi = bb.xhi, &ylo = bb.ylo, &yhi = bb.yhi;
-    map.side = Rational(2) * std::max(xhi - xlo, yhi - ylo);
-    map.xmin = (xlo + xhi) / Rational(2) - map.side / Rational(2);
-    map.ymin = (ylo + yhi) / Rational(2) - map.side / Rational(2);
+    const MapWindow w = default_map_window(slider, region);
+    map.xmin = w.xmin;
+    map.ymin = w.ymin;
+    map.side = w.side;
   }
   const int n = map.grid;
   const SlackFacets facets = slack_facets(region.composite);

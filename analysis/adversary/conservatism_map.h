@@ -98,6 +98,15 @@ struct ConservatismMap {
   std::size_t runs_restored = 0;  ///< of which restored (MapOptions::restore)
 };
 
+/// A square window [xmin, xmin + side] x [ymin, ymin + side] of rotation centers.
+struct MapWindow {
+  Rational xmin{0}, ymin{0}, side{0};
+};
+
+/// The default window of a map (MapOptions::side = 0): the slider, the COF and Stable's
+/// extremal rotation centers within six slider radii, twice their extent.
+MapWindow default_map_window(const Slider& slider, const StableRegion& region);
+
 /// Computes the map of `region` (Stable's result for a line contact of `slider`).
 /// Throws std::invalid_argument for grid < 1 or a negative side.
 ConservatismMap conservatism_map(const Slider& slider, const StableRegion& region, const MapOptions& options);

@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -26,6 +29,14 @@ const char* to_string(EnvelopeFailure failure) {
     case EnvelopeFailure::kDipPersists: return "dip_persists";
   }
   return "?";
+}
+
+bool cof_radius_holds(const EnvelopeCertificate& cert, const Rational& radius) {
+  if (sign(radius) < 0) return false;
+  const Rational r2 = radius * radius;
+  for (const EnvelopeFacet& f : cert.facets)
+    if (sign(f.alpha) < 0 || f.alpha * f.alpha < r2 * squared_length(f.beta)) return false;
+  return true;
 }
 
 bool outside_theorem4_strip(const Slider& slider, const StableRegion& region, const Vec3& v) {
@@ -59,6 +70,68 @@ struct Box {
 
 bool in_box(const Box& B, const Vec2& p) { return B.x0 <= p.x && p.x <= B.x1 && B.y0 <= p.y && p.y <= B.y1; }
 
+// A box with dyadic corners, exact in doubles (the root square's quadtree).
+struct DyadicBox {
+  double x0, y0, x1, y1;
+  Box exact() const { return Box{Rational(x0), Rational(y0), Rational(x1), Rational(y1)}; }
+};
+
+// A support vertex as intervals, converted once.
+struct VertexInterval {
+  CGAL::Interval_nt<true> x, y;
+};
+
+// Whether the closed segment ab meets the closed box, decided in intervals where it is
+// certain: by the separating axes of a segment and a box (x, y and the segment's
+// normal), they meet exactly when their x ranges, their y ranges and the segment's line
+// and the box overlap (closed). Nothing when the intervals do not decide.
+std::optional<bool> segment_meets_box_filtered(const VertexInterval& a, const VertexInterval& b, const DyadicBox& B) {
+  using I = CGAL::Interval_nt<true>;
+  const I lox = CGAL::min(a.x, b.x), hix = CGAL::max(a.x, b.x), loy = CGAL::min(a.y, b.y), hiy = CGAL::max(a.y, b.y);
+  if (hix.sup() < B.x0 || lox.inf() > B.x1 || hiy.sup() < B.y0 || loy.inf() > B.y1) return false;
+  const bool ranges_meet = hix.inf() >= B.x0 && lox.sup() <= B.x1 && hiy.inf() >= B.y0 && loy.sup() <= B.y1;
+  const I dx = b.x - a.x, dy = b.y - a.y;
+  int pos = 0, neg = 0, unsure = 0;
+  for (const double px : {B.x0, B.x1})
+    for (const double py : {B.y0, B.y1}) {
+      const I f = dx * (I(py) - a.y) - dy * (I(px) - a.x);
+      if (f.inf() > 0) ++pos;
+      else if (f.sup() < 0) ++neg;
+      else if (f.inf() < 0 || f.sup() > 0) ++unsure;  // not certainly 0: undecided
+    }
+  if (pos == 4 || neg == 4) return false;
+  // Every corner's side is known (a certain 0 is on the line): the line meets the box.
+  if (unsure == 0 && ranges_meet) return true;
+  if (ranges_meet && pos > 0 && neg > 0) return true;
+  return std::nullopt;
+}
+
+// Whether (x, y) lies inside the polygon, by crossings of the ray to +x counted in
+// intervals (the half-open rule); nothing when an interval does not decide. Meant for
+// points away from the boundary (the centers of boxes that no edge meets).
+std::optional<bool> inside_filtered(const std::vector<VertexInterval>& v, double x, double y) {
+  using I = CGAL::Interval_nt<true>;
+  bool inside = false;
+  const std::size_t n = v.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const VertexInterval& a = v[i];
+    const VertexInterval& b = v[(i + 1) % n];
+    // a.y > y and b.y > y, each certain or not.
+    auto above = [y](const I& t) -> std::optional<bool> {
+      if (t.inf() > y) return true;
+      if (t.sup() <= y) return false;
+      return std::nullopt;
+    };
+    const std::optional<bool> ua = above(a.y), ub = above(b.y);
+    if (!ua || !ub) return std::nullopt;
+    if (*ua == *ub) continue;
+    const I cross = a.x + (I(y) - a.y) * (b.x - a.x) / (b.y - a.y);
+    if (cross.inf() > x) inside = !inside;
+    else if (!(cross.sup() < x)) return std::nullopt;
+  }
+  return inside;
+}
+
 // Whether the closed segment ab meets the closed box.
 bool segment_meets_box(const Vec2& a, const Vec2& b, const Box& B) {
   if (in_box(B, a) || in_box(B, b)) return true;
@@ -83,7 +156,7 @@ struct EnvelopeCertifier::Impl {
   std::vector<std::pair<double, double>> n_iv;  // n_k's components as intervals, 3 per facet
   Rational x0, y0, side;
   double dx0 = 0, dy0 = 0, dside = 0;
-  std::vector<ClassNode> cls;
+  std::shared_ptr<const std::vector<ClassNode>> cls_;  // shared by the certifiers of one support
   // The LP's columns: the base sample and the dips added for the current direction.
   std::vector<double> wx, wy, gx, gy, gm, rbuf;
   std::size_t base = 0;
@@ -95,6 +168,7 @@ struct EnvelopeCertifier::Impl {
     IA a, px, py, r, K, P, bnorm;
     IA b0, b1;  // b = s (n1 + n2 c_x, n2 c_y - n0)
     double bx = 0, by = 0;  // beta (exact doubles)
+    double al = 0;          // alpha (an exact double, >= 0)
   };
 
   Impl(const Slider& s, const StableRegion& reg, const EnvelopeOptions& o) : slider(s), region(reg), opt(o) {
@@ -109,19 +183,78 @@ struct EnvelopeCertifier::Impl {
       n_iv.push_back(CGAL::to_interval(n.y));
       n_iv.push_back(CGAL::to_interval(n.z));
     }
+    const std::shared_ptr<const Setup> setup = shared_setup(sr);
+    x0 = setup->x0;
+    y0 = setup->y0;
+    side = setup->side;
+    dx0 = setup->dx0;
+    dy0 = setup->dy0;
+    dside = setup->dside;
+    cls_ = setup->cls;
+    wx = setup->wx;
+    wy = setup->wy;
+    base = wx.size();
+    initial = setup->initial;
+    warm.assign(facets.normals.size(), initial);
+  }
+
+  // What a certifier needs of the support region alone (the root square, its classified
+  // boxes, the LP's base sample): the same for every contact of a slider and every
+  // friction coefficient, so it is computed once and shared, read-only, by the
+  // certifiers of one support (a few recent supports are kept).
+  struct Setup {
+    SupportRegion region;
+    std::size_t samples = 0;
+    Rational x0, y0, side;
+    double dx0 = 0, dy0 = 0, dside = 0;
+    std::shared_ptr<const std::vector<ClassNode>> cls;
+    std::vector<double> wx, wy;
+    std::array<std::size_t, 3> initial{};
+  };
+
+  std::shared_ptr<const Setup> shared_setup(const SupportRegion& sr) {
+    static std::mutex mutex;
+    static std::vector<std::shared_ptr<const Setup>> recent;
+    auto same = [&](const Setup& s) {
+      return s.samples == opt.lp_samples && s.region.kind == sr.kind && s.region.vertices == sr.vertices &&
+             s.region.holes == sr.holes;
+    };
+    {
+      const std::lock_guard<std::mutex> lock(mutex);
+      for (const auto& s : recent)
+        if (same(*s)) return s;
+    }
+    auto s = std::make_shared<Setup>();
+    s->region = sr;
+    s->samples = opt.lp_samples;
     root_square();
+    s->x0 = x0;
+    s->y0 = y0;
+    s->side = side;
+    s->dx0 = dx0;
+    s->dy0 = dy0;
+    s->dside = dside;
+    auto tree = std::make_shared<std::vector<ClassNode>>();
     if (!points) {
-      cls.emplace_back();
+      tree->emplace_back();
       std::vector<std::size_t> edges(support.size());
       for (std::size_t i = 0; i < edges.size(); ++i) edges[i] = i;
-      classify(0, Box{x0, y0, x0 + side, y0 + side}, edges, 0);
+      std::vector<VertexInterval> iv;
+      for (const Vec2& p : support)
+        iv.push_back({CGAL::Interval_nt<true>(CGAL::to_interval(p.x)), CGAL::Interval_nt<true>(CGAL::to_interval(p.y))});
+      classify(*tree, 0, DyadicBox{dx0, dy0, dx0 + dside, dy0 + dside}, edges, iv, 0);
     }
+    s->cls = std::move(tree);
     SupportSample sample = sample_support(sr, opt.lp_samples);
-    wx = sample.x;
-    wy = sample.y;
-    base = wx.size();
-    initial = OriginLp(wx, wy).initial_basis();
-    warm.assign(facets.normals.size(), initial);
+    s->wx = std::move(sample.x);
+    s->wy = std::move(sample.y);
+    s->initial = OriginLp(s->wx, s->wy).initial_basis();
+    const std::lock_guard<std::mutex> lock(mutex);
+    for (const auto& r : recent)
+      if (same(*r)) return r;
+    recent.insert(recent.begin(), s);
+    if (recent.size() > 4) recent.pop_back();
+    return s;
   }
 
   // The smallest dyadic square [x0, x0 + side]^2 on a grid of side/64 holding the support.
@@ -156,14 +289,23 @@ struct EnvelopeCertifier::Impl {
     }
   }
 
-  // Classifies node `at` (box B, the support edges that met its parent) exactly.
-  void classify(std::size_t at, const Box& B, const std::vector<std::size_t>& parent_edges, int depth) {
+  // Classifies node `at` (box B, the support edges that met its parent) exactly: in
+  // intervals where they decide, in rationals otherwise. The boxes are dyadic squares of
+  // the root square, exact in doubles.
+  void classify(std::vector<ClassNode>& cls, std::size_t at, const DyadicBox& B,
+                const std::vector<std::size_t>& parent_edges, const std::vector<VertexInterval>& iv, int depth) {
     std::vector<std::size_t> edges;
-    for (std::size_t i : parent_edges)
-      if (segment_meets_box(support[i], support[(i + 1) % support.size()], B)) edges.push_back(i);
+    const std::size_t n = support.size();
+    for (std::size_t i : parent_edges) {
+      std::optional<bool> meets = segment_meets_box_filtered(iv[i], iv[(i + 1) % n], B);
+      if (!meets) meets = segment_meets_box(support[i], support[(i + 1) % n], B.exact());
+      if (*meets) edges.push_back(i);
+    }
     if (edges.empty()) {
-      const Vec2 center{(B.x0 + B.x1) / 2, (B.y0 + B.y1) / 2};
-      cls[at].cls = locate_in_polygon(support, center) == Location::kOutside ? kOutside : kInside;
+      const double mx = 0.5 * (B.x0 + B.x1), my = 0.5 * (B.y0 + B.y1);
+      std::optional<bool> inside = inside_filtered(iv, mx, my);
+      if (!inside) inside = locate_in_polygon(support, Vec2{Rational(mx), Rational(my)}) != Location::kOutside;
+      cls[at].cls = *inside ? kInside : kOutside;
       return;
     }
     cls[at].cls = kBoundary;
@@ -171,9 +313,9 @@ struct EnvelopeCertifier::Impl {
     const int first = static_cast<int>(cls.size());
     cls[at].child = first;
     cls.resize(cls.size() + 4);
-    const Rational xm = (B.x0 + B.x1) / 2, ym = (B.y0 + B.y1) / 2;
-    const Box kids[4] = {{B.x0, B.y0, xm, ym}, {xm, B.y0, B.x1, ym}, {B.x0, ym, xm, B.y1}, {xm, ym, B.x1, B.y1}};
-    for (int q = 0; q < 4; ++q) classify(static_cast<std::size_t>(first + q), kids[q], edges, depth + 1);
+    const double xm = 0.5 * (B.x0 + B.x1), ym = 0.5 * (B.y0 + B.y1);
+    const DyadicBox kids[4] = {{B.x0, B.y0, xm, ym}, {xm, B.y0, B.x1, ym}, {B.x0, ym, xm, B.y1}, {xm, ym, B.x1, B.y1}};
+    for (int q = 0; q < 4; ++q) classify(cls, static_cast<std::size_t>(first + q), kids[q], edges, iv, depth + 1);
   }
 
   // Whether (x, y) lies in the support polygon, in doubles: where to add a dip to the
@@ -240,7 +382,7 @@ struct EnvelopeCertifier::Impl {
     const IA amax = IA(f.bx) * IA(f.bx >= 0 ? bx1 : bx0) + IA(f.by) * IA(f.by >= 0 ? by1 : by0);
     const IA lo(nmin.inf());
     const IA q = lo.inf() >= 0 ? lo / IA(rmax.sup()) : lo / IA(rmin.inf());
-    if ((q - amax).inf() >= 0) return true;
+    if ((q - IA(f.al) - amax).inf() >= 0) return true;
     // Taylor about the center p: h(x) >= h(p) - |h_x(p)| hw - |h_y(p)| hw - M hw^2 with
     // hw the half-width and M >= |n2| / rho + 2 |b| / rho^2, the Hessian norm of the
     // facet value at distance rho >= rho_min from c.
@@ -250,7 +392,7 @@ struct EnvelopeCertifier::Impl {
     if (!(rho.inf() > 0)) return false;
     const IA ex = pcx / rho, ey = pcy / rho;
     const IA be = f.b0 * ex + f.b1 * ey;
-    const IA hp = f.a * rho + be - IA(f.bx) * IA(bx0 + hw) - IA(f.by) * IA(by0 + hw);
+    const IA hp = f.a * rho + be - IA(f.al) - IA(f.bx) * IA(bx0 + hw) - IA(f.by) * IA(by0 + hw);
     const IA gx = f.a * ex + (f.b0 - be * ex) / rho - IA(f.bx);
     const IA gy = f.a * ey + (f.b1 - be * ey) / rho - IA(f.by);
     const IA r0(rmin.inf());
@@ -278,6 +420,7 @@ struct EnvelopeCertifier::Impl {
       int node;
       unsigned char cls;
     };
+    const std::vector<ClassNode>& cls = *cls_;
     std::vector<Item> stack;
     stack.push_back({dx0, dy0, dside, 0, 0, cls.empty() ? static_cast<unsigned char>(kBoundary) : cls[0].cls});
     while (!stack.empty()) {
@@ -343,7 +486,7 @@ struct EnvelopeCertifier::Impl {
       const IA n = f.a * (CGAL::square(x) + CGAL::square(y)) + f.px * x + f.py * y + f.r;
       const IA rho = CGAL::sqrt(CGAL::square(x - cx) + CGAL::square(y - cy));
       if (!(rho.inf() > 0)) return false;
-      if ((n / rho - IA(f.bx) * x - IA(f.by) * y).inf() < 0) return false;
+      if ((n / rho - IA(f.al) - IA(f.bx) * x - IA(f.by) * y).inf() < 0) return false;
     }
     return true;
   }
@@ -404,6 +547,17 @@ struct EnvelopeCertifier::Impl {
         Facet f;
         f.bx = round30(lp.dual[1] * norm[k]);
         f.by = round30(lp.dual[2] * norm[k]);
+        // alpha: a share of the LP's margin (for the exact normal), rounded down to 30
+        // bits; the cover proves whatever is chosen, so the rounding decides nothing.
+        if (opt.alpha_share > 0) {
+          const double a = opt.alpha_share * lp.value * norm[k];
+          if (a > 0 && std::isfinite(a)) {
+            int e;
+            std::frexp(a, &e);
+            const double q = std::ldexp(1.0, e - 30);
+            f.al = std::floor(a / q) * q;
+          }
+        }
         CoverResult res;
         {
           CGAL::Protect_FPU_rounding<true> guard;
@@ -413,7 +567,7 @@ struct EnvelopeCertifier::Impl {
           f.px = S * (n1 - n2 * cx);
           f.py = S * (-n0 - n2 * cy);
           f.r = S * (n0 * cy - n1 * cx);
-          f.K = -(IA(f.bx) * cx + IA(f.by) * cy);
+          f.K = -IA(f.al) - (IA(f.bx) * cx + IA(f.by) * cy);
           f.P = CGAL::abs(n2) + IA(std::fabs(f.bx)) + IA(std::fabs(f.by));
           f.b0 = S * (n1 + n2 * cx);
           f.b1 = S * (n2 * cy - n0);
@@ -427,6 +581,7 @@ struct EnvelopeCertifier::Impl {
         }
         if (res.ok) {
           ef.beta = Vec2{Rational(f.bx), Rational(f.by)};
+          ef.alpha = Rational(f.al);
           ef.leaves = static_cast<std::size_t>(std::count(ef.tree.begin(), ef.tree.end(), '0'));
           done = true;
         } else if (res.dip) {
@@ -456,6 +611,18 @@ EnvelopeCertifier::~EnvelopeCertifier() = default;
 std::optional<EnvelopeCertificate> EnvelopeCertifier::certify(const Vec3& v, EnvelopeFailure* failure) {
   return impl_->certify(v, failure);
 }
+EnvelopeCertifier::EnvelopeCertifier(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+std::unique_ptr<EnvelopeCertifier> EnvelopeCertifier::clone() const {
+  auto impl = std::make_unique<Impl>(*impl_);
+  impl->boxes = 0;
+  std::unique_ptr<EnvelopeCertifier> c(new EnvelopeCertifier(std::move(impl)));
+  c->restart();
+  return c;
+}
+
+void EnvelopeCertifier::set_alpha_share(double share) { impl_->opt.alpha_share = share; }
+
 void EnvelopeCertifier::restart() { impl_->warm.assign(impl_->facets.normals.size(), impl_->initial); }
 const Rational& EnvelopeCertifier::x0() const { return impl_->x0; }
 const Rational& EnvelopeCertifier::y0() const { return impl_->y0; }

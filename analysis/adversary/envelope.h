@@ -64,7 +64,16 @@ struct EnvelopeOptions {
   int max_depth = 24;             ///< quadtree levels below the root square
   std::size_t box_budget = 40000; ///< boxes bounded per facet and LP round
   int lp_rounds = 4;              ///< LP solves per facet (each adds the dips found)
+  /// alpha_k as this share of the LP's value (0: alpha = 0, all of the value left as
+  /// slack for the cover). A positive alpha makes the certificate hold for centers of
+  /// friction displaced by up to alpha_k / |beta_k| (cof_radius_holds).
+  double alpha_share = 0;
 };
+
+/// Whether the certificate holds for every center of friction within `radius` of the
+/// nominal one: alpha_k >= radius |beta_k| for every facet (every distribution with its
+/// COF at d gives n_k . f(v) >= alpha_k + beta_k . d). Exact (squares compared).
+bool cof_radius_holds(const EnvelopeCertificate& cert, const Rational& radius);
 
 /// Theorem 4's condition for a rotation: its center lies outside the strip
 /// perpendicular to the contact that holds the slider polygon, ccw centers on a's side,
@@ -88,6 +97,12 @@ class EnvelopeCertifier {
   std::optional<EnvelopeCertificate> certify(const Vec3& v, EnvelopeFailure* failure = nullptr);
   /// Forgets the LP warm starts.
   void restart();
+  /// Sets EnvelopeOptions::alpha_share for the next certificates.
+  void set_alpha_share(double share);
+  /// A restarted certifier with this one's set-up (the support's classified boxes, the
+  /// LP's sample), for another thread: the set-up is most of a certifier's cost when it
+  /// certifies only a few hundred directions. The box counter starts at 0.
+  std::unique_ptr<EnvelopeCertifier> clone() const;
 
   /// The root square of every certificate (dyadic, containing the support region).
   const Rational& x0() const;
@@ -100,6 +115,7 @@ class EnvelopeCertifier {
   struct Impl;
 
  private:
+  explicit EnvelopeCertifier(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
 

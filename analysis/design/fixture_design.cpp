@@ -47,6 +47,28 @@ FrictionMargin margin_over(const Case& c, const DesignDirections& dirs, const st
   return m;
 }
 
+// The COF margin over given generators: the largest eps = limit k / 2^bits found by
+// bisection on [0, cof_square_limit] for which the property holds with
+// cof_robust(set, eps); the generators shrink as eps grows, so the property is monotone.
+CofMargin cof_margin_over(const Case& c, const DesignDirections& dirs, const std::vector<std::size_t>& set,
+                          DesignProperty p, int bits) {
+  auto holds = [&](const Rational& eps) {
+    std::vector<Vec3> g;
+    for (const std::vector<Vec3>& per : dirs.cof_robust(set, eps)) g.insert(g.end(), per.begin(), per.end());
+    const SetProperties s = direction_properties(std::move(g));
+    return p == DesignProperty::kStlc ? s.stlc : s.controllable;
+  };
+  const Rational limit = cof_square_limit(c);
+  CofMargin m{Rational(0), limit};
+  if (!holds(Rational(0))) return m;  // the nominal directions alone: margin 0
+  // limit itself is never tried: its square reaches the support's hull.
+  for (int k = 0; k < bits; ++k) {
+    const Rational mid = (m.radius + m.upper) / Rational(2);
+    (holds(mid) ? m.radius : m.upper) = mid;
+  }
+  return m;
+}
+
 }  // namespace
 
 FixtureDesign design_fixtures(const Case& c, std::size_t cap, int bits, const DesignDirections& directions) {
@@ -57,10 +79,15 @@ FixtureDesign design_fixtures(const Case& c, std::size_t cap, int bits, const De
     std::vector<RankedSet> out;
     for (const auto& s : sets) {
       RankedSet r{s, margin_over(c, directions, s, p, bits), CofMargin{}, false};
+      if (directions.cof_robust) {
+        r.cof = cof_margin_over(c, directions, s, p, bits);
+        r.has_cof = true;
+      }
       out.push_back(r);
     }
     std::stable_sort(out.begin(), out.end(), [](const RankedSet& a, const RankedSet& b) {
       if (a.margin.delta != b.margin.delta) return a.margin.delta > b.margin.delta;
+      if (a.has_cof && b.has_cof && a.cof.radius != b.cof.radius) return a.cof.radius > b.cof.radius;
       return a.set.size() < b.set.size();
     });
     return out;

@@ -40,11 +40,14 @@ FixtureDesign design_fixtures(const Case& c, std::size_t cap, int bits);
 /// - `robust(set, delta)`: for each contact of the set, generators of directions that
 ///   are stable for every mu' in [mu - delta, mu], whose conic hull shrinks as delta grows;
 ///   the friction margin is bisected over them.
-/// COF margins are not computed (has_cof is false): the directions are certified for the
-/// nominal COF only.
+/// - `cof_robust(set, eps)` (optional): for each contact of the set, generators of
+///   directions that are stable for every center of friction within eps of the nominal
+///   one, shrinking as eps grows; the COF margin is bisected over them on
+///   [0, cof_square_limit]. Without it COF margins are not computed (has_cof is false).
 struct DesignDirections {
   std::vector<ContactStable> nominal;
   std::function<std::vector<std::vector<Vec3>>(const std::vector<std::size_t>& set, const Rational& delta)> robust;
+  std::function<std::vector<std::vector<Vec3>>(const std::vector<std::size_t>& set, const Rational& eps)> cof_robust;
 };
 FixtureDesign design_fixtures(const Case& c, std::size_t cap, int bits, const DesignDirections& directions);
 

@@ -60,8 +60,11 @@ long double dense_minimum(const Slider& slider, const Vec3& v, const EnvelopeFac
   return lo;
 }
 
+// The reference method (the map) at a small grid.
 EnlargeOptions small(int grid, int threads = 2) {
   EnlargeOptions o;
+  o.method = RegionMethod::kReferenceMap;
+  o.max_directions = 0;
   o.map.grid = grid;
   o.map.samples = 1500;
   o.map.translations = 24;
