@@ -21,6 +21,7 @@ add_library(pushcert_geometry
   drawing_assembly.cpp
   affine_map.cpp
   polygons_meet.cpp
+  cor_window.cpp
   segment_distance.cpp
   random_polygon.cpp)
 target_include_directories(pushcert_geometry PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <utility>
 
+#include "geometry/cor_window.h"
 #include "reports/markup.h"
 
 namespace pushcert {
@@ -62,13 +63,10 @@ std::string vec3_text(const Vec3& v) {
 Rational rmin(const Rational& a, const Rational& b) { return b < a ? b : a; }
 Rational rmax(const Rational& a, const Rational& b) { return a < b ? b : a; }
 
-/// The plotted part of the COR plane: an exact axis-aligned square in the slider
-/// frame (so clipping and "inside" tests are exact), plus the affine map to pixels
-/// (doubles, drawing only). The y axis is flipped so that y points up on the page.
-struct Window {
-  Rational xmin, ymin, side;
-  Rational xmax() const { return xmin + side; }
-  Rational ymax() const { return ymin + side; }
+/// The plotted part of the COR plane: the exact window (geometry/cor_window.h), plus
+/// the affine map to pixels (doubles, drawing only). The y axis is flipped so that y
+/// points up on the page.
+struct Window : CorWindow {
   double origin_x = 0, origin_y = 0;  // pixel position of the plot's top-left corner
 
   double to_px_x(double x) const {
@@ -82,96 +80,14 @@ struct Window {
   std::string at(const Vec2& p) const { return px(to_px_x(p.x)) + "," + px(to_px_y(p.y)); }
 };
 
-/// Whether p lies in the closed window. Exact.
-bool inside(const Window& w, const Vec2& p) {
-  return !(p.x < w.xmin) && !(w.xmax() < p.x) && !(p.y < w.ymin) && !(w.ymax() < p.y);
-}
-
-/// A COR so far from the COF (beyond six slider radii) that fitting it would shrink
-/// the slider to a dot; such centers are shown by a border arrow instead.
-bool is_far(const Vec2& cor, const Rational& slider_radius2) {
-  return Rational(36) * slider_radius2 < squared_length(cor);
-}
-
-/// What every panel needs of the slider, computed once per figure: the exact bounding
-/// box of the slider, its support region and the COF, the slider's largest squared
-/// radius (both by filtered scans, exact), the doubles of every drawn point, and
-/// whether the support is drawn separately. O(n) for n vertices and support points.
+/// What every panel needs of the slider, computed once per figure: its exact box and
+/// largest squared radius, the doubles of every drawn point, and whether the support is
+/// drawn separately. O(n) for n vertices and support points.
 struct SliderDrawing {
-  Rational xmin, xmax, ymin, ymax;
-  Rational radius2;
+  SliderBox box;
   std::vector<std::pair<double, double>> vertices, support;
   bool support_differs = false;
 };
-
-/// The window of one panel: a square around the slider, its support region, the COF
-/// and the rotation centers that are not far, enlarged by a quarter of its extent on
-/// every side (so the regions beyond the extremal centers and Stable's bands show, and
-/// the window is at least 1.5 times the slider's size).
-Window make_window(const SliderDrawing& sd, const StableRegion& region) {
-  Rational xmin = sd.xmin, xmax = sd.xmax, ymin = sd.ymin, ymax = sd.ymax;
-  for (const ExtremalDirection& d : region.extremal)
-    if (d.cor && !is_far(*d.cor, sd.radius2)) {
-      xmin = rmin(xmin, d.cor->x);
-      xmax = rmax(xmax, d.cor->x);
-      ymin = rmin(ymin, d.cor->y);
-      ymax = rmax(ymax, d.cor->y);
-    }
-  const Rational extent = rmax(xmax - xmin, ymax - ymin);  // > 0: the slider has area
-  Window w;
-  w.side = Rational(3, 2) * extent;
-  const Rational half(1, 2);
-  w.xmin = half * (xmin + xmax) - half * w.side;
-  w.ymin = half * (ymin + ymax) - half * w.side;
-  return w;
-}
-
-/// A closed half-plane { p : a*p.x + b*p.y + c >= 0 } of the COR plane.
-struct HalfPlane {
-  Rational a, b, c;
-  Rational eval(const Vec2& p) const { return a * p.x + b * p.y + c; }
-};
-
-/// One Sutherland-Hodgman step: the part of the convex polygon `poly` in `h`. Exact,
-/// so the shaded region's vertices are exactly Stable's rotation centers.
-std::vector<Vec2> clip(const std::vector<Vec2>& poly, const HalfPlane& h) {
-  std::vector<Vec2> out;
-  const std::size_t n = poly.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2& p = poly[i];
-    const Vec2& q = poly[(i + 1) % n];
-    const Rational fp = h.eval(p), fq = h.eval(q);
-    if (sign(fp) >= 0) out.push_back(p);
-    if (sign(fp) * sign(fq) < 0) out.push_back(p + (fp / (fp - fq)) * (q - p));
-  }
-  return out;
-}
-
-/// Twice the signed area of a polygon; zero for the degenerate clips (a segment or a
-/// point where the region only touches the window) that should not be shaded.
-Rational twice_area(const std::vector<Vec2>& poly) {
-  Rational s(0);
-  for (std::size_t i = 0; i < poly.size(); ++i) s += cross(poly[i], poly[(i + 1) % poly.size()]);
-  return s;
-}
-
-/// The counterclockwise (or clockwise) rotation centers of the cone within the window.
-/// With v = (w*cy, -w*cx, w), a half-space n . v >= 0 with n = (a, b, k) reads
-/// w*(a*cy - b*cx + k) >= 0, so ccw centers (w > 0) satisfy a*cy - b*cx + k >= 0 and
-/// cw centers the reverse. Empty unless the cone has dimension 3 (else no area).
-std::vector<Vec2> rotation_part(const PolyhedralCone& cone, const Window& w, bool ccw) {
-  if (cone.dimension() < 3) return {};
-  std::vector<Vec2> poly = {{w.xmin, w.ymin}, {w.xmax(), w.ymin}, {w.xmax(), w.ymax()},
-                            {w.xmin, w.ymax()}};
-  for (const Vec3& n : cone.halfspaces()) {
-    HalfPlane h{-n.y, n.x, n.z};
-    if (!ccw) h = {-h.a, -h.b, -h.c};
-    poly = clip(poly, h);
-    if (poly.empty()) return {};
-  }
-  if (sign(twice_area(poly)) == 0) return {};
-  return poly;
-}
 
 /// The part of the line { c : d . c = k } inside the window (Liang-Barsky, exact), or
 /// nothing when the line misses the window or only touches a corner.
@@ -364,19 +280,7 @@ std::vector<std::pair<double, double>> to_doubles(const std::vector<Vec2>& pts) 
 
 SliderDrawing slider_drawing(const Slider& slider) {
   SliderDrawing sd;
-  const Vec2 ex{Rational(1), Rational(0)}, ey{Rational(0), Rational(1)};
-  // The COF (the origin) is inside the box from the start.
-  sd.xmin = sd.xmax = sd.ymin = sd.ymax = Rational(0);
-  for (const auto* set : {&slider.vertices(), &slider.support().vertices}) {
-    const std::vector<ApproxPoint>& approx =
-        set == &slider.vertices() ? slider.vertices_approx() : slider.support_approx();
-    const Extremes x = extreme_points(*set, approx, ex), y = extreme_points(*set, approx, ey);
-    sd.xmin = rmin(sd.xmin, (*set)[x.min].x);
-    sd.xmax = rmax(sd.xmax, (*set)[x.max].x);
-    sd.ymin = rmin(sd.ymin, (*set)[y.min].y);
-    sd.ymax = rmax(sd.ymax, (*set)[y.max].y);
-  }
-  sd.radius2 = rmax(Rational(0), squared_length(slider.vertices()[farthest_point(slider.vertices(), slider.vertices_approx())]));
+  sd.box = slider_box(slider);
   sd.vertices = to_doubles(slider.vertices());
   sd.support_differs = support_differs(slider);
   if (sd.support_differs) sd.support = to_doubles(slider.support().vertices);
@@ -590,7 +494,7 @@ std::vector<Mark> extremal_marks(const Window& w, const StableRegion& region) {
     const char* color = is_ccw ? kCcwMark : kCwMark;
     const std::string cls = is_ccw ? "extremal-ccw" : "extremal-cw";
     const std::string label = std::string(is_ccw ? "ccw " : "cw ") + point_text(*d.cor);
-    if (inside(w, *d.cor)) {
+    if (in_window(w, *d.cor)) {
       const double x = w.to_px_x(d.cor->x), y = w.to_px_y(d.cor->y);
       marks.push_back({cls, color, label, true, x, y, x, y, false, k});
     } else {
@@ -785,7 +689,8 @@ void draw_legend(std::string& out, double x, double y, const Slider& slider, boo
 /// One panel: the COR diagram of one line contact with its title and legend.
 void draw_panel(std::string& out, int index, double x0, double y0, const Case& c,
                 const SliderDrawing& sd, const ContactSpec& spec, const StableRegion& region) {
-  Window w = make_window(sd, region);
+  Window w;
+  static_cast<CorWindow&>(w) = stable_cor_window(sd.box, region);
   w.origin_x = x0;
   w.origin_y = y0 + kTitleHeight;
   const std::string clip_id = "plot-clip-" + std::to_string(index);
@@ -801,8 +706,8 @@ void draw_panel(std::string& out, int index, double x0, double y0, const Case& c
   out += "<g clip-path=\"url(#" + clip_id + ")\">\n";
   draw_grid(out, w);
   draw_slider(out, w, c.slider, sd);
-  const std::vector<Vec2> ccw = rotation_part(region.cone, w, true);
-  const std::vector<Vec2> cw = rotation_part(region.cone, w, false);
+  const std::vector<Vec2> ccw = rotation_centers_in_window(region.cone, w, true);
+  const std::vector<Vec2> cw = rotation_centers_in_window(region.cone, w, false);
   if (!ccw.empty())
     out += std::string("<polygon class=\"ccw-region\" points=\"") + polygon_points(w, ccw) +
            "\" fill=\"" + kCcwFill + "\" fill-opacity=\"0.35\" stroke=\"" + kCcwFill +
