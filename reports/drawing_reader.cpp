@@ -13,6 +13,13 @@ std::optional<DrawingFormat> drawing_format(const std::string& file_name, const 
   std::size_t i = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
   while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\r' || text[i] == '\n')) ++i;
   if (i < text.size() && text[i] == '<') return DrawingFormat::kSvg;
+  // Comments (group 999 and its line) before the first group.
+  while (text.compare(i, 3, "999") == 0) {
+    const std::size_t code_end = text.find('\n', i), value_end = code_end == std::string::npos ? code_end : text.find('\n', code_end + 1);
+    if (value_end == std::string::npos) break;
+    i = value_end + 1;
+    while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\r' || text[i] == '\n')) ++i;
+  }
   if (i < text.size() && text[i] == '0') {
     const std::size_t nl = text.find('\n', i);
     if (nl != std::string::npos && text.compare(nl + 1, 7, "SECTION") == 0) return DrawingFormat::kDxf;

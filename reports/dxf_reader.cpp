@@ -80,6 +80,8 @@ std::vector<Group> groups_of(const std::string& text) {
     if (!ok || code < -5 || code > 1071)
       throw DrawingReadError(code_line, "'" + std::string(c.substr(0, 40)) + "' is not a DXF group code");
     if (!next_line(&value)) throw DrawingReadError(code_line, "group code " + std::string(c) + " has no value");
+    // 999: a comment (dxflib and other writers put one before the first SECTION).
+    if (code == 999) continue;
     groups.push_back(Group{static_cast<int>(code), value, code_line + 1});
     if (code == 0 && trim_view(value) == "EOF") break;
   }
@@ -348,8 +350,8 @@ class DxfReader {
     const std::string id = handle.empty() ? "line" + std::to_string(e.line) : handle;
     std::string layer = trim(text_of(e, 8));
     if (layer == "0" && !inherited_layer.empty()) layer = inherited_layer;
-    const bool contact = ascii_lower(layer) == ascii_lower(options_.contact_layer);
-    const bool cof = ascii_lower(layer) == ascii_lower(options_.cof_layer);
+    const bool contact = layer_matches(layer, options_.contact_layer);
+    const bool cof = layer_matches(layer, options_.cof_layer);
     const std::string name = via.empty() ? "" : block_name_;
     // POLYLINE's VERTEX entities up to SEQEND belong to it.
     std::vector<const Entity*> vertices;
@@ -375,6 +377,14 @@ class DxfReader {
         return;
       }
       const AffineMap m = o ? compose(map, *o) : map;
+      // An insert's entities are judged on their own layers (or on its layer, for those
+      // on layer 0).
+      if (!options_.outline_layer.empty() && !contact && !cof && e.type != "INSERT" &&
+          !layer_matches(layer, options_.outline_layer)) {
+        result_.skipped.push_back(source + ": on layer " + layer + ", not an outline layer (" + options_.outline_layer +
+                                  ")");
+        return;
+      }
       if (e.type == "LINE") {
         const Vec2 a{required(e, 10), required(e, 20)}, b{required(e, 11), required(e, 21)};
         if (number(e, 30, Rational(0)) != number(e, 31, Rational(0))) {

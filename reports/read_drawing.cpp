@@ -11,4 +11,13 @@ std::string ascii_lower(std::string s) {
   return s;
 }
 
+bool layer_matches(const std::string& layer, const std::string& pattern) {
+  const std::string l = ascii_lower(layer), p = ascii_lower(pattern);
+  if (!p.empty() && p.back() == '*') {
+    const std::size_t n = p.size() - 1;
+    return l.size() >= n && l.compare(0, n, p, 0, n) == 0;
+  }
+  return l == p;
+}
+
 }  // namespace pushcert

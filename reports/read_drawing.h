@@ -34,9 +34,14 @@ struct DrawingReadOptions {
   /// drawing's own units (or none).
   std::optional<LengthUnit> units;
   /// The layer (DXF) or group (SVG id or label) whose segments are fixture contacts, and
-  /// the one whose points are centers of friction. Compared without regard to case.
+  /// the one whose points are centers of friction. Layer patterns (layer_matches).
   std::string contact_layer = "CONTACTS";
   std::string cof_layer = "COF";
+  /// The layers (groups) whose entities are the outlines (and the parts' names); empty:
+  /// every layer. With a pattern, entities on layers that match none of the three
+  /// patterns are skipped, so a drawing's annotation layers (or the regions of a DXF
+  /// that `pushcert certify --dxf` wrote) stay out of the parts. A layer pattern.
+  std::string outline_layer;
 };
 
 /// The drawing as read.
@@ -56,5 +61,10 @@ struct ReadDrawing {
 
 /// Lower-case copy of an ASCII string, for names compared without regard to case.
 std::string ascii_lower(std::string s);
+
+/// Whether a layer (group) name matches a layer pattern: equal without regard to case,
+/// or, for a pattern ending in '*', starting with what precedes the '*' (without regard
+/// to case). '*' is no character of a DXF layer name, so no name is ambiguous.
+bool layer_matches(const std::string& layer, const std::string& pattern);
 
 }  // namespace pushcert

@@ -233,7 +233,7 @@ class SvgReader {
     const pugi::xml_node root = doc.document_element();
     if (std::strcmp(local_name(root), "svg") != 0) throw DrawingReadError(line_of(root.offset_debug()), "the root element is not <svg>");
     AffineMap top = root_map(root);
-    walk(root, top, false, false);
+    walk(root, top, false, false, options_.outline_layer.empty());
     return std::move(result_);
   }
 
@@ -300,13 +300,11 @@ class SvgReader {
   }
 
   bool on_layer(const pugi::xml_node& g, const std::string& layer) const {
-    const std::string id = ascii_lower(g.attribute("id").value());
-    const std::string label = ascii_lower(g.attribute("inkscape:label").value());
-    const std::string want = ascii_lower(layer);
-    return id == want || label == want;
+    return layer_matches(g.attribute("id").value(), layer) || layer_matches(g.attribute("inkscape:label").value(), layer);
   }
 
-  void walk(const pugi::xml_node& parent, const AffineMap& map, bool contact, bool cof) {
+  // `outline`: inside a group on the outline layer (always, without an outline layer).
+  void walk(const pugi::xml_node& parent, const AffineMap& map, bool contact, bool cof, bool outline) {
     for (const pugi::xml_node& n : parent.children()) {
       if (n.type() != pugi::node_element) continue;
       const std::string name = local_name(n);
@@ -319,7 +317,12 @@ class SvgReader {
           continue;
         const AffineMap m = compose(map, parse_transform(n.attribute("transform").value()));
         if (name == "g" || name == "svg" || name == "a" || name == "switch") {
-          walk(n, m, contact || on_layer(n, options_.contact_layer), cof || on_layer(n, options_.cof_layer));
+          walk(n, m, contact || on_layer(n, options_.contact_layer), cof || on_layer(n, options_.cof_layer),
+               outline || (!options_.outline_layer.empty() && on_layer(n, options_.outline_layer)));
+          continue;
+        }
+        if (!outline && !contact && !cof) {
+          result_.skipped.push_back(source + ": in no group of the outline layer (" + options_.outline_layer + ")");
           continue;
         }
         element(n, name, m, contact, cof, source);
