@@ -30,6 +30,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(SQLite3 REQUIRED)
 # pugixml parses SVG drawings (reports/svg_reader.cpp) and keeps attribute text as written.
 find_package(pugixml REQUIRED)
+# dxflib writes DXF drawings (reports/dxf_export.cpp, `--dxf` of certify and design).
+pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
 find_package(Boost 1.71 REQUIRED COMPONENTS unit_test_framework)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -102,6 +104,7 @@ find_dependency(Eigen3 3.3 NO_MODULE)
 find_dependency(pugixml)
 find_dependency(PkgConfig)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
 include("${CMAKE_CURRENT_LIST_DIR}/pushcertTargets.cmake")
 ]] @ONLY)
 configure_package_config_file(${PROJECT_BINARY_DIR}/pushcertConfig.cmake.in

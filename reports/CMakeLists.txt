@@ -13,6 +13,8 @@ add_library(pushcert_reports
   certificate_json.cpp
   part_report.cpp
   part_overview_svg.cpp
+  contact_alone.cpp
+  dxf_export.cpp
   library_index.cpp
   results_database.cpp
   markup.cpp
@@ -46,4 +48,4 @@ add_library(pushcert_reports
   drawing_import.cpp)
 target_include_directories(pushcert_reports PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pushcert>)
-target_link_libraries(pushcert_reports PUBLIC nlohmann_json::nlohmann_json SQLite::SQLite3 PRIVATE pugixml::pugixml)
+target_link_libraries(pushcert_reports PUBLIC nlohmann_json::nlohmann_json SQLite::SQLite3 PRIVATE pugixml::pugixml PkgConfig::DXFLIB)

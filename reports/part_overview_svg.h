@@ -10,22 +10,9 @@
 #include "analysis/case.h"
 #include "analysis/controllability/controllability.h"
 #include "analysis/stable_analysis.h"
+#include "reports/contact_alone.h"
 
 namespace pushcert {
-
-/// What one line contact does alone, the colour it gets in the overview.
-enum class ContactAlone {
-  kStlc,          ///< STLC pushed on this contact alone
-  kControllable,  ///< controllable alone, not STLC
-  kStable,        ///< Stable finds directions, but the contact alone is not controllable
-  kNoDirection,   ///< Stable finds no direction for it
-  kNotCertified,  ///< no verdict of the contact alone was given
-};
-
-/// The class of line contact `contact` alone, from the verdicts `sets` (the set {contact}
-/// among them, if present) and its Stable region.
-ContactAlone contact_alone(const std::vector<ContactStable>& stable, const std::vector<SetVerdicts>& sets,
-                           std::size_t contact);
 
 /// The overview of a polygon part, an SVG drawing in the slider frame (origin at the
 /// COF, y up): the slider polygon and its holes (white), the support region when it
