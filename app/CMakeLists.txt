@@ -5,7 +5,7 @@ add_subdirectory(alloc)
 add_executable(pushcert main.cpp stable_command.cpp certify_command.cpp steer_command.cpp
   batch_command.cpp design_command.cpp checker_process.cpp progress_bar.cpp plan_command.cpp
   adversary_cli.cpp probe_command.cpp map_command.cpp enlarge_command.cpp map_checkpoint.cpp audit_command.cpp generate_command.cpp import_command.cpp
-  large_pages.cpp reproduce_command.cpp query_command.cpp simulate_command.cpp)
+  large_pages.cpp reproduce_command.cpp query_command.cpp simulate_command.cpp dxf_output.cpp)
 # Where `pushcert reproduce` finds the bundled cases unless told (--cases).
 set_source_files_properties(reproduce_command.cpp PROPERTIES
   COMPILE_DEFINITIONS PUSHCERT_DEFAULT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")

@@ -9,9 +9,11 @@
 #include "analysis/adversary/certified_region.h"
 #include "analysis/controllability/controllability.h"
 #include "analysis/controllability/point_contact.h"
+#include "analysis/design/minimal_sets.h"
 #include "analysis/stable_analysis.h"
 #include "app/checker_process.h"
 #include "app/commands.h"
+#include "app/dxf_output.h"
 #include "app/progress_bar.h"
 #include "reports/case_reader.h"
 #include "reports/certificate_json.h"
@@ -43,7 +45,10 @@ const char* kCertifyUsage =
     "  --directions certified  each contact's certified region (pushcert enlarge: Stable's cone\n"
     "               and the directions proved stable beyond it, docs/adversary.md); the\n"
     "               certificates carry the regions' certificates\n"
-    "  --grid N, --samples N   the regions' grid and support sample (default 200, 10000)\n";
+    "  --grid N, --samples N   the regions' grid and support sample (default 200, 10000)\n"
+    "  --dxf OUT.dxf  write the case and its results as a DXF drawing (docs/export.md): the outline,\n"
+    "               each line contact on the layer of its verdict alone, the first minimal STLC set,\n"
+    "               Stable's (and with --directions certified the certified) rotation-center regions\n";
 
 struct Options {
   std::string case_file;
@@ -51,6 +56,7 @@ struct Options {
   bool all_sets = false;
   bool json = false;
   std::optional<std::string> out_dir;
+  std::optional<std::string> dxf;
   bool certified = false;
   int grid = 200;
   std::size_t samples = 10000;
@@ -81,6 +87,12 @@ std::optional<Options> parse(const std::vector<std::string>& args, std::ostream&
       o.all_sets = true;
     } else if (a == "-o" || a == "--output") {
       if (!(o.out_dir = value())) return std::nullopt;
+    } else if (a == "--dxf") {
+      if (!(o.dxf = value())) return std::nullopt;
+      if (const std::string why = dxf_path_problem(*o.dxf); !why.empty()) {
+        err << "pushcert certify: --dxf: " << why << "\n";
+        return std::nullopt;
+      }
     } else if (a == "--directions") {
       const std::optional<std::string> v = value();
       if (!v) return std::nullopt;
@@ -301,6 +313,25 @@ int run_certify(const std::vector<std::string>& args, std::ostream& out, std::os
       return kExitFailure;
     }
   }
+  if (o->dxf) {
+    // The drawing: every line contact by its verdict alone, the first minimal STLC set
+    // (over the same directions), Stable's regions and the certified ones.
+    DxfExportContent content = dxf_content(*c, stable);
+    content.stable = paper;
+    if (o->certified) content.certified = stable;
+    const MinimalSets minimal = minimal_sets(*c, stable, 1);
+    if (!minimal.stlc.empty()) {
+      content.minimal_stlc_set = minimal.stlc.front();
+      content.minimal_stlc_caption = "first minimal STLC set";
+    }
+    DxfExport written;
+    if (const int code = write_dxf(*c, content, *o->dxf, "certify", err, &written); code != kExitOk) return code;
+    if (o->json)
+      doc["dxf"] = {{"file", *o->dxf},
+                    {"coordinates", written.coordinates},
+                    {"rounded", written.rounded},
+                    {"regions", written.regions}};
+  }
   if (o->json) {
     out << format_json(doc) << "\n";
   } else {
@@ -315,6 +346,7 @@ int run_certify(const std::vector<std::string>& args, std::ostream& out, std::os
     for (const SetVerdicts& v : verdicts) out << "  " << describe(*c, v) << "\n";
     for (const PointSetVerdicts& v : point_verdicts) out << "  " << describe(*c, v) << "\n";
     if (o->out_dir) out << "certificates written to " << *o->out_dir << ", each accepted by pushcert-check\n";
+    if (o->dxf) out << "drawing written to " << *o->dxf << " (docs/export.md)\n";
   }
   return kExitOk;
 }

@@ -10,6 +10,7 @@
 #include "analysis/controllability/verdict_pipeline.h"
 #include "analysis/design/fixture_design.h"
 #include "app/commands.h"
+#include "app/dxf_output.h"
 #include "reports/case_reader.h"
 #include "reports/design_json.h"
 #include "reports/stable_json.h"
@@ -19,7 +20,7 @@ namespace pushcert::cli {
 namespace {
 
 const char* kDesignUsage =
-    "usage: pushcert design CASE.json [--bits K] [--cap N] [--json]\n"
+    "usage: pushcert design CASE.json [--bits K] [--cap N] [--json] [--dxf OUT.dxf]\n"
     "         [--directions stable|certified [--grid N] [--samples N]]\n"
     "\n"
     "Fixture design over the case's candidate line contacts: the minimum-size contact\n"
@@ -34,7 +35,10 @@ const char* kDesignUsage =
     "of N x N centers per sense (default 100) with N support samples (default 4000): the\n"
     "friction margin is bisected over the regions certified for mu - delta (each facet of\n"
     "F(mu - delta) holds for every mu' above it), with Stable's robust directions; COF margins\n"
-    "are not computed (the certificates are for the nominal COF).\n";
+    "are not computed (the certificates are for the nominal COF).\n"
+    "--dxf OUT.dxf writes the case and the design as a DXF drawing (docs/export.md): the outline,\n"
+    "each line contact on the layer of its verdict alone, the first minimal STLC set and the\n"
+    "best-ranked STLC set on layers of their own, and every contact's rotation-center regions.\n";
 
 // The certified regions of a design: nominal ones for the minimal sets, and those for
 // mu - delta (cached per contact and delta) for the friction margins.
@@ -92,6 +96,7 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
   bool certified = false;
   int grid = 100;
   std::size_t samples = 4000;
+  std::optional<std::string> dxf;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--help" || a == "-h") {
@@ -133,6 +138,12 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
         grid = static_cast<int>(std::stoul(v));
       else
         samples = std::stoul(v);
+    } else if (a == "--dxf" && i + 1 < args.size()) {
+      dxf = args[++i];
+      if (const std::string why = dxf_path_problem(*dxf); !why.empty()) {
+        err << "pushcert design: --dxf: " << why << "\n";
+        return kExitBadInput;
+      }
     } else if (!a.empty() && a[0] != '-' && file.empty()) {
       file = a;
     } else {
@@ -152,10 +163,12 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
     return kExitBadInput;
   }
   FixtureDesign design;
+  std::vector<ContactStable> directions;  // what the design decided over: Stable's, or certified
   try {
     if (certified) {
       CertifiedDesign cd(*c, grid, samples);
       design = design_fixtures(*c, cap, bits, cd.directions());
+      directions = cd.directions().nominal;
     } else {
       design = design_fixtures(*c, cap, bits);
     }
@@ -166,6 +179,24 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
   const MinimalSets& minimal = design.minimal;
   const std::vector<RankedSet>& ctrl = design.controllable;
   const std::vector<RankedSet>& stlc = design.stlc;
+  if (dxf) {
+    // The drawing: the first minimal STLC set and the best-ranked one (the first of the
+    // ranking by friction margin, then COF margin), often different sets.
+    const std::vector<ContactStable> paper = analyze_stable(*c);
+    DxfExportContent content = dxf_content(*c, certified ? directions : paper);
+    content.stable = paper;
+    if (certified) content.certified = directions;
+    if (!minimal.stlc.empty()) {
+      content.minimal_stlc_set = minimal.stlc.front();
+      content.minimal_stlc_caption = "first minimal STLC set";
+    }
+    if (!stlc.empty()) {
+      content.best_set = stlc.front().set;
+      content.best_set_caption = "best-ranked minimal STLC set (friction margin " + to_string(stlc.front().margin.delta) + ")";
+    }
+    DxfExport written;
+    if (const int code = write_dxf(*c, content, *dxf, "design", err, &written); code != kExitOk) return code;
+  }
   if (json) {
     nlohmann::ordered_json doc = design_json(*c, design, bits);
     if (certified) doc["directions"] = "certified";

@@ -2,7 +2,8 @@
 # The README's first command: on a fresh Debian machine, installs the Debian packages
 # that are missing (chromium only for the test that looks at the reports in a real
 # browser; pybind11 and Python's numpy, matplotlib and pytest for the Python package,
-# docs/python.md), configures and builds pushcert in build/, and runs the main job:
+# docs/python.md; libdxflib writes the DXF drawings of --dxf and python3-ezdxf reads them
+# back in a test, docs/export.md), configures and builds pushcert in build/, and runs the main job:
 # `pushcert batch` over the part library cases/library, writing certificates and
 # reports to out/library/ (open out/library/index.html), and `pushcert stable` over
 # the cases in cases/, writing out/stable/<case>.json and .svg, and `pushcert plan` on
@@ -14,9 +15,9 @@ set -eu
 cd "$(dirname "$0")/.."
 
 packages="cmake make g++ pkg-config libgmp-dev libmpfr-dev libcgal-dev libeigen3-dev \
-libnlopt-cxx-dev coinor-libipopt-dev libboost-test-dev nlohmann-json3-dev libsqlite3-dev libbox2d-dev libpugixml-dev \
+libnlopt-cxx-dev coinor-libipopt-dev libboost-test-dev nlohmann-json3-dev libsqlite3-dev libbox2d-dev libpugixml-dev libdxflib-dev \
 gfortran liblapack-dev libblas-dev parallel chromium \
-pybind11-dev python3-dev python3-pytest python3-numpy python3-matplotlib python3-pandas"
+pybind11-dev python3-dev python3-pytest python3-numpy python3-matplotlib python3-pandas python3-ezdxf"
 sh app/install_packages.sh $packages
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release

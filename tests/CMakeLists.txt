@@ -85,6 +85,7 @@ pushcert_test(scene_reader_test reports/scene_reader_test.cpp pushcert_reports)
 pushcert_test(dxf_reader_test reports/dxf_reader_test.cpp pushcert_reports)
 pushcert_test(svg_reader_test reports/svg_reader_test.cpp pushcert_reports)
 pushcert_test(outline_reader_test reports/outline_reader_test.cpp pushcert_reports)
+pushcert_test(dxf_export_test reports/dxf_export_test.cpp pushcert_reports)
 
 # app/: the command line and the checker, run as processes.
 pushcert_test(cli_test app/cli_test.cpp pushcert_reports)
@@ -197,6 +198,14 @@ add_dependencies(generate_cli_test pushcert pushcert-check)
 # Drawings in (pushcert import, docs/import.md).
 pushcert_test(import_cli_test app/import_cli_test.cpp pushcert_reports)
 add_dependencies(import_cli_test pushcert pushcert-check)
+
+# Results back into the drawing (certify --dxf, design --dxf; docs/export.md), and the
+# drawings read by an independent reader, ezdxf (its audit), when Python has it.
+pushcert_test(dxf_export_cli_test app/dxf_export_cli_test.cpp pushcert_reports)
+add_dependencies(dxf_export_cli_test pushcert)
+add_test(NAME dxf_ezdxf_audit_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/app/dxf_ezdxf_audit.py $<TARGET_FILE:pushcert>
+          ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/dxf_ezdxf_audit)
 
 # The Python package (app/python/, docs/python.md): its pytest files, one ctest test per
 # file, run by the interpreter the module is built for against build/python.
