@@ -160,3 +160,29 @@ BOOST_AUTO_TEST_CASE(ArcEndsAreExactAtQuarterTurnsOnly) {
   BOOST_TEST((d.contents.pieces[0].to == Vec2{Rational(1), Rational(5)}));
   BOOST_TEST(!d.contents.pieces[1].exact_ends);
 }
+
+// A layer pattern ending in '*' is a prefix; with an outline layer, entities on other
+// layers are skipped with the reason, those on the contact layers are still contacts.
+BOOST_AUTO_TEST_CASE(AnOutlineLayerKeepsOtherLayersOutAndPatternsArePrefixes) {
+  DrawingReadOptions options;
+  options.outline_layer = "PUSHCERT_PART_*";
+  options.contact_layer = "PUSHCERT_CONTACT_*";
+  const ReadDrawing d = read_dxf(dxf("", line("A1", "0", "0", "1", "0", "PUSHCERT_PART_OUTLINE") +
+                                             line("A2", "0", "0", "1", "0", "PUSHCERT_CONTACT_STLC") +
+                                             line("A3", "5", "5", "6", "5", "PUSHCERT_LABELS")),
+                                 options);
+  BOOST_TEST(d.contents.pieces.size() == 1u);
+  BOOST_TEST(d.contents.contact_segments.size() == 1u);
+  BOOST_REQUIRE(d.skipped.size() == 1u);
+  BOOST_TEST(d.skipped[0].find("on layer PUSHCERT_LABELS, not an outline layer (PUSHCERT_PART_*)") != std::string::npos,
+             d.skipped[0]);
+  BOOST_TEST(layer_matches("pushcert_contact_stable", "PUSHCERT_CONTACT_*"));
+  BOOST_TEST(!layer_matches("PUSHCERT_CONTACT", "PUSHCERT_CONTACT_*"));
+  BOOST_TEST(!layer_matches("CONTACTS2", "CONTACTS"));
+}
+
+// dxflib, among other writers, starts a file with a comment (group 999).
+BOOST_AUTO_TEST_CASE(ACommentBeforeTheFirstSectionIsSkipped) {
+  const ReadDrawing d = read_dxf("999\ndxflib 3.26.4.0\n" + dxf("", line("A1", "0", "0", "1", "0")), {});
+  BOOST_TEST(d.contents.pieces.size() == 1u);
+}
