@@ -1,6 +1,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #include <unistd.h>
 
@@ -35,11 +36,12 @@ const char* kPlanUsage =
     "Stable's cone and the directions proved stable beyond it, docs/adversary.md) in place\n"
     "of Stable's cone, on a grid of N x N centers per sense (default 200) with a support\n"
     "sample of N points (default 10000); a car keeps the individually certified directions\n"
-    "of its feasible family; Stable's own extreme directions stay controls beside the\n"
-    "region's.\n";
+    "of its feasible family. Stable's own controls stay, as the search's lower tier: the\n"
+    "plan costs at most what it costs with Stable's (docs/planning.md).\n";
 
-// The planner over the certified regions of the pusher's contacts. The check of single
-// directions is used while the planner is built (its car controls), not kept.
+// The planner over the certified regions of the pusher's contacts, with Stable's controls
+// as its lower tier: its plans then cost at most what Stable's cost (search.h). The
+// check of single directions is used while the controls are built (a car's), not kept.
 std::unique_ptr<Planner> certified_planner(Scene scene, int grid, std::size_t samples, std::ostream& err) {
   const Case c = scene.slider_case;  // a copy: the scene moves into the planner below
   const std::vector<ContactStable> paper = analyze_stable(c);
@@ -66,12 +68,18 @@ std::unique_ptr<Planner> certified_planner(Scene scene, int grid, std::size_t sa
     const auto& certifier = certifiers.at(k);
     return certifier && outside_theorem4_strip(c.slider, r, v) && certifier->certify(v).has_value();
   };
-  // Stable's own rays stay controls beside the region's (for a car, those it can drive),
-  // so the planner's choices only grow.
-  std::vector<std::vector<Vec3>> kept(c.contacts.size());
-  for (std::size_t k : scene.pusher.contacts)
-    if (k < c.contacts.size() && paper[k].region) kept[k] = paper[k].region->cone.rays();
-  return std::make_unique<Planner>(std::move(scene), std::move(certified), check, kept);
+  const MovingShape shape = moving_shape(scene);
+  std::vector<ContactControls> controls = plan_controls(scene, certified, shape, check);
+  // Stable's controls, where it has some for every contact (a car may have none within
+  // its turning radius that Stable holds, and certified ones): then no plan of Stable's
+  // exists to compare with, and the certified controls are one tier.
+  std::vector<ContactControls> stable_controls;
+  try {
+    stable_controls = plan_controls(scene, paper, shape);
+  } catch (const std::invalid_argument&) {
+  }
+  if (!stable_controls.empty()) controls = tiered_controls(stable_controls, controls);
+  return std::make_unique<Planner>(std::move(scene), std::move(certified), std::move(controls));
 }
 
 }  // namespace

@@ -31,6 +31,7 @@ nlohmann::ordered_json plan_json(const Planner& planner, const PlanResult& r, Se
   const Plan& plan = refinement && refinement->refined ? refinement->plan : r.plan;
   if (r.status == PlanStatus::kFound) doc["cost"] = plan.cost;
   doc["expanded"] = r.expanded;
+  doc["expanded_per_tier"] = r.expanded_per_tier;
   doc["generated"] = r.generated;
   doc["time_ms"] = std::round(r.time_ms * 1000) / 1000;
   if (r.status != PlanStatus::kFound) doc["reason"] = r.reason;
@@ -52,7 +53,8 @@ nlohmann::ordered_json plan_json(const Planner& planner, const PlanResult& r, Se
     for (const PlanControl& c : cc.controls)
       doc["controls"].push_back({{"contact", sc.slider_case.contacts[c.contact].id},
                                  {"direction", exact_json(c.direction)},
-                                 {"role", c.role}});
+                                 {"role", c.role},
+                                 {"tier", c.tier}});
   doc["segments"] = nlohmann::ordered_json::array();
   for (const PlanSegment& s : plan.segments)
     doc["segments"].push_back({{"contact", sc.slider_case.contacts[s.contact].id},

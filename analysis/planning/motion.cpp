@@ -97,8 +97,7 @@ void unit_twist(const Vec3& d, const MovingShape& shape, double out[3]) {
 }
 
 std::vector<ContactControls> plan_controls(const Scene& scene, const std::vector<ContactStable>& stable,
-                                           const MovingShape& shape, const IndividuallyStable& individually_stable,
-                                           const std::vector<std::vector<Vec3>>& kept) {
+                                           const MovingShape& shape, const IndividuallyStable& individually_stable) {
   std::vector<ContactControls> out;
   for (std::size_t k : scene.pusher.contacts) {
     const ContactSpec& spec = scene.slider_case.contacts.at(k);
@@ -147,19 +146,42 @@ std::vector<ContactControls> plan_controls(const Scene& scene, const std::vector
       unit_twist(r, shape, c.twist);
       cc.controls.push_back(c);
     }
-    std::vector<std::pair<Vec3, const char*>> more;
-    for (const Vec3& e : extra) more.push_back({e, "straight"});
-    if (k < kept.size())
-      for (const Vec3& e : kept[k])
-        if (cc.usable.contains(e)) more.push_back({primitive(e), "stable"});
-    for (const auto& [e, role] : more) {
+    for (const Vec3& e : extra) {
       if (std::any_of(cc.controls.begin(), cc.controls.end(), [&](const PlanControl& c) { return c.direction == e; }))
         continue;
       PlanControl c;
       c.contact = k;
       c.direction = e;
-      c.role = role;
+      c.role = "straight";
       unit_twist(e, shape, c.twist);
+      cc.controls.push_back(c);
+    }
+    out.push_back(std::move(cc));
+  }
+  return out;
+}
+
+std::vector<ContactControls> tiered_controls(const std::vector<ContactControls>& lower,
+                                             const std::vector<ContactControls>& upper) {
+  if (lower.size() != upper.size())
+    throw std::invalid_argument("tiered_controls: the two control sets are of different contacts");
+  int top = 0;
+  for (const ContactControls& cc : lower)
+    for (const PlanControl& c : cc.controls) top = std::max(top, c.tier);
+  std::vector<ContactControls> out;
+  for (std::size_t i = 0; i < lower.size(); ++i) {
+    if (lower[i].contact != upper[i].contact)
+      throw std::invalid_argument("tiered_controls: the two control sets are of different contacts");
+    ContactControls cc = lower[i];
+    std::vector<Vec3> rays = lower[i].usable.rays();
+    for (const Vec3& r : upper[i].usable.rays()) rays.push_back(r);
+    cc.usable = PolyhedralCone::FromGenerators(rays);
+    for (const PlanControl& u : upper[i].controls) {
+      if (std::any_of(lower[i].controls.begin(), lower[i].controls.end(),
+                      [&](const PlanControl& c) { return c.direction == u.direction; }))
+        continue;
+      PlanControl c = u;
+      c.tier = top + 1;
       cc.controls.push_back(c);
     }
     out.push_back(std::move(cc));

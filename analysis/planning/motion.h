@@ -24,10 +24,14 @@ struct PlanControl {
   std::size_t contact = 0;  ///< index into Case::contacts
   Vec3 direction;           ///< exact primitive direction (vx, vy, w), slider frame
   double twist[3] = {0, 0, 0};  ///< the unit twist (see the file comment)
-  /// Why it is a control: "extremal" (a ray of the usable set), "straight" (the car's
-  /// straight-ahead push, added when stable, Section 4.4) or "stable" (a ray of
-  /// Stable's cone inside a certified region, kept beside the region's own rays).
+  /// Why it is a control: "extremal" (a ray of the usable set) or "straight" (the car's
+  /// straight-ahead push, added when stable, Section 4.4).
   std::string role = "extremal";
+  /// The control's tier (0 for a plain control set). The search's duplicate test lets
+  /// an arrival be pruned only by arrivals whose controls are all of its own tier or
+  /// lower, so that the controls of tiers up to t are searched exactly as if they were
+  /// all there is (search.h: the monotonicity of the cost in the control set).
+  int tier = 0;
 };
 
 /// The usable set of pushing directions of one contact of the pusher: Stable's cone,
@@ -69,14 +73,22 @@ using IndividuallyStable = std::function<bool(std::size_t contact, const Vec3& v
 /// axle line at least the minimum turning radius away, and straight ahead), sampled at
 /// kCarFamilySamples + 1 evenly spaced curvatures: its two extreme rays are each stable,
 /// and switching between them (Prop. 3) stays within what the car can drive. The
-/// straight push is added when it is individually stable. `kept` (indexed as
-/// Case::contacts, may be shorter) lists further directions of each contact to keep as
-/// controls when they lie in its usable set (Stable's rays beside a certified region's).
+/// straight push is added when it is individually stable. All controls are of tier 0.
 std::vector<ContactControls> plan_controls(const Scene& scene, const std::vector<ContactStable>& stable,
                                            const MovingShape& shape,
-                                           const IndividuallyStable& individually_stable = {},
-                                           const std::vector<std::vector<Vec3>>& kept = {});
+                                           const IndividuallyStable& individually_stable = {});
 inline constexpr int kCarFamilySamples = 64;
+
+/// The controls of `lower` with those of `upper` added one tier above: per contact (both
+/// list the same contacts in the same order, as plan_controls of one scene does), the
+/// controls of `lower` first, with their tiers and in their order, then each control of
+/// `upper` whose direction `lower` lacks, at one more than the highest tier of `lower`.
+/// The usable set is the conic hull of both usable sets: each is spanned by directions
+/// stable on their own, so Prop. 3 makes the hull available by switching. Throws
+/// std::invalid_argument if the contacts differ. What the search makes of the tiers:
+/// search.h.
+std::vector<ContactControls> tiered_controls(const std::vector<ContactControls>& lower,
+                                             const std::vector<ContactControls>& upper);
 
 /// The unit twist (see the file comment) of an exact nonzero direction.
 void unit_twist(const Vec3& direction, const MovingShape& shape, double out[3]);

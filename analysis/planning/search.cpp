@@ -46,11 +46,19 @@ Planner::Planner(Scene scene) : scene_(std::move(scene)) {
   collider_ = std::make_unique<PlanCollider>(scene_, shape_);
 }
 
-Planner::Planner(Scene scene, std::vector<ContactStable> stable, const IndividuallyStable& individually_stable,
-                 const std::vector<std::vector<Vec3>>& kept)
-    : scene_(std::move(scene)), stable_(std::move(stable)) {
+Planner::Planner(Scene scene, std::vector<ContactStable> stable, std::vector<ContactControls> controls)
+    : scene_(std::move(scene)), stable_(std::move(stable)), controls_(std::move(controls)) {
+  const std::vector<std::size_t>& contacts = scene_.pusher.contacts;
+  if (controls_.size() != contacts.size())
+    throw std::invalid_argument("the controls are not of the pusher's contacts");
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    if (controls_[i].contact != contacts[i]) throw std::invalid_argument("the controls are not of the pusher's contacts");
+    if (controls_[i].controls.empty())
+      throw std::invalid_argument("contact \"" + scene_.slider_case.contacts.at(contacts[i]).id + "\" has no control");
+    for (const PlanControl& c : controls_[i].controls)
+      if (c.tier < 0) throw std::invalid_argument("a control of negative tier");
+  }
   shape_ = moving_shape(scene_);
-  controls_ = plan_controls(scene_, stable_, shape_, individually_stable, kept);
   collider_ = std::make_unique<PlanCollider>(scene_, shape_);
 }
 
@@ -84,6 +92,7 @@ struct Node {
   int slot;     // -1 at the start
   std::int64_t cell;
   bool fine;    // reached by a fine step
+  int tier;     // the highest tier of the controls of its path (0 at the start)
 };
 
 // The lowest cost at which each grid cell was reached: open addressing with linear
@@ -175,12 +184,20 @@ PlanResult Planner::plan(SearchOrder order) const {
   const int div = std::max(1, sc.search.near_goal_divisor);
   const double step_size[2] = {sc.search.step, sc.search.step / div};
   std::vector<Flat> flat;
-  double chord = 0, turn = 0;  // of the larger step: a fine step moves and turns less
+  int tiers = 1;
+  for (const ContactControls& cc : controls_)
+    for (const PlanControl& c : cc.controls) tiers = std::max(tiers, c.tier + 1);
+  // Per tier t, the largest one-step chord and turn (of the larger step: a fine step
+  // moves and turns less) of the controls of tiers up to t: the heuristic of a pose of
+  // tier t is the one the search of those controls alone gives it.
+  std::vector<double> chord(static_cast<std::size_t>(tiers), 0), turn(static_cast<std::size_t>(tiers), 0);
   for (std::size_t k = 0; k < controls_.size(); ++k)
     for (const PlanControl& c : controls_[k].controls) {
       Flat f{static_cast<int>(k), &c, {move_of(c.twist, step_size[0]), move_of(c.twist, step_size[1])}};
-      chord = std::max(chord, std::hypot(f.move[0].d.dx, f.move[0].d.dy));
-      turn = std::max(turn, std::abs(f.move[0].d.dtheta));
+      for (int t = c.tier; t < tiers; ++t) {
+        chord[static_cast<std::size_t>(t)] = std::max(chord[static_cast<std::size_t>(t)], std::hypot(f.move[0].d.dx, f.move[0].d.dy));
+        turn[static_cast<std::size_t>(t)] = std::max(turn[static_cast<std::size_t>(t)], std::abs(f.move[0].d.dtheta));
+      }
       flat.push_back(f);
     }
   // The grid of Section 4.2.3, one layer per contact.
@@ -203,7 +220,15 @@ PlanResult Planner::plan(SearchOrder order) const {
     g.offset = offset;
     offset += g.nx * g.ny * g.nt * static_cast<std::int64_t>(controls_.size());
   }
-  CellCosts best;
+  res.expanded_per_tier.assign(static_cast<std::size_t>(tiers), 0);
+  // The lowest cost at which each cell was reached, per tier of the arrival.
+  std::vector<CellCosts> best(static_cast<std::size_t>(tiers));
+  // The lowest cost at which an arrival of tier `tier` or lower reached `cell`.
+  auto best_up_to = [&](std::int64_t cell, int tier) {
+    std::int32_t b = INT32_MAX;
+    for (int t = 0; t <= tier; ++t) b = std::min(b, best[static_cast<std::size_t>(t)].get(cell));
+    return b;
+  };
   auto cell_of = [&](const Pose& q, int slot, bool fine) -> std::int64_t {
     const Grid& g = grids[fine ? 1 : 0];
     const std::int64_t ix = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((q.x - x0) / g.gx)), 0, g.nx - 1);
@@ -243,15 +268,16 @@ PlanResult Planner::plan(SearchOrder order) const {
     const double px = cx + cd * rx - sd * ry, py = cy + sd * rx + cd * ry;
     return norm(px - sc.goal.x, py - sc.goal.y) <= sc.goal_position_tolerance + r * sc.goal_angle_tolerance + 1e-6;
   };
-  auto h = [&](const Pose& q, double cs, double sn, const PlanControl& c) -> long {
+  auto h = [&](const Pose& q, double cs, double sn, const PlanControl& c, int tier) -> long {
     if (!astar) return 0;
     long out = 0;
     const double dp = norm(q.x - sc.goal.x, q.y - sc.goal.y) - sc.goal_position_tolerance;
     const double da = std::abs(wrap_angle(q.theta - sc.goal.theta)) - sc.goal_angle_tolerance;
     if (a > 0) {
+      const double ch = chord[static_cast<std::size_t>(tier)], tu = turn[static_cast<std::size_t>(tier)];
       long steps = 0;
-      if (dp > 0 && chord > 0) steps = std::max(steps, static_cast<long>(std::ceil(dp / chord - 1e-9)));
-      if (da > 0 && turn > 0) steps = std::max(steps, static_cast<long>(std::ceil(da / turn - 1e-9)));
+      if (dp > 0 && ch > 0) steps = std::max(steps, static_cast<long>(std::ceil(dp / ch - 1e-9)));
+      if (da > 0 && tu > 0) steps = std::max(steps, static_cast<long>(std::ceil(da / tu - 1e-9)));
       out += a * steps;
     }
     if (sc.cost.b > 0 && (dp > 0 || da > 0) && !reach(q, cs, sn, c)) out += sc.cost.b;
@@ -259,13 +285,13 @@ PlanResult Planner::plan(SearchOrder order) const {
   };
 
   std::deque<Node> nodes;  // chunked: growing never copies
-  nodes.push_back({sc.start, 0, -1, -1, -1, -1, false});
+  nodes.push_back({sc.start, 0, -1, -1, -1, -1, false, 0});
   BucketQueue open;
   open.push(0, 0);
   int goal_node = -1;
   for (int id; (id = open.pop()) >= 0;) {
     const Node n = nodes[static_cast<std::size_t>(id)];
-    if (n.cell >= 0 && n.g > best.get(n.cell)) continue;  // superseded
+    if (n.cell >= 0 && n.g > best_up_to(n.cell, n.tier)) continue;  // superseded
     if (in_goal(sc, n.q)) {
       goal_node = id;
       break;
@@ -276,6 +302,7 @@ PlanResult Planner::plan(SearchOrder order) const {
       return finish(PlanStatus::kNoPath, res.reason);
     }
     ++res.expanded;
+    ++res.expanded_per_tier[static_cast<std::size_t>(n.tier)];
     const double pc = std::cos(n.q.theta), ps = std::sin(n.q.theta);
     const bool fine = near_goal(n.q);
     const double s = step_size[fine ? 1 : 0];
@@ -291,13 +318,14 @@ PlanResult Planner::plan(SearchOrder order) const {
       if (g > sc.search.max_cost) continue;
       const Pose q{n.q.x + pc * m.d.dx - ps * m.d.dy, n.q.y + ps * m.d.dx + pc * m.d.dy, n.q.theta + m.d.dtheta};
       const std::int64_t cell = cell_of(q, f.slot, fine);
-      if (g >= best.get(cell)) continue;  // reached with the same or lower cost
+      const int tier = std::max(n.tier, f.control->tier);
+      if (g >= best_up_to(cell, tier)) continue;  // reached with the same or lower cost
       const double qc = pc * m.cos_turn - ps * m.sin_turn, qs = ps * m.cos_turn + pc * m.sin_turn;
-      const long prio = g + h(q, qc, qs, *f.control);
+      const long prio = g + h(q, qc, qs, *f.control, tier);
       if (prio > sc.search.max_cost) continue;
       if (!collider_->step_free(n.q, q, qc, qs, f.control->twist, s)) continue;
-      best.set(cell, static_cast<std::int32_t>(g));
-      nodes.push_back({q, g, id, static_cast<int>(k), f.slot, cell, fine});
+      best[static_cast<std::size_t>(tier)].set(cell, static_cast<std::int32_t>(g));
+      nodes.push_back({q, g, id, static_cast<int>(k), f.slot, cell, fine, tier});
       open.push(prio, static_cast<int>(nodes.size() - 1));
       ++res.generated;
     }

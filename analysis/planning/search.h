@@ -6,6 +6,23 @@
 // the paper's (Dijkstra on the cost, first-in first-out within a cost) and A* with an
 // admissible and consistent heuristic (pushing steps still needed, and whether a
 // control change is still needed), also first-in first-out within a value.
+//
+// The duplicate test. Poses are not snapped to their cells (a plan is the exact motion
+// of its pushes), so two poses in one cell continue differently, and a rule that keeps
+// one pose per cell makes the result depend on which poses reach the cell: with more
+// controls, a cheaper arrival can take a cell whose continuation then fails or costs
+// more. Controls therefore carry tiers (PlanControl::tier), and the tier of a pose is
+// the highest tier among the controls of its path. An arrival of tier t is dropped when
+// its cell (in the layer of its contact) was reached by an arrival of tier t or lower at
+// the same or lower cost, and a pose leaving OPEN is skipped when such an arrival was
+// cheaper. The poses of tiers up to t are then pruned only by each other, expanded in
+// the same relative order and given the same heuristic (the one of the controls of
+// their tiers) as in the search of those controls alone. Hence, for the controls U of
+// tiers up to t and all controls U' (docs/planning.md, "Monotone in the controls"):
+// if the search over U finds a plan and the search over U' does not stop at
+// max_configurations, the search over U' finds a plan costing at most as much; and
+// one that uses U only is that very plan. With one tier this is the search of the paper
+// with the cheaper arrival kept.
 
 #include <cstddef>
 #include <memory>
@@ -56,6 +73,8 @@ struct PlanResult {
   Plan plan;             ///< valid when found
   std::string reason;    ///< why not found (empty when found)
   long expanded = 0;     ///< configurations expanded
+  /// Of them, those of each tier (PlanControl::tier; one entry for a plain control set).
+  std::vector<long> expanded_per_tier;
   long generated = 0;    ///< successors placed in OPEN
   double time_ms = 0;    ///< wall-clock planning time
 };
@@ -74,10 +93,12 @@ bool in_goal(const Scene& scene, const Pose& q);
 class Planner final {
  public:
   explicit Planner(Scene scene);
-  /// The same over given regions per contact (Stable's, or certified cones with the
-  /// check of individual directions that plan_controls uses for a car).
-  Planner(Scene scene, std::vector<ContactStable> stable, const IndividuallyStable& individually_stable,
-          const std::vector<std::vector<Vec3>>& kept = {});
+  /// The same over given controls, in the order of PusherSpec::contacts, with their
+  /// tiers (tiered_controls), and the regions per contact that the verifier checks their
+  /// directions in (Stable's, or certified cones containing Stable's). Throws
+  /// std::invalid_argument for controls of other contacts than the pusher's, a contact
+  /// without controls or a negative tier.
+  Planner(Scene scene, std::vector<ContactStable> stable, std::vector<ContactControls> controls);
   Planner(const Planner&) = delete;
   Planner& operator=(const Planner&) = delete;
 

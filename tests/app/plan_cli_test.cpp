@@ -2,10 +2,12 @@
 #define BOOST_TEST_MODULE plan_cli
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -127,5 +129,39 @@ BOOST_AUTO_TEST_CASE(the_same_scene_gives_the_same_plan) {
       BOOST_TEST(doc.dump() == first_doc);
       BOOST_TEST(slurp(svg) == first_svg);
     }
+  }
+}
+
+// docs/planning.md, "Monotone in the controls": with --directions certified, Stable's
+// controls are the search's lower tier, so on every bundled scene the plan costs at
+// most what Stable's costs, and the poses reached by Stable's controls alone are at
+// most those of Stable's search. Regions at 50 x 50 centers and 2,000 samples keep the
+// test short (about half a second a scene); the claim holds for any region containing
+// Stable's. Before the tiers, fig16 cost 101 with these regions against 94 with Stable's.
+BOOST_AUTO_TEST_CASE(certified_directions_never_cost_more_than_stables_on_the_bundled_scenes) {
+  const auto dir = scratch("plan_cli_monotone");
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(kScenes))
+    if (e.path().extension() == ".json") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  BOOST_TEST_REQUIRE(files.size() >= 6u);
+  for (const std::string& f : files) {
+    const Run s = run(kBin, "plan " + f + " --json", dir);
+    const Run c = run(kBin, "plan " + f + " --json --directions certified --grid 50 --samples 2000", dir);
+    BOOST_TEST_REQUIRE(s.code == 0, f << ": " << s.err);
+    BOOST_TEST_REQUIRE(c.code == 0, f << ": " << c.err);
+    const nlohmann::json a = nlohmann::json::parse(s.out), b = nlohmann::json::parse(c.out);
+    BOOST_TEST_REQUIRE(a["status"] == "found", f);
+    BOOST_TEST_REQUIRE(b["status"] == "found", f);
+    BOOST_TEST(a["verified"] == true, f);
+    BOOST_TEST(b["verified"] == true, f);
+    BOOST_TEST(b["cost"].get<long>() <= a["cost"].get<long>(), f << ": " << b["cost"] << " > " << a["cost"]);
+    BOOST_TEST(b["expanded_per_tier"][0].get<long>() <= a["expanded"].get<long>(), f);
+    // The lower tier is Stable's controls, in their order.
+    std::vector<nlohmann::json> lower;
+    for (const auto& k : b["controls"])
+      if (k["tier"] == 0) lower.push_back(k);
+    BOOST_TEST_REQUIRE(lower.size() == a["controls"].size(), f);
+    for (std::size_t i = 0; i < lower.size(); ++i) BOOST_TEST(lower[i] == a["controls"][i], f);
   }
 }

@@ -3,8 +3,10 @@
 #define BOOST_TEST_MODULE plan
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -398,4 +400,130 @@ BOOST_AUTO_TEST_CASE(finer_steps_near_the_goal) {
   for (PlanSegment& s : bad.segments)
     if (s.step == 0.25) s.step = 0.5;
   BOOST_TEST(has_problem(verify_plan(p, bad), "step size"));
+}
+
+namespace {
+
+// A random scene for the monotonicity tests: the arm on both parallel edges of the Fig. 12
+// slider (12 controls), three to five random boxes, start and goal poses clear of them.
+json random_arm_scene(std::mt19937& rng) {
+  std::uniform_real_distribution<double> X(6, 34), Y(5, 20), S(1, 4), T(-180, 180);
+  json j = base_scene();
+  j["pusher"] = {{"kind", "arm"}, {"contacts", {"bottom", "top"}}};
+  j["cost"] = {{"a", 1}, {"b", 5}, {"c", 0}};
+  j["search"] = {{"step", 1}, {"grid", {1, 1, 5}}, {"max_configurations", 400000}, {"max_cost", 100000}};
+  j["collision"] = "disk";
+  j["goal_tolerance"] = {{"position", 0.7}, {"angle_deg", 2}};
+  const double sx = X(rng), sy = Y(rng), gx = X(rng), gy = Y(rng);
+  j["start"] = {sx, sy, T(rng)};
+  j["goal"] = {gx, gy, T(rng)};
+  j["obstacles"] = json::array();
+  const int boxes = std::uniform_int_distribution<int>(3, 5)(rng);
+  for (int k = 0; k < boxes; ++k) {
+    const double x = X(rng), y = Y(rng), s = S(rng);
+    if (std::hypot(x + s / 2 - sx, y + s / 2 - sy) < 7 || std::hypot(x + s / 2 - gx, y + s / 2 - gy) < 7) continue;
+    j["obstacles"].push_back({{x, y}, {x + s, y}, {x + s, y + s}, {x, y + s}});
+  }
+  return j;
+}
+
+// Each contact's controls with some dropped at random (at least two kept per contact).
+std::vector<ContactControls> random_subset(const std::vector<ContactControls>& all, std::mt19937& rng) {
+  std::vector<ContactControls> out = all;
+  for (ContactControls& cc : out) {
+    std::vector<PlanControl> kept;
+    for (const PlanControl& c : cc.controls)
+      if (std::bernoulli_distribution(0.6)(rng)) kept.push_back(c);
+    for (std::size_t i = 0; kept.size() < 2 && i < cc.controls.size(); ++i)
+      if (std::none_of(kept.begin(), kept.end(), [&](const PlanControl& c) { return c.direction == cc.controls[i].direction; }))
+        kept.push_back(cc.controls[i]);
+    cc.controls = kept;
+  }
+  return out;
+}
+
+bool same_plan(const Plan& p, const Plan& q) {
+  if (p.cost != q.cost || p.segments.size() != q.segments.size()) return false;
+  for (std::size_t i = 0; i < p.segments.size(); ++i)
+    if (p.segments[i].contact != q.segments[i].contact || p.segments[i].direction != q.segments[i].direction ||
+        p.segments[i].steps != q.segments[i].steps || p.segments[i].end.x != q.segments[i].end.x ||
+        p.segments[i].end.y != q.segments[i].end.y || p.segments[i].end.theta != q.segments[i].end.theta)
+      return false;
+  return true;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(tiered_controls_keep_the_lower_set_first_and_add_the_rest_a_tier_above) {
+  Scene sc = scene_file("fig16");
+  const std::vector<ContactStable> st = analyze_stable(sc.slider_case);
+  const std::vector<ContactControls> all = plan_controls(sc, st, moving_shape(sc));
+  std::mt19937 rng(7);
+  const std::vector<ContactControls> some = random_subset(all, rng);
+  const std::vector<ContactControls> tiers = tiered_controls(some, all);
+  BOOST_TEST_REQUIRE(tiers.size() == all.size());
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    BOOST_TEST(tiers[k].controls.size() == all[k].controls.size());
+    for (std::size_t i = 0; i < tiers[k].controls.size(); ++i) {
+      const bool lower = i < some[k].controls.size();
+      BOOST_TEST(tiers[k].controls[i].tier == (lower ? 0 : 1));
+      if (lower) BOOST_TEST((tiers[k].controls[i].direction == some[k].controls[i].direction));
+    }
+  }
+  const std::vector<ContactControls> other_contacts(all.begin(), all.begin() + 1);
+  BOOST_CHECK_THROW(tiered_controls(other_contacts, all), std::invalid_argument);
+  std::vector<ContactControls> none = all;
+  none[1].controls.clear();
+  BOOST_CHECK_THROW(Planner(sc, st, none), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(more_controls_never_cost_more_seeded) {
+  // The theorem of docs/planning.md ("Monotone in the controls"): for controls U (a random
+  // subset of Stable's, per contact) and U' (all of Stable's) with U as the lower tier,
+  // a plan over U' costs at most the plan over U, and when it uses only U's controls it
+  // is U's plan itself. Both orders, seeded random scenes. Planned with U' as one tier
+  // (the duplicate test that does not know U), the cost can be higher: the seeded
+  // scenes hold such cases, so the property is not one that any search has.
+  std::mt19937 rng(20240611);
+  int compared = 0, flat_dearer = 0, lower_plans = 0;
+  for (int trial = 0; trial < 14; ++trial) {
+    const json j = random_arm_scene(rng);
+    Scene sc = scene_of(j);
+    const std::vector<ContactStable> st = analyze_stable(sc.slider_case);
+    const std::vector<ContactControls> all = plan_controls(sc, st, moving_shape(sc));
+    const std::vector<ContactControls> some = random_subset(all, rng);
+    const Planner lower(sc, st, some), tiered(sc, st, tiered_controls(some, all)), flat(sc, st, all);
+    if (!lower.collider().clear(sc.start, 0) || !lower.collider().clear(sc.goal, 0)) continue;
+    for (SearchOrder order : {SearchOrder::kPaper, SearchOrder::kAStar}) {
+      const PlanResult u = lower.plan(order);
+      if (u.status != PlanStatus::kFound) continue;
+      const PlanResult v = tiered.plan(order), w = flat.plan(order);
+      ++compared;
+      BOOST_TEST_REQUIRE(to_string(v.status) == "found", "trial " << trial);
+      BOOST_TEST(v.plan.cost <= u.plan.cost, "trial " << trial << ": " << v.plan.cost << " > " << u.plan.cost);
+      BOOST_TEST(verify_plan(tiered, v.plan).ok, "trial " << trial);
+      bool only_lower = true;
+      for (const PlanSegment& s : v.plan.segments) {
+        for (const ContactControls& cc : some)
+          if (cc.contact == s.contact)
+            only_lower = only_lower && std::any_of(cc.controls.begin(), cc.controls.end(),
+                                                   [&](const PlanControl& c) { return c.direction == s.direction; });
+      }
+      // The poses of the lower tier are expanded as in the search of U alone, in the
+      // same order: all of them up to U's goal when the plan is U's, a prefix otherwise.
+      BOOST_TEST_REQUIRE(v.expanded_per_tier.size() == 2u);
+      if (only_lower) {
+        ++lower_plans;
+        BOOST_TEST(same_plan(v.plan, u.plan), "trial " << trial);
+        BOOST_TEST(v.expanded_per_tier[0] == u.expanded, "trial " << trial);
+      } else {
+        BOOST_TEST(v.expanded_per_tier[0] <= u.expanded, "trial " << trial);
+      }
+      if (w.status != PlanStatus::kFound || w.plan.cost > u.plan.cost) ++flat_dearer;
+    }
+  }
+  BOOST_TEST_MESSAGE(compared << " comparisons, " << lower_plans << " superset plans within the subset, " << flat_dearer
+                              << " where the one-tier superset costs more");
+  BOOST_TEST(compared >= 12);
+  BOOST_TEST(flat_dearer >= 1);
 }
