@@ -17,7 +17,9 @@ set_target_properties(pushcert PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BIN
 # checking code is a library of its own (check/checker.h: the command line, and one
 # certificate checked from texts), so that the Python package runs the same checker in
 # process; the program is its main() and the allocation lists.
-add_library(pushcert_checker STATIC check/checker.cpp check/region_check.cpp check/case.cpp check/json.cpp check/sha256.cpp)
+add_library(pushcert_checker STATIC check/checker.cpp check/certificate_reading.cpp check/line_check.cpp
+            check/point_check.cpp check/refutation_check.cpp check/region_check.cpp check/case.cpp check/json.cpp
+            check/sha256.cpp)
 target_link_libraries(pushcert_checker PUBLIC gmpxx gmp)
 add_executable(pushcert-check check/main.cpp)
 target_link_libraries(pushcert-check PRIVATE pushcert_checker pushcert_gmp_pool)

@@ -36,7 +36,8 @@ DRAWINGS="geometry/exact.cpp geometry/cone_kernel.cpp geometry/polygon.cpp geome
 geometry/affine_map.cpp geometry/b_spline.cpp geometry/outward_flattening.cpp geometry/loop_chaining.cpp
 geometry/hull_line_contacts.cpp geometry/drawing_assembly.cpp geometry/segment_distance.cpp reports/dxf_reader.cpp reports/svg_reader.cpp
 reports/read_drawing.cpp reports/length_unit.cpp reports/rational_literal.cpp"
-CHECKER="app/check/checker.cpp app/check/region_check.cpp app/check/case.cpp app/check/json.cpp app/check/sha256.cpp"
+CHECKER="app/check/checker.cpp app/check/certificate_reading.cpp app/check/line_check.cpp app/check/point_check.cpp
+app/check/refutation_check.cpp app/check/region_check.cpp app/check/case.cpp app/check/json.cpp app/check/sha256.cpp"
 SOURCES=$(for s in $READERS $CHECKER $DRAWINGS; do echo "$s"; done | sort -u)
 # Two compilers at a time (the machine has two cores).
 for src in $SOURCES; do echo "$src"; done |
