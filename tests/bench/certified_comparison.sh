@@ -21,7 +21,7 @@ PY=${PYTHON:-/usr/bin/python3}
 DGRID=$((GRID / 2))
 DSAMPLES=$((SAMPLES * 2 / 5))
 
-echo "| scene | cost (Stable) | cost (certified) | expanded (Stable) | expanded (certified) | pushes (Stable) | pushes (certified) |"
+echo "| scene | cost (Stable) | cost (certified) | expanded (Stable) | expanded (certified: tier 0 + tier 1) | pushes (Stable) | pushes (certified) |"
 echo "|---|---|---|---|---|---|---|"
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
@@ -32,8 +32,8 @@ for s in cases/scenes/*.json; do
 import json, sys
 a, b = [json.load(open(f)) for f in sys.argv[1:3]]
 assert a["verified"] and b["verified"]
-print("| %s | %s | %s | %s | %s | %d | %d |" % (a["scene"], a["cost"], b["cost"], a["expanded"], b["expanded"],
-      len(a["segments"]), len(b["segments"])))
+print("| %s | %s | %s | %s | %s (%s) | %d | %d |" % (a["scene"], a["cost"], b["cost"], a["expanded"], b["expanded"],
+      " + ".join(str(n) for n in b["expanded_per_tier"]), len(a["segments"]), len(b["segments"])))
 PY
 done
 echo
