@@ -52,7 +52,8 @@ Planner::Planner(Scene scene, std::vector<ContactStable> stable, std::vector<Con
   if (controls_.size() != contacts.size())
     throw std::invalid_argument("the controls are not of the pusher's contacts");
   for (std::size_t i = 0; i < contacts.size(); ++i) {
-    if (controls_[i].contact != contacts[i]) throw std::invalid_argument("the controls are not of the pusher's contacts");
+    if (controls_[i].contact != contacts[i])
+      throw std::invalid_argument("the controls are not of the pusher's contacts");
     if (controls_[i].controls.empty())
       throw std::invalid_argument("contact \"" + scene_.slider_case.contacts.at(contacts[i]).id + "\" has no control");
     for (const PlanControl& c : controls_[i].controls)
@@ -194,9 +195,9 @@ PlanResult Planner::plan(SearchOrder order) const {
   for (std::size_t k = 0; k < controls_.size(); ++k)
     for (const PlanControl& c : controls_[k].controls) {
       Flat f{static_cast<int>(k), &c, {move_of(c.twist, step_size[0]), move_of(c.twist, step_size[1])}};
-      for (int t = c.tier; t < tiers; ++t) {
-        chord[static_cast<std::size_t>(t)] = std::max(chord[static_cast<std::size_t>(t)], std::hypot(f.move[0].d.dx, f.move[0].d.dy));
-        turn[static_cast<std::size_t>(t)] = std::max(turn[static_cast<std::size_t>(t)], std::abs(f.move[0].d.dtheta));
+      for (std::size_t t = static_cast<std::size_t>(c.tier); t < chord.size(); ++t) {
+        chord[t] = std::max(chord[t], std::hypot(f.move[0].d.dx, f.move[0].d.dy));
+        turn[t] = std::max(turn[t], std::abs(f.move[0].d.dtheta));
       }
       flat.push_back(f);
     }
@@ -221,14 +222,9 @@ PlanResult Planner::plan(SearchOrder order) const {
     offset += g.nx * g.ny * g.nt * static_cast<std::int64_t>(controls_.size());
   }
   res.expanded_per_tier.assign(static_cast<std::size_t>(tiers), 0);
-  // The lowest cost at which each cell was reached, per tier of the arrival.
+  // best[t]: the lowest cost at which each cell was reached by an arrival of tier t or
+  // lower (with one tier, one table as in the paper).
   std::vector<CellCosts> best(static_cast<std::size_t>(tiers));
-  // The lowest cost at which an arrival of tier `tier` or lower reached `cell`.
-  auto best_up_to = [&](std::int64_t cell, int tier) {
-    std::int32_t b = INT32_MAX;
-    for (int t = 0; t <= tier; ++t) b = std::min(b, best[static_cast<std::size_t>(t)].get(cell));
-    return b;
-  };
   auto cell_of = [&](const Pose& q, int slot, bool fine) -> std::int64_t {
     const Grid& g = grids[fine ? 1 : 0];
     const std::int64_t ix = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((q.x - x0) / g.gx)), 0, g.nx - 1);
@@ -291,7 +287,7 @@ PlanResult Planner::plan(SearchOrder order) const {
   int goal_node = -1;
   for (int id; (id = open.pop()) >= 0;) {
     const Node n = nodes[static_cast<std::size_t>(id)];
-    if (n.cell >= 0 && n.g > best_up_to(n.cell, n.tier)) continue;  // superseded
+    if (n.cell >= 0 && n.g > best[static_cast<std::size_t>(n.tier)].get(n.cell)) continue;  // superseded
     if (in_goal(sc, n.q)) {
       goal_node = id;
       break;
@@ -319,12 +315,14 @@ PlanResult Planner::plan(SearchOrder order) const {
       const Pose q{n.q.x + pc * m.d.dx - ps * m.d.dy, n.q.y + ps * m.d.dx + pc * m.d.dy, n.q.theta + m.d.dtheta};
       const std::int64_t cell = cell_of(q, f.slot, fine);
       const int tier = std::max(n.tier, f.control->tier);
-      if (g >= best_up_to(cell, tier)) continue;  // reached with the same or lower cost
+      if (g >= best[static_cast<std::size_t>(tier)].get(cell)) continue;  // reached with the same or lower cost
       const double qc = pc * m.cos_turn - ps * m.sin_turn, qs = ps * m.cos_turn + pc * m.sin_turn;
       const long prio = g + h(q, qc, qs, *f.control, tier);
       if (prio > sc.search.max_cost) continue;
       if (!collider_->step_free(n.q, q, qc, qs, f.control->twist, s)) continue;
       best[static_cast<std::size_t>(tier)].set(cell, static_cast<std::int32_t>(g));
+      for (std::size_t t = static_cast<std::size_t>(tier) + 1; t < best.size(); ++t)
+        if (g < best[t].get(cell)) best[t].set(cell, static_cast<std::int32_t>(g));
       nodes.push_back({q, g, id, static_cast<int>(k), f.slot, cell, fine, tier});
       open.push(prio, static_cast<int>(nodes.size() - 1));
       ++res.generated;
