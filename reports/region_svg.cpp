@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "analysis/adversary/region_boundary.h"
 #include "geometry/velocity.h"
 #include "reports/cor_plane_svg.h"
 #include "reports/markup.h"

@@ -13,17 +13,6 @@
 
 namespace pushcert {
 
-const char* to_string(RegionClass c) {
-  switch (c) {
-    case RegionClass::kStable: return "stable";
-    case RegionClass::kCertified: return "certified";
-    case RegionClass::kStrip: return "strip";
-    case RegionClass::kRefuted: return "refuted";
-    case RegionClass::kUndecided: return "undecided";
-  }
-  return "?";
-}
-
 namespace {
 
 using Clock = std::chrono::steady_clock;

@@ -19,7 +19,8 @@
 #include <utility>
 #include <vector>
 
-#include "analysis/adversary/certified_region.h"
+#include "analysis/adversary/region_types.h"
+#include "geometry/stable.h"
 
 namespace pushcert {
 
@@ -34,6 +35,11 @@ CertifiedRegion boundary_region(const Slider& slider, const StableRegion& region
 void set_extreme_directions(CertifiedRegion& r, const StableRegion& region,
                             std::vector<std::pair<Vec3, EnvelopeCertificate>> certified, const MapWindow& window,
                             std::size_t max_directions);
+
+/// The section of a cone at w = sense (its rotation centers of that sense) inside the
+/// window, a convex polygon counterclockwise (fewer than 3 points when it has no area).
+/// Exact.
+std::vector<Vec2> cone_section(const PolyhedralCone& cone, int sense, const MapWindow& window);
 
 /// Adds one direction of class c to r's tallies (directions, stable, certified, ...,
 /// not_refuted).

@@ -227,8 +227,58 @@ BOOST_AUTO_TEST_CASE(PlanAndDesignOverCertifiedRegions) {
   const nlohmann::json doc = nlohmann::json::parse(d.out);
   BOOST_TEST(doc["directions"] == "certified");
   BOOST_TEST(doc["stlc_size"] == 2);
-  BOOST_TEST(doc["stlc"][0]["cof_margin"].is_null());
+  // The COF margin is computed over the certified regions (Stable's COF-robust
+  // directions and the certified ones whose certificates hold that far): never below
+  // Stable's own, which it contains.
+  BOOST_TEST_REQUIRE(doc["stlc"][0]["cof_margin"].is_string());
+  const Run s = run("design " + kSquare + " --json --bits 4");
+  BOOST_TEST_REQUIRE(s.code == 0, s.err);
+  const nlohmann::json stable_doc = nlohmann::json::parse(s.out);
+  auto value = [](const nlohmann::json& v) {
+    const std::string t = v.get<std::string>();
+    const auto slash = t.find('/');
+    return slash == std::string::npos ? std::stod(t) : std::stod(t.substr(0, slash)) / std::stod(t.substr(slash + 1));
+  };
+  BOOST_TEST(value(doc["stlc"][0]["cof_margin"]) >= value(stable_doc["stlc"][0]["cof_margin"]));
+  // The default (boundary) regions too.
+  const Run b = run("design " + kSquare + " --json --bits 4 --directions certified");
+  BOOST_TEST_REQUIRE(b.code == 0, b.err);
+  BOOST_TEST(nlohmann::json::parse(b.out)["stlc"][0]["cof_margin"].is_string());
   BOOST_TEST(run("design " + kSquare + " --directions sideways").code == 2);
   BOOST_TEST(run("plan " + kCases + "/scenes/fig13.json --directions sideways").code == 2);
   BOOST_TEST(run("certify " + kSquare + " --directions sideways").code == 2);
+}
+
+BOOST_AUTO_TEST_CASE(TheDefaultRegionIsTheBoundaryMethodsWithAtMostTwelveDirections) {
+  const fs::path dir = scratch() / "boundary";
+  const Run r = run("enlarge " + kSquare + " --contact bottom --json -o " + dir.string());
+  BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  const nlohmann::json doc = nlohmann::json::parse(r.out);
+  BOOST_TEST(doc["method"] == "boundary");
+  BOOST_TEST(doc["directions"].size() <= 12u);
+  BOOST_TEST(doc["extreme_found"].get<long>() >= static_cast<long>(doc["directions"].size()));
+  BOOST_TEST(doc["area_kept"].get<double>() >= 0.95);
+  // The chosen envelope directions carry alpha > 0 where the cover allows: on the
+  // square, at least one facet of some direction.
+  const nlohmann::ordered_json cert = read(dir / "region.json");
+  BOOST_TEST(cert["grid"] == 0);
+  bool positive_alpha = false;
+  for (const auto& d : cert["directions"])
+    if (d.contains("envelope"))
+      for (const auto& f : d["envelope"]["facets"]) positive_alpha = positive_alpha || f["alpha"] != "0";
+  BOOST_TEST(positive_alpha);
+  BOOST_TEST(check(dir / "region.json", kSquare).code == 0);
+  // --max-directions, and --reference-map's comparison.
+  const Run few = run("enlarge " + kSquare + " --contact bottom --json --max-directions 5");
+  BOOST_TEST_REQUIRE(few.code == 0, few.err);
+  BOOST_TEST(nlohmann::json::parse(few.out)["directions"].size() <= 5u);
+  const Run ref = run("enlarge " + kSquare + " --contact bottom --json --reference-map --grid 40 --samples 2000");
+  BOOST_TEST_REQUIRE(ref.code == 0, ref.err);
+  const nlohmann::json rd = nlohmann::json::parse(ref.out);
+  BOOST_TEST(rd["method"] == "boundary");
+  BOOST_TEST(rd["reference_map"]["region_found"]["share"].get<double>() >= 0.9);
+  BOOST_TEST(rd["reference_map"]["region"]["refuted_inside"] == 0);
+  // Bad input: an unknown method, --reference-map with --method map.
+  BOOST_TEST(run("enlarge " + kSquare + " --contact bottom --method grid").code == 2);
+  BOOST_TEST(run("enlarge " + kSquare + " --contact bottom --method map --reference-map").code == 2);
 }
