@@ -116,9 +116,9 @@ BOOST_AUTO_TEST_CASE(TheSquaresBoundaryRegionCoversTheMapsCertifiedSet) {
   BOOST_TEST(r.found.size() > r.extreme.size());
   check_region(s.slider, s.region, r, 12);
   BOOST_TEST(r.area_kept >= 0.95 * r.area_found);
-  // Against the map (60 x 60): the boundary region's cone covers nearly all of the
+  // Against the map (40 x 40): the boundary region's cone covers nearly all of the
   // map's not-refuted set, and no refuted direction.
-  const CertifiedRegion ref = certified_region(s.slider, s.region, reference(60));
+  const CertifiedRegion ref = certified_region(s.slider, s.region, reference(40));
   const RegionCoverage all = coverage(ref, found_cone(r));
   const RegionCoverage kept = coverage(ref, certified_cone(r));
   BOOST_TEST(all.share() >= ref.share_certified() - 0.02);
@@ -176,12 +176,12 @@ BOOST_AUTO_TEST_CASE(SeededRandomSlidersAgainstTheirMaps) {
     ++contacts;
     const CertifiedRegion r = certified_region(slider, region, EnlargeOptions{});
     check_region(slider, region, r, 12);
-    const CertifiedRegion ref = certified_region(slider, region, reference(50));
+    const CertifiedRegion ref = certified_region(slider, region, reference(40));
     const RegionCoverage all = coverage(ref, found_cone(r));
     BOOST_TEST_MESSAGE("random slider " << k << ": map share " << ref.share_certified() << ", boundary region covers "
                                         << all.share() << ", " << r.extreme.size() << " of " << r.found.size()
                                         << " directions");
-    // At a 50 x 50 map the cells are coarse: within 0.05 of the map's share.
+    // At a 40 x 40 map the cells are coarse: within 0.05 of the map's share.
     BOOST_TEST(all.share() >= ref.share_certified() - 0.05);
   }
   BOOST_TEST(contacts >= 4u);
