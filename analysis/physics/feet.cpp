@@ -58,7 +58,15 @@ std::optional<std::vector<PointMass>> polygon_group(const SupportRegion& region,
         const Rational ratio = draws.between(Rational(1, 8), Rational(1));
         pts.push_back(-(ratio * p));
       } else {
-        for (int k = 0; k < 2; ++k) pts.push_back({draws.between(box.xlo, box.xhi), draws.between(box.ylo, box.yhi)});
+        // Each point redrawn until it lies in the support: on a thin polygon, whose box
+        // is mostly outside it, three independent draws would rarely all land inside.
+        for (int k = 0; k < 2 && t < kMaxTries; ++t) {
+          const Vec2 q{draws.between(box.xlo, box.xhi), draws.between(box.ylo, box.yhi)};
+          if (!in_support(region, q)) continue;
+          pts.push_back(q);
+          ++k;
+        }
+        if (pts.size() < 3) break;
       }
     }
     bool inside = true;

@@ -27,7 +27,8 @@ void validate_feet(const Slider& slider, const std::vector<PointMass>& feet);
 
 /// `count` random feet (1 <= count <= kMaxFeet) admissible for `slider`, from a local
 /// generator seeded with `seed` (the same arguments give the same feet). Groups of
-/// three points drawn in the support's bounding box on a dyadic grid, kept when the
+/// three points drawn in the support's bounding box on a dyadic grid (each redrawn
+/// until it lies in the support), kept when the
 /// triangle holds the COF, with the weights that put its mean exactly at the COF
 /// (origin_weights); a remainder of two is a pair on a random line through the COF,
 /// of one the COF itself; the groups are mixed with random positive weights summing

@@ -255,6 +255,7 @@ PushSimulation simulate_push(const Case& c, std::size_t contact, const Vec3& v, 
   const double capacity = mu_s * options.normal_load;
   Eigen::Index frame = 1;
   const float h = static_cast<float>(options.time_step);
+  std::size_t done = steps;
   for (std::size_t i = 0; i < steps; ++i) {
     const double t0 = static_cast<double>(i) * options.time_step;
     if (options.rebase_origin) {
@@ -297,7 +298,8 @@ PushSimulation simulate_push(const Case& c, std::size_t contact, const Vec3& v, 
         std::max(out.inertia_ratio, options.slider_mass * norm(velocity - last_velocity) / options.time_step / capacity);
     last_velocity = velocity;
 
-    if ((i + 1) % stride == 0 || i + 1 == steps) {
+    const bool last = i + 1 == steps || (options.stop_when_slipped && out.max_drift > options.stuck_tolerance);
+    if ((i + 1) % stride == 0 || last) {
       tr.time[frame] = t1;
       tr.slider_pose.row(frame) << slider_m.x / s, slider_m.y / s, theta;
       tr.pusher_pose.row(frame) << p1.x, p1.y, p1.theta;
@@ -318,6 +320,21 @@ PushSimulation simulate_push(const Case& c, std::size_t contact, const Vec3& v, 
       }
       ++frame;
     }
+    if (last) {
+      done = i + 1;
+      break;
+    }
+  }
+  if (frame < F) {  // stopped early: the frames simulated
+    tr.time.conservativeResize(frame);
+    tr.slider_pose.conservativeResize(frame, 3);
+    tr.pusher_pose.conservativeResize(frame, 3);
+    tr.distance.conservativeResize(frame);
+    tr.slip.conservativeResize(frame);
+    tr.rotation.conservativeResize(frame);
+    tr.separation.conservativeResize(frame);
+    tr.foot_force.conservativeResize(frame, N2);
+    tr.foot_velocity.conservativeResize(frame, N2);
   }
   out.scale = s;
   out.tolerance = options.stuck_tolerance / s;
@@ -325,8 +342,9 @@ PushSimulation simulate_push(const Case& c, std::size_t contact, const Vec3& v, 
   out.max_drift /= s;
   out.max_slip /= s;
   out.max_separation /= s;
-  out.duration = static_cast<double>(steps) * options.time_step;
-  out.steps = steps;
+  out.duration = static_cast<double>(done) * options.time_step;
+  out.steps = done;
+  out.distance = twist_time(out.duration, k, options.ramp_time) * umax;
   out.feet = feet;
   return out;
 }

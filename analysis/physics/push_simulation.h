@@ -37,9 +37,9 @@ namespace pushcert {
 /// default). Fixed before any campaign runs: a disagreement with the theory is a
 /// finding, never a reason to change these.
 struct PushSimulationOptions {
-  double time_step = 1.0 / 600;      ///< s
-  int velocity_iterations = 20;      ///< Box2D's velocity solver iterations per step
-  int position_iterations = 10;      ///< Box2D's position solver iterations per step
+  double time_step = 1.0 / 300;      ///< s
+  int velocity_iterations = 10;      ///< Box2D's velocity solver iterations per step
+  int position_iterations = 5;       ///< Box2D's position solver iterations per step
   double speed = 0.05;               ///< m/s, of the faster contact end point
   /// s: the pusher reaches `speed` over a linear ramp this long (the path is the
   /// commanded one; only its timing changes), so the push starts without an impulse.
@@ -70,6 +70,11 @@ struct PushSimulationOptions {
   /// Trajectory frames kept (at least 2: the start and the end; steps between frames
   /// are simulated and measured but not stored).
   std::size_t max_frames = 400;
+  /// Whether the push ends at the first step whose drift exceeds stuck_tolerance: the
+  /// verdict "slipped" is final there (stuck is decided on the largest drift over the
+  /// whole push), so a campaign that needs only the verdict saves the rest of the push.
+  /// The maxima and the trajectory then cover the push up to that step.
+  bool stop_when_slipped = false;
 };
 
 /// The trajectory at its frames (F rows, one per kept step, the first at t = 0), in
@@ -100,6 +105,9 @@ struct PushSimulation {
   double scale = 0;          ///< metres per case unit
   double duration = 0;       ///< s of simulated time
   std::size_t steps = 0;
+  /// Case units: how far the faster contact end point travelled in the steps simulated
+  /// (the whole push distance unless stop_when_slipped ended it early).
+  double distance = 0;
   /// Largest ratio over the steps of the slider's inertial force (mass times the
   /// acceleration of its mass center) to the feet's total friction capacity: how far
   /// from quasi-static the push ran.

@@ -33,10 +33,15 @@ struct CampaignOptions {
   int refutation_grid = 9;           ///< rotation centers per axis searched for refutations, per sense
   int certified_directions = 2;      ///< certified directions beyond Stable per contact (at most)
   int strip_directions = 2;          ///< strip directions per contact (at most)
-  int certified_grid = 40;           ///< the certified region's grid (MapOptions::grid)
-  std::size_t certified_samples = 2000;  ///< its support sample
+  int certified_grid = 16;           ///< the certified region's grid (MapOptions::grid)
+  std::size_t certified_samples = 1000;  ///< its support sample
   std::size_t adversary_samples = 1500;  ///< the adversary's support sample
-  int adversary_evaluations = 3000;      ///< its global search budget
+  /// The adversary's global search budget and its local refinement for the worst feet
+  /// of a direction. None by default: the worst feet are the LP's, the distribution
+  /// over the support sample closest to refuting the direction (exact witness); the
+  /// searches beyond it cost more than the simulations they feed.
+  int adversary_evaluations = 0;
+  bool adversary_refine = false;
   Rational mu_support{1, 2};
   std::uint64_t seed = 1;
   unsigned threads = 2;              ///< simulations in parallel (each engine world is its own)
@@ -64,8 +69,12 @@ struct CampaignRun {
   double slack = 0;         ///< the adversary's slack for the direction (negative: refuted)
   bool expected_stuck = true;  ///< the prediction (strip runs have none: see predicted())
   bool stuck = true;        ///< the engine's verdict
-  double max_drift = 0;     ///< case units
+  double max_drift = 0;     ///< case units (of a slipped run: up to the step it crossed the tolerance)
   double tolerance = 0;     ///< case units
+  /// The fraction of the push distance simulated: 1 for a stuck run (stuck needs the
+  /// whole push), for a slipped one the point where its drift crossed the tolerance and
+  /// the run ended (slipping is final there).
+  double pushed = 1;
   /// Whether the theory predicts this run's outcome (all classes but the strip).
   bool predicted() const { return kind != CampaignClass::kStrip; }
   /// A predicted run whose outcome is the prediction (strip runs always agree).
@@ -76,14 +85,20 @@ struct CampaignRun {
 struct CampaignResult {
   std::vector<CampaignRun> runs;
   std::size_t contacts = 0;
-  double seconds = 0;             ///< wall-clock time of the simulations
+  /// Wall-clock time of the campaign: the adversary's searches that fix the runs'
+  /// inputs, overlapped with the simulations.
+  double seconds = 0;
+  /// Wall-clock time until every run's inputs were fixed (the adversary's searches).
+  double preparation_seconds = 0;
   /// Runs predicted stuck that stuck, of those predicted stuck; runs predicted to slip
   /// that slipped, of those.
   std::size_t stuck_agree = 0, stuck_total = 0, slip_agree = 0, slip_total = 0;
   /// Strip runs that stuck, of the strip runs.
   std::size_t strip_stuck = 0, strip_total = 0;
   double largest_stuck_drift = 0;   ///< as a fraction of the tolerance
-  double smallest_slip_drift = 0;   ///< as a fraction of the tolerance (over the refuted runs that slipped)
+  /// The largest fraction of the push distance a refuted run that slipped needed to
+  /// cross the tolerance (near 1: barely resolved in one push).
+  double latest_slip = 0;
 };
 
 /// A named case for the campaign.

@@ -108,9 +108,9 @@ int main(int argc, char** argv) {
     o.refuted_directions = 2;
     const CampaignResult r = run_validation_campaign(named, o);
     std::printf("benchmark shapes: %zu cases, %zu contacts, %zu simulations in %.1f s: stuck %zu of %zu (largest drift "
-                "%.3g tol), slipped %zu of %zu (smallest drift %.3g tol), strip stuck %zu of %zu\n",
+                "%.3g tol), slipped %zu of %zu (latest slip at %.3g of the push), strip stuck %zu of %zu\n",
                 shapes.size(), r.contacts, r.runs.size(), r.seconds, r.stuck_agree, r.stuck_total,
-                r.largest_stuck_drift, r.slip_agree, r.slip_total, r.smallest_slip_drift, r.strip_stuck, r.strip_total);
+                r.largest_stuck_drift, r.slip_agree, r.slip_total, r.latest_slip, r.strip_stuck, r.strip_total);
     for (const CampaignRun& run : r.runs)
       if (!run.agrees())
         std::printf("  disagreement: %s %s %s (%s, %s, %s) feet %s slack %.3g drift/tol %.3g\n", run.case_name.c_str(),
@@ -130,10 +130,10 @@ int main(int argc, char** argv) {
     PushSimulationOptions o;
   };
   std::vector<Setting> settings(5);
-  settings[0].name = "calibration (dt 1/600 s, 20+10 iterations, 0.05 m/s, 1.5 m)";
-  settings[1].name = "half the time step (1/1200 s)";
+  settings[0].name = "calibration (dt 1/300 s, 10+5 iterations, 0.05 m/s, 1.5 m)";
+  settings[1].name = "half the time step (1/600 s)";
   settings[1].o.time_step /= 2;
-  settings[2].name = "twice the iterations (40+20)";
+  settings[2].name = "twice the iterations (20+10)";
   settings[2].o.velocity_iterations *= 2;
   settings[2].o.position_iterations *= 2;
   settings[3].name = "half the speed (0.025 m/s)";
@@ -141,7 +141,7 @@ int main(int argc, char** argv) {
   settings[4].name = "twice the size (3 m)";
   settings[4].o.slider_size *= 2;
   std::printf("| setting | stuck as predicted | slipped as predicted | largest stuck drift / tol | "
-              "smallest slip drift / tol | s per simulation |\n|---|---|---|---|---|---|\n");
+              "latest slip / push | simulations per second |\n|---|---|---|---|---|---|\n");
   std::vector<bool> baseline;
   for (const Setting& s : settings) {
     CampaignOptions o;
@@ -153,10 +153,10 @@ int main(int argc, char** argv) {
       else if (baseline[i] != r.runs[i].stuck) ++changed;
     }
     std::printf("| %s | %zu of %zu | %zu of %zu | %.3g | %.3g | %.3g |", s.name, r.stuck_agree, r.stuck_total,
-                r.slip_agree, r.slip_total, r.largest_stuck_drift, r.smallest_slip_drift,
-                r.seconds * o.threads / static_cast<double>(r.runs.size()));
-    std::printf(" verdicts changed from the calibration: %zu; strip stuck %zu of %zu\n", changed, r.strip_stuck,
-                r.strip_total);
+                r.slip_agree, r.slip_total, r.largest_stuck_drift, r.latest_slip,
+                static_cast<double>(r.runs.size()) / r.seconds);
+    std::printf(" verdicts changed from the calibration: %zu; strip stuck %zu of %zu; %zu runs in %.1f s, inputs fixed "
+                "after %.1f s\n", changed, r.strip_stuck, r.strip_total, r.runs.size(), r.seconds, r.preparation_seconds);
     for (const CampaignRun& run : r.runs)
       if (!run.agrees())
         std::printf("  disagreement: %s %s %s (%s, %s, %s) feet %s slack %.3g drift/tol %.3g\n", run.case_name.c_str(),

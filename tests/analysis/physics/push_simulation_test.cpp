@@ -123,6 +123,18 @@ BOOST_AUTO_TEST_CASE(ARotationJustBesideTheContactEndSlipsUnderTheAdversarysWitn
   // tolerance (it turns away from the pusher about the contact end).
   BOOST_TEST(r.max_drift > 10 * r.tolerance);
   BOOST_TEST(r.max_rotation > 0.01);
+  // Stopped when slipped, the same push ends at the first step beyond the tolerance:
+  // the same verdict, the same trajectory up to there, fewer steps.
+  PushSimulationOptions stop;
+  stop.stop_when_slipped = true;
+  const PushSimulation s = simulate_push(c, 0, v, w.witness, q(1, 2), q(2), stop);
+  BOOST_TEST(!s.stuck);
+  BOOST_TEST(s.steps < r.steps);
+  BOOST_TEST(s.distance < r.distance);
+  BOOST_TEST(s.max_drift > s.tolerance);
+  BOOST_TEST(s.max_drift <= r.max_drift);
+  BOOST_TEST(s.trajectory.time[s.trajectory.time.size() - 1] == static_cast<double>(s.steps) * stop.time_step);
+  BOOST_TEST(s.trajectory.slider_pose(1, 0) == r.trajectory.slider_pose(1, 0));
 }
 
 BOOST_AUTO_TEST_CASE(AFrictionlessContactSlides) {

@@ -42,7 +42,13 @@ BOOST_AUTO_TEST_CASE(StableDirectionsStickAndRefutedOnesSlip) {
   BOOST_TEST(r.stuck_agree == r.stuck_total);
   BOOST_TEST(r.slip_agree == r.slip_total);
   BOOST_TEST(r.largest_stuck_drift < 1);
-  BOOST_TEST(r.smallest_slip_drift > 1);
+  // A slipped run ends where its drift crossed the tolerance, within the push.
+  BOOST_TEST(r.latest_slip > 0);
+  BOOST_TEST(r.latest_slip <= 1);
+  for (const CampaignRun& run : r.runs) {
+    if (run.stuck) BOOST_TEST(run.pushed > 0.999, "a stuck run is pushed the whole distance");
+    else BOOST_TEST(run.max_drift > run.tolerance);
+  }
   bool interior = false, ray = false, certified = false;
   for (const CampaignRun& run : r.runs) {
     interior = interior || run.kind == CampaignClass::kStableInterior;
