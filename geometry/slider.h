@@ -16,7 +16,17 @@ struct SupportRegion {
   enum class Kind { kPolygon, kPoints };
   Kind kind = Kind::kPolygon;
   std::vector<Vec2> vertices;  ///< polygon vertices, or the support points
+  /// Holes of a polygon region: simple polygons strictly inside it, disjoint, none in
+  /// another. Support friction acts nowhere strictly inside a hole (a hole's boundary
+  /// belongs to the region). They leave the convex hull, the farthest support point and
+  /// so Stable unchanged; they matter where a support distribution is searched for.
+  std::vector<std::vector<Vec2>> holes{};
 };
+
+/// Whether p (the region's frame) lies in the support region: for a polygon, in the
+/// closed polygon and strictly inside none of its holes; for points, one of them.
+/// Exact; O(n) per polygon (CGAL's crossing test).
+bool in_support_region(const SupportRegion& region, const Vec2& p);
 
 /// An edge of the slider's convex hull, with its inward normal (not unit length).
 struct HullEdge {

@@ -35,7 +35,15 @@ add_library(pushcert_reports
   feet_reader.cpp
   simulation_json.cpp
   simulation_plot_svg.cpp
-  simulation_animation.cpp)
+  simulation_animation.cpp
+  length_unit.cpp
+  read_drawing.cpp
+  dxf_reader.cpp
+  svg_reader.cpp
+  outline_reader.cpp
+  drawing_reader.cpp
+  part_case.cpp
+  drawing_import.cpp)
 target_include_directories(pushcert_reports PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pushcert>)
-target_link_libraries(pushcert_reports PUBLIC nlohmann_json::nlohmann_json SQLite::SQLite3)
+target_link_libraries(pushcert_reports PUBLIC nlohmann_json::nlohmann_json SQLite::SQLite3 PRIVATE pugixml::pugixml)

@@ -9,12 +9,17 @@
 #include <utility>
 
 #include "geometry/polygon.h"
+#include "geometry/polygons_meet.h"
 #include "reports/json_document.h"
 #include "reports/output_files.h"
 #include "reports/rational_literal.h"
 #include "reports/sha256.h"
 
 namespace pushcert {
+
+void expect_json_type(const JsonNode& n, JsonNode::Type t, const std::string& path) {
+  if (n.type != t) throw CaseError(path, std::string("expected ") + describe(t) + ", got " + describe(n.type));
+}
 
 CaseError::CaseError(std::string path, std::string reason)
     : std::runtime_error(path.empty() ? reason : path + ": " + reason),
@@ -26,11 +31,6 @@ namespace {
 using Type = JsonNode::Type;
 
 std::string show(const Vec2& p) { return "(" + to_string(p.x) + ", " + to_string(p.y) + ")"; }
-
-void expect(const JsonNode& n, Type t, const std::string& path) {
-  if (n.type != t)
-    throw CaseError(path, std::string("expected ") + describe(t) + ", got " + describe(n.type));
-}
 
 void only_keys(const JsonNode& obj, const std::string& path, const std::set<std::string>& allowed) {
   for (const auto& m : obj.members)
@@ -67,7 +67,7 @@ Rational read_number(const JsonNode& n, const std::string& path) {
 }
 
 Vec2 read_point(const JsonNode& n, const std::string& path) {
-  expect(n, Type::kArray, path);
+  expect_json_type(n, Type::kArray, path);
   if (n.items.size() != 2)
     throw CaseError(path, "expected a point [x, y], got " + std::to_string(n.items.size()) +
                               " numbers");
@@ -80,7 +80,7 @@ bool is_scalar_number(const JsonNode& n) { return n.type == Type::kNumber || n.t
 // (a large slider has hundreds of thousands of them); a point that fails is read again
 // by read_point, which names the field in its error.
 std::vector<Vec2> read_points(const JsonNode& n, const std::string& path) {
-  expect(n, Type::kArray, path);
+  expect_json_type(n, Type::kArray, path);
   if (n.items.size() > kMaxCaseVertices)
     throw CaseError(path, "more than " + std::to_string(kMaxCaseVertices) + " points (got " +
                               std::to_string(n.items.size()) + "): beyond the case format's limit");
@@ -111,7 +111,7 @@ PolygonCheck check_polygon(const std::vector<Vec2>& v, const std::string& path) 
 }
 
 std::string read_string(const JsonNode& n, const std::string& path) {
-  expect(n, Type::kString, path);
+  expect_json_type(n, Type::kString, path);
   return n.text;
 }
 
@@ -183,7 +183,7 @@ SliderInput read_circle_slider(const JsonNode& s) {
   only_keys(s, path, {"circle", "center_of_friction"});
   const std::string cpath = child(path, "circle");
   const JsonNode& c = *s.find("circle");
-  expect(c, Type::kObject, cpath);
+  expect_json_type(c, Type::kObject, cpath);
   only_keys(c, cpath, {"center", "radius"});
   SliderInput in;
   in.circle = Circle{read_point(required(c, "center", cpath), child(cpath, "center")),
@@ -203,9 +203,42 @@ SliderInput read_circle_slider(const JsonNode& s) {
 // most of the document's memory; freed, it is reused by what is built next).
 void release(JsonNode* n) { std::vector<JsonNode>().swap(n->items); }
 
+// "holes": [[...], ...] of a support polygon: each a simple polygon with every vertex
+// strictly inside the support polygon and no edge meeting its edges; no two holes meet
+// and none lies inside another. The COF must be given (the outline's centroid, the
+// default, would ignore the holes).
+std::vector<std::vector<Vec2>> read_holes(JsonNode* holes, const std::string& spath, const SupportRegion& region,
+                                          bool cof_given) {
+  const std::string hpath = child(spath, "holes");
+  if (region.kind != SupportRegion::Kind::kPolygon) throw CaseError(hpath, "holes belong to a support polygon");
+  if (!cof_given)
+    throw CaseError(hpath, "a support region with holes needs slider.center_of_friction (the default, the "
+                           "outline's centroid, would ignore the holes)");
+  expect_json_type(*holes, Type::kArray, hpath);
+  std::vector<std::vector<Vec2>> out;
+  for (std::size_t k = 0; k < holes->items.size(); ++k) {
+    const std::string path = index(hpath, k);
+    std::vector<Vec2> h = read_points(holes->items[k], path);
+    check_polygon(h, path);
+    for (std::size_t i = 0; i < h.size(); ++i)
+      if (locate_in_polygon(region.vertices, h[i]) != Location::kInside)
+        throw CaseError(index(path, i), show(h[i]) + " is not strictly inside the support polygon");
+    if (const auto hit = polygons_meet(h, region.vertices))
+      throw CaseError(path, "edge " + std::to_string(hit->first) + " meets the support polygon's edge " +
+                                std::to_string(hit->second));
+    for (std::size_t j = 0; j < out.size(); ++j)
+      if (polygons_meet(h, out[j]) || locate_in_polygon(out[j], h[0]) != Location::kOutside ||
+          locate_in_polygon(h, out[j][0]) != Location::kOutside)
+        throw CaseError(path, "meets or contains hole " + std::to_string(j));
+    out.push_back(std::move(h));
+  }
+  release(holes);
+  return out;
+}
+
 SliderInput read_slider(JsonNode& s) {
   const std::string path = "slider";
-  expect(s, Type::kObject, path);
+  expect_json_type(s, Type::kObject, path);
   if (s.find("circle")) {
     if (s.find("vertices")) throw CaseError(path, "give either \"vertices\" or \"circle\", not both");
     return read_circle_slider(s);
@@ -221,8 +254,8 @@ SliderInput read_slider(JsonNode& s) {
     in.cof = read_point(*c, child(path, "center_of_friction"));
   if (JsonNode* sup = s.find("support")) {
     const std::string spath = child(path, "support");
-    expect(*sup, Type::kObject, spath);
-    only_keys(*sup, spath, {"polygon", "points"});
+    expect_json_type(*sup, Type::kObject, spath);
+    only_keys(*sup, spath, {"polygon", "points", "holes"});
     JsonNode* poly = sup->find("polygon");
     JsonNode* pts = sup->find("points");
     if ((poly != nullptr) == (pts != nullptr))
@@ -237,6 +270,7 @@ SliderInput read_slider(JsonNode& s) {
     for (std::size_t i = 0; i < region.vertices.size(); ++i)
       if (locate_in_polygon(in.vertices, region.vertices[i]) == Location::kOutside)
         throw CaseError(index(ppath, i), show(region.vertices[i]) + " lies outside the slider polygon");
+    if (JsonNode* holes = sup->find("holes")) region.holes = read_holes(holes, spath, region, in.cof.has_value());
     in.support = region;
   }
   const Vec2 cof = in.cof ? *in.cof : area_centroid(in.vertices);
@@ -395,7 +429,7 @@ Case read_case(const std::string& json_text) {
   } catch (const JsonSyntaxError& e) {
     throw CaseError("", std::string("malformed JSON: ") + e.what());
   }
-  expect(root, Type::kObject, "(document)");
+  expect_json_type(root, Type::kObject, "(document)");
   only_keys(root, "", {"name", "comment", "slider", "mu", "contacts", "expected"});
   const std::string name = read_string(required(root, "name", ""), "name");
   if (name.empty()) throw CaseError("name", "the name must not be empty");
@@ -427,9 +461,12 @@ Case read_case(const std::string& json_text) {
     canonical += std::string("support ") +
                  (in.support->kind == SupportRegion::Kind::kPolygon ? "polygon " : "points ") +
                  canon(in.support->vertices) + "\n";
+  // Holes add lines only where there are some: fingerprints of cases without are as before.
+  if (in.support)
+    for (const std::vector<Vec2>& h : in.support->holes) canonical += "support hole " + canon(h) + "\n";
 
   const JsonNode& contacts = required(root, "contacts", "");
-  expect(contacts, Type::kArray, "contacts");
+  expect_json_type(contacts, Type::kArray, "contacts");
   if (contacts.items.empty()) throw CaseError("contacts", "at least one contact is required");
   if (contacts.items.size() > kMaxCaseContacts)
     throw CaseError("contacts", "more than " + std::to_string(kMaxCaseContacts) + " contacts (got " +
@@ -439,7 +476,7 @@ Case read_case(const std::string& json_text) {
   for (std::size_t i = 0; i < contacts.items.size(); ++i) {
     const std::string path = index("contacts", i);
     const JsonNode& c = contacts.items[i];
-    expect(c, Type::kObject, path);
+    expect_json_type(c, Type::kObject, path);
     const std::string id = read_string(required(c, "id", path), child(path, "id"));
     if (id.empty()) throw CaseError(child(path, "id"), "the id must not be empty");
     if (!ids.insert(id).second) throw CaseError(child(path, "id"), "duplicate contact id \"" + id + "\"");
