@@ -51,6 +51,8 @@ nlohmann::ordered_json simulation_document(const Case& c, const SimulationReques
   doc["duration"] = r.duration;
   doc["velocity_iterations"] = options.velocity_iterations;
   doc["position_iterations"] = options.position_iterations;
+  doc["foot_mass_fraction"] = options.foot_mass_fraction;
+  doc["foot_mass_by_load"] = options.foot_mass_by_load;
   doc["speed"] = options.speed;
   doc["ramp_time"] = options.ramp_time;
   doc["slider_size"] = options.slider_size;

@@ -211,7 +211,8 @@ PushSimulation simulate_push(const Case& c, std::size_t contact, const Vec3& v, 
       fd.fixedRotation = true;
       foot = world.CreateBody(&fd);
       b2MassData mass;
-      mass.mass = static_cast<float>(options.foot_mass_fraction * options.slider_mass);
+      const double share = options.foot_mass_by_load ? to_double(feet[i].weight) / total_weight : 1.0;
+      mass.mass = static_cast<float>(options.foot_mass_fraction * options.slider_mass * share);
       mass.center.SetZero();
       mass.I = 0;
       foot->SetMassData(&mass);
@@ -245,6 +246,7 @@ PushSimulation simulate_push(const Case& c, std::size_t contact, const Vec3& v, 
   tr.foot_force = Eigen::MatrixXd::Zero(F, N2);
   tr.foot_velocity = Eigen::MatrixXd::Zero(F, N2);
   tr.foot_force_cap = caps;
+  tr.contact_force = Eigen::MatrixX4d::Zero(F, 4);
 
   const Dbl2 mid = 0.5 * (a + b);
   // world (metres) = engine coordinates + offset
@@ -256,6 +258,8 @@ PushSimulation simulate_push(const Case& c, std::size_t contact, const Vec3& v, 
   Eigen::Index frame = 1;
   const float h = static_cast<float>(options.time_step);
   std::size_t done = steps;
+  // The pusher's exact pose at the start of each step: the end pose of the step before.
+  Pose p_start = integrate(Pose{}, v, twist_time(0, k, options.ramp_time));
   for (std::size_t i = 0; i < steps; ++i) {
     const double t0 = static_cast<double>(i) * options.time_step;
     if (options.rebase_origin) {
@@ -263,7 +267,7 @@ PushSimulation simulate_push(const Case& c, std::size_t contact, const Vec3& v, 
       world.ShiftOrigin(o);
       offset = offset + Dbl2{o.x, o.y};
     }
-    const Pose p0 = integrate(Pose{}, v, twist_time(t0, k, options.ramp_time));
+    const Pose p0 = p_start;
     const Dbl2 p0_m = Dbl2{p0.x * s, p0.y * s} - offset;
     pusher->SetTransform(b2Vec2(static_cast<float>(p0_m.x), static_cast<float>(p0_m.y)),
                          static_cast<float>(p0.theta));
@@ -276,6 +280,7 @@ PushSimulation simulate_push(const Case& c, std::size_t contact, const Vec3& v, 
     // The slider seen from the pusher's exact pose at the end of the step.
     const double t1 = static_cast<double>(i + 1) * options.time_step;
     const Pose p1 = integrate(Pose{}, v, twist_time(t1, k, options.ramp_time));
+    p_start = p1;
     const b2Vec2 sp = slider->GetPosition();
     const Dbl2 slider_m = Dbl2{sp.x, sp.y} + offset;
     const double theta = slider->GetAngle();
@@ -318,6 +323,25 @@ PushSimulation simulate_push(const Case& c, std::size_t contact, const Vec3& v, 
         tr.foot_velocity(frame, col) = u.x;
         tr.foot_velocity(frame, col + 1) = u.y;
       }
+      for (const b2ContactEdge* e = slider->GetContactList(); e; e = e->next) {
+        if (!e->contact->IsTouching()) continue;
+        const b2Manifold* m = e->contact->GetManifold();
+        b2WorldManifold wm;
+        e->contact->GetWorldManifold(&wm);
+        // The manifold's normal points from fixture A to B; the force on the slider is
+        // along +normal when the slider is B.
+        const float to_slider = e->contact->GetFixtureB()->GetBody() == slider ? 1.0f : -1.0f;
+        const b2Vec2 n_w = to_slider * wm.normal, t_w(-n_w.y, n_w.x);  // Box2D's tangent: cross(normal, 1)
+        for (int k = 0; k < m->pointCount; ++k) {
+          const b2Vec2 at = slider->GetLocalPoint(wm.points[k]);
+          const Dbl2 p{at.x, at.y};
+          const int end = norm(p - a) <= norm(p - b) ? 0 : 2;
+          const b2Vec2 f = inv_h * (m->points[k].normalImpulse * n_w + m->points[k].tangentImpulse * t_w);
+          const b2Vec2 n_s = slider->GetLocalVector(f);
+          tr.contact_force(frame, end) += dot(Dbl2{n_s.x, n_s.y}, normal);
+          tr.contact_force(frame, end + 1) += dot(Dbl2{n_s.x, n_s.y}, tangent);
+        }
+      }
       ++frame;
     }
     if (last) {
@@ -335,6 +359,7 @@ PushSimulation simulate_push(const Case& c, std::size_t contact, const Vec3& v, 
     tr.separation.conservativeResize(frame);
     tr.foot_force.conservativeResize(frame, N2);
     tr.foot_velocity.conservativeResize(frame, N2);
+    tr.contact_force.conservativeResize(frame, 4);
   }
   out.scale = s;
   out.tolerance = options.stuck_tolerance / s;

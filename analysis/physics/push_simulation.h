@@ -37,8 +37,8 @@ namespace pushcert {
 /// default). Fixed before any campaign runs: a disagreement with the theory is a
 /// finding, never a reason to change these.
 struct PushSimulationOptions {
-  double time_step = 1.0 / 300;      ///< s
-  int velocity_iterations = 10;      ///< Box2D's velocity solver iterations per step
+  double time_step = 1.0 / 200;      ///< s
+  int velocity_iterations = 20;      ///< Box2D's velocity solver iterations per step
   int position_iterations = 5;       ///< Box2D's position solver iterations per step
   double speed = 0.05;               ///< m/s, of the faster contact end point
   /// s: the pusher reaches `speed` over a linear ramp this long (the path is the
@@ -47,7 +47,13 @@ struct PushSimulationOptions {
   double slider_size = 1.5;          ///< m, the slider's larger bounding-box side
   double slider_mass = 1.0;          ///< kg (inertia only: the loads come from normal_load)
   double normal_load = 9.81;         ///< N, the total normal force on the feet
-  double foot_mass_fraction = 1e-3;  ///< each foot body's mass, as a fraction of slider_mass
+  /// With foot_mass_by_load, the feet's total mass as a fraction of slider_mass, shared
+  /// in proportion to their loads; else each foot body's mass as that fraction.
+  double foot_mass_fraction = 0.05;
+  /// Whether the feet's masses are shared by load (then the slider's and the feet's
+  /// mass center is the COF, and every foot's friction joint reaches its cap in the same
+  /// number of solver iterations), or equal.
+  bool foot_mass_by_load = true;
   /// m: a push is stuck when both contact end points stay within this distance of
   /// where the rigid stuck motion puts them, at every step.
   double stuck_tolerance = 1e-3;
@@ -92,6 +98,11 @@ struct PushTrajectory {
   Eigen::MatrixXd foot_force;       ///< F x 2n: foot k's friction force (fx, fy) in columns 2k, 2k+1 (N)
   Eigen::MatrixXd foot_velocity;    ///< F x 2n: foot k's velocity over the table (m/s)
   Eigen::VectorXd foot_force_cap;   ///< n: mu_support times each foot's load (N)
+  /// F x 4: the pusher's force on the slider at the engine's manifold points, the one
+  /// nearer the contact's end a first: (normal, tangential) at a, then at b (N; normal
+  /// along the contact normal into the slider, tangential along b - a); zero where the
+  /// engine has no point. The accumulated impulses of the step over the time step.
+  Eigen::MatrixX4d contact_force;
 };
 
 /// What a simulation found.

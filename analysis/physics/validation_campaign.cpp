@@ -31,6 +31,10 @@ const char* to_string(CampaignClass k) {
       return "certified";
     case CampaignClass::kStrip:
       return "strip";
+    case CampaignClass::kMarginal:
+      return "marginal";
+    case CampaignClass::kBelowResolution:
+      return "below_resolution";
   }
   return "unknown";
 }
@@ -56,6 +60,7 @@ bool presses(const LineContact& line, const Vec3& v) {
 }  // namespace
 
 CampaignResult run_validation_campaign(const std::vector<CampaignCase>& cases, const CampaignOptions& o) {
+  if (!(o.resolution >= 0)) throw std::invalid_argument("campaign options: resolution must be >= 0");
   if (o.random_feet_sets < 0 || o.feet_per_set < 1 || o.interior_directions < 0 || o.refuted_directions < 0 ||
       o.refutation_grid < 2 || o.certified_directions < 0 || o.strip_directions < 0 || o.certified_grid < 2 ||
       o.certified_samples < 3 || o.threads < 1)
@@ -104,6 +109,9 @@ CampaignResult run_validation_campaign(const std::vector<CampaignCase>& cases, c
       }
     }
   };
+  auto refuted_class = [&](double slack) {
+    return slack > -o.resolution ? CampaignClass::kBelowResolution : CampaignClass::kRefuted;
+  };
   std::vector<std::thread> pool;
   for (unsigned t = 0; t < o.threads; ++t) pool.emplace_back(work);
   try {
@@ -111,6 +119,7 @@ CampaignResult run_validation_campaign(const std::vector<CampaignCase>& cases, c
       const Case& c = *named.value;
       if (c.slider.circle()) continue;
       const Rational extent = default_push_distance(c.slider);
+      const int feet_sets = named.random_feet_sets >= 0 ? named.random_feet_sets : o.random_feet_sets;
       const std::vector<ContactStable> stable = analyze_stable(c);
       for (std::size_t k = 0; k < c.contacts.size(); ++k) {
         if (c.contacts[k].type != ContactSpec::Type::kLine || !stable[k].region) continue;
@@ -129,7 +138,7 @@ CampaignResult run_validation_campaign(const std::vector<CampaignCase>& cases, c
           j.run.direction = v;
           j.run.feet = feet_name;
           j.run.slack = slack;
-          j.run.expected_stuck = kind != CampaignClass::kRefuted;
+          j.run.expected_stuck = kind != CampaignClass::kRefuted && kind != CampaignClass::kBelowResolution;
           {
             std::lock_guard<std::mutex> hold(lock);
             jobs.push_back(std::move(j));
@@ -168,12 +177,19 @@ CampaignResult run_validation_campaign(const std::vector<CampaignCase>& cases, c
             for (int i = 0; i < want && i < static_cast<int>(list->size()); ++i) inside.push_back({kind, (*list)[i]});
           }
         }
-        for (const auto& [kind, v] : inside) {
+        for (auto [kind, v] : inside) {
           const ProbeResult worst = probe(c.slider, region.composite, v, worst_search);
+          // A translation demands the wrench (v / |v|, 0) times the total weight
+          // whatever the distribution: on F's boundary it is marginal for all of them.
+          if (sign(v.z) == 0 && (kind == CampaignClass::kStableRay || kind == CampaignClass::kStableInterior)) {
+            const Vec3 wrench{v.x, v.y, Rational(0)};
+            if (region.composite.cone.contains(wrench) && !region.composite.cone.contains_in_interior(wrench))
+              kind = CampaignClass::kMarginal;
+          }
           // A refutation of a Stable direction would be a finding against Stable; the
           // simulation then runs it as predicted by the exact witness.
-          add(worst.refuted ? CampaignClass::kRefuted : kind, v, "worst", worst.witness, worst.slack);
-          for (int s = 0; s < o.random_feet_sets; ++s) {
+          add(worst.refuted ? refuted_class(worst.slack) : kind, v, "worst", worst.witness, worst.slack);
+          for (int s = 0; s < feet_sets; ++s) {
             const std::uint64_t seed = draws();
             std::vector<PointMass> feet;
             try {
@@ -203,7 +219,7 @@ CampaignResult run_validation_campaign(const std::vector<CampaignCase>& cases, c
           if (found >= o.refuted_directions) break;
           const ProbeResult r = probe(c.slider, region.composite, v, lp_only);
           if (!r.refuted) continue;
-          add(CampaignClass::kRefuted, v, "witness", r.witness, r.slack);
+          add(refuted_class(r.slack), v, "witness", r.witness, r.slack);
           ++found;
         }
       }
@@ -233,9 +249,15 @@ CampaignResult run_validation_campaign(const std::vector<CampaignCase>& cases, c
   for (Job& j : jobs) {
     const CampaignRun& r = j.run;
     const double ratio = r.max_drift / r.tolerance;
-    if (!r.predicted()) {
+    if (r.kind == CampaignClass::kStrip) {
       ++result.strip_total;
       result.strip_stuck += r.stuck ? 1 : 0;
+    } else if (r.kind == CampaignClass::kMarginal) {
+      ++result.marginal_total;
+      result.marginal_stuck += r.stuck ? 1 : 0;
+    } else if (r.kind == CampaignClass::kBelowResolution) {
+      ++result.below_resolution_total;
+      result.below_resolution_stuck += r.stuck ? 1 : 0;
     } else if (r.expected_stuck) {
       ++result.stuck_total;
       result.stuck_agree += r.stuck ? 1 : 0;

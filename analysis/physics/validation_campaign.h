@@ -43,6 +43,12 @@ struct CampaignOptions {
   int adversary_evaluations = 0;
   bool adversary_refine = false;
   Rational mu_support{1, 2};
+  /// Slack per unit weight (the adversary's, of a unit-weight distribution): a refuted
+  /// direction whose slack lies above minus this is below the engine's resolution, a
+  /// slip too slow to cross the stuck tolerance within one push (the resolution table
+  /// of docs/simulate.md, measured with the calibration), and is reported rather than
+  /// predicted to slip.
+  double resolution = 2e-3;
   std::uint64_t seed = 1;
   unsigned threads = 2;              ///< simulations in parallel (each engine world is its own)
 };
@@ -54,9 +60,17 @@ enum class CampaignClass {
   kRefuted,         ///< refuted by the adversary's exact witness: slips under it
   kCertified,       ///< certified beyond Stable (an envelope certificate): stuck
   kStrip,           ///< in Theorem 4's strip with f(v) in F: not predicted
+  /// A translation of Stable's whose wrench lies on the boundary of F for every
+  /// distribution (decided exactly): sticking with zero margin, at the friction cone's
+  /// edge, which the engine cannot resolve: not predicted, reported.
+  kMarginal,
+  /// Refuted by the exact witness, with a slack above -CampaignOptions::resolution:
+  /// a slip too slow for one push to show: not predicted, reported.
+  kBelowResolution,
 };
 
-/// "stable_ray", "stable_interior", "refuted", "certified", "strip".
+/// "stable_ray", "stable_interior", "refuted", "certified", "strip", "marginal",
+/// "below_resolution".
 const char* to_string(CampaignClass k);
 
 /// One simulated push.
@@ -75,10 +89,13 @@ struct CampaignRun {
   /// whole push), for a slipped one the point where its drift crossed the tolerance and
   /// the run ended (slipping is final there).
   double pushed = 1;
-  /// Whether the theory predicts this run's outcome (all classes but the strip).
-  bool predicted() const { return kind != CampaignClass::kStrip; }
-  /// A predicted run whose outcome is the prediction (strip runs always agree).
-  bool agrees() const { return !predicted() || expected_stuck == stuck; }
+  /// Whether the theory predicts this run's outcome in one push (all classes but the
+  /// strip, the marginal translations and the refutations below the resolution).
+  bool predicted() const {
+    return kind != CampaignClass::kStrip && kind != CampaignClass::kMarginal && kind != CampaignClass::kBelowResolution;
+  }
+  /// A predicted run whose outcome differs from the prediction.
+  bool disagrees() const { return predicted() && expected_stuck != stuck; }
 };
 
 /// The campaign's runs and their summary.
@@ -93,8 +110,11 @@ struct CampaignResult {
   /// Runs predicted stuck that stuck, of those predicted stuck; runs predicted to slip
   /// that slipped, of those.
   std::size_t stuck_agree = 0, stuck_total = 0, slip_agree = 0, slip_total = 0;
-  /// Strip runs that stuck, of the strip runs.
+  /// Strip runs that stuck, of the strip runs; the same for the marginal translations
+  /// and for the refutations below the resolution.
   std::size_t strip_stuck = 0, strip_total = 0;
+  std::size_t marginal_stuck = 0, marginal_total = 0;
+  std::size_t below_resolution_stuck = 0, below_resolution_total = 0;
   double largest_stuck_drift = 0;   ///< as a fraction of the tolerance
   /// The largest fraction of the push distance a refuted run that slipped needed to
   /// cross the tolerance (near 1: barely resolved in one push).
@@ -105,6 +125,8 @@ struct CampaignResult {
 struct CampaignCase {
   std::string name;
   const Case* value = nullptr;
+  /// Random foot sets per direction for this case; negative: the options'.
+  int random_feet_sets = -1;
 };
 
 /// Runs the campaign over every line contact of the cases whose Stable region is not

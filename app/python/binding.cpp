@@ -299,6 +299,7 @@ py::tuple simulate_document(const Case& c, const std::string& contact, const std
   arrays["foot_force"] = array_of(t.foot_force);
   arrays["foot_velocity"] = array_of(t.foot_velocity);
   arrays["foot_force_cap"] = array_of(t.foot_force_cap);
+  arrays["contact_force"] = array_of(Eigen::MatrixXd(t.contact_force));
   return py::make_tuple(simulation_document(c, request, options, r).dump(), arrays);
 }
 

@@ -43,7 +43,9 @@ BOOST_AUTO_TEST_CASE(TheJsonDocumentHoldsTheVerdictTheFeetAndTheCalibration) {
   BOOST_TEST(doc["max_slip"].get<double>() <= doc["tolerance"].get<double>());
   BOOST_TEST(doc["feet"].dump() == R"([["1/2","0","1"],["-1/2","0","1"]])");
   BOOST_TEST(doc["direction"].dump() == R"(["0","1","0"])");
-  BOOST_TEST(doc["dt"].get<double>() == 1.0 / 300);
+  BOOST_TEST(doc["dt"].get<double>() == 1.0 / 200);
+  BOOST_TEST(doc["velocity_iterations"].get<int>() == 20);
+  BOOST_TEST(doc["foot_mass_by_load"] == true);
   BOOST_TEST(doc["steps"].get<int>() > 0);
   BOOST_TEST(doc["trajectory"]["time"].size() == doc["trajectory"]["slip"].size());
 }

@@ -17,7 +17,9 @@
 #include "analysis/adversary/probe.h"
 #include "analysis/physics/feet.h"
 #include "analysis/physics/push_simulation.h"
+#include "analysis/reproduction/physics_cases.h"
 #include "analysis/stable_analysis.h"
+#include "geometry/seeded_random.h"
 #include "geometry/velocity.h"
 #include "reports/case_reader.h"
 
@@ -178,6 +180,90 @@ BOOST_AUTO_TEST_CASE(EachFootsForceOpposesItsSlidingVelocityAndIsCappedByItsLoad
   BOOST_TEST(broken.worst_angle > 0.1);
 }
 
+BOOST_AUTO_TEST_CASE(EveryFootReachesTheSameFractionOfItsCapFromTheStartOfThePush) {
+  // Two feet on the x axis with unequal loads, (1/4, 0) carrying 4/5 and (-1, 0) 1/5
+  // (their mean is the COF), under the normal translation: Coulomb's law gives each
+  // foot its cap as soon as it slides. The engine's friction joint reaches its cap only
+  // after the solver has accumulated it, a foot body's mass times its velocity per
+  // iteration, from the start of the ramp on; with the feet's masses shared by load
+  // every foot is at the same fraction of its cap meanwhile, so the feet's forces keep
+  // the distribution's proportions (and its mean at the COF). With equal foot masses
+  // (the set-up before) the light foot saturates first and the heavy one lags at a
+  // quarter of its fraction: an effective distribution off the COF, which made the
+  // adversary's worst feet of short contacts slip at the start of the ramp
+  // (docs/simulate.md, "Diagnosis").
+  const Case c = read("square");
+  const std::vector<PointMass> feet = {{{q(1, 4), q(0)}, q(4, 5)}, {{q(-1), q(0)}, q(1, 5)}};
+  auto spread = [&](const PushSimulationOptions& o) {
+    PushSimulationOptions frames = o;
+    frames.max_frames = 100000;
+    const PushSimulation r = simulate_push(c, 0, {q(0), q(1), q(0)}, feet, q(1, 2), q(1, 100), frames);
+    const PushTrajectory& t = r.trajectory;
+    double worst = 0;
+    for (Eigen::Index f = 1; f < t.time.size(); ++f) {
+      const double heavy = std::hypot(t.foot_force(f, 0), t.foot_force(f, 1)) / t.foot_force_cap[0];
+      const double light = std::hypot(t.foot_force(f, 2), t.foot_force(f, 3)) / t.foot_force_cap[1];
+      worst = std::max(worst, std::abs(heavy - light));
+    }
+    return worst;
+  };
+  BOOST_TEST(spread({}) < 0.05);  // measured 0.021
+  PushSimulationOptions equal;
+  equal.foot_mass_by_load = false;
+  equal.foot_mass_fraction = 1e-3;
+  BOOST_TEST(spread(equal) > 0.5, "equal masses: " << spread(equal));
+}
+
+BOOST_AUTO_TEST_CASE(TheRandomSlidersPushesThatSlippedEarlyStick) {
+  // Two of the pushes that slipped early in the physics item's first campaign, re-run
+  // with the item's random sliders and feet (reproduction seed 1996): random_10's
+  // contact e3 at Stable's ray (-6251, -69378, 77) under the LP's worst feet (slack
+  // 4.2e-3), and random_8's e0 (mu = 3/2) at its ray (21398774, 37749788, -6003) under
+  // a random set (slack 3.1e-3). Both are stable, and stick with the calibration; at the
+  // previous one (10 + 5 iterations, equal feet of 1/1000 of the slider's mass) the
+  // first slipped after 0.1% of the push (its heavy foot under its cap during the ramp)
+  // and the second after 3% (the 10-iteration solver lost the split of the normal force
+  // between the contact's two points, all but 1.5% of it at one end).
+  const std::vector<Case> sliders =
+      reproduction::physics_random_sliders(derived_seed(1996, reproduction::kPhysicsRandomSliderStream), 11);
+  PushSimulationOptions previous;
+  previous.velocity_iterations = 10;
+  previous.foot_mass_by_load = false;
+  previous.foot_mass_fraction = 1e-3;
+  previous.stop_when_slipped = true;
+  PushSimulationOptions calibration;
+  calibration.stop_when_slipped = true;
+  auto contact = [](const Case& c, const std::string& id) {
+    std::size_t k = 0;
+    while (c.contacts.at(k).id != id) ++k;
+    return k;
+  };
+  {
+    const Case& c = sliders[10];
+    const std::size_t k = contact(c, "e3");
+    const Vec3 v{q(-6251), q(-69378), q(77)};
+    ProbeOptions lp;
+    lp.samples = 1500;
+    lp.global_evaluations = 0;
+    lp.refine = false;
+    lp.seed = 1996;
+    const std::vector<ContactStable> st = analyze_stable(c, {k});
+    const ProbeResult w = probe(c.slider, st[k].region->composite, v, lp);
+    BOOST_REQUIRE(!w.refuted);
+    BOOST_TEST(w.slack > 4e-3);
+    BOOST_TEST(simulate_push(c, k, v, w.witness, q(1, 2), default_push_distance(c.slider), calibration).stuck);
+    BOOST_TEST(!simulate_push(c, k, v, w.witness, q(1, 2), default_push_distance(c.slider), previous).stuck);
+  }
+  {
+    const Case& c = sliders[8];
+    const std::size_t k = contact(c, "e0");
+    const Vec3 v{q(21398774), q(37749788), q(-6003)};
+    const std::vector<PointMass> feet = random_feet(c.slider, 6, 17606761078148093032ULL);
+    BOOST_TEST(simulate_push(c, k, v, feet, q(1, 2), default_push_distance(c.slider), calibration).stuck);
+    BOOST_TEST(!simulate_push(c, k, v, feet, q(1, 2), default_push_distance(c.slider), previous).stuck);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(InertiaDoesNotChangeTheOutcome) {
   // Quasi-static: the slider's inertial force stays a small fraction of the feet's
   // friction (the ramp's acceleration, 0.05 m/s over 1 s, against mu_support g, is
@@ -209,17 +295,17 @@ BOOST_AUTO_TEST_CASE(TheSameInputGivesTheSameTrajectory) {
 }
 
 BOOST_AUTO_TEST_CASE(WithoutRebasingFarFromTheOriginFloat32BreaksSticking) {
-  // 1000 m from the engine's origin a float32 position resolves about 6e-5 m, close to
-  // a step's travel (0.05 m/s / 600 = 8e-5 m): the translation along the normal, which
-  // sticks for any feet, drifts off when the origin stays put, and sticks when it follows
-  // the slider.
+  // 10^4 m from the engine's origin a float32 position resolves about 1e-3 m, four
+  // times a step's travel (0.05 m/s / 200 = 2.5e-4 m): the translation along the
+  // normal, which sticks for any feet, drifts off when the origin stays put, and sticks
+  // when it follows the slider.
   const Case c = read("square");
   const std::vector<PointMass> feet = random_feet(c.slider, 3, 2);
   PushSimulationOptions far;
-  far.engine_start = 1000;
-  BOOST_TEST(simulate_push(c, 0, {q(1), q(2), q(0)}, feet, q(1, 2), q(2), far).stuck);
+  far.engine_start = 10000;
+  BOOST_TEST(simulate_push(c, 0, {q(0), q(1), q(0)}, feet, q(1, 2), q(2), far).stuck);
   far.rebase_origin = false;
-  BOOST_TEST(!simulate_push(c, 0, {q(1), q(2), q(0)}, feet, q(1, 2), q(2), far).stuck);
+  BOOST_TEST(!simulate_push(c, 0, {q(0), q(1), q(0)}, feet, q(1, 2), q(2), far).stuck);
 }
 
 BOOST_AUTO_TEST_CASE(RandomFeetAreAdmissibleAndSeeded) {

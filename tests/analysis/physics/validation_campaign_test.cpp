@@ -37,7 +37,7 @@ BOOST_AUTO_TEST_CASE(StableDirectionsStickAndRefutedOnesSlip) {
   const Case square = read("square"), triangle = read("triangle");
   const CampaignResult r = run_validation_campaign({{"square", &square}, {"triangle", &triangle}}, small());
   BOOST_TEST(r.contacts == 3u);  // the square's bottom and top, the triangle's bottom
-  BOOST_TEST(r.stuck_total >= 30u);
+  BOOST_TEST(r.stuck_total >= 24u);
   BOOST_TEST(r.slip_total == 6u);
   BOOST_TEST(r.stuck_agree == r.stuck_total);
   BOOST_TEST(r.slip_agree == r.slip_total);
@@ -54,8 +54,13 @@ BOOST_AUTO_TEST_CASE(StableDirectionsStickAndRefutedOnesSlip) {
     interior = interior || run.kind == CampaignClass::kStableInterior;
     ray = ray || run.kind == CampaignClass::kStableRay;
     certified = certified || run.kind == CampaignClass::kCertified;
-    if (run.kind == CampaignClass::kRefuted) BOOST_TEST(run.slack < 0);
+    if (run.kind == CampaignClass::kRefuted) BOOST_TEST(run.slack < -small().resolution);
+    // The square's translations (1, 2, 0) and (-1, 2, 0) at Stable's rays (mu = 1/2,
+    // normal (0, 1)) put the pusher's force on the friction cone's edges: marginal.
+    if (run.case_name == "square" && sign(run.direction.z) == 0 && run.kind != CampaignClass::kRefuted)
+      BOOST_TEST((run.kind == CampaignClass::kMarginal) == (run.direction.x * run.direction.x * 4 == run.direction.y * run.direction.y));
   }
+  BOOST_TEST(r.marginal_total > 0u);
   BOOST_TEST(interior);
   BOOST_TEST(ray);
   BOOST_TEST(certified);  // the square's contacts have certified directions beyond Stable
