@@ -8,9 +8,12 @@
 // "stuck"; directions the adversary refutes, under their exact witnesses, where it says
 // "slips"; and directions of Theorem 4's strip whose f(v) lies in F for every
 // distribution, where the theory does not decide (sticking is consistent, but not the
-// only consistent mode): what the engine does there is reported, not judged. Every run
-// is simulated with one fixed calibration; a run whose outcome differs from the
-// theory's is a disagreement, listed with its numbers for diagnosis.
+// only consistent mode): what the engine does there is reported, not judged. So are
+// two classes the engine cannot decide in one push: Stable's translations whose wrench
+// lies on the boundary of F for every distribution (zero margin, at the friction cone's
+// edge), and refutations whose slack is smaller than the engine's resolution. Every run
+// is simulated with one fixed calibration; a predicted run whose outcome differs from
+// the theory's is a disagreement, listed with its numbers for diagnosis.
 
 #include <cstddef>
 #include <cstdint>

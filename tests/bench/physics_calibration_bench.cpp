@@ -387,7 +387,10 @@ int main(int argc, char** argv) {
   }
   if (!names.empty() && names[0] == "--listed") {
     std::vector<std::string> specs(names.begin() + 1, names.end());
-    if (specs.empty()) specs = {"300:10+5", "600:20+10", "300:20+10"};
+    // By default the settings of docs/simulate.md's diagnosis table.
+    if (specs.empty())
+      specs = {"300:10+5:0.001",  "600:20+10:0.001", "300:20+10:0.001", "300:100+50:0.001", "300:10+5:0.001:0.05:10",
+               "300:10+5:0.05L", "300:20+5:0.05L",  "200:20+5:0.05L",  "400:20+5:0.05L"};
     listed_pushes(specs);
     return 0;
   }
