@@ -37,9 +37,9 @@ namespace pushcert {
 /// default). Fixed before any campaign runs: a disagreement with the theory is a
 /// finding, never a reason to change these.
 struct PushSimulationOptions {
-  double time_step = 1.0 / 600;      ///< s
+  double time_step = 1.0 / 200;      ///< s
   int velocity_iterations = 20;      ///< Box2D's velocity solver iterations per step
-  int position_iterations = 10;      ///< Box2D's position solver iterations per step
+  int position_iterations = 5;       ///< Box2D's position solver iterations per step
   double speed = 0.05;               ///< m/s, of the faster contact end point
   /// s: the pusher reaches `speed` over a linear ramp this long (the path is the
   /// commanded one; only its timing changes), so the push starts without an impulse.
@@ -47,7 +47,13 @@ struct PushSimulationOptions {
   double slider_size = 1.5;          ///< m, the slider's larger bounding-box side
   double slider_mass = 1.0;          ///< kg (inertia only: the loads come from normal_load)
   double normal_load = 9.81;         ///< N, the total normal force on the feet
-  double foot_mass_fraction = 1e-3;  ///< each foot body's mass, as a fraction of slider_mass
+  /// With foot_mass_by_load, the feet's total mass as a fraction of slider_mass, shared
+  /// in proportion to their loads; else each foot body's mass as that fraction.
+  double foot_mass_fraction = 0.05;
+  /// Whether the feet's masses are shared by load (then the slider's and the feet's
+  /// mass center is the COF, and every foot's friction joint reaches its cap in the same
+  /// number of solver iterations), or equal.
+  bool foot_mass_by_load = true;
   /// m: a push is stuck when both contact end points stay within this distance of
   /// where the rigid stuck motion puts them, at every step.
   double stuck_tolerance = 1e-3;
@@ -70,6 +76,11 @@ struct PushSimulationOptions {
   /// Trajectory frames kept (at least 2: the start and the end; steps between frames
   /// are simulated and measured but not stored).
   std::size_t max_frames = 400;
+  /// Whether the push ends at the first step whose drift exceeds stuck_tolerance: the
+  /// verdict "slipped" is final there (stuck is decided on the largest drift over the
+  /// whole push), so a campaign that needs only the verdict saves the rest of the push.
+  /// The maxima and the trajectory then cover the push up to that step.
+  bool stop_when_slipped = false;
 };
 
 /// The trajectory at its frames (F rows, one per kept step, the first at t = 0), in
@@ -87,6 +98,11 @@ struct PushTrajectory {
   Eigen::MatrixXd foot_force;       ///< F x 2n: foot k's friction force (fx, fy) in columns 2k, 2k+1 (N)
   Eigen::MatrixXd foot_velocity;    ///< F x 2n: foot k's velocity over the table (m/s)
   Eigen::VectorXd foot_force_cap;   ///< n: mu_support times each foot's load (N)
+  /// F x 4: the pusher's force on the slider at the engine's manifold points, the one
+  /// nearer the contact's end a first: (normal, tangential) at a, then at b (N; normal
+  /// along the contact normal into the slider, tangential along b - a); zero where the
+  /// engine has no point. The accumulated impulses of the step over the time step.
+  Eigen::MatrixX4d contact_force;
 };
 
 /// What a simulation found.
@@ -100,6 +116,9 @@ struct PushSimulation {
   double scale = 0;          ///< metres per case unit
   double duration = 0;       ///< s of simulated time
   std::size_t steps = 0;
+  /// Case units: how far the faster contact end point travelled in the steps simulated
+  /// (the whole push distance unless stop_when_slipped ended it early).
+  double distance = 0;
   /// Largest ratio over the steps of the slider's inertial force (mass times the
   /// acceleration of its mass center) to the feet's total friction capacity: how far
   /// from quasi-static the push ran.

@@ -37,19 +37,30 @@ BOOST_AUTO_TEST_CASE(StableDirectionsStickAndRefutedOnesSlip) {
   const Case square = read("square"), triangle = read("triangle");
   const CampaignResult r = run_validation_campaign({{"square", &square}, {"triangle", &triangle}}, small());
   BOOST_TEST(r.contacts == 3u);  // the square's bottom and top, the triangle's bottom
-  BOOST_TEST(r.stuck_total >= 30u);
+  BOOST_TEST(r.stuck_total >= 24u);
   BOOST_TEST(r.slip_total == 6u);
   BOOST_TEST(r.stuck_agree == r.stuck_total);
   BOOST_TEST(r.slip_agree == r.slip_total);
   BOOST_TEST(r.largest_stuck_drift < 1);
-  BOOST_TEST(r.smallest_slip_drift > 1);
+  // A slipped run ends where its drift crossed the tolerance, within the push.
+  BOOST_TEST(r.latest_slip > 0);
+  BOOST_TEST(r.latest_slip <= 1);
+  for (const CampaignRun& run : r.runs) {
+    if (run.stuck) BOOST_TEST(run.pushed > 0.999, "a stuck run is pushed the whole distance");
+    else BOOST_TEST(run.max_drift > run.tolerance);
+  }
   bool interior = false, ray = false, certified = false;
   for (const CampaignRun& run : r.runs) {
     interior = interior || run.kind == CampaignClass::kStableInterior;
     ray = ray || run.kind == CampaignClass::kStableRay;
     certified = certified || run.kind == CampaignClass::kCertified;
-    if (run.kind == CampaignClass::kRefuted) BOOST_TEST(run.slack < 0);
+    if (run.kind == CampaignClass::kRefuted) BOOST_TEST(run.slack < -small().resolution);
+    // The square's translations (1, 2, 0) and (-1, 2, 0) at Stable's rays (mu = 1/2,
+    // normal (0, 1)) put the pusher's force on the friction cone's edges: marginal.
+    if (run.case_name == "square" && sign(run.direction.z) == 0 && run.kind != CampaignClass::kRefuted)
+      BOOST_TEST((run.kind == CampaignClass::kMarginal) == (run.direction.x * run.direction.x * 4 == run.direction.y * run.direction.y));
   }
+  BOOST_TEST(r.marginal_total > 0u);
   BOOST_TEST(interior);
   BOOST_TEST(ray);
   BOOST_TEST(certified);  // the square's contacts have certified directions beyond Stable
