@@ -62,8 +62,7 @@ bool presses(const LineContact& line, const Vec3& v) {
 CampaignResult run_validation_campaign(const std::vector<CampaignCase>& cases, const CampaignOptions& o) {
   if (!(o.resolution >= 0)) throw std::invalid_argument("campaign options: resolution must be >= 0");
   if (o.random_feet_sets < 0 || o.feet_per_set < 1 || o.interior_directions < 0 || o.refuted_directions < 0 ||
-      o.refutation_grid < 2 || o.certified_directions < 0 || o.strip_directions < 0 || o.certified_grid < 2 ||
-      o.certified_samples < 3 || o.threads < 1)
+      o.refutation_grid < 2 || o.certified_directions < 0 || o.strip_directions < 0 || o.threads < 1)
     throw std::invalid_argument("campaign options: counts out of range");
   std::mt19937_64 draws(o.seed);
   std::deque<Job> jobs;  // a deque: a worker's job stays put while more are appended
@@ -162,15 +161,14 @@ CampaignResult run_validation_campaign(const std::vector<CampaignCase>& cases, c
         // projects into the contact, so one end point moves away from the slider: the
         // pusher recedes there, and only the support's wrench keeps the end on it.
         if (o.certified_directions > 0 || o.strip_directions > 0) {
+          // The region as pushcert enlarge computes it (the boundary method): its
+          // certified extreme directions, and the tested centers of the strip class.
           EnlargeOptions enlarge;
-          enlarge.map.grid = o.certified_grid;
-          enlarge.map.samples = o.certified_samples;
           enlarge.map.threads = static_cast<int>(o.threads);
           const CertifiedRegion cr = certified_region(c.slider, region, enlarge);
           std::vector<Vec3> certified = envelope_generators(cr), strip;
-          for (const auto& [cells, classes] : {std::make_pair(&cr.map.ccw, &cr.ccw), std::make_pair(&cr.map.cw, &cr.cw)})
-            for (std::size_t i = 0; i < cells->size(); ++i)
-              if ((*classes)[i] == RegionClass::kStrip) strip.push_back((*cells)[i].v);
+          for (const RegionProbe& p : cr.probes)
+            if (p.cls == RegionClass::kStrip) strip.push_back(rotation_about(p.center, Rational(p.sense)));
           for (auto [list, kind, want] : {std::make_tuple(&certified, CampaignClass::kCertified, o.certified_directions),
                                           std::make_tuple(&strip, CampaignClass::kStrip, o.strip_directions)}) {
             for (std::size_t i = list->size(); i > 1; --i) std::swap((*list)[i - 1], (*list)[draws() % i]);

@@ -36,8 +36,6 @@ struct CampaignOptions {
   int refutation_grid = 9;           ///< rotation centers per axis searched for refutations, per sense
   int certified_directions = 2;      ///< certified directions beyond Stable per contact (at most)
   int strip_directions = 2;          ///< strip directions per contact (at most)
-  int certified_grid = 16;           ///< the certified region's grid (MapOptions::grid)
-  std::size_t certified_samples = 1000;  ///< its support sample
   std::size_t adversary_samples = 1500;  ///< the adversary's support sample
   /// The adversary's global search budget and its local refinement for the worst feet
   /// of a direction. None by default: the worst feet are the LP's, the distribution

@@ -93,9 +93,8 @@ void run_physics(const Inputs& in, ItemResult& r) {
                  " contacts with a nonempty Stable region): Stable's extreme rays and " +
                  std::to_string(o.interior_directions) + " random directions inside its cone and up to " +
                  std::to_string(o.certified_directions) +
-                 " certified directions beyond Stable (the generators of the certified region on a " +
-                 std::to_string(o.certified_grid) + " x " + std::to_string(o.certified_grid) +
-                 " grid, each with an envelope certificate), each under the LP's worst feet over " +
+                 " certified directions beyond Stable (extreme directions of the certified region as pushcert "
+                 "enlarge finds it, each with an envelope certificate), each under the LP's worst feet over " +
                  count(static_cast<long long>(o.adversary_samples)) + " support samples and " +
                  std::to_string(o.random_feet_sets) + " random sets of " + std::to_string(o.feet_per_set) +
                  " feet (" + std::to_string(kBenchmarkFeetSets) +
@@ -103,7 +102,7 @@ void run_physics(const Inputs& in, ItemResult& r) {
                  " directions per contact refuted by the LP's exact witness on a grid of rotation centers pressing "
                  "on the whole contact, simulated under the witness (predicted to slip); up to " +
                  std::to_string(o.strip_directions) +
-                 " grid directions per contact in Theorem 4's strip with f(v) in F for every distribution, under the "
+                 " tested centers per contact in Theorem 4's strip with f(v) in F for every distribution, under the "
                  "same feet (not predicted: sticking is consistent there but not the only mode); Stable's "
                  "translations whose wrench lies on the boundary of the contact's friction cone for every "
                  "distribution (decided exactly; marginal, not predicted: zero margin at the friction cone's edge) "
