@@ -122,12 +122,16 @@ std::string region_svg(const Case& c, const std::string& contact_id, const Stabl
       << "</text>\n";
     y += 20;
   }
-  o << "<text x=\"" << px(kPad) << "\" y=\"" << px(y) << "\" font-size=\"12\">"
-    << markup_escape(std::string(r.method == RegionMethod::kBoundary ? "small dots: the centers tested; " : "") +
-                     "pale green: the region (cone of its extreme directions); dark green outline: hull of the "
-                     "certified centers; large dots: extreme directions (black Stable's, white certified); dashed: "
-                     "Theorem 4's strip")
-    << "</text>\n";
+  const std::string notes[] = {
+      std::string(r.method == RegionMethod::kBoundary ? "small dots: the centers tested; " : "") +
+          "pale green: the region (the cone of its extreme directions);",
+      "dark green outline: hull of the certified centers; large dots: extreme directions",
+      "(black Stable's, white certified); dashed: Theorem 4's strip"};
+  for (const std::string& line : notes) {
+    o << "<text x=\"" << px(kPad) << "\" y=\"" << px(y) << "\" font-size=\"12\">" << markup_escape(line)
+      << "</text>\n";
+    y += 16;
+  }
   double y2 = kTitle + kPad + kCorPlot + 26;
   const double x2 = 2 * kPad + kCorPlot;
   const std::string kept_share = display_number(r.area_found > 0 ? r.area_kept / r.area_found : 1.0);
