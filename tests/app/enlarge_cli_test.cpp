@@ -268,6 +268,11 @@ BOOST_AUTO_TEST_CASE(TheDefaultRegionIsTheBoundaryMethodsWithAtMostTwelveDirecti
       for (const auto& f : d["envelope"]["facets"]) positive_alpha = positive_alpha || f["alpha"] != "0";
   BOOST_TEST(positive_alpha);
   BOOST_TEST(check(dir / "region.json", kSquare).code == 0);
+  // Negative control: a facet's alpha raised far beyond its margin is refuted (exit 3).
+  nlohmann::ordered_json raised = cert;
+  const std::size_t e = first_envelope(raised);
+  raised["directions"][e]["envelope"]["facets"][0]["alpha"] = "1000";
+  BOOST_TEST(check(write("boundary_raised_alpha.json", raised), kSquare).code == 3);
   // --max-directions, and --reference-map's comparison.
   const Run few = run("enlarge " + kSquare + " --contact bottom --json --max-directions 5");
   BOOST_TEST_REQUIRE(few.code == 0, few.err);
