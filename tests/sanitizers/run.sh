@@ -36,12 +36,13 @@ case $kind in
     dir=build-tsan
     flags="-fsanitize=thread"
     lists=ON
-    # The programs with threads (map's workers, the free lists' cross-thread frees) or
-    # processes (batch's workers and checkers), and their tests.
-    targets="pushcert pushcert-check conservatism_map_test adversary_cli_test batch_parallel_test batch_cli_test
-      gmp_pool_test new_delete_test"
+    # The programs with threads (map's workers, the certified region's certifiers and
+    # their shared set-up, the free lists' cross-thread frees) or processes (batch's
+    # workers and checkers), and their tests.
+    targets="pushcert pushcert-check conservatism_map_test region_boundary_test adversary_cli_test batch_parallel_test
+      batch_cli_test gmp_pool_test new_delete_test"
     tests_exclude=
-    tests_only="conservatism_map_test|adversary_cli_test|batch_parallel_test|batch_cli_test|gmp_pool_test|new_delete_test"
+    tests_only="conservatism_map_test|region_boundary_test|adversary_cli_test|batch_parallel_test|batch_cli_test|gmp_pool_test|new_delete_test"
     whole=ON
     ;;
   *)
