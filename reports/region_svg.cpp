@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "analysis/adversary/region_boundary.h"
+#include "geometry/cor_window.h"
 #include "geometry/velocity.h"
 #include "reports/cor_plane_svg.h"
 #include "reports/markup.h"
@@ -39,7 +39,7 @@ void panel(std::ostringstream& o, const CorFrame& f, const CertifiedRegion& r, b
   o << "<rect x=\"" << px(f.x0) << "\" y=\"" << px(f.y0) << "\" width=\"" << px(kCorPlot) << "\" height=\""
     << px(kCorPlot) << "\" fill=\"#ffffff\" stroke=\"#999999\"/>\n";
   // The kept region's section (the cone of its extreme directions), under the classes.
-  const std::vector<Vec2> kept = cone_section(certified_cone(r), sense, MapWindow{r.map.xmin, r.map.ymin, r.map.side});
+  const std::vector<Vec2> kept = rotation_centers_in_window(certified_cone(r), CorWindow{r.map.xmin, r.map.ymin, r.map.side}, ccw);
   if (kept.size() >= 3)
     o << cor_polygon(f, kept, "fill=\"#cfe9d6\" stroke=\"#2a8c4a\" stroke-width=\"1.5\" fill-opacity=\"0.7\"");
   for (const RegionProbe& p : r.probes) {

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "analysis/adversary/compact_region.h"
+#include "geometry/cor_window.h"
 #include "geometry/polygon.h"
 #include "geometry/polyhedral_cone.h"
 #include "geometry/velocity.h"
@@ -29,21 +30,6 @@ bool vec3_less(const Vec3& a, const Vec3& b) {
   return a.z < b.z;
 }
 
-// Clips a convex polygon by {c : a . c + d >= 0}, exactly.
-std::vector<Vec2> clip(const std::vector<Vec2>& p, const Vec2& a, const Rational& d) {
-  std::vector<Vec2> out;
-  const std::size_t n = p.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2& u = p[i];
-    const Vec2& w = p[(i + 1) % n];
-    const Rational fu = dot(a, u) + d, fw = dot(a, w) + d;
-    if (sign(fu) >= 0) out.push_back(u);
-    if ((sign(fu) >= 0) != (sign(fw) >= 0) && sign(fu) != 0 && sign(fw) != 0)
-      out.push_back(u + (fu / (fu - fw)) * (w - u));
-  }
-  return out;
-}
-
 Rational twice_area(const std::vector<Vec2>& p) {
   Rational a(0);
   for (std::size_t i = 0; i < p.size(); ++i) a += cross(p[i], p[(i + 1) % p.size()]);
@@ -53,16 +39,7 @@ Rational twice_area(const std::vector<Vec2>& p) {
 }  // namespace
 
 std::vector<Vec2> cone_section(const PolyhedralCone& cone, int s, const MapWindow& w) {
-  if (cone.empty()) return {};
-  std::vector<Vec2> p{{w.xmin, w.ymin}, {w.xmin + w.side, w.ymin}, {w.xmin + w.side, w.ymin + w.side},
-                      {w.xmin, w.ymin + w.side}};
-  const Rational rs(s);
-  // h . (s c_y, -s c_x, s) >= 0.
-  for (const Vec3& h : cone.halfspaces()) {
-    p = clip(p, Vec2{-rs * h.y, rs * h.x}, rs * h.z);
-    if (p.size() < 3) return p;
-  }
-  return p;
+  return rotation_centers_in_window(cone, CorWindow{w.xmin, w.ymin, w.side}, s > 0);
 }
 
 namespace {

@@ -37,8 +37,8 @@ void set_extreme_directions(CertifiedRegion& r, const StableRegion& region,
                             std::size_t max_directions);
 
 /// The section of a cone at w = sense (its rotation centers of that sense) inside the
-/// window, a convex polygon counterclockwise (fewer than 3 points when it has no area).
-/// Exact.
+/// window: geometry/cor_window.h's rotation_centers_in_window for a map's window (a
+/// convex polygon counterclockwise; empty when it has no area). Exact.
 std::vector<Vec2> cone_section(const PolyhedralCone& cone, int sense, const MapWindow& window);
 
 /// Adds one direction of class c to r's tallies (directions, stable, certified, ...,

@@ -1,6 +1,7 @@
 #include "analysis/design/fixture_design.h"
 
 #include <algorithm>
+#include <functional>
 
 #include "analysis/controllability/controllability.h"
 #include "analysis/stable_analysis.h"
@@ -23,27 +24,35 @@ std::vector<RankedSet> rank(const Case& c, const std::vector<std::vector<std::si
   return out;
 }
 
+// Whether the property holds with the given generators of each contact of the set.
+bool holds_with(const std::vector<std::vector<Vec3>>& per_contact, DesignProperty p) {
+  std::vector<Vec3> g;
+  for (const std::vector<Vec3>& per : per_contact) g.insert(g.end(), per.begin(), per.end());
+  const SetProperties s = direction_properties(std::move(g));
+  return p == DesignProperty::kStlc ? s.stlc : s.controllable;
+}
+
+// Bisection on [lo, hi] for the largest value where a monotone property holds (it holds
+// at lo): `bits` halvings, each one computation of the directions.
+void bisect(Rational& lo, Rational& hi, int bits, const std::function<bool(const Rational&)>& holds) {
+  for (int k = 0; k < bits; ++k) {
+    const Rational mid = (lo + hi) / Rational(2);
+    (holds(mid) ? lo : hi) = mid;
+  }
+}
+
 // The friction margin over given generators: the largest delta = mu k / 2^bits found by
-// bisection for which the property holds with robust(set, delta). Each delta tried is
-// one computation of the directions; the answer is one where the property was seen to
-// hold (0 when only the nominal directions were tried).
+// bisection for which the property holds with robust(set, delta). The answer is one
+// where the property was seen to hold (0 when only the nominal directions were tried).
 FrictionMargin margin_over(const Case& c, const DesignDirections& dirs, const std::vector<std::size_t>& set,
                            DesignProperty p, int bits) {
-  auto holds = [&](const Rational& delta) {
-    std::vector<Vec3> g;
-    for (const std::vector<Vec3>& per : dirs.robust(set, delta)) g.insert(g.end(), per.begin(), per.end());
-    const SetProperties s = direction_properties(std::move(g));
-    return p == DesignProperty::kStlc ? s.stlc : s.controllable;
-  };
+  auto holds = [&](const Rational& delta) { return holds_with(dirs.robust(set, delta), p); };
   FrictionMargin m{Rational(0), c.mu};
   if (holds(c.mu)) {
     m.delta = c.mu;
     return m;
   }
-  for (int k = 0; k < bits; ++k) {
-    const Rational mid = (m.delta + m.upper) / Rational(2);
-    (holds(mid) ? m.delta : m.upper) = mid;
-  }
+  bisect(m.delta, m.upper, bits, holds);
   return m;
 }
 
@@ -52,20 +61,10 @@ FrictionMargin margin_over(const Case& c, const DesignDirections& dirs, const st
 // cof_robust(set, eps); the generators shrink as eps grows, so the property is monotone.
 CofMargin cof_margin_over(const Case& c, const DesignDirections& dirs, const std::vector<std::size_t>& set,
                           DesignProperty p, int bits) {
-  auto holds = [&](const Rational& eps) {
-    std::vector<Vec3> g;
-    for (const std::vector<Vec3>& per : dirs.cof_robust(set, eps)) g.insert(g.end(), per.begin(), per.end());
-    const SetProperties s = direction_properties(std::move(g));
-    return p == DesignProperty::kStlc ? s.stlc : s.controllable;
-  };
-  const Rational limit = cof_square_limit(c);
-  CofMargin m{Rational(0), limit};
+  auto holds = [&](const Rational& eps) { return holds_with(dirs.cof_robust(set, eps), p); };
+  CofMargin m{Rational(0), cof_square_limit(c)};
   if (!holds(Rational(0))) return m;  // the nominal directions alone: margin 0
-  // limit itself is never tried: its square reaches the support's hull.
-  for (int k = 0; k < bits; ++k) {
-    const Rational mid = (m.radius + m.upper) / Rational(2);
-    (holds(mid) ? m.radius : m.upper) = mid;
-  }
+  bisect(m.radius, m.upper, bits, holds);  // the limit itself is never tried: its square reaches the hull
   return m;
 }
 
