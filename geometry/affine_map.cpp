@@ -45,7 +45,8 @@ Vec2 unit_direction_degrees(const Rational& degrees, bool* exact) {
     return Vec2{Rational(cs[k]), Rational(sn[k])};
   }
   *exact = false;
-  const double rad = to_double(degrees) * 3.14159265358979323846 / 180.0;
+  // Reduced exactly first: a huge angle would turn into an infinite double.
+  const double rad = to_double(reduced_modulo(degrees, Rational(360))) * 3.14159265358979323846 / 180.0;
   return Vec2{Rational(std::cos(rad)), Rational(std::sin(rad))};
 }
 

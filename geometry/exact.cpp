@@ -3,6 +3,7 @@
 #include <gmp.h>
 
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <utility>
@@ -44,6 +45,25 @@ std::string to_string(const Rational& q) {
 }
 
 double to_double(const Rational& q) { return mpq_get_d(q.mpq()); }
+
+Rational rational_of_double(double x, const char* what) {
+  if (!std::isfinite(x)) throw std::invalid_argument(std::string(what) + " is out of the range of doubles");
+  return Rational(x);
+}
+
+Rational reduced_modulo(const Rational& q, const Rational& period) {
+  const Rational ratio = q / period;
+  mpz_t whole;
+  mpz_init(whole);
+  mpz_fdiv_q(whole, mpq_numref(ratio.mpq()), mpq_denref(ratio.mpq()));
+  mpq_t w;
+  mpq_init(w);
+  mpq_set_z(w, whole);
+  const Rational floor_ratio(w);
+  mpq_clear(w);
+  mpz_clear(whole);
+  return q - period * floor_ratio;
+}
 
 Rational unshared(const Rational& q) { return Rational(q.mpq()); }
 

@@ -24,6 +24,13 @@ std::string to_string(const Rational& q);
 
 /// Nearest double; for drawing and optimizer start points only.
 double to_double(const Rational& q);
+/// The double x exactly, as a rational. Throws std::invalid_argument naming `what` when x
+/// is infinite or NaN (a computation in doubles that overflowed on a number of the
+/// input), which no rational represents.
+Rational rational_of_double(double x, const char* what);
+/// q reduced into [0, period) exactly (q - period * floor(q / period)); period > 0.
+/// Angles in degrees are reduced before they meet doubles, whatever their size.
+Rational reduced_modulo(const Rational& q, const Rational& period);
 /// A copy of q with storage of its own (Rational copies share reference-counted
 /// storage; threads that each work on their own copies never touch a shared count).
 Rational unshared(const Rational& q);

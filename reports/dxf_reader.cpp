@@ -329,8 +329,9 @@ class DxfReader {
     p.center = c;
     p.u = Vec2{r, Rational(0)};
     p.v = Vec2{Rational(0), r};
-    p.t_from = to_double(a0) * kPi / 180;
-    p.t_to = to_double(a1) * kPi / 180;
+    // Reduced exactly into [0, 360) first, so that any angle of the file is a finite double.
+    p.t_from = to_double(reduced_modulo(a0, Rational(360))) * kPi / 180;
+    p.t_to = to_double(reduced_modulo(a1, Rational(360))) * kPi / 180;
     while (p.t_to <= p.t_from) p.t_to += 2 * kPi;
     while (p.t_to - p.t_from > 2 * kPi) p.t_to -= 2 * kPi;
     bool e0 = true, e1 = true;
@@ -487,10 +488,20 @@ class DxfReader {
     const Group* g0 = find(e, 41);
     const Group* g1 = find(e, 42);
     const Rational s0 = g0 ? number_of(*g0) : Rational(0);
-    p.t_from = to_double(s0);
-    p.t_to = g1 ? to_double(number_of(*g1)) : 2 * kPi;
-    while (p.t_to <= p.t_from) p.t_to += 2 * kPi;
-    const bool full = std::fabs(p.t_to - p.t_from - 2 * kPi) < 1e-9;
+    // The parameters in radians (in doubles: the ends are not exact anyway). The start is
+    // brought into [0, 2 pi) and the sweep into (0, 2 pi], a sweep within 1e-9 of a whole
+    // number of turns being a full ellipse; a parameter beyond doubles is refused.
+    const double raw0 = to_double(s0), raw1 = g1 ? to_double(number_of(*g1)) : raw0 + 2 * kPi;
+    if (!std::isfinite(raw0) || !std::isfinite(raw1) || !std::isfinite(raw1 - raw0))
+      throw EntityError{"an ellipse's start or end parameter is out of the range of doubles"};
+    auto turn = [](double t) {
+      const double r = std::fmod(t, 2 * kPi);
+      return r < 0 ? r + 2 * kPi : r;
+    };
+    const double sweep = turn(raw1 - raw0);
+    const bool full = sweep < 1e-9 || 2 * kPi - sweep < 1e-9;
+    p.t_from = turn(raw0);
+    p.t_to = p.t_from + (full ? 2 * kPi : sweep);
     if (full) {
       p.t_to = p.t_from + 2 * kPi;
       p.from = p.to = sign(s0) == 0 ? c + major : c + Rational(std::cos(p.t_from)) * p.u + Rational(std::sin(p.t_from)) * p.v;

@@ -125,7 +125,10 @@ AffineMap parse_transform(const char* text) {
       t = rotation_degrees(v[0], &exact);
       if (v.size() == 3) t = compose(translation(v[1], v[2]), compose(t, translation(-v[1], -v[2])));
     } else if ((name == "skewX" || name == "skewY") && v.size() == 1) {
-      const Rational k(std::tan(to_double(v[0]) * kPi / 180));
+      // Reduced exactly into [0, 180) first: tan has that period, and a huge angle would
+      // turn into an infinite double.
+      const Rational k = rational_of_double(std::tan(to_double(reduced_modulo(v[0], Rational(180))) * kPi / 180),
+                                            "the skew angle's tangent");
       if (name == "skewX") t.c = sign(v[0]) == 0 ? Rational(0) : k;
       else t.b = sign(v[0]) == 0 ? Rational(0) : k;
     } else {
@@ -195,7 +198,7 @@ std::optional<BoundaryPiece> svg_arc(const Vec2& p0, const Vec2& p1, Rational rx
   if (lambda > 1) {
     // Radii too small: scaled up to just reach, and a hair beyond so that the chord fits.
     const double s = std::sqrt(lambda) * (1 + 1e-12);
-    scale = Rational(s);
+    scale = rational_of_double(s, "the arc's radius scale");
     a *= s;
     b *= s;
   }
@@ -210,7 +213,9 @@ std::optional<BoundaryPiece> svg_arc(const Vec2& p0, const Vec2& p1, Rational rx
   double dt = angle((xp - cxp) / a, (yp - cyp) / b, (-xp - cxp) / a, (-yp - cyp) / b);
   if (!sweep && dt > 0) dt -= 2 * kPi;
   if (sweep && dt < 0) dt += 2 * kPi;
-  const Vec2 c{Rational(cx), Rational(cy)};
+  // Numbers of the file near the limits of doubles overflow above; refused by name.
+  if (!std::isfinite(t1) || !std::isfinite(dt)) throw ElementError{"the arc's numbers are out of the range of doubles"};
+  const Vec2 c{rational_of_double(cx, "the arc's center"), rational_of_double(cy, "the arc's center")};
   const Vec2 u = (scale * rx) * dir, v = (scale * ry) * perp(dir);
   BoundaryPiece p = dt > 0 ? conic(c, u, v, t1, t1 + dt, source) : conic(c, u, v, t1 + dt, t1, source);
   p.from = dt > 0 ? p0 : p1;

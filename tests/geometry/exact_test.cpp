@@ -4,8 +4,11 @@
 #include <gmp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "geometry/exact.h"
 
@@ -176,4 +179,43 @@ BOOST_AUTO_TEST_CASE(SmallPathsHandleTheirEdgeCases) {
   BOOST_TEST(same_text(primitive(v), Vec3{Rational(3), Rational(-2), Rational(0)}));  // 9 v / 2
   const Vec3 w{big, big * Rational(2), Rational(0)};
   BOOST_TEST(same_text(primitive(w), Vec3{Rational(1), Rational(2), Rational(0)}));
+}
+
+// Angles are reduced in rationals before they meet doubles: the remainder lies in
+// [0, period) and differs from q by a whole number of periods, for every size and sign.
+BOOST_AUTO_TEST_CASE(ReductionModuloAPeriodIsExactAtAnySize) {
+  const Rational p(360);
+  BOOST_TEST(reduced_modulo(Rational(725), p) == Rational(5));
+  BOOST_TEST(reduced_modulo(Rational(-30), p) == Rational(330));
+  BOOST_TEST(reduced_modulo(Rational(-720), p) == Rational(0));
+  BOOST_TEST(reduced_modulo(Rational(1, 3), p) == Rational(1, 3));
+  BOOST_TEST(reduced_modulo(Rational(-1, 3), Rational(1, 2)) == Rational(1, 6));
+  // 10^400 + 7/2 degrees: beyond every double, and its remainder is still exact.
+  mpz_t big;
+  mpz_init(big);
+  mpz_ui_pow_ui(big, 10, 400);
+  mpq_t q;
+  mpq_init(q);
+  mpq_set_z(q, big);
+  const Rational huge = Rational(q) + Rational(7, 2);
+  mpq_clear(q);
+  mpz_clear(big);
+  BOOST_TEST(!std::isfinite(to_double(huge)));
+  const Rational r = reduced_modulo(huge, p);
+  BOOST_TEST(sign(r) >= 0);
+  BOOST_TEST((r < p));
+  const Rational turns = (huge - r) / p;
+  BOOST_TEST(mpz_cmp_ui(mpq_denref(turns.mpq()), 1) == 0);
+  // 10^400 mod 360: a multiple of 8 and of 5 that is 1 mod 9 (10 = 1 mod 9), so 280.
+  BOOST_TEST(r == Rational(280) + Rational(7, 2));
+}
+
+BOOST_AUTO_TEST_CASE(ADoubleBecomesItsExactRationalAndInfinityIsRefusedByName) {
+  BOOST_TEST(rational_of_double(0.375, "x") == Rational(3, 8));
+  BOOST_TEST(rational_of_double(-1e-300, "x") < Rational(0));
+  BOOST_CHECK_EXCEPTION(rational_of_double(HUGE_VAL, "the arc's center"), std::invalid_argument,
+                        [](const std::invalid_argument& e) {
+                          return std::string(e.what()) == "the arc's center is out of the range of doubles";
+                        });
+  BOOST_CHECK_THROW(rational_of_double(std::nan(""), "x"), std::invalid_argument);
 }

@@ -7,6 +7,7 @@
 // units, and the refusals and skips with their reasons.
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "reports/dxf_reader.h"
@@ -185,4 +186,27 @@ BOOST_AUTO_TEST_CASE(AnOutlineLayerKeepsOtherLayersOutAndPatternsArePrefixes) {
 BOOST_AUTO_TEST_CASE(ACommentBeforeTheFirstSectionIsSkipped) {
   const ReadDrawing d = read_dxf("999\ndxflib 3.26.4.0\n" + dxf("", line("A1", "0", "0", "1", "0")), {});
   BOOST_TEST(d.contents.pieces.size() == 1u);
+}
+
+// Angles and ellipse parameters at any size: an ARC's degrees are reduced exactly (10^400
+// is 280 mod 360: the arc from 280 degrees round to 0, 80 degrees long); an ELLIPSE parameter beyond doubles is a problem of
+// its entity; a sweep a hair over a full turn, as files round 2 pi, is a full ellipse.
+BOOST_AUTO_TEST_CASE(HugeAnglesAreReducedAndParametersBeyondDoublesRefused) {
+  const std::string huge = "1" + std::string(400, '0');
+  const std::string arc = "  0\nARC\n  5\nA1\n  8\n0\n 10\n0\n 20\n0\n 40\n1\n 50\n" + huge + "\n 51\n0\n";
+  const std::string bad = "  0\nELLIPSE\n  5\nE1\n  8\n0\n 10\n0\n 20\n0\n 11\n2\n 21\n0\n 40\n0.5\n 41\n1e400\n 42\n1\n";
+  const std::string full =
+      "  0\nELLIPSE\n  5\nE2\n  8\n0\n 10\n0\n 20\n0\n 11\n2\n 21\n0\n 40\n0.5\n 41\n0\n 42\n6.28318530718\n";
+  const ReadDrawing d = read_dxf(dxf("", arc + bad + full), {});
+  BOOST_REQUIRE(d.problems.size() == 1u);
+  BOOST_TEST(d.problems[0].source.find("E1") != std::string::npos, d.problems[0].source);
+  BOOST_TEST(d.problems[0].reason.find("out of the range of doubles") != std::string::npos, d.problems[0].reason);
+  BOOST_REQUIRE(d.contents.pieces.size() == 2u);
+  const BoundaryPiece& a = d.contents.pieces[0];
+  BOOST_TEST((a.to == Vec2{Rational(1), Rational(0)}));
+  BOOST_TEST(to_double(a.from.x) == std::cos(280 * 3.14159265358979323846 / 180), boost::test_tools::tolerance(1e-15));
+  BOOST_TEST(a.t_to - a.t_from == 80 * 3.14159265358979323846 / 180, boost::test_tools::tolerance(1e-12));
+  const BoundaryPiece& e = d.contents.pieces[1];
+  BOOST_TEST((e.from == e.to));
+  BOOST_TEST(e.t_to - e.t_from == 2 * 3.14159265358979323846, boost::test_tools::tolerance(1e-12));
 }

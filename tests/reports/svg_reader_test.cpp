@@ -91,3 +91,19 @@ BOOST_AUTO_TEST_CASE(ABadElementIsAProblemNamingItsIdAndLine) {
   BOOST_REQUIRE(d.skipped.size() == 1u);
   BOOST_TEST(d.skipped[0].find("<image id=\"i\"> (line 3): a <image> is not part of an outline") == 0u, d.skipped[0]);
 }
+
+// Numbers at the limits of doubles (found by the fuzzer: an arc whose center overflows)
+// are a problem of their element, never a crash; a rotation or skew by a huge angle is
+// reduced exactly first and stays finite.
+BOOST_AUTO_TEST_CASE(NumbersBeyondDoublesAreAProblemOfTheirElement) {
+  const ReadDrawing d = read_svg(svg("", "<path id=\"a\" d=\"M 0 0 A 1e300 1e300 0 0 1 1e300 -1e300 z\"/>\n"
+                                         "<path id=\"b\" d=\"M 0 0 A 1 1 0 0 1 1e308 1e308 z\"/>\n"
+                                         "<g transform=\"rotate(1e400) skewX(1e400)\"><path id=\"c\" d=\"M 0 0 L 1 0 L 0 1 z\"/></g>"),
+                                 {});
+  for (const DrawingProblem& p : d.problems)
+    BOOST_TEST((p.source.find("id=\"a\"") != std::string::npos || p.source.find("id=\"b\"") != std::string::npos), p.source);
+  BOOST_TEST(d.problems.size() >= 1u);
+  std::size_t from_c = 0;
+  for (const BoundaryPiece& p : d.contents.pieces) from_c += p.source.find("id=\"c\"") != std::string::npos;
+  BOOST_TEST(from_c == 3u);
+}
