@@ -62,7 +62,7 @@ add_subdirectory(app)
 # include the headers of those it reaches here, and no others.
 target_link_libraries(pushcert_analysis PUBLIC pushcert_geometry)
 target_link_libraries(pushcert_controllability PUBLIC pushcert_analysis)
-target_link_libraries(pushcert_design PUBLIC pushcert_controllability)
+target_link_libraries(pushcert_design PUBLIC pushcert_controllability pushcert_adversary)
 target_link_libraries(pushcert_adversary PUBLIC pushcert_analysis)
 target_link_libraries(pushcert_planning PUBLIC pushcert_analysis)
 target_link_libraries(pushcert_physics PUBLIC pushcert_adversary)

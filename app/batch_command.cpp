@@ -19,6 +19,8 @@
 
 #include "analysis/controllability/controllability.h"
 #include "analysis/controllability/point_contact.h"
+#include "analysis/design/certified_design.h"
+#include "analysis/design/fixture_design.h"
 #include "analysis/design/minimal_sets.h"
 #include "analysis/design/robustness.h"
 #include "analysis/stable_analysis.h"
@@ -32,6 +34,7 @@
 #include "reports/output_lock.h"
 #include "reports/library_index.h"
 #include "reports/part_report.h"
+#include "reports/region_json.h"
 #include "reports/results_database.h"
 #include "reports/sha256.h"
 #include "reports/stable_json.h"
@@ -43,7 +46,8 @@ namespace {
 namespace fs = std::filesystem;
 
 const char* kBatchUsage =
-    "usage: pushcert batch DIR -o OUT [--jobs N] [--shard K/N] [--checker PATH] [--check-timeout SECONDS]\n"
+    "usage: pushcert batch DIR -o OUT [--jobs N] [--shard K/N] [--directions stable|certified]\n"
+    "                      [--checker PATH] [--check-timeout SECONDS]\n"
     "\n"
     "Certifies every part (case file) in DIR: for each part OUT/<part>/ gets the\n"
     "certificates of each line contact alone, all together and the minimal STLC sets,\n"
@@ -59,6 +63,11 @@ const char* kBatchUsage =
     "  --shard K/N           only the parts whose index in the sorted file list is K\n"
     "                        modulo N (0 <= K < N); writes OUT/shard-K-of-N.json instead\n"
     "                        of the index: pushcert merge builds it from all N shards\n"
+    "  --directions certified  every set is decided over each line contact's certified\n"
+    "                        region (pushcert enlarge: Stable's cone and at most 12 directions\n"
+    "                        proved stable beyond it), the certificates are over those regions\n"
+    "                        and the margins over the regions certified for mu - delta and the\n"
+    "                        COF-robust certified directions; default stable (Stable's cones)\n"
     "  --checker PATH        the checker (default: pushcert-check beside pushcert)\n"
     "  --check-timeout S     seconds one certificate may take to check (default 300);\n"
     "                        a checker that dies or hangs stops the batch (exit 1)\n";
@@ -80,8 +89,9 @@ std::string joined_ids(const Case& c, const std::vector<std::size_t>& set) {
   return out;
 }
 
-// A finished part's summary, if present and made from this very case (same fingerprint).
-std::optional<IndexRow> load_summary(const fs::path& file, const std::string& fingerprint) {
+// A finished part's summary, if present and made from this very case (same fingerprint)
+// over the same directions ("stable" when the summary names none).
+std::optional<IndexRow> load_summary(const fs::path& file, const std::string& fingerprint, const std::string& directions) {
   std::string text;
   if (read_file_whole(file.string(), &text) != ReadFailure::kNone) return std::nullopt;
   try {
@@ -95,6 +105,7 @@ std::optional<IndexRow> load_summary(const fs::path& file, const std::string& fi
       return n && n->type == JsonNode::Type::kBool && n->boolean;
     };
     if (str("format") != kSummaryFormat || str("case_fingerprint") != fingerprint) return std::nullopt;
+    if ((str("directions").empty() ? std::string("stable") : str("directions")) != directions) return std::nullopt;
     IndexRow row;
     row.part = str("part");
     row.report_link = str("report");
@@ -179,8 +190,11 @@ std::string members_text(const Case& c, const std::vector<std::size_t>& set) {
   return out;
 }
 
+// With `certified`, the sets are decided over each line contact's certified region
+// (CertifiedDesign): the certificates are over those regions and the margins over the
+// directions certified for mu - delta and within eps of the COF.
 IndexRow certify_part(const Case& c, const std::string& case_file, const std::string& part, const fs::path& dir,
-                      CheckerSession& checker, PartRecord* record) {
+                      CheckerSession& checker, PartRecord* record, bool certified) {
   // A part that fails midway leaves no verdicts behind for the next part.
   struct Drain {
     CheckerSession& session;
@@ -191,10 +205,16 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
       }
     }
   } drain{checker};
-  const std::vector<ContactStable> stable = analyze_stable(c);
   std::vector<std::size_t> lines;
   for (std::size_t i = 0; i < c.contacts.size(); ++i)
     if (c.contacts[i].type == ContactSpec::Type::kLine) lines.push_back(i);
+  std::optional<CertifiedDesign> design;
+  std::vector<const CertifiedRegion*> regions;
+  if (certified && !lines.empty()) {
+    design.emplace(c, EnlargeOptions{});
+    regions = design->nominal_regions();
+  }
+  const std::vector<ContactStable> stable = design ? design->directions().nominal : analyze_stable(c);
   IndexRow row;
   row.part = part;
   row.report_link = part + "/report.html";
@@ -218,7 +238,10 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
     verdicts.push_back(set == lines ? *whole : certify_set(c, stable, set));
     const std::string name = set_label(c, set) + ".cert.json";
     const fs::path cert = dir / name;
-    const std::string text = certificate_text(c, stable, verdicts.back()) + "\n";
+    const std::string text =
+        (design ? format_json(certified_set_certificate(c, stable, verdicts.back(), regions))
+                : certificate_text(c, stable, verdicts.back())) +
+        "\n";
     write_file_atomically(cert.string(), text);
     checker.submit(cert.string(), case_file);  // checked while the next one is computed
     checks.push_back(CheckerResult{name, -1, ""});
@@ -270,8 +293,10 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
     const std::vector<std::size_t>& best = minimal.stlc.front();
     row.minimal_stlc = joined_ids(c, best);
     row.minimal_stlc_size = best.size();
-    const FrictionMargin f = friction_margin(c, stable, best, DesignProperty::kStlc, 10);
-    const CofMargin e = cof_margin(c, stable, best, DesignProperty::kStlc, 10);
+    const FrictionMargin f = design ? friction_margin_over(c, design->directions(), best, DesignProperty::kStlc, 10)
+                                    : friction_margin(c, stable, best, DesignProperty::kStlc, 10);
+    const CofMargin e = design ? cof_margin_over(c, design->directions(), best, DesignProperty::kStlc, 10)
+                               : cof_margin(c, stable, best, DesignProperty::kStlc, 10);
     for (SetRecord& r : record->sets)
       if (r.members == best) r.friction_margin = to_string(f.delta), r.cof_margin = to_string(e.radius);
     char text[160];
@@ -301,7 +326,7 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
   record->stlc = row.stlc;
   record->contacts = contact_records(c);
   write_file_atomically((dir / "report.html").string(),
-                      part_report_html(c, stable, verdicts, checks, minimal, point_verdicts, point_checks));
+                      part_report_html(c, stable, verdicts, checks, minimal, point_verdicts, point_checks, certified));
   nlohmann::ordered_json summary{{"format", kSummaryFormat},     {"part", part},
                                  {"case_fingerprint", c.fingerprint}, {"report", row.report_link},
                                  {"line_contacts", row.line_contacts}, {"controllable", row.controllable},
@@ -310,6 +335,7 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
                                  {"margins", row.margins},
                                  {"delta_fraction", row.delta_fraction}, {"epsilon", row.epsilon},
                                  {"all_checked", row.all_checked}};
+  if (certified) summary["directions"] = "certified";
   // Written last: its presence marks the part as done and the files above complete.
   write_file_atomically((dir / "summary.json").string(), format_json(summary) + "\n");
   return row;
@@ -326,20 +352,21 @@ struct PartOutcome {
 // part is taken as done only when its summary and the database both hold this very
 // case; otherwise it is certified (again), which also records it.
 PartOutcome do_part(const fs::path& file, const fs::path& out_dir, const std::string& recorded,
-                    CheckerSession& checker) {
+                    CheckerSession& checker, bool certified) {
   PartOutcome o;
   const std::string part = file.stem().string();
   try {
     const Case c = read_case_file(file.string());
     const fs::path dir = out_dir / part;
     std::optional<IndexRow> done;
-    if (recorded == c.fingerprint) done = load_summary(dir / "summary.json", c.fingerprint);
+    if (recorded == c.fingerprint)
+      done = load_summary(dir / "summary.json", c.fingerprint, certified ? "certified" : "stable");
     if (done) {
       o.row = *done;
       o.resumed = true;
     } else {
       PartRecord record;
-      o.row = certify_part(c, file.string(), part, dir, checker, &record);
+      o.row = certify_part(c, file.string(), part, dir, checker, &record, certified);
       o.record = part_record_text(record);
     }
   } catch (const CaseError& e) {
@@ -365,6 +392,7 @@ struct Options {
   unsigned jobs = 1;
   std::size_t shard = 0, shards = 1;
   bool sharded = false;
+  bool certified = false;  ///< --directions certified
   double timeout_seconds = kDefaultCheckTimeoutSeconds;
 };
 
@@ -414,7 +442,7 @@ int worker_main(int requests, int answers, const std::vector<fs::path>& files, c
     std::string record;
     bool fatal = false;
     try {
-      const PartOutcome p = do_part(files[k], o.out_dir, recorded, checker);
+      const PartOutcome p = do_part(files[k], o.out_dir, recorded, checker, o.certified);
       answer["row"] = row_json(p.row);
       answer["resumed"] = p.resumed;
       // The record's lines follow the answer's.
@@ -675,6 +703,10 @@ std::optional<std::string> parse_batch_args(const std::vector<std::string>& args
       o->shard = *k;
       o->shards = *n;
       o->sharded = true;
+    } else if (a == "--directions" && has_value) {
+      const std::string v = args[++i];
+      if (v != "stable" && v != "certified") return "--directions '" + v + "': expected 'stable' or 'certified'";
+      o->certified = v == "certified";
     } else if (a == "--checker" && has_value) {
       o->checker = args[++i];
     } else if (a == "--check-timeout" && has_value) {
@@ -695,7 +727,9 @@ std::optional<std::string> parse_batch_args(const std::vector<std::string>& args
   return std::nullopt;
 }
 
-std::string index_title(const std::string& in_dir) { return "pushcert part library: " + in_dir; }
+std::string index_title(const std::string& in_dir, bool certified) {
+  return "pushcert part library: " + in_dir + (certified ? " (over certified regions)" : "");
+}
 
 // The index and its pages, each written atomically, the pages first so that the index
 // never links a page that is not there; pages of an earlier, larger library are removed
@@ -772,6 +806,7 @@ int run_batch(const std::vector<std::string>& args, std::ostream& out, std::ostr
       (fs::path(o.out_dir) / (o.sharded ? shard_database_name(o.shard, o.shards) : std::string(kDatabaseName))).string();
   try {
     db.emplace(db_file, o.in_dir, o.sharded ? std::to_string(o.shard) + "/" + std::to_string(o.shards) : "");
+    db->set_meta("directions", o.certified ? "certified" : "stable");
   } catch (const std::runtime_error& e) {
     err << "pushcert: error: " << e.what() << "\n";
     return kExitFailure;
@@ -817,14 +852,15 @@ int run_batch(const std::vector<std::string>& args, std::ostream& out, std::ostr
     if (o.sharded) {
       nlohmann::ordered_json parts = nlohmann::ordered_json::array();
       for (const IndexRow& r : rows) parts.push_back(row_json(r));
-      const nlohmann::ordered_json record{{"format", kShardFormat},     {"source", o.in_dir},
+      nlohmann::ordered_json record{{"format", kShardFormat},     {"source", o.in_dir},
                                           {"shard", o.shard},           {"shards", o.shards},
                                           {"library_parts", files.size()}, {"parts", parts}};
+      if (o.certified) record["directions"] = "certified";
       written = (fs::path(o.out_dir) / shard_file_name(o.shard, o.shards)).string();
       write_file_atomically(written, format_json(record) + "\n");
     } else {
       written = (fs::path(o.out_dir) / "index.html").string();
-      write_index(o.out_dir, index_title(o.in_dir), rows);
+      write_index(o.out_dir, index_title(o.in_dir, o.certified), rows);
     }
   } catch (const std::runtime_error& e) {
     err << "\npushcert: error: " << e.what() << "\n";
@@ -849,6 +885,7 @@ namespace {
 struct ShardRecord {
   fs::path dir, file;
   std::string source;
+  std::string directions = "stable";  ///< "certified" for batch --directions certified
   std::size_t shard = 0, shards = 0, library_parts = 0;
   std::vector<IndexRow> rows;
 };
@@ -872,6 +909,7 @@ ShardRecord read_shard_record(const fs::path& dir, const fs::path& file) {
     r.shard = j.at("shard").get<std::size_t>();
     r.shards = j.at("shards").get<std::size_t>();
     r.library_parts = j.at("library_parts").get<std::size_t>();
+    r.directions = j.value("directions", std::string("stable"));
     for (const nlohmann::json& row : j.at("parts")) r.rows.push_back(row_from_json(row));
   } catch (const nlohmann::json::exception& e) {
     throw MergeError(file.string() + ": not a shard record of pushcert batch: " + e.what());
@@ -912,6 +950,7 @@ void write_merged_database(const std::vector<ShardRecord>& records, const std::s
   try {
     {
       ResultsDatabase db(tmp.string(), records.front().source, "", ResultsDatabase::Durability::kScratch);
+      db.set_meta("directions", records.front().directions);
       for (const ShardRecord& r : records) {
         const fs::path shard_db = r.dir / shard_database_name(r.shard, r.shards);
         if (!fs::exists(shard_db))
@@ -1004,6 +1043,10 @@ int run_merge(const std::vector<std::string>& args, std::ostream& out, std::ostr
       if (r.source != first.source)
         throw MergeError("inconsistent shards: " + r.file.string() + " is of library \"" + r.source + "\", " +
                          first.file.string() + " of \"" + first.source + "\" (run every shard with the same DIR)");
+      if (r.directions != first.directions)
+        throw MergeError("inconsistent shards: " + r.file.string() + " was certified over " + r.directions +
+                         " directions, " + first.file.string() + " over " + first.directions +
+                         " (run every shard with the same --directions)");
       if (r.shards != first.shards || r.library_parts != first.library_parts)
         throw MergeError("inconsistent shards: " + r.file.string() + " is shard " + std::to_string(r.shard) + "/" +
                          std::to_string(r.shards) + " of " + std::to_string(r.library_parts) + " parts, " +
@@ -1069,7 +1112,7 @@ int run_merge(const std::vector<std::string>& args, std::ostream& out, std::ostr
       const fs::path from = owner[i]->dir / rows[i].part, to = fs::path(out_dir) / rows[i].part;
       if (!fs::equivalent(from, to, ec)) copy_part(from, to);
     }
-    write_index(out_dir, index_title(records.front().source), rows);
+    write_index(out_dir, index_title(records.front().source, records.front().directions == "certified"), rows);
     write_merged_database(records, out_dir);
   } catch (const std::exception& e) {
     err << "pushcert: error: " << e.what() << "\n";

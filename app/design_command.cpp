@@ -8,6 +8,7 @@
 
 #include "analysis/adversary/certified_region.h"
 #include "analysis/controllability/verdict_pipeline.h"
+#include "analysis/design/certified_design.h"
 #include "analysis/design/fixture_design.h"
 #include "app/commands.h"
 #include "app/dxf_output.h"
@@ -41,74 +42,6 @@ const char* kDesignUsage =
     "--dxf OUT.dxf writes the case and the design as a DXF drawing (docs/export.md): the outline,\n"
     "each line contact on the layer of its verdict alone, the first minimal STLC set and the\n"
     "best-ranked STLC set on layers of their own, and every contact's rotation-center regions.\n";
-
-// The certified regions of a design: nominal ones for the minimal sets, and those for
-// mu - delta (cached per contact and delta) for the friction margins.
-class CertifiedDesign {
- public:
-  CertifiedDesign(const Case& c, int grid, std::size_t samples, bool map) : c_(c), paper_(analyze_stable(c)) {
-    options_.map.grid = grid;
-    options_.map.samples = samples;
-    if (map) options_.method = RegionMethod::kReferenceMap;
-    std::vector<const CertifiedRegion*> regions(c.contacts.size(), nullptr);
-    for (std::size_t k : line_contact_indices(c)) regions[k] = region(k, Rational(0));
-    directions_.nominal = with_certified_cones(paper_, regions);
-    directions_.robust = [this](const std::vector<std::size_t>& set, const Rational& delta) {
-      std::vector<std::vector<Vec3>> out;
-      for (std::size_t k : set) {
-        const std::vector<std::size_t> only{k};
-        const std::vector<ContactStable> robust = robust_stable(c_, delta, &only);
-        std::vector<Vec3> g = robust[k].region->cone.rays();
-        if (const CertifiedRegion* r = region(k, delta))
-          for (const Vec3& v : envelope_generators(*r)) g.push_back(v);
-        out.push_back(std::move(g));
-      }
-      return out;
-    };
-    // Stable's directions for every COF in the square of half-width eps, and the
-    // nominal region's certified directions whose certificates hold for every COF
-    // within eps (cof_radius_holds).
-    directions_.cof_robust = [this](const std::vector<std::size_t>& set, const Rational& eps) {
-      std::vector<std::vector<Vec3>> out;
-      for (std::size_t k : set) {
-        const std::vector<std::size_t> only{k};
-        std::vector<Vec3> g;
-        if (sign(eps) == 0) {
-          g = paper_[k].region->cone.rays();
-        } else {
-          const std::vector<ContactStable> robust = robust_stable_cof(c_, eps, &only);
-          g = robust[k].region->cone.rays();
-        }
-        if (const CertifiedRegion* r = region(k, Rational(0)))
-          for (const RegionDirection& d : r->extreme)
-            if (d.envelope && cof_radius_holds(*d.envelope, eps)) g.push_back(d.v);
-        out.push_back(std::move(g));
-      }
-      return out;
-    };
-  }
-  const DesignDirections& directions() const { return directions_; }
-  std::size_t regions_computed() const { return cache_.size(); }
-
- private:
-  // The certified region of contact k for mu - delta; null when its F is {0}.
-  const CertifiedRegion* region(std::size_t k, const Rational& delta) {
-    const std::string key = std::to_string(k) + ":" + to_string(delta);
-    auto it = cache_.find(key);
-    if (it != cache_.end()) return it->second ? &*it->second : nullptr;
-    const StableRegion low = stable(c_.slider, paper_[k].region->contact, c_.mu - delta);
-    std::optional<CertifiedRegion> r;
-    if (!low.composite.cone.empty()) r = certified_region(c_.slider, low, options_);
-    auto& slot = cache_[key];
-    slot = std::move(r);
-    return slot ? &*slot : nullptr;
-  }
-  const Case& c_;
-  std::vector<ContactStable> paper_;
-  EnlargeOptions options_;
-  std::map<std::string, std::optional<CertifiedRegion>> cache_;
-  DesignDirections directions_;
-};
 
 }  // namespace
 
@@ -192,7 +125,11 @@ int run_design(const std::vector<std::string>& args, std::ostream& out, std::ost
   std::vector<ContactStable> directions;  // what the design decided over: Stable's, or certified
   try {
     if (certified) {
-      CertifiedDesign cd(*c, grid, samples, map_settings);
+      EnlargeOptions eo;
+      eo.map.grid = grid;
+      eo.map.samples = samples;
+      if (map_settings) eo.method = RegionMethod::kReferenceMap;
+      CertifiedDesign cd(*c, eo);
       design = design_fixtures(*c, cap, bits, cd.directions());
       directions = cd.directions().nominal;
     } else {

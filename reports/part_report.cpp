@@ -617,7 +617,7 @@ std::string singles_grid(const Case& c, const std::vector<ContactStable>& stable
 std::string part_report_html(const Case& c, const std::vector<ContactStable>& stable,
                              const std::vector<SetVerdicts>& sets, const std::vector<CheckerResult>& checks,
                              const MinimalSets& minimal, const std::vector<PointSetVerdicts>& point_sets,
-                             const std::vector<CheckerResult>& point_checks) {
+                             const std::vector<CheckerResult>& point_checks, bool certified_directions) {
   std::ostringstream s;
   s << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>pushcert: "
     << markup_escape(c.name) << "</title><style>" << report_stylesheet() << "</style></head><body>\n";
@@ -629,6 +629,12 @@ std::string part_report_html(const Case& c, const std::vector<ContactStable>& st
                           : "r<sup>2</sup> = " + to_string(c.slider.r2()))
     << ". All geometry below is in the slider frame (origin at the COF). Case fingerprint <code>"
     << c.fingerprint << "</code>.</p>\n";
+  if (certified_directions)
+    s << "<p><strong>Directions: certified regions.</strong> Every set below is decided over each line contact's "
+         "certified region (<code>pushcert enlarge</code>, docs/adversary.md): Stable's cone and the directions "
+         "proved stable beyond it for every support distribution, each with its envelope certificate in the set's "
+         "certificate file. The margins are over the regions certified for &mu; &minus; &delta; and the certified "
+         "directions that hold for every COF within &epsilon;.</p>\n";
   // The overview first: the part, its contacts where they are, coloured by what each
   // does alone, and the set that the index lists (the first minimal STLC set) marked.
   const std::vector<std::size_t> marked = minimal.stlc.empty() ? std::vector<std::size_t>{} : minimal.stlc.front();
@@ -689,9 +695,13 @@ std::string part_report_html(const Case& c, const std::vector<ContactStable>& st
     s << shared_defs(c, stable, lines, w);
     s << "<h2>Line contacts</h2>\n";
     if (lines.size() > kUnfoldedContacts)
-      s << "<details><summary>The Stable region of each of the " << lines.size() << " line contacts</summary>\n";
-    s << "<p>Each line contact's Stable region (procedure Stable, Section 3.3.1, Fig. 11): "
-         "left, the rotation centers of its stable pushing directions in the slider frame (blue ccw, orange cw; dots: "
+      s << "<details><summary>The " << (certified_directions ? "certified" : "Stable") << " region of each of the "
+        << lines.size() << " line contacts</summary>\n";
+    s << (certified_directions
+              ? "<p>Each line contact's certified region (Stable's region, Section 3.3.1, and the directions proved "
+                "stable beyond it): "
+              : "<p>Each line contact's Stable region (procedure Stable, Section 3.3.1, Fig. 11): ")
+      << "left, the rotation centers of its stable pushing directions in the slider frame (blue ccw, orange cw; dots: "
          "the extremal centers; red: the contact; black: the COF); right, the same directions on "
          "the velocity sphere (the map of the contact sets below) with the witnesses of the contact alone. Wedges "
          "at a panel's border point towards extremal centers beyond it. The "

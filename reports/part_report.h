@@ -37,10 +37,12 @@ std::string direction_sphere_svg(const Case& c, const std::vector<ContactStable>
 /// direction set on the sphere. `checks[i]` belongs to `sets[i]`; sets of point-type
 /// contacts (Section 3.2) follow with their verdicts in words, `point_checks[i]`
 /// belonging to `point_sets[i]`. Doubles for drawing only; deterministic. Size about
-/// linear in the contacts and sets (docs/reports.md).
+/// linear in the contacts and sets (docs/reports.md). With `certified_directions`,
+/// `stable` holds each line contact's certified cone (with_certified_cones) and the page
+/// says so: its regions are the certified ones, Stable's cone included.
 std::string part_report_html(const Case& c, const std::vector<ContactStable>& stable,
                              const std::vector<SetVerdicts>& sets, const std::vector<CheckerResult>& checks,
                              const MinimalSets& minimal, const std::vector<PointSetVerdicts>& point_sets = {},
-                             const std::vector<CheckerResult>& point_checks = {});
+                             const std::vector<CheckerResult>& point_checks = {}, bool certified_directions = false);
 
 }  // namespace pushcert

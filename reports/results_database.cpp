@@ -378,6 +378,11 @@ ResultsDatabase::ResultsDatabase(const std::string& path, const std::string& sou
   }
 }
 
+void ResultsDatabase::set_meta(const std::string& key, const std::string& value) {
+  Statement meta(db_, path_, "INSERT OR REPLACE INTO meta(key, value) VALUES (?, ?)");
+  meta.text(1, key).text(2, value).run();
+}
+
 ResultsDatabase::~ResultsDatabase() {
   statements_.reset();  // finalized before the connection closes
   // Closed as one self-contained file, without the write-ahead log: so that it can be

@@ -82,6 +82,8 @@ class ResultsDatabase final {
   ResultsDatabase(const ResultsDatabase&) = delete;
   ResultsDatabase& operator=(const ResultsDatabase&) = delete;
 
+  /// Records `value` under `key` in the meta table (replacing it), e.g. "directions".
+  void set_meta(const std::string& key, const std::string& value);
   /// The fingerprint recorded for `part` (empty string for a bad part), if it is there.
   std::optional<std::string> recorded(const std::string& part) const;
   /// Writes `r` in one transaction, replacing what was recorded for the part.

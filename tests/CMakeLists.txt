@@ -109,6 +109,7 @@ target_compile_definitions(certify_cli_test PRIVATE PUSHCERT_CHECK_BINARY="$<TAR
 add_dependencies(certify_cli_test pushcert pushcert-check)
 pushcert_test(batch_cli_test app/batch_cli_test.cpp pushcert_reports)
 add_dependencies(batch_cli_test pushcert pushcert-check)
+target_compile_definitions(batch_cli_test PRIVATE PUSHCERT_CHECK_BINARY="$<TARGET_FILE:pushcert-check>")
 pushcert_test(query_cli_test app/query_cli_test.cpp pushcert_reports)
 add_dependencies(query_cli_test pushcert pushcert-check)
 pushcert_test(batch_parallel_test app/batch_parallel_test.cpp pushcert_reports)

@@ -1,3 +1,3 @@
 # Fixture design: minimal contact sets and their margins under friction and COF
 # uncertainty.
-add_library(pushcert_design minimal_sets.cpp robustness.cpp fixture_design.cpp)
+add_library(pushcert_design minimal_sets.cpp robustness.cpp fixture_design.cpp certified_design.cpp)

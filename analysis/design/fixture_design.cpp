@@ -41,12 +41,17 @@ void bisect(Rational& lo, Rational& hi, int bits, const std::function<bool(const
   }
 }
 
+}  // namespace
+
 // The friction margin over given generators: the largest delta = mu k / 2^bits found by
 // bisection for which the property holds with robust(set, delta). The answer is one
 // where the property was seen to hold (0 when only the nominal directions were tried).
-FrictionMargin margin_over(const Case& c, const DesignDirections& dirs, const std::vector<std::size_t>& set,
+FrictionMargin friction_margin_over(const Case& c, const DesignDirections& dirs, const std::vector<std::size_t>& set,
                            DesignProperty p, int bits) {
-  auto holds = [&](const Rational& delta) { return holds_with(dirs.robust(set, delta), p); };
+  auto holds = [&](const Rational& delta) {
+    if (dirs.robust_subset && holds_with(dirs.robust_subset(set, delta), p)) return true;  // a subcone suffices
+    return holds_with(dirs.robust(set, delta), p);
+  };
   FrictionMargin m{Rational(0), c.mu};
   if (holds(c.mu)) {
     m.delta = c.mu;
@@ -68,8 +73,6 @@ CofMargin cof_margin_over(const Case& c, const DesignDirections& dirs, const std
   return m;
 }
 
-}  // namespace
-
 FixtureDesign design_fixtures(const Case& c, std::size_t cap, int bits, const DesignDirections& directions) {
   FixtureDesign d;
   d.minimal = minimal_sets(c, directions.nominal, cap);
@@ -77,7 +80,7 @@ FixtureDesign design_fixtures(const Case& c, std::size_t cap, int bits, const De
   auto rank_over = [&](const std::vector<std::vector<std::size_t>>& sets, DesignProperty p) {
     std::vector<RankedSet> out;
     for (const auto& s : sets) {
-      RankedSet r{s, margin_over(c, directions, s, p, bits), CofMargin{}, false};
+      RankedSet r{s, friction_margin_over(c, directions, s, p, bits), CofMargin{}, false};
       if (directions.cof_robust) {
         r.cof = cof_margin_over(c, directions, s, p, bits);
         r.has_cof = true;

@@ -40,6 +40,10 @@ FixtureDesign design_fixtures(const Case& c, std::size_t cap, int bits);
 /// - `robust(set, delta)`: for each contact of the set, generators of directions that
 ///   are stable for every mu' in [mu - delta, mu], whose conic hull shrinks as delta grows;
 ///   the friction margin is bisected over them.
+/// - `robust_subset(set, delta)` (optional): generators of a subcone of robust's for each
+///   contact, cheaper to compute (Stable's robust directions alone): where the property
+///   holds with them it holds with robust's, which are then not computed. The margin
+///   is the same with it or without it.
 /// - `cof_robust(set, eps)` (optional): for each contact of the set, generators of
 ///   directions that are stable for every center of friction within eps of the nominal
 ///   one, shrinking as eps grows; the COF margin is bisected over them on
@@ -47,8 +51,20 @@ FixtureDesign design_fixtures(const Case& c, std::size_t cap, int bits);
 struct DesignDirections {
   std::vector<ContactStable> nominal;
   std::function<std::vector<std::vector<Vec3>>(const std::vector<std::size_t>& set, const Rational& delta)> robust;
+  std::function<std::vector<std::vector<Vec3>>(const std::vector<std::size_t>& set, const Rational& delta)> robust_subset;
   std::function<std::vector<std::vector<Vec3>>(const std::vector<std::size_t>& set, const Rational& eps)> cof_robust;
 };
 FixtureDesign design_fixtures(const Case& c, std::size_t cap, int bits, const DesignDirections& directions);
+
+/// The two margins of one set over given directions, as design_fixtures ranks by:
+/// the largest delta = mu k / 2^bits for which the property holds with
+/// directions.robust(set, delta) (mu itself when it holds there), and the largest
+/// eps = cof_square_limit k / 2^bits with directions.cof_robust(set, eps) (0 when the
+/// nominal directions alone fail; precondition: cof_robust is set). Each value returned
+/// is one where the property was seen to hold.
+FrictionMargin friction_margin_over(const Case& c, const DesignDirections& directions, const std::vector<std::size_t>& set,
+                                    DesignProperty property, int bits);
+CofMargin cof_margin_over(const Case& c, const DesignDirections& directions, const std::vector<std::size_t>& set,
+                          DesignProperty property, int bits);
 
 }  // namespace pushcert

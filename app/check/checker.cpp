@@ -139,7 +139,8 @@ Case load_case(const std::string& path) {
 // ---------------------------------------------------------------- the command
 
 // The last case that --batch read: the case file's bytes, the case read from them, its
-// fingerprint and its contacts' line geometry (each once computed). A case is reused
+// fingerprint, its contacts' line geometry and the certified regions established for
+// it (each once computed). A case is reused
 // only for a file whose bytes are exactly these (compared in full, not by a hash),
 // whatever its path, so every verdict is the one a fresh run gives; a case that fails to
 // read is never kept. The certificates of one part, checked one after the other, share
@@ -150,6 +151,7 @@ struct CaseMemo {
   std::optional<Case> c;
   std::optional<std::string> fingerprint;
   LineGeometryCache lines;
+  RegionMemo regions;
 };
 
 // check() once both files are read: the certificate parsed into `root`, the case's bytes
@@ -161,6 +163,7 @@ int check_read(const std::string& cert_path, const Json& root, const std::string
     m.c.reset();
     m.fingerprint.reset();
     m.lines.clear();
+    m.regions.clear();
     m.c = in_file(case_path, [&] { return read_case(parse_json(case_text)); });
     m.text.swap(case_text);
   }
@@ -207,7 +210,7 @@ int check_read(const std::string& cert_path, const Json& root, const std::string
     return kOk;
   }
   const LineCertificate cert = in_file(cert_path, [&] { return read_line_certificate(root); });
-  verify_line_certificate(c, cert, m.lines);
+  verify_line_certificate(c, cert, m.lines, &m.regions);
   out << "pushcert-check: all 4 claims established for " << c.name << " " << set_text(cert.contacts) << "\n";
   return kOk;
 }

@@ -13,7 +13,8 @@ namespace {
 
 class Verifier {
  public:
-  Verifier(const Case& c, const LineCertificate& cert, LineGeometryCache& cache) : case_(c), cert_(cert), cache_(cache) {}
+  Verifier(const Case& c, const LineCertificate& cert, LineGeometryCache& cache, RegionMemo* regions)
+      : case_(c), cert_(cert), cache_(cache), regions_(regions) {}
 
   void run() {
     // Pointers into the cache (a std::map: its elements stay where they are).
@@ -31,7 +32,7 @@ class Verifier {
       for (const std::string& id : cert_.contacts) {
         const Json* r = cert_.regions->find(id);
         if (!r) refuted("regions: no certified region for contact \"" + id + "\"");
-        generators_[id] = check_region_directions(*r, "regions." + id, case_, *case_.find(id));
+        generators_[id] = check_region_directions(*r, "regions." + id, case_, *case_.find(id), regions_);
       }
     }
     if (!(cert_.small_time_accessible == cert_.accessible && cert_.accessible == cert_.controllable))
@@ -45,6 +46,7 @@ class Verifier {
   const Case& case_;
   const LineCertificate& cert_;
   LineGeometryCache& cache_;  // the case's, shared by the certificates of one part
+  RegionMemo* regions_;       // the case's established regions, likewise (may be null)
   std::map<std::string, const LineGeometry*> geometry_;  // the contacts of the set, in cache_
   std::map<std::string, std::vector<Vec3>> generators_;  // over certified regions: each contact's directions
 
@@ -165,8 +167,9 @@ class Verifier {
 
 }  // namespace
 
-void verify_line_certificate(const Case& c, const LineCertificate& cert, LineGeometryCache& cache) {
-  Verifier(c, cert, cache).run();
+void verify_line_certificate(const Case& c, const LineCertificate& cert, LineGeometryCache& cache,
+                             RegionMemo* regions) {
+  Verifier(c, cert, cache, regions).run();
 }
 
 }  // namespace check

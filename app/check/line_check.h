@@ -11,6 +11,7 @@
 
 #include "case.h"
 #include "certificate_reading.h"
+#include "region_check.h"
 
 namespace check {
 
@@ -22,7 +23,9 @@ using LineGeometryCache = std::map<std::size_t, LineGeometry>;
 // Checks the claims of `cert` (read by read_line_certificate) against the case `c`.
 // Returns if every claim holds; throws Failure(kRefuted) naming the first that does not,
 // or Failure(kMalformed) for a certified region that is not of the spec'd form.
-// `cache` holds the case's line geometry (filled as needed).
-void verify_line_certificate(const Case& c, const LineCertificate& cert, LineGeometryCache& cache);
+// `cache` holds the case's line geometry (filled as needed), `regions` (optional) the
+// case's certified regions established before (filled as they are).
+void verify_line_certificate(const Case& c, const LineCertificate& cert, LineGeometryCache& cache,
+                             RegionMemo* regions = nullptr);
 
 }  // namespace check

@@ -628,8 +628,50 @@ class RegionVerifier {
 
 }  // namespace
 
+namespace {
+
+// An unambiguous text of a JSON value: every string and number literal length-prefixed,
+// so that two values have the same text only when they are the same value written the
+// same way.
+void memo_text(const Json& j, std::string* out) {
+  auto counted = [out](char tag, const std::string& s) {
+    *out += tag;
+    *out += std::to_string(s.size());
+    *out += ':';
+    *out += s;
+  };
+  switch (j.type) {
+    case Json::Type::kNull: *out += 'n'; break;
+    case Json::Type::kBool: *out += j.boolean ? 't' : 'f'; break;
+    case Json::Type::kNumber: counted('#', j.text); break;
+    case Json::Type::kString: counted('s', j.text); break;
+    case Json::Type::kArray:
+      *out += '[';
+      for (const Json& item : j.items) memo_text(item, out);
+      *out += ']';
+      break;
+    case Json::Type::kObject:
+      *out += '{';
+      for (const auto& m : j.members) {
+        counted('k', m.first);
+        memo_text(m.second, out);
+      }
+      *out += '}';
+      break;
+  }
+}
+
+}  // namespace
+
 std::vector<Vec3> check_region_directions(const Json& directions, const std::string& path, const Case& c,
-                                          const CaseContact& contact) {
+                                          const CaseContact& contact, RegionMemo* memo) {
+  std::string key;
+  if (memo) {
+    key = std::to_string(contact.id.size()) + ":" + contact.id;
+    memo_text(directions, &key);
+    const auto it = memo->find(key);
+    if (it != memo->end()) return it->second;
+  }
   const bool points = c.support_kind == Case::Support::kPoints;
   const Json& dirs = expect_type(directions, Json::Type::kArray, path);
   std::vector<Entry> entries;
@@ -643,6 +685,7 @@ std::vector<Vec3> check_region_directions(const Json& directions, const std::str
     verifier.check(entries[i]);
     out.push_back(entries[i].v);
   }
+  if (memo) memo->emplace(std::move(key), out);
   return out;
 }
 

@@ -9,6 +9,10 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "reports/sha256.h"
 #include "tests/support/process.h"
@@ -199,4 +203,79 @@ BOOST_AUTO_TEST_CASE(RejectedCertificatesAreReported) {
 BOOST_AUTO_TEST_CASE(BadUsageIsRejected) {
   BOOST_TEST(run("batch").code == 2);
   BOOST_TEST(run("batch " + (scratch() / "nowhere").string() + " -o x").code == 2);
+  const Run d = run("batch " + library().string() + " -o " + (scratch() / "bad_directions").string() + " --directions all");
+  BOOST_TEST(d.code == 2);
+  BOOST_TEST(d.err.find("--directions 'all': expected 'stable' or 'certified'") != std::string::npos, d.err);
+  BOOST_TEST(!fs::exists(scratch() / "bad_directions"));
+}
+
+// --directions certified: every set decided over the certified regions, the
+// certificates carrying them and accepted by pushcert-check, the run's directions in the
+// summaries, the report, the index and the database; a rerun resumes only a run over the
+// same directions, and shards of different directions are not merged.
+BOOST_AUTO_TEST_CASE(ALibraryIsCertifiedOverCertifiedRegions) {
+  const fs::path lib = library(), out = scratch() / "certified";
+  const Run r = run("batch " + lib.string() + " -o " + out.string() + " --directions certified --jobs 2");
+  BOOST_TEST(r.code == 2, r.err);  // the bad part
+  BOOST_TEST(r.out.find("4 parts: 3 certified (0 already done), 1 bad input") != std::string::npos, r.out);
+  const nlohmann::json cert = nlohmann::json::parse(slurp(out / "square" / "bottom+top.cert.json"));
+  BOOST_TEST(cert["direction_set"] == "certified");
+  BOOST_TEST(cert["regions"].contains("bottom"));
+  BOOST_TEST(cert["claims"]["stlc"] == true);
+  BOOST_TEST(nlohmann::json::parse(slurp(out / "square" / "summary.json"))["directions"] == "certified");
+  const std::string report = slurp(out / "square" / "report.html");
+  BOOST_TEST(report.find("Directions: certified regions.") != std::string::npos);
+  BOOST_TEST(report.find("REJECTED") == std::string::npos);
+  BOOST_TEST(report.find("all 4 claims established") != std::string::npos);
+  BOOST_TEST(slurp(out / "index.html").find("(over certified regions)") != std::string::npos);
+  const Run meta = run("query " + out.string() + " \"SELECT value FROM meta WHERE key = 'directions'\" --csv");
+  BOOST_TEST(meta.out == "value\r\ncertified\r\n", meta.out);  // CSV rows end in CRLF (RFC 4180)
+  const Run exits = run("query " + out.string() + " \"SELECT COUNT(*) FROM contact_sets WHERE checker_exit <> 0\" --csv");
+  BOOST_TEST(exits.out == "COUNT(*)\r\n0\r\n", exits.out);
+  // The same directions resume; Stable's redo every part and drop the mark.
+  const Run again = run("batch " + lib.string() + " -o " + out.string() + " --directions certified");
+  BOOST_TEST(again.out.find("3 certified (3 already done)") != std::string::npos, again.out);
+  const Run stable = run("batch " + lib.string() + " -o " + out.string());
+  BOOST_TEST(stable.out.find("3 certified (0 already done)") != std::string::npos, stable.out);
+  BOOST_TEST(!nlohmann::json::parse(slurp(out / "square" / "summary.json")).contains("directions"));
+  BOOST_TEST(slurp(out / "index.html").find("(over certified regions)") == std::string::npos);
+  // Shards over different directions are refused by merge, naming the option.
+  const fs::path shards = scratch() / "mixed_shards";
+  BOOST_TEST(run("batch " + lib.string() + " -o " + shards.string() + " --shard 0/2 --directions certified").code == 2);
+  BOOST_TEST(run("batch " + lib.string() + " -o " + shards.string() + " --shard 1/2").code == 0);
+  const Run merged = run("merge " + shards.string() + " -o " + (scratch() / "mixed_merged").string());
+  BOOST_TEST(merged.code == 2);
+  BOOST_TEST(merged.err.find("run every shard with the same --directions") != std::string::npos, merged.err);
+}
+
+// The checker keeps the regions it established for a case across the certificates of
+// one --batch run; a region that differs in any number is checked afresh and refuted.
+BOOST_AUTO_TEST_CASE(TheCheckersRegionMemoNeverAcceptsAChangedRegion) {
+  const fs::path lib = library(), out = scratch() / "certified_memo";
+  BOOST_TEST_REQUIRE(run("batch " + lib.string() + " -o " + out.string() + " --directions certified").code == 2);
+  const fs::path good = out / "square" / "bottom+top.cert.json";
+  nlohmann::ordered_json m = nlohmann::ordered_json::parse(slurp(good));
+  bool raised = false;
+  for (auto& entry : m["regions"]["bottom"])
+    if (entry["source"] == "envelope" && !raised) {
+      entry["envelope"]["facets"][0]["alpha"] = "1000";  // a claimed margin no distribution has
+      raised = true;
+    }
+  BOOST_TEST_REQUIRE(raised);
+  const fs::path bad = scratch() / "raised_alpha.cert.json";
+  std::ofstream(bad) << m.dump(1) << "\n";
+  const std::string square = (lib / "square.json").string();
+  const fs::path list = scratch() / "memo_list.txt";
+  std::ofstream(list) << good.string() << "\t" << square << "\n"
+                      << bad.string() << "\t" << square << "\n"
+                      << good.string() << "\t" << square << "\n";
+  const Run alone = pushcert::test::run(PUSHCERT_CHECK_BINARY, bad.string() + " " + square, scratch());
+  BOOST_TEST(alone.code == 3, alone.err);
+  const Run batch = pushcert::test::run(PUSHCERT_CHECK_BINARY, "--batch " + list.string(), scratch());
+  BOOST_TEST(batch.code == 3);
+  std::istringstream lines(batch.out);
+  std::string line;
+  std::vector<std::string> codes;
+  while (std::getline(lines, line)) codes.push_back(line.substr(0, 2));
+  BOOST_TEST((codes == std::vector<std::string>{"0 ", "3 ", "0 "}), batch.out);
 }
