@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "reports/case_reader.h"
+#include "reports/case_writer.h"
 #include "reports/part_case.h"
 
 namespace pushcert {
@@ -131,7 +132,7 @@ DrawingImport import_drawing(const std::string& file_name, const std::string& te
     if (dropped)
       comment += "; the " + std::to_string(kMaxCaseContacts) + " longest of its " +
                  std::to_string(kMaxCaseContacts + dropped) + " line contacts (the case format's limit)";
-    if (part.curves && !part.disk) comment += "; curves flattened outward within " + to_string(result.chord_tolerance);
+    if (part.curves && !part.disk) comment += "; curves flattened outward within " + case_number_literal(result.chord_tolerance);
     out.text = case_document_json(part_case_document(kept, base, options.mu, comment));
     try {
       read_case(out.text);

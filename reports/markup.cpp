@@ -60,6 +60,7 @@ std::string svg_whole(double x) {
 
 const char* report_stylesheet() {
   return "body{font-family:sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}"
+    "p,td,li,figcaption{overflow-wrap:anywhere}"
     "h1{font-size:1.6em}h2{font-size:1.25em;border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:2em}"
     "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:.3em .6em;text-align:left}"
     ".yes{color:#1a7f37;font-weight:bold}.no{color:#b42318;font-weight:bold}"

@@ -27,6 +27,20 @@ U3 unit(const Vec3& v) {
 
 std::string show(const Vec3& v) { return "(" + to_string(v.x) + ", " + to_string(v.y) + ", " + to_string(v.z) + ")"; }
 std::string show(const Vec2& p) { return "(" + to_string(p.x) + ", " + to_string(p.y) + ")"; }
+// Exact numbers as a reader can take them in: " = " and the exact text when it is short,
+// else " ≈ " and decimals with the exact text on hover (an imported drawing's float
+// noise makes the COF's coordinates fractions of hundreds of digits; the case file
+// holds them).
+bool short_text(const Rational& q) { return to_string(q).size() <= 24; }
+std::string hovered(const Rational& q) {
+  return "<span title=\"" + to_string(q) + "\">" + display_number(to_double(q)) + "</span>";
+}
+std::string is_value(const Rational& q) { return short_text(q) ? " = " + to_string(q) : " &asymp; " + hovered(q); }
+std::string is_value(const Vec2& p) {
+  if (short_text(p.x) && short_text(p.y)) return " = " + show(p);
+  return " &asymp; (" + hovered(p.x) + ", " + hovered(p.y) + ")";
+}
+
 std::string approx(const Vec2& p) {
   return "(" + display_number(to_double(p.x)) + ", " + display_number(to_double(p.y)) + ")";
 }
@@ -623,10 +637,10 @@ std::string part_report_html(const Case& c, const std::vector<ContactStable>& st
     << markup_escape(c.name) << "</title><style>" << report_stylesheet() << "</style></head><body>\n";
   s << "<h1>Part " << markup_escape(c.name) << "</h1>\n";
   if (!c.comment.empty()) s << "<p>" << markup_escape(c.comment) << "</p>\n";
-  s << "<p>Pusher-slider friction &mu; = " << to_string(c.mu) << "; center of friction "
-    << show(c.slider.cof_case()) << " (case frame); "
-    << (c.slider.circle() ? "a disk of radius " + to_string(c.slider.circle()->radius)
-                          : "r<sup>2</sup> = " + to_string(c.slider.r2()))
+  s << "<p>Pusher-slider friction &mu; = " << to_string(c.mu) << "; center of friction"
+    << is_value(c.slider.cof_case()) << " (case frame); "
+    << (c.slider.circle() ? "a disk of radius" + is_value(c.slider.circle()->radius)
+                          : "r<sup>2</sup>" + is_value(c.slider.r2()))
     << ". All geometry below is in the slider frame (origin at the COF). Case fingerprint <code>"
     << c.fingerprint << "</code>.</p>\n";
   if (certified_directions)

@@ -214,3 +214,54 @@ BOOST_AUTO_TEST_CASE(TheBundledDrawingImportsIntoSixPartsThatBatchCertifies) {
   BOOST_TEST(b.out.find("6 parts: 6 certified (0 already done), 0 bad input") != std::string::npos, b.out);
   BOOST_TEST(slurp(out / "index.html").find("REJECTED") == std::string::npos);
 }
+
+// A drawing laid out as FreeCAD's R12 export writes one (tried on a real export of a
+// bracket): no handles, the outline in a BLOCK placed by an INSERT at the origin, every
+// coordinate carrying float noise (60.00000000000003, 1.9539925233402755e-14) so that
+// ends meet only within 1e-13, and an ARC given from 29.999999999997662 to -180.0
+// degrees (negative and beyond a half turn: 150 degrees counterclockwise from 30). The
+// part: a 50 x 20 plate whose top edge has a half-round notch of radius 5 about (25, 20).
+BOOST_AUTO_TEST_CASE(AFreeCadStyleExportImportsWithItsNoiseAndNegativeArcAngles) {
+  auto entity_line = [](const std::string& x0, const std::string& y0, const std::string& x1, const std::string& y1) {
+    return "  0\nLINE\n  8\n0\n 62\n0\n 10\n" + x0 + "\n 20\n" + y0 + "\n 30\n0.0\n 11\n" + x1 + "\n 21\n" + y1 +
+           "\n 31\n0.0\n";
+  };
+  // The notch: the arc from (30, 20) through (25, 15) to (20, 20) is the lower half of
+  // the circle, from -0 to -180 degrees clockwise, that is from 180 to 360
+  // counterclockwise; FreeCAD writes it as start 180.00000000000003, end -2.5e-14.
+  const std::string block =
+      "  0\nBLOCK\n  8\n0\n  2\nPLATE\n 70\n0\n 10\n0.0\n 20\n0.0\n 30\n0.0\n  3\nPLATE\n" +
+      entity_line("0.0", "0.0", "50.00000000000003", "1.7763568394002505e-15") +
+      entity_line("50.00000000000003", "1.7763568394002505e-15", "50.0", "20.000000000000014") +
+      entity_line("50.0", "20.000000000000014", "30.000000000000018", "20.0") +
+      "  0\nARC\n  8\n0\n 62\n0\n 10\n25.000000000000007\n 20\n20.0\n 30\n0.0\n 40\n5.000000000000011\n"
+      " 50\n180.00000000000003\n 51\n-2.5e-14\n" +
+      entity_line("19.999999999999996", "20.0", "1.9539925233402755e-14", "20.0") +
+      entity_line("1.9539925233402755e-14", "20.0", "0.0", "0.0") + "  0\nENDBLK\n";
+  const std::string text = "  0\nSECTION\n  2\nHEADER\n  9\n$ACADVER\n  1\nAC1009\n  0\nENDSEC\n"
+                           "  0\nSECTION\n  2\nBLOCKS\n" + block + "  0\nENDSEC\n"
+                           "  0\nSECTION\n  2\nENTITIES\n  0\nINSERT\n  2\nPLATE\n  8\n0\n 62\n0\n"
+                           " 10\n0.0\n 20\n0.0\n 30\n0.0\n  0\nENDSEC\n  0\nEOF\n";
+  const fs::path drawing = write("freecad_style.dxf", text), out = scratch() / "freecad_parts";
+  const Run r = run("import " + drawing.string() + " --mu 1/4 -o " + out.string());
+  BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  BOOST_TEST(r.out.find("1 part(s)") != std::string::npos, r.out);
+  BOOST_TEST(r.out.find("gap(s) closed") != std::string::npos, r.out);
+  BOOST_TEST(r.out.find("1 curve(s) flattened") != std::string::npos, r.out);
+  const pushcert::Case c = pushcert::read_case_file((out / "PLATE.json").string());
+  // The notch dips below the top edge: some vertex of the outline lies near (25, 15),
+  // inside the plate, and none above y = 20 + noise.
+  bool notch = false;
+  for (const pushcert::Vec2& v : c.slider.vertices()) {
+    const pushcert::Vec2 at = v + c.slider.cof_case();
+    notch = notch || (std::abs(pushcert::to_double(at.x) - 25) < 0.5 && std::abs(pushcert::to_double(at.y) - 15) < 0.05);
+    BOOST_TEST(pushcert::to_double(at.y) < 20.001);
+  }
+  BOOST_TEST(notch);
+  const Run b = run("batch " + out.string() + " -o " + (scratch() / "freecad_out").string());
+  BOOST_TEST(b.code == 0, b.err);
+  BOOST_TEST(b.out.find("1 parts: 1 certified") != std::string::npos, b.out);
+  const std::string report = slurp(scratch() / "freecad_out" / "PLATE" / "report.html");
+  BOOST_TEST(report.find("REJECTED") == std::string::npos);
+  BOOST_TEST(report.find("center of friction &asymp; (") != std::string::npos);  // noise: decimals shown
+}

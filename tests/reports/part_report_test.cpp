@@ -122,3 +122,26 @@ BOOST_AUTO_TEST_CASE(AGeneratedPartsReportStaysSmall) {
   BOOST_TEST(count(html, "controllable</b>") + count(html, "Controllable</b>") == 82u);  // two verdicts per set
   BOOST_TEST(html.size() < 100000u, html.size());
 }
+
+// The header's exact numbers: short ones as they are; one whose exact text is long (an
+// imported drawing's float noise, here a vertex at 1.9539925233402755e-14 as FreeCAD
+// writes them) as a decimal with the exact text on hover, never a line of hundreds of
+// digits across the page.
+BOOST_AUTO_TEST_CASE(LongExactNumbersAreShownAsDecimalsWithTheExactTextOnHover) {
+  const Case small = read_case(R"({"name": "sq", "slider": {"vertices": [[-1,-1],[1,-1],[1,1],[-1,1]]},
+      "mu": "1/2", "contacts": [{"id": "bottom", "type": "line", "edge": 0}]})");
+  const std::string plain = part_report_html(small, analyze_stable(small), {}, {}, MinimalSets{});
+  BOOST_TEST(plain.find("center of friction = (0, 0) (case frame); r<sup>2</sup> = 2.") != std::string::npos);
+  const Case noisy = read_case(R"({"name": "noisy", "slider": {"vertices": [["1.9539925233402755e-14", "0"],
+      ["10.00000000000003", "0.0000000000000071"], ["10", "10.000000000000036"], ["0", "10"]]},
+      "mu": "1/4", "contacts": [{"id": "bottom", "type": "line", "edge": 0}]})");
+  const std::string html = part_report_html(noisy, analyze_stable(noisy), {}, {}, MinimalSets{});
+  const std::size_t at = html.find("center of friction &asymp; (<span title=\"");
+  BOOST_TEST_REQUIRE(at != std::string::npos);
+  const std::string header = html.substr(at, html.find("</p>", at) - at);
+  BOOST_TEST(header.find("r<sup>2</sup> &asymp; <span title=\"") != std::string::npos, header);
+  BOOST_TEST(header.find(">5</span>") != std::string::npos, header);  // the COF's x, about 5
+  BOOST_TEST(header.find(">50</span>") != std::string::npos, header);  // r^2 about 50
+  BOOST_TEST(header.find(to_string(noisy.slider.r2())) != std::string::npos);  // exact on hover
+  BOOST_TEST(html.find("p,td,li,figcaption{overflow-wrap:anywhere}") != std::string::npos);
+}
