@@ -46,7 +46,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const char* kBatchUsage =
-    "usage: pushcert batch DIR -o OUT [--jobs N] [--shard K/N] [--directions stable|certified]\n"
+    "usage: pushcert batch DIR -o OUT [--jobs N] [--shard K/N] [--directions stable|certified] [--design]\n"
     "                      [--checker PATH] [--check-timeout SECONDS]\n"
     "\n"
     "Certifies every part (case file) in DIR: for each part OUT/<part>/ gets the\n"
@@ -68,6 +68,10 @@ const char* kBatchUsage =
     "                        proved stable beyond it), the certificates are over those regions\n"
     "                        and the margins over the regions certified for mu - delta and the\n"
     "                        COF-robust certified directions; default stable (Stable's cones)\n"
+    "  --design              every minimal STLC set's margins, ranked as pushcert design ranks\n"
+    "                        them: the best-ranked set is marked in each report's overview and\n"
+    "                        every minimal set's margins are in the database (about twice the\n"
+    "                        batch's work); default: the first minimal set's margins only\n"
     "  --checker PATH        the checker (default: pushcert-check beside pushcert)\n"
     "  --check-timeout S     seconds one certificate may take to check (default 300);\n"
     "                        a checker that dies or hangs stops the batch (exit 1)\n";
@@ -90,8 +94,10 @@ std::string joined_ids(const Case& c, const std::vector<std::size_t>& set) {
 }
 
 // A finished part's summary, if present and made from this very case (same fingerprint)
-// over the same directions ("stable" when the summary names none).
-std::optional<IndexRow> load_summary(const fs::path& file, const std::string& fingerprint, const std::string& directions) {
+// over the same directions ("stable" when the summary names none) and, with `design`,
+// with the minimal sets ranked.
+std::optional<IndexRow> load_summary(const fs::path& file, const std::string& fingerprint, const std::string& directions,
+                                     bool design) {
   std::string text;
   if (read_file_whole(file.string(), &text) != ReadFailure::kNone) return std::nullopt;
   try {
@@ -106,6 +112,7 @@ std::optional<IndexRow> load_summary(const fs::path& file, const std::string& fi
     };
     if (str("format") != kSummaryFormat || str("case_fingerprint") != fingerprint) return std::nullopt;
     if ((str("directions").empty() ? std::string("stable") : str("directions")) != directions) return std::nullopt;
+    if (flag("design") != design) return std::nullopt;
     IndexRow row;
     row.part = str("part");
     row.report_link = str("report");
@@ -194,7 +201,7 @@ std::string members_text(const Case& c, const std::vector<std::size_t>& set) {
 // (CertifiedDesign): the certificates are over those regions and the margins over the
 // directions certified for mu - delta and within eps of the COF.
 IndexRow certify_part(const Case& c, const std::string& case_file, const std::string& part, const fs::path& dir,
-                      CheckerSession& checker, PartRecord* record, bool certified) {
+                      CheckerSession& checker, PartRecord* record, bool certified, bool rank) {
   // A part that fails midway leaves no verdicts behind for the next part.
   struct Drain {
     CheckerSession& session;
@@ -289,20 +296,38 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
     row.controllable = whole->controllable;
     row.stlc = whole->stlc;
   }
+  PartReportOptions report;
+  report.certified_directions = certified;
   if (!minimal.stlc.empty()) {
-    const std::vector<std::size_t>& best = minimal.stlc.front();
-    row.minimal_stlc = joined_ids(c, best);
-    row.minimal_stlc_size = best.size();
-    const FrictionMargin f = design ? friction_margin_over(c, design->directions(), best, DesignProperty::kStlc, 10)
-                                    : friction_margin(c, stable, best, DesignProperty::kStlc, 10);
-    const CofMargin e = design ? cof_margin_over(c, design->directions(), best, DesignProperty::kStlc, 10)
-                               : cof_margin(c, stable, best, DesignProperty::kStlc, 10);
+    // With `rank`, every minimal STLC set with its margins, ranked as pushcert design
+    // ranks them (the report marks the best); else the first one's alone. The index
+    // lists the first one's (in lexicographic order).
+    const std::vector<std::vector<std::size_t>> margined =
+        rank ? minimal.stlc : std::vector<std::vector<std::size_t>>{minimal.stlc.front()};
+    const std::vector<RankedSet> ranked =
+        design ? rank_sets(c, design->directions(), margined, DesignProperty::kStlc, 10)
+               : rank_sets(c, stable, margined, DesignProperty::kStlc, 10);
     for (SetRecord& r : record->sets)
-      if (r.members == best) r.friction_margin = to_string(f.delta), r.cof_margin = to_string(e.radius);
-    char text[160];
-    std::snprintf(text, sizeof text, "delta %.4g (mu %.4g), epsilon %.4g", to_double(f.delta), to_double(c.mu),
-                  to_double(e.radius));
-    row.margins = text;
+      for (const RankedSet& s : ranked)
+        if (r.minimal_stlc && r.members == s.set)
+          r.friction_margin = to_string(s.margin.delta), r.cof_margin = to_string(s.cof.radius);
+    auto margins_text = [&](const RankedSet& s) {
+      char text[160];
+      std::snprintf(text, sizeof text, "delta %.4g (mu %.4g), epsilon %.4g", to_double(s.margin.delta),
+                    to_double(c.mu), to_double(s.cof.radius));
+      return std::string(text);
+    };
+    if (rank) {
+      report.best_stlc = ranked.front().set;
+      report.best_stlc_margins = margins_text(ranked.front());
+    }
+    const std::vector<std::size_t>& first = minimal.stlc.front();
+    row.minimal_stlc = joined_ids(c, first);
+    row.minimal_stlc_size = first.size();
+    const RankedSet& listed = *std::find_if(ranked.begin(), ranked.end(), [&](const RankedSet& s) { return s.set == first; });
+    const FrictionMargin& f = listed.margin;
+    const CofMargin& e = listed.cof;
+    row.margins = margins_text(listed);
     // For the index's histograms (drawing only): the share of mu that may be lost, the
     // COF margin.
     row.delta_fraction = sign(c.mu) > 0 ? to_double(f.delta) / to_double(c.mu) : 0;
@@ -326,7 +351,7 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
   record->stlc = row.stlc;
   record->contacts = contact_records(c);
   write_file_atomically((dir / "report.html").string(),
-                      part_report_html(c, stable, verdicts, checks, minimal, point_verdicts, point_checks, certified));
+                      part_report_html(c, stable, verdicts, checks, minimal, point_verdicts, point_checks, report));
   nlohmann::ordered_json summary{{"format", kSummaryFormat},     {"part", part},
                                  {"case_fingerprint", c.fingerprint}, {"report", row.report_link},
                                  {"line_contacts", row.line_contacts}, {"controllable", row.controllable},
@@ -336,6 +361,7 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
                                  {"delta_fraction", row.delta_fraction}, {"epsilon", row.epsilon},
                                  {"all_checked", row.all_checked}};
   if (certified) summary["directions"] = "certified";
+  if (rank) summary["design"] = true;
   // Written last: its presence marks the part as done and the files above complete.
   write_file_atomically((dir / "summary.json").string(), format_json(summary) + "\n");
   return row;
@@ -352,7 +378,7 @@ struct PartOutcome {
 // part is taken as done only when its summary and the database both hold this very
 // case; otherwise it is certified (again), which also records it.
 PartOutcome do_part(const fs::path& file, const fs::path& out_dir, const std::string& recorded,
-                    CheckerSession& checker, bool certified) {
+                    CheckerSession& checker, bool certified, bool rank) {
   PartOutcome o;
   const std::string part = file.stem().string();
   try {
@@ -360,13 +386,13 @@ PartOutcome do_part(const fs::path& file, const fs::path& out_dir, const std::st
     const fs::path dir = out_dir / part;
     std::optional<IndexRow> done;
     if (recorded == c.fingerprint)
-      done = load_summary(dir / "summary.json", c.fingerprint, certified ? "certified" : "stable");
+      done = load_summary(dir / "summary.json", c.fingerprint, certified ? "certified" : "stable", rank);
     if (done) {
       o.row = *done;
       o.resumed = true;
     } else {
       PartRecord record;
-      o.row = certify_part(c, file.string(), part, dir, checker, &record, certified);
+      o.row = certify_part(c, file.string(), part, dir, checker, &record, certified, rank);
       o.record = part_record_text(record);
     }
   } catch (const CaseError& e) {
@@ -393,6 +419,7 @@ struct Options {
   std::size_t shard = 0, shards = 1;
   bool sharded = false;
   bool certified = false;  ///< --directions certified
+  bool design = false;     ///< --design: every minimal STLC set ranked by its margins
   double timeout_seconds = kDefaultCheckTimeoutSeconds;
 };
 
@@ -442,7 +469,7 @@ int worker_main(int requests, int answers, const std::vector<fs::path>& files, c
     std::string record;
     bool fatal = false;
     try {
-      const PartOutcome p = do_part(files[k], o.out_dir, recorded, checker, o.certified);
+      const PartOutcome p = do_part(files[k], o.out_dir, recorded, checker, o.certified, o.design);
       answer["row"] = row_json(p.row);
       answer["resumed"] = p.resumed;
       // The record's lines follow the answer's.
@@ -707,6 +734,8 @@ std::optional<std::string> parse_batch_args(const std::vector<std::string>& args
       const std::string v = args[++i];
       if (v != "stable" && v != "certified") return "--directions '" + v + "': expected 'stable' or 'certified'";
       o->certified = v == "certified";
+    } else if (a == "--design") {
+      o->design = true;
     } else if (a == "--checker" && has_value) {
       o->checker = args[++i];
     } else if (a == "--check-timeout" && has_value) {

@@ -94,7 +94,8 @@ std::string path_of(const Mapping& m, const std::vector<Vec2>& pts) {
 
 std::string part_overview_svg(const Case& c, const std::vector<ContactStable>& stable,
                               const std::vector<SetVerdicts>& sets, const std::vector<std::size_t>& marked,
-                              const std::string& marked_caption) {
+                              const std::string& marked_caption, const std::vector<std::size_t>& best,
+                              const std::string& best_caption) {
   if (c.slider.circle()) return "";
   const std::vector<Vec2>& vertices = c.slider.vertices();
   double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
@@ -178,6 +179,7 @@ std::string part_overview_svg(const Case& c, const std::vector<ContactStable>& s
   const double font = level ? 12.0 : std::max(7.0, std::min(13.0, std::floor(room - 2)));
   const std::vector<double> angle = spread(wanted, level ? level_gap : (font + 1.5) / kRing);
   const auto is_marked = [&](std::size_t i) { return std::find(marked.begin(), marked.end(), i) != marked.end(); };
+  const auto is_best = [&](std::size_t i) { return std::find(best.begin(), best.end(), i) != best.end(); };
 
   std::ostringstream s;  // the drawing; the svg element around it once the legend's height is known
   s << "<style>.contact text{stroke:none;font-size:" << svg_whole(font)
@@ -202,7 +204,13 @@ std::string part_overview_svg(const Case& c, const std::vector<ContactStable>& s
   const double cof_x = m.x(0), cof_y = m.y(0);
   s << "<path class=\"cof\" d=\"M" << svg_whole(cof_x - 6) << " " << svg_whole(cof_y) << "h12M" << svg_whole(cof_x) << " "
     << svg_whole(cof_y - 6) << "v12\" stroke=\"#000\" stroke-width=\"1.5\"/>\n";
-  // The marked set's outline under the contacts, then the contacts, leaders and labels.
+  // The best set's halo under the marked set's outline, both under the contacts, then
+  // the contacts, leaders and labels.
+  for (const Drawn& d : drawn) {
+    if (!d.line || !is_best(d.contact)) continue;
+    s << "<path class=\"best\" d=\"M" << svg_whole(d.ax) << " " << svg_whole(d.ay) << "L" << svg_whole(d.bx) << " "
+      << svg_whole(d.by) << "\" stroke=\"#e0a800\" stroke-width=\"18\" stroke-linecap=\"round\" stroke-opacity=\".75\"/>\n";
+  }
   for (const Drawn& d : drawn) {
     if (!d.line || !is_marked(d.contact)) continue;
     s << "<path d=\"M" << svg_whole(d.ax) << " " << svg_whole(d.ay) << "L" << svg_whole(d.bx) << " " << svg_whole(d.by)
@@ -232,7 +240,8 @@ std::string part_overview_svg(const Case& c, const std::vector<ContactStable>& s
     if (!level)
       s << " transform=\"rotate(" << svg_whole((right ? a : a + kPi) * 180 / kPi) << " " << svg_whole(lx) << " "
         << svg_whole(ly) << ")\"";
-    s << (is_marked(d.contact) ? " font-weight=\"bold\"" : "") << ">" << markup_escape(spec.id) << "</text></g>\n";
+    s << (is_marked(d.contact) || is_best(d.contact) ? " font-weight=\"bold\"" : "") << ">" << markup_escape(spec.id)
+      << "</text></g>\n";
   }
   // The legend: the classes with their counts, then the marks.
   double x = 10, y = kPlot + 14;
@@ -255,6 +264,9 @@ std::string part_overview_svg(const Case& c, const std::vector<ContactStable>& s
     item("<path d=\"M2 0h18\" stroke=\"#000\" stroke-width=\"10\" stroke-linecap=\"round\"/><path d=\"M2 0h18\" "
          "stroke=\"#fff\" stroke-width=\"4\"/>",
          marked_caption);
+  if (!best.empty())
+    item("<path d=\"M4 0h14\" stroke=\"#e0a800\" stroke-width=\"14\" stroke-linecap=\"round\" stroke-opacity=\".75\"/>",
+         best_caption);
   item("<path d=\"M0 0h22\" stroke=\"#777\" stroke-dasharray=\"2 3\"/>", "convex hull");
   item("<path d=\"M5 0h12M11 -6v12\" stroke=\"#000\" stroke-width=\"1.5\"/>", "center of friction");
   if (support.kind == SupportRegion::Kind::kPoints)

@@ -631,7 +631,8 @@ std::string singles_grid(const Case& c, const std::vector<ContactStable>& stable
 std::string part_report_html(const Case& c, const std::vector<ContactStable>& stable,
                              const std::vector<SetVerdicts>& sets, const std::vector<CheckerResult>& checks,
                              const MinimalSets& minimal, const std::vector<PointSetVerdicts>& point_sets,
-                             const std::vector<CheckerResult>& point_checks, bool certified_directions) {
+                             const std::vector<CheckerResult>& point_checks, const PartReportOptions& options) {
+  const bool certified_directions = options.certified_directions;
   std::ostringstream s;
   s << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>pushcert: "
     << markup_escape(c.name) << "</title><style>" << report_stylesheet() << "</style></head><body>\n";
@@ -653,12 +654,17 @@ std::string part_report_html(const Case& c, const std::vector<ContactStable>& st
   // does alone, and the set that the index lists (the first minimal STLC set) marked.
   const std::vector<std::size_t> marked = minimal.stlc.empty() ? std::vector<std::size_t>{} : minimal.stlc.front();
   const std::string overview =
-      part_overview_svg(c, stable, sets, marked, "first minimal STLC set: " + ids(c, marked));
+      part_overview_svg(c, stable, sets, marked, "first minimal STLC set: " + ids(c, marked), options.best_stlc,
+                        "best-ranked minimal STLC set: " + ids(c, options.best_stlc));
   if (!overview.empty())
     s << "<figure class=\"overview\">" << overview << "<figcaption>The part in the slider frame, every candidate "
       << "contact where it is, coloured by its verdict alone (hover a contact for its name and verdict)"
       << (marked.empty() ? std::string() : "; outlined in black: the first minimal STLC set, " +
                                                markup_escape(ids(c, marked)) + ", whose margins the index lists")
+      << (options.best_stlc.empty()
+              ? std::string()
+              : "; under a gold halo: the best-ranked minimal STLC set, " + markup_escape(ids(c, options.best_stlc)) +
+                    " (" + markup_escape(options.best_stlc_margins) + ")")
       << ".</figcaption></figure>\n";
   // With many contacts the contacts alone come folded, as a compact grid, so that the
   // sets of several contacts and the minimal sets are read first.
@@ -691,7 +697,13 @@ std::string part_report_html(const Case& c, const std::vector<ContactStable>& st
     return out;
   };
   s << "<p>Minimal controllable sets: " << list_sets(minimal.controllable) << ".<br>Minimal STLC sets: "
-    << list_sets(minimal.stlc) << ".</p>\n";
+    << list_sets(minimal.stlc) << "."
+    << (options.best_stlc.empty()
+            ? std::string()
+            : "<br>Best-ranked minimal STLC set (as <code>pushcert design</code> ranks them: friction margin, then COF "
+              "margin, then size): " +
+                  markup_escape(ids(c, options.best_stlc)) + ", " + markup_escape(options.best_stlc_margins) + ".")
+    << "</p>\n";
   const nlohmann::ordered_json t6 = theorem6_json(c);
   s << "<p>Theorem 6: " << t6["qualifying_hull_edges"].size() << " of " << t6["hull_edges"].get<std::size_t>()
     << " convex-hull edges qualify (pushing the whole edge is controllable by Stable's pushes).</p>\n";

@@ -37,12 +37,22 @@ std::string direction_sphere_svg(const Case& c, const std::vector<ContactStable>
 /// direction set on the sphere. `checks[i]` belongs to `sets[i]`; sets of point-type
 /// contacts (Section 3.2) follow with their verdicts in words, `point_checks[i]`
 /// belonging to `point_sets[i]`. Doubles for drawing only; deterministic. Size about
-/// linear in the contacts and sets (docs/reports.md). With `certified_directions`,
-/// `stable` holds each line contact's certified cone (with_certified_cones) and the page
-/// says so: its regions are the certified ones, Stable's cone included.
+/// linear in the contacts and sets (docs/reports.md).
+/// What a part report says beyond its verdicts.
+struct PartReportOptions {
+  /// `stable` holds each line contact's certified cone (with_certified_cones) and the
+  /// page says so: its regions are the certified ones, Stable's cone included.
+  bool certified_directions = false;
+  /// The best-ranked minimal STLC set (as pushcert design ranks them: friction margin,
+  /// then COF margin, then size) and its margins in words; marked in the overview and
+  /// named in the summary. Empty: none is marked.
+  std::vector<std::size_t> best_stlc;
+  std::string best_stlc_margins;
+};
+
 std::string part_report_html(const Case& c, const std::vector<ContactStable>& stable,
                              const std::vector<SetVerdicts>& sets, const std::vector<CheckerResult>& checks,
                              const MinimalSets& minimal, const std::vector<PointSetVerdicts>& point_sets = {},
-                             const std::vector<CheckerResult>& point_checks = {}, bool certified_directions = false);
+                             const std::vector<CheckerResult>& point_checks = {}, const PartReportOptions& options = {});
 
 }  // namespace pushcert

@@ -10,18 +10,14 @@ namespace pushcert {
 
 namespace {
 
-std::vector<RankedSet> rank(const Case& c, const std::vector<std::vector<std::size_t>>& sets, DesignProperty p, int bits) {
-  std::vector<RankedSet> out;
-  if (sets.empty()) return out;
-  const std::vector<ContactStable> stable = analyze_stable(c);  // once for every set's margins
-  for (const auto& s : sets)
-    out.push_back({s, friction_margin(c, stable, s, p, bits), cof_margin(c, stable, s, p, bits)});
-  std::stable_sort(out.begin(), out.end(), [](const RankedSet& a, const RankedSet& b) {
+// Friction margin (larger first), then COF margin (larger first, where both have one),
+// then size; a stable sort, so ties keep the order given.
+void sort_ranked(std::vector<RankedSet>* sets) {
+  std::stable_sort(sets->begin(), sets->end(), [](const RankedSet& a, const RankedSet& b) {
     if (a.margin.delta != b.margin.delta) return a.margin.delta > b.margin.delta;
-    if (a.cof.radius != b.cof.radius) return a.cof.radius > b.cof.radius;
+    if (a.has_cof && b.has_cof && a.cof.radius != b.cof.radius) return a.cof.radius > b.cof.radius;
     return a.set.size() < b.set.size();
   });
-  return out;
 }
 
 // Whether the property holds with the given generators of each contact of the set.
@@ -73,29 +69,36 @@ CofMargin cof_margin_over(const Case& c, const DesignDirections& dirs, const std
   return m;
 }
 
+std::vector<RankedSet> rank_sets(const Case& c, const std::vector<ContactStable>& stable,
+                                 const std::vector<std::vector<std::size_t>>& sets, DesignProperty p, int bits) {
+  std::vector<RankedSet> out;
+  for (const auto& s : sets)
+    out.push_back({s, friction_margin(c, stable, s, p, bits), cof_margin(c, stable, s, p, bits)});
+  sort_ranked(&out);
+  return out;
+}
+
+std::vector<RankedSet> rank_sets(const Case& c, const DesignDirections& directions,
+                                 const std::vector<std::vector<std::size_t>>& sets, DesignProperty p, int bits) {
+  std::vector<RankedSet> out;
+  for (const auto& s : sets) {
+    RankedSet r{s, friction_margin_over(c, directions, s, p, bits), CofMargin{}, false};
+    if (directions.cof_robust) {
+      r.cof = cof_margin_over(c, directions, s, p, bits);
+      r.has_cof = true;
+    }
+    out.push_back(r);
+  }
+  sort_ranked(&out);
+  return out;
+}
+
 FixtureDesign design_fixtures(const Case& c, std::size_t cap, int bits, const DesignDirections& directions) {
   FixtureDesign d;
   d.minimal = minimal_sets(c, directions.nominal, cap);
   if (sign(c.mu) == 0) d.minimal = MinimalSets{};
-  auto rank_over = [&](const std::vector<std::vector<std::size_t>>& sets, DesignProperty p) {
-    std::vector<RankedSet> out;
-    for (const auto& s : sets) {
-      RankedSet r{s, friction_margin_over(c, directions, s, p, bits), CofMargin{}, false};
-      if (directions.cof_robust) {
-        r.cof = cof_margin_over(c, directions, s, p, bits);
-        r.has_cof = true;
-      }
-      out.push_back(r);
-    }
-    std::stable_sort(out.begin(), out.end(), [](const RankedSet& a, const RankedSet& b) {
-      if (a.margin.delta != b.margin.delta) return a.margin.delta > b.margin.delta;
-      if (a.has_cof && b.has_cof && a.cof.radius != b.cof.radius) return a.cof.radius > b.cof.radius;
-      return a.set.size() < b.set.size();
-    });
-    return out;
-  };
-  d.controllable = rank_over(d.minimal.controllable, DesignProperty::kControllable);
-  d.stlc = rank_over(d.minimal.stlc, DesignProperty::kStlc);
+  d.controllable = rank_sets(c, directions, d.minimal.controllable, DesignProperty::kControllable, bits);
+  d.stlc = rank_sets(c, directions, d.minimal.stlc, DesignProperty::kStlc, bits);
   return d;
 }
 
@@ -103,8 +106,10 @@ FixtureDesign design_fixtures(const Case& c, std::size_t cap, int bits) {
   FixtureDesign d;
   d.minimal = minimal_sets(c, cap);
   if (sign(c.mu) == 0) d.minimal = MinimalSets{};  // nothing is controllable by Stable's pushes without friction
-  d.controllable = rank(c, d.minimal.controllable, DesignProperty::kControllable, bits);
-  d.stlc = rank(c, d.minimal.stlc, DesignProperty::kStlc, bits);
+  if (d.minimal.controllable.empty() && d.minimal.stlc.empty()) return d;
+  const std::vector<ContactStable> stable = analyze_stable(c);  // once for every set's margins
+  d.controllable = rank_sets(c, stable, d.minimal.controllable, DesignProperty::kControllable, bits);
+  d.stlc = rank_sets(c, stable, d.minimal.stlc, DesignProperty::kStlc, bits);
   return d;
 }
 

@@ -56,6 +56,14 @@ struct DesignDirections {
 };
 FixtureDesign design_fixtures(const Case& c, std::size_t cap, int bits, const DesignDirections& directions);
 
+/// `sets` with their margins, ranked as design_fixtures ranks them: by friction margin
+/// (larger first), then COF margin (larger first), then size; ties keep the order given.
+/// Over Stable's directions (`stable`: analyze_stable(c)), or over given ones.
+std::vector<RankedSet> rank_sets(const Case& c, const std::vector<ContactStable>& stable,
+                                 const std::vector<std::vector<std::size_t>>& sets, DesignProperty property, int bits);
+std::vector<RankedSet> rank_sets(const Case& c, const DesignDirections& directions,
+                                 const std::vector<std::vector<std::size_t>>& sets, DesignProperty property, int bits);
+
 /// The two margins of one set over given directions, as design_fixtures ranks by:
 /// the largest delta = mu k / 2^bits for which the property holds with
 /// directions.robust(set, delta) (mu itself when it holds there), and the largest

@@ -248,6 +248,38 @@ BOOST_AUTO_TEST_CASE(ALibraryIsCertifiedOverCertifiedRegions) {
   BOOST_TEST(merged.err.find("run every shard with the same --directions") != std::string::npos, merged.err);
 }
 
+// --design: every minimal STLC set's margins in the database, the best-ranked set (as
+// pushcert design ranks them) named in each report and marked in its overview; a part is
+// resumed only from a run that ranked too.
+BOOST_AUTO_TEST_CASE(DesignRanksEveryMinimalSetAndMarksTheBest) {
+  const fs::path lib = scratch() / "hexagon_lib", out = scratch() / "designed";
+  fs::create_directories(lib);
+  fs::copy_file(fs::path(PUSHCERT_CASES_DIR) / "library" / "hexagon.json", lib / "hexagon.json",
+                fs::copy_options::overwrite_existing);
+  const Run r = run("batch " + lib.string() + " -o " + out.string() + " --design");
+  BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  const Run margins = run("query " + out.string() +
+                          " \"SELECT members, cof_margin_exact FROM contact_sets WHERE minimal_stlc = 1 ORDER BY members\" --csv");
+  BOOST_TEST(margins.out == "members,cof_margin_exact\r\ne0+e3,307/384\r\ne1+e4,767/768\r\ne2+e5,307/384\r\n", margins.out);
+  const std::string report = slurp(out / "hexagon" / "report.html");
+  BOOST_TEST(report.find("Best-ranked minimal STLC set (as <code>pushcert design</code> ranks them: friction margin, then "
+                         "COF margin, then size): {e1, e4}") != std::string::npos);
+  BOOST_TEST(report.find("class=\"best\"") != std::string::npos);
+  BOOST_TEST(nlohmann::json::parse(slurp(out / "hexagon" / "summary.json"))["design"] == true);
+  // The index still lists the first minimal set's margins, as without --design.
+  const fs::path plain = scratch() / "not_designed";
+  BOOST_TEST(run("batch " + lib.string() + " -o " + plain.string()).code == 0);
+  BOOST_TEST(slurp(plain / "index.html") == slurp(out / "index.html"));
+  BOOST_TEST(slurp(plain / "hexagon" / "report.html").find("class=\"best\"") == std::string::npos);
+  const Run only_first = run("query " + plain.string() +
+                             " \"SELECT COUNT(*) FROM contact_sets WHERE cof_margin_exact IS NOT NULL\" --csv");
+  BOOST_TEST(only_first.out == "COUNT(*)\r\n1\r\n", only_first.out);
+  // Resumed only by a run that ranks too.
+  BOOST_TEST(run("batch " + lib.string() + " -o " + out.string() + " --design").out.find("(1 already done)") !=
+             std::string::npos);
+  BOOST_TEST(run("batch " + lib.string() + " -o " + out.string()).out.find("(0 already done)") != std::string::npos);
+}
+
 // The checker keeps the regions it established for a case across the certificates of
 // one --batch run; a region that differs in any number is checked afresh and refuted.
 BOOST_AUTO_TEST_CASE(TheCheckersRegionMemoNeverAcceptsAChangedRegion) {

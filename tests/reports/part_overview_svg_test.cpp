@@ -137,6 +137,22 @@ BOOST_AUTO_TEST_CASE(EveryContactIsDrawnOnceInTheColourOfItsVerdictAlone) {
   BOOST_TEST(bare.find("not certified alone (2)") != std::string::npos);
 }
 
+// The best-ranked set (pushcert design's first) under a gold halo, beside the first
+// minimal set's black outline: on the hexagon of the library, {e1, e4} ranks first (COF
+// margin 3071/3072 against 819/1024) while {e0, e3} comes first in lexicographic order.
+BOOST_AUTO_TEST_CASE(TheBestRankedSetIsMarkedBesideTheFirstMinimalSet) {
+  const Case c = read_case_file(std::string(PUSHCERT_CASES_DIR) + "/library/hexagon.json");
+  const std::vector<ContactStable> stable = analyze_stable(c);
+  const std::vector<SetVerdicts> sets = singles(c, stable);
+  const std::string svg = part_overview_svg(c, stable, sets, {0, 3}, "first minimal STLC set: {e0, e3}", {1, 4},
+                                            "best-ranked minimal STLC set: {e1, e4}");
+  BOOST_TEST(count(svg, "class=\"best\"") == 2u);  // one halo per contact of the best set
+  BOOST_TEST(count(svg, "stroke=\"#e0a800\"") == 2u + 1u);  // and the legend's swatch
+  BOOST_TEST(svg.find("best-ranked minimal STLC set: {e1, e4}") != std::string::npos);
+  BOOST_TEST(count(svg, "font-weight=\"bold\"") == 4u);  // the labels of both sets
+  BOOST_TEST(part_overview_svg(c, stable, sets, {0, 3}, "first").find("class=\"best\"") == std::string::npos);
+}
+
 BOOST_AUTO_TEST_CASE(AContactWithoutStableDirectionsIsRed) {
   // cases/frictionless.json: with mu = 0 the contact "beside" has no stable direction
   // (its composite cone cannot balance the support friction), and bottom only
