@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 const char* kImportUsage =
     "usage: pushcert import FILE... -o DIR --mu M [--units mm|cm|m|in] [--tolerance T]\n"
     "                       [--chord-tolerance T] [--contact-layer NAME] [--cof-layer NAME]\n"
-    "                       [--outline-layer NAME]\n"
+    "                       [--outline-layer NAME] [--point-contact-layer NAME] [--point-normal-layer NAME]\n"
     "                       [--keep-going] [--json]\n"
     "\n"
     "Reads drawings (DXF, SVG, or .csv/.txt/.xy outline point lists) and writes one case\n"
@@ -36,6 +36,10 @@ const char* kImportUsage =
     "  --chord-tolerance T  largest deviation of a flattened curve (default: size / 1000)\n"
     "  --contact-layer NAME segments on this layer are the fixture contacts (default CONTACTS)\n"
     "  --cof-layer NAME     a point on this layer is the part's center of friction (default COF)\n"
+    "  --point-contact-layer NAME  DXF: a POINT on this layer is a point contact, a LINE along a\n"
+    "                       whole outline edge a point pusher anywhere on it (default POINT_CONTACTS)\n"
+    "  --point-normal-layer NAME   DXF: a LINE from a point contact gives its pusher's normal,\n"
+    "                       which a point at a vertex needs (default POINT_NORMALS)\n"
     "  --outline-layer NAME only entities on this layer are outlines (and part names); others are\n"
     "                       skipped (default: every layer). A NAME ending in '*' is a prefix:\n"
     "                       --contact-layer 'PUSHCERT_CONTACT_*' reads every verdict layer of a\n"
@@ -101,16 +105,19 @@ std::optional<Options> parse(const std::vector<std::string>& args, std::ostream&
         return std::nullopt;
       }
       o.import.read.units = length_unit_named(*v);
-    } else if (a == "--contact-layer" || a == "--cof-layer" || a == "--outline-layer") {
+    } else if (a == "--contact-layer" || a == "--cof-layer" || a == "--outline-layer" || a == "--point-contact-layer" ||
+               a == "--point-normal-layer") {
       const std::optional<std::string> v = value(a.c_str());
       if (!v) return std::nullopt;
       if (v->empty()) {
         err << "pushcert import: " << a << " needs a nonempty name\n";
         return std::nullopt;
       }
-      (a == "--contact-layer" ? o.import.read.contact_layer
-       : a == "--cof-layer"   ? o.import.read.cof_layer
-                              : o.import.read.outline_layer) = *v;
+      (a == "--contact-layer"         ? o.import.read.contact_layer
+       : a == "--cof-layer"           ? o.import.read.cof_layer
+       : a == "--point-contact-layer" ? o.import.read.point_contact_layer
+       : a == "--point-normal-layer"  ? o.import.read.point_normal_layer
+                                      : o.import.read.outline_layer) = *v;
     } else if (a == "--help" || a == "-h") {
       return std::nullopt;
     } else if (a.size() > 1 && a[0] == '-') {

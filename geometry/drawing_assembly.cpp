@@ -287,6 +287,42 @@ DrawingAssembly assemble_parts(const DrawingContents& contents, const AssemblyOp
     parts[k].contacts = std::move(designed[k]);
     parts[k].designer_contacts = true;
   }
+  // Point contacts: on an outline (a vertex or an edge), or a whole outline edge.
+  for (const DrawnPointContact& pc : contents.point_contacts) {
+    std::size_t owner = kNone, edge = kNone;
+    for (std::size_t k = 0; k < parts.size() && owner == kNone; ++k) {
+      if (part_bad[k] || parts[k].disk) continue;
+      const std::vector<Vec2>& v = parts[k].outline;
+      for (std::size_t i = 0; i < v.size() && owner == kNone; ++i) {
+        const Vec2 &a = v[i], &b = v[(i + 1) % v.size()];
+        if (pc.edge_to) {
+          if ((pc.at == a && *pc.edge_to == b) || (pc.at == b && *pc.edge_to == a)) owner = k, edge = i;
+        } else if (sign(cross(b - a, pc.at - a)) == 0 && sign(dot(pc.at - a, pc.at - b)) <= 0) {
+          owner = k;
+        }
+      }
+    }
+    if (owner == kNone) {
+      out.problems.push_back({pc.source, pc.edge_to ? "the point-contact segment is no edge of a part's outline"
+                                                     : "the point contact lies on no part's outline"});
+      continue;
+    }
+    PartPointContact c{pc.default_id, pc.at, std::nullopt, std::nullopt};
+    if (pc.edge_to) c.edge = edge;
+    for (std::size_t l = 0; l < contents.labels.size(); ++l) {
+      const bool near = pc.edge_to ? squared_distance_to_segment(contents.labels[l].at, pc.at, *pc.edge_to) <= chord2
+                                   : squared_length(contents.labels[l].at - pc.at) <= chord2;
+      if (!label_used[l] && near) {
+        c.id = contents.labels[l].text;
+        label_used[l] = true;
+        break;
+      }
+    }
+    if (!pc.edge_to)
+      for (const DrawnContactSegment& n : contents.point_normals)
+        if (n.from == pc.at && n.from != n.to) c.normal = n.to - n.from;
+    parts[owner].point_contacts.push_back(c);
+  }
   for (const DrawnPoint& p : contents.cof_points) {
     const std::size_t k = part_containing(p.at);
     if (k == kNone) {

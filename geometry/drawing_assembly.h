@@ -28,6 +28,15 @@ struct DrawnPoint {
   std::string source;
 };
 
+/// A point pusher the designer drew on the point-contact layer (drawing frame): a point
+/// on a part's boundary, or a whole outline edge (a point pusher anywhere on it).
+struct DrawnPointContact {
+  Vec2 at;
+  std::optional<Vec2> edge_to;  ///< set: the segment from `at` to it, an outline edge
+  std::string source;
+  std::string default_id;
+};
+
 /// A text of the drawing at a point: a contact's id when it touches a contact segment,
 /// else a part's name when it lies inside the part.
 struct DrawnLabel {
@@ -39,6 +48,10 @@ struct DrawnLabel {
 struct DrawingContents {
   std::vector<BoundaryPiece> pieces;  ///< the outlines' pieces
   std::vector<DrawnContactSegment> contact_segments;
+  std::vector<DrawnPointContact> point_contacts;
+  /// Segments on the point-normal layer: from a point contact along its pusher's normal
+  /// (into the part), for a point contact at a vertex.
+  std::vector<DrawnContactSegment> point_normals;
   std::vector<DrawnPoint> cof_points;
   std::vector<DrawnLabel> labels;
   /// Names of whole pieces' groups: piece index -> a name from the drawing (an SVG
@@ -59,12 +72,22 @@ struct PartContact {
   std::optional<std::size_t> edge;  ///< the outline edge, when it is exactly one
 };
 
+/// A point contact of a part (Section 3.2): at a point of its outline (with the
+/// pusher's normal when drawn; needed at a vertex), or anywhere on outline edge `edge`.
+struct PartPointContact {
+  std::string id;
+  Vec2 at;
+  std::optional<Vec2> normal;
+  std::optional<std::size_t> edge;  ///< set: a point pusher anywhere on this outline edge
+};
+
 /// One part: an outer loop and the holes inside it.
 struct DrawnPart {
   std::vector<Vec2> outline;              ///< counterclockwise, contains the drawn part
   std::vector<std::vector<Vec2>> holes;   ///< each inside the drawn hole, counterclockwise
   std::optional<Circle> disk;             ///< a part bounded by one full circle, no holes
   std::vector<PartContact> contacts;      ///< line contacts (none for a disk)
+  std::vector<PartPointContact> point_contacts;  ///< from the point-contact layer
   bool designer_contacts = false;         ///< the contacts come from the contact layer
   std::optional<Vec2> cof_mark;           ///< a center-of-friction point inside it
   Vec2 centroid;                          ///< area centroid of outline minus holes, exact
@@ -101,7 +124,10 @@ struct DrawingAssembly {
 /// 4. contacts: the contact-layer segments that lie on a hull edge of a part (each must
 ///    lie on one; a label within the chord tolerance gives its id) replace that part's
 ///    hull contacts; otherwise hull_line_contacts of the outline, ids "h1", "h2", ...;
-/// 5. a center-of-friction point strictly inside a part (not in a hole) is its
+/// 5. point contacts: each drawn point must lie on a part's outline (exactly; a
+///    segment must be one of its edges), its id from a label within the chord
+///    tolerance, its normal from a point-normal segment starting exactly at it;
+/// 6. a center-of-friction point strictly inside a part (not in a hole) is its
 ///    cof_mark; a label inside a part names it.
 /// Exact throughout. O(m log m) for m pieces plus the flattened vertices, and
 /// O(n_a n_b) for each pair of loops whose bounding boxes overlap.

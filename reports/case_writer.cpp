@@ -94,6 +94,14 @@ std::string case_document_json(const CaseDocument& doc) {
       s += "\"type\": \"boundary\"}";
       continue;
     }
+    if (c.point) {
+      s += "\"type\": \"point\", ";
+      if (c.edge)
+        s += "\"edge\": " + std::to_string(*c.edge) + "}";
+      else
+        s += "\"at\": " + point(c.from) + (c.normal ? ", \"normal\": " + point(*c.normal) : std::string()) + "}";
+      continue;
+    }
     s += "\"type\": \"line\", ";
     if (c.edge)
       s += "\"edge\": " + std::to_string(*c.edge) + "}";

@@ -13,12 +13,16 @@
 namespace pushcert {
 
 /// One contact of a case document: a line contact on a polygon edge by index, or a
-/// segment on a hull edge given by its end points (case frame); or, with `boundary`, a
-/// point pusher anywhere on the boundary (the contact of a disk).
+/// segment on a hull edge given by its end points (case frame); with `point`, a point
+/// contact at `from` (with `normal` when set) or, with `edge`, a point pusher anywhere
+/// on that polygon edge; or, with `boundary`, a point pusher anywhere on the boundary
+/// (the contact of a disk).
 struct CaseDocumentContact {
   std::string id;
   std::optional<std::size_t> edge;  ///< polygon edge index; else `from`, `to`
   Vec2 from, to;
+  bool point = false;               ///< {"type": "point"}: at `from`, or on `edge`
+  std::optional<Vec2> normal{};     ///< a point contact's pusher normal
   bool boundary = false;            ///< {"type": "boundary"}; edge, from, to unused
 };
 

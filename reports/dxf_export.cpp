@@ -95,7 +95,8 @@ std::vector<LayerSpec> layer_table() {
   const int contact_colors[] = {3, 5, 30, 1, 9};
   for (std::size_t k = 0; k < 5; ++k) t.push_back({dxf_contact_layer(kClasses[k]), contact_colors[k], 50});
   const std::vector<LayerSpec> rest = {
-      {"PUSHCERT_COF_OFF_PART", 1, -3}, {"PUSHCERT_POINT_CONTACTS", 6, 50}, {"PUSHCERT_SUPPORT", 94, -3},      {"PUSHCERT_MINIMAL_STLC_SET", 6, 100},
+      {"PUSHCERT_COF_OFF_PART", 1, -3}, {"PUSHCERT_POINT_CONTACTS", 6, 50}, {"PUSHCERT_POINT_NORMALS", 6, -3},
+      {"PUSHCERT_SUPPORT", 94, -3},      {"PUSHCERT_MINIMAL_STLC_SET", 6, 100},
       {"PUSHCERT_BEST_SET", 4, 100},      {"PUSHCERT_STABLE_CCW", 150, -3},  {"PUSHCERT_STABLE_CW", 30, -3},
       {"PUSHCERT_CERTIFIED_CCW", 132, 35}, {"PUSHCERT_CERTIFIED_CW", 12, 35}, {"PUSHCERT_WINDOW", 8, -3},
       {"PUSHCERT_PANEL", 252, -3},        {"PUSHCERT_LABELS", 7, -3}};
@@ -384,12 +385,17 @@ DxfExport dxf_export(const Case& c, const DxfExportContent& content) {
     } else if (spec.type == ContactSpec::Type::kPoint) {
       e.point("PUSHCERT_POINT_CONTACTS", spec.point.at + cof, true);
       e.text("PUSHCERT_POINT_CONTACTS", spec.point.at + cof, height, spec.id);
+      // At a vertex the case gives the pusher's normal: drawn from the point along it
+      // (the normal as the case holds it, so that import gives back the same vector).
+      const std::vector<Vec2>& v = c.slider.vertices();
+      if (!disk && std::find(v.begin(), v.end(), spec.point.at) != v.end())
+        e.line("PUSHCERT_POINT_NORMALS", spec.point.at + cof, spec.point.at + spec.point.normal + cof, true);
     } else if (spec.type == ContactSpec::Type::kPointEdge && !disk) {
       const std::vector<Vec2>& v = c.slider.vertices();
       const Vec2& p = v[static_cast<std::size_t>(spec.edge)];
       const Vec2& q = v[(static_cast<std::size_t>(spec.edge) + 1) % v.size()];
       e.line("PUSHCERT_POINT_CONTACTS", p + cof, q + cof, true);
-      e.text("PUSHCERT_POINT_CONTACTS", half * (p + q) + cof, height, spec.id + " (point pusher on the edge)");
+      e.text("PUSHCERT_POINT_CONTACTS", half * (p + q) + cof, height, spec.id);
     } else {
       e.text("PUSHCERT_POINT_CONTACTS", Vec2{bx0, by0 - Rational(3) * height}, height,
              spec.id + ": a point pusher anywhere on the boundary");

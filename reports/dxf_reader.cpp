@@ -353,6 +353,8 @@ class DxfReader {
     if (layer == "0" && !inherited_layer.empty()) layer = inherited_layer;
     const bool contact = layer_matches(layer, options_.contact_layer);
     const bool cof = layer_matches(layer, options_.cof_layer);
+    const bool point_contact = layer_matches(layer, options_.point_contact_layer);
+    const bool point_normal = layer_matches(layer, options_.point_normal_layer);
     const std::string name = via.empty() ? "" : block_name_;
     // POLYLINE's VERTEX entities up to SEQEND belong to it.
     std::vector<const Entity*> vertices;
@@ -380,7 +382,7 @@ class DxfReader {
       const AffineMap m = o ? compose(map, *o) : map;
       // An insert's entities are judged on their own layers (or on its layer, for those
       // on layer 0).
-      if (!options_.outline_layer.empty() && !contact && !cof && e.type != "INSERT" &&
+      if (!options_.outline_layer.empty() && !contact && !cof && !point_contact && !point_normal && e.type != "INSERT" &&
           !layer_matches(layer, options_.outline_layer)) {
         result_.skipped.push_back(source + ": on layer " + layer + ", not an outline layer (" + options_.outline_layer +
                                   ")");
@@ -398,6 +400,10 @@ class DxfReader {
         }
         if (contact)
           add_contact(a, b, map, source, id);
+        else if (point_contact)
+          result_.contents.point_contacts.push_back(DrawnPointContact{map.apply(a), map.apply(b), source, id});
+        else if (point_normal)
+          result_.contents.point_normals.push_back(DrawnContactSegment{map.apply(a), map.apply(b), source, id});
         else
           add_piece(segment_piece(a, b, source), map, name);
       } else if (e.type == "LWPOLYLINE") {
@@ -448,11 +454,16 @@ class DxfReader {
       } else if (e.type == "INSERT") {
         add_insert(e, m, source, layer, depth);
       } else if (e.type == "POINT") {
-        if (!cof) {
-          result_.skipped.push_back(source + ": a POINT off the center-of-friction layer " + options_.cof_layer);
+        const Vec2 at = map.apply(Vec2{required(e, 10), required(e, 20)});
+        if (point_contact) {
+          result_.contents.point_contacts.push_back(DrawnPointContact{at, std::nullopt, source, id});
+        } else if (cof) {
+          result_.contents.cof_points.push_back(DrawnPoint{at, source});
+        } else {
+          result_.skipped.push_back(source + ": a POINT off the center-of-friction layer " + options_.cof_layer +
+                                    " and the point-contact layer " + options_.point_contact_layer);
           return;
         }
-        result_.contents.cof_points.push_back(DrawnPoint{map.apply(Vec2{required(e, 10), required(e, 20)}), source});
       } else if (e.type == "TEXT" || e.type == "MTEXT") {
         std::string t = e.type == "MTEXT" ? plain_mtext(text_of(e, 3) + text_of(e, 1)) : trim(text_of(e, 1));
         if (t.empty()) {

@@ -28,6 +28,15 @@ CaseDocument part_case_document(const DrawnPart& part, const std::string& name, 
     c.to = pc.to;
     doc.contacts.push_back(c);
   }
+  for (const PartPointContact& pc : part.point_contacts) {
+    CaseDocumentContact c;
+    c.id = pc.id;
+    c.point = true;
+    c.edge = pc.edge;
+    c.from = pc.at;
+    c.normal = pc.normal;
+    doc.contacts.push_back(c);
+  }
   return doc;
 }
 

@@ -37,8 +37,14 @@ struct DrawingReadOptions {
   /// the one whose points are centers of friction. Layer patterns (layer_matches).
   std::string contact_layer = "CONTACTS";
   std::string cof_layer = "COF";
+  /// DXF only: the layer whose POINTs are point contacts (Section 3.2) and whose LINEs
+  /// along a whole outline edge are point pushers anywhere on that edge, and the layer
+  /// whose LINEs give a point contact's pusher normal (from the point, into the part;
+  /// needed at a vertex). Layer patterns.
+  std::string point_contact_layer = "POINT_CONTACTS";
+  std::string point_normal_layer = "POINT_NORMALS";
   /// The layers (groups) whose entities are the outlines (and the parts' names); empty:
-  /// every layer. With a pattern, entities on layers that match none of the three
+  /// every layer. With a pattern, entities on layers that match none of the
   /// patterns are skipped, so a drawing's annotation layers (or the regions of a DXF
   /// that `pushcert certify --dxf` wrote) stay out of the parts. A layer pattern.
   std::string outline_layer;

@@ -265,3 +265,41 @@ BOOST_AUTO_TEST_CASE(AFreeCadStyleExportImportsWithItsNoiseAndNegativeArcAngles)
   BOOST_TEST(report.find("REJECTED") == std::string::npos);
   BOOST_TEST(report.find("center of friction &asymp; (") != std::string::npos);  // noise: decimals shown
 }
+
+// Point contacts drawn on the point-contact layer: a POINT on an edge, a POINT at a
+// corner with its pusher's normal drawn on the point-normal layer, a LINE along a whole
+// edge (a point pusher anywhere on it), each named by the text on it; a POINT on no
+// outline is refused with its entity.
+BOOST_AUTO_TEST_CASE(PointContactsAreReadFromTheirLayers) {
+  auto point = [](const std::string& handle, const std::string& x, const std::string& y) {
+    return "  0\nPOINT\n  5\n" + handle + "\n  8\nPOINT_CONTACTS\n 10\n" + x + "\n 20\n" + y + "\n";
+  };
+  auto text = [](const std::string& x, const std::string& y, const std::string& t) {
+    return "  0\nTEXT\n  8\nPOINT_CONTACTS\n 10\n" + x + "\n 20\n" + y + "\n 40\n0.5\n  1\n" + t + "\n";
+  };
+  const std::string plate = polygon("P", {{"0", "0"}, {"40", "0"}, {"40", "20"}, {"0", "20"}});
+  const std::string drawing =
+      dxf("", plate + point("A1", "10", "0") + text("10", "0", "pin") + point("A2", "40", "20") +
+                  text("40", "20", "corner") + line("A3", "40", "20", "39", "19", "POINT_NORMALS") +
+                  line("A4", "0", "20", "0", "0", "POINT_CONTACTS") + text("0", "10", "wall"));
+  const fs::path out = scratch() / "points";
+  const Run r = run("import " + write("points.dxf", drawing).string() + " --mu 1/4 -o " + out.string());
+  BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  const nlohmann::json c = nlohmann::json::parse(slurp(out / "points-1.json"));
+  std::map<std::string, nlohmann::json> by_id;
+  for (const nlohmann::json& k : c["contacts"]) by_id[k["id"].get<std::string>()] = k;
+  BOOST_TEST(by_id.at("pin")["type"] == "point");
+  BOOST_TEST(by_id.at("pin")["at"] == nlohmann::json::parse(R"(["10", "0"])"));
+  BOOST_TEST(!by_id.at("pin").contains("normal"));  // on an edge: the edge's inward normal
+  BOOST_TEST(by_id.at("corner")["normal"] == nlohmann::json::parse(R"(["-1", "-1"])"));
+  BOOST_TEST(by_id.at("wall")["type"] == "point");
+  BOOST_TEST(by_id.at("wall").contains("edge"));
+  BOOST_TEST(by_id.count("h1") == 1u);  // the hull's line contacts stay
+  const pushcert::Case read = pushcert::read_case_file((out / "points-1.json").string());
+  BOOST_TEST(read.contacts.size() == 7u);  // 4 hull edges and 3 point contacts
+  const Run b = run("batch " + out.string() + " -o " + (scratch() / "points_out").string());
+  BOOST_TEST(b.code == 0, b.err);
+  refused(write("stray_point.dxf", dxf("", plate + point("B7", "50", "50"))), "POINT B7");
+  refused(write("stray_point.dxf", dxf("", plate + point("B7", "50", "50"))),
+          "the point contact lies on no part's outline");
+}

@@ -55,6 +55,8 @@ Case reimported(const std::string& dxf, const Rational& mu) {
   options.read.outline_layer = "PUSHCERT_PART_*";
   options.read.contact_layer = "PUSHCERT_CONTACT_*";
   options.read.cof_layer = kDxfCofLayer;
+  options.read.point_contact_layer = "PUSHCERT_POINT_CONTACTS";
+  options.read.point_normal_layer = "PUSHCERT_POINT_NORMALS";
   const DrawingImport imported = import_drawing("export.dxf", dxf, options);
   for (const DrawingProblem& p : imported.problems) BOOST_TEST_MESSAGE(p.source + ": " + p.reason);
   BOOST_REQUIRE(imported.problems.empty());
@@ -94,6 +96,26 @@ std::map<std::string, std::set<std::pair<std::string, std::string>>> line_contac
   return out;
 }
 
+// The point contacts by id: where (case frame) and with which normal, or on which edge
+// (its two ends, unordered: the imported outline may start elsewhere).
+std::map<std::string, std::string> point_contacts(const Case& c) {
+  std::map<std::string, std::string> out;
+  const std::vector<Vec2>& v = c.slider.vertices();
+  for (const ContactSpec& s : c.contacts) {
+    if (s.type == ContactSpec::Type::kPoint) {
+      const Vec2 at = s.point.at + c.slider.cof_case();
+      const Vec2 n = primitive(s.point.normal);
+      out[s.id] = "at " + to_string(at.x) + "," + to_string(at.y) + " normal " + to_string(n.x) + "," + to_string(n.y);
+    } else if (s.type == ContactSpec::Type::kPointEdge) {
+      std::set<std::string> ends;
+      for (const Vec2& p : {v[static_cast<std::size_t>(s.edge)], v[(static_cast<std::size_t>(s.edge) + 1) % v.size()]})
+        ends.insert(to_string((p + c.slider.cof_case()).x) + "," + to_string((p + c.slider.cof_case()).y));
+      out[s.id] = "edge " + *ends.begin() + " " + *ends.rbegin();
+    }
+  }
+  return out;
+}
+
 // Exports `c`, imports it back, and checks the geometry exactly; returns the export.
 DxfExport round_trip(const Case& c) {
   const DxfExport dxf = dxf_export(c, content_of(c));
@@ -113,6 +135,7 @@ DxfExport round_trip(const Case& c) {
                            [&](const std::vector<Vec2>& g) { return same_cycle(in_case_frame(back, g), in_case_frame(c, h)); }),
                c.name);
   BOOST_TEST((line_contacts(back) == line_contacts(c)), c.name);
+  BOOST_TEST((point_contacts(back) == point_contacts(c)), c.name);
   if (dxf.rounded == 0) BOOST_TEST((back.slider.cof_case() == c.slider.cof_case()), c.name);
   return dxf;
 }
@@ -272,4 +295,24 @@ BOOST_AUTO_TEST_CASE(TheFileHasTheSectionsAndLayersACadProgramReads) {
 BOOST_AUTO_TEST_CASE(TheSameCaseGivesTheSameBytes) {
   const Case c = read_case(kDecimalCase);
   BOOST_TEST(dxf_export(c, content_of(c)).text == dxf_export(c, content_of(c)).text);
+}
+
+// Point contacts come back too (cases/l_shape.json has a point contact on an edge and
+// one anywhere on an edge; here a pentagon adds one at a vertex, with its normal, which
+// the drawing carries on PUSHCERT_POINT_NORMALS): each with its id, where it is and
+// its normal's direction, or its edge.
+BOOST_AUTO_TEST_CASE(PointContactsComeBackWithTheirNormalsAndEdges) {
+  const Case l = read_case_file(std::string(PUSHCERT_CASES_DIR) + "/l_shape.json");
+  round_trip(l);
+  const Case c = read_case(R"({"name": "pentagon", "slider": {"vertices": [[0,0],[4,0],[5,3],[2,5],[-1,3]]},
+      "mu": "1/4", "contacts": [{"id": "base", "type": "line", "edge": 0},
+        {"id": "corner", "type": "point", "at": [4, 0], "normal": [-1, 1]},
+        {"id": "side", "type": "point", "at": [0.5, 4]},
+        {"id": "slide", "type": "point", "edge": 1}]})");
+  BOOST_REQUIRE(c.contacts[2].type == ContactSpec::Type::kPoint);
+  const DxfExport dxf = round_trip(c);
+  BOOST_TEST(dxf.text.find("PUSHCERT_POINT_NORMALS") != std::string::npos);
+  const std::map<std::string, std::string> back = point_contacts(reimported(dxf.text, c.mu));
+  BOOST_TEST(back.at("corner") == "at 4,0 normal -1,1");
+  BOOST_TEST(back.size() == 3u);
 }
