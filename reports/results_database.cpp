@@ -13,10 +13,14 @@ constexpr const char* kFormat = "pushcert-results-v1";
 
 // The tables (docs/reports.md, "The results database"). Text keys, so that the
 // databases of shards merge by plain copying; the foreign keys document the schema and
-// are not enforced.
-constexpr const char* kSchema = R"sql(
-CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL) WITHOUT ROWID;
-CREATE TABLE IF NOT EXISTS parts(
+// are not enforced. Each table's columns, then its key.
+struct TableSpec {
+  const char* name;
+  const char* columns;
+  const char* key;
+};
+constexpr TableSpec kTables[] = {
+    {"parts", R"sql(
   part TEXT NOT NULL,
   file TEXT NOT NULL,
   fingerprint TEXT NOT NULL,
@@ -26,14 +30,14 @@ CREATE TABLE IF NOT EXISTS parts(
   contacts INTEGER NOT NULL,
   line_contacts INTEGER NOT NULL,
   controllable INTEGER NOT NULL,
-  stlc INTEGER NOT NULL);
-CREATE TABLE IF NOT EXISTS contacts(
+  stlc INTEGER NOT NULL)sql", "part"},
+    {"contacts", R"sql(
   part TEXT NOT NULL REFERENCES parts(part) ON DELETE CASCADE,
   contact_index INTEGER NOT NULL,
   id TEXT NOT NULL,
   type TEXT NOT NULL,
-  ax TEXT, ay TEXT, bx TEXT, by TEXT);
-CREATE TABLE IF NOT EXISTS contact_sets(
+  ax TEXT, ay TEXT, bx TEXT, by TEXT)sql", "part, contact_index"},
+    {"contact_sets", R"sql(
   part TEXT NOT NULL REFERENCES parts(part) ON DELETE CASCADE,
   set_index INTEGER NOT NULL,
   role TEXT NOT NULL,
@@ -47,23 +51,39 @@ CREATE TABLE IF NOT EXISTS contact_sets(
   certificate TEXT NOT NULL,
   certificate_sha256 TEXT NOT NULL,
   checker_exit INTEGER NOT NULL,
-  checker_message TEXT);
-CREATE TABLE IF NOT EXISTS set_members(
+  checker_message TEXT)sql", "part, set_index"},
+    {"set_members", R"sql(
   part TEXT NOT NULL,
   set_index INTEGER NOT NULL,
   contact_index INTEGER NOT NULL,
-  FOREIGN KEY (part, set_index) REFERENCES contact_sets(part, set_index) ON DELETE CASCADE);
-)sql";
+  FOREIGN KEY (part, set_index) REFERENCES contact_sets(part, set_index) ON DELETE CASCADE)sql",
+     "part, set_index, contact_index"},
+};
 
-// The keys, unique: made with the tables for a database written part by part, and
-// after the bulk copies for a merged one (an index built at the end is sorted once; one
-// kept up while the shards' interleaved parts go in costs a random page per row).
-constexpr const char* kKeys = R"sql(
-CREATE UNIQUE INDEX IF NOT EXISTS parts_key ON parts(part);
-CREATE UNIQUE INDEX IF NOT EXISTS contacts_key ON contacts(part, contact_index);
-CREATE UNIQUE INDEX IF NOT EXISTS contact_sets_key ON contact_sets(part, set_index);
-CREATE UNIQUE INDEX IF NOT EXISTS set_members_key ON set_members(part, set_index, contact_index);
-)sql";
+// The tables in one of two layouts with the same columns and keys:
+// - keyed (a database written part by part, by batch): each table WITHOUT ROWID with
+//   its key as primary key, so that a row goes into one B-tree, not into a table and
+//   the unique index of its key;
+// - plain (a merged database, written in bulk): rowid tables whose unique key indexes
+//   (keys_sql) are made after the copies (an index built at the end is sorted once;
+//   one kept up while the shards' interleaved parts go in costs a random page per row).
+// A database keeps the layout it was made with (CREATE TABLE IF NOT EXISTS).
+std::string schema_sql(bool keyed) {
+  std::string s = "CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL) WITHOUT ROWID;\n";
+  for (const TableSpec& t : kTables) {
+    s += std::string("CREATE TABLE IF NOT EXISTS ") + t.name + "(" + t.columns;
+    s += keyed ? std::string(",\n  PRIMARY KEY (") + t.key + ")) WITHOUT ROWID;\n" : std::string(");\n");
+  }
+  return s;
+}
+
+// The unique key indexes of the plain layout.
+std::string keys_sql() {
+  std::string s;
+  for (const TableSpec& t : kTables)
+    s += std::string("CREATE UNIQUE INDEX IF NOT EXISTS ") + t.name + "_key ON " + t.name + "(" + t.key + ");\n";
+  return s;
+}
 
 [[noreturn]] void fail(sqlite3* db, const std::string& path, const std::string& what) {
   throw std::runtime_error(path + ": " + what + ": " + (db ? sqlite3_errmsg(db) : "out of memory"));
@@ -94,6 +114,18 @@ class Statement {
   Statement& text_or_null(int i, const std::string& v) {
     if (v.empty()) sqlite3_bind_null(s_, i);
     else text(i, v);
+    return *this;
+  }
+  /// As text, without SQLite's copy: `v` must stay as it is until run() (or finish())
+  /// has been called, which clears the binding. For the rows of put(), whose strings
+  /// are the record's.
+  Statement& text_kept(int i, const std::string& v) {
+    sqlite3_bind_text(s_, i, v.data(), static_cast<int>(v.size()), SQLITE_STATIC);
+    return *this;
+  }
+  Statement& text_kept_or_null(int i, const std::string& v) {
+    if (v.empty()) sqlite3_bind_null(s_, i);
+    else text_kept(i, v);
     return *this;
   }
   Statement& integer(int i, long long v) {
@@ -358,8 +390,7 @@ ResultsDatabase::ResultsDatabase(const std::string& path, const std::string& sou
          durability == Durability::kJournaled
              ? "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA foreign_keys=OFF;"
              : "PRAGMA journal_mode=OFF; PRAGMA synchronous=OFF; PRAGMA foreign_keys=OFF; PRAGMA cache_size=-65536;");
-    exec(db_, path_, kSchema);
-    if (durability == Durability::kJournaled) exec(db_, path_, kKeys);
+    exec(db_, path_, schema_sql(durability == Durability::kJournaled).c_str());
     Statement format(db_, path_, "SELECT value FROM meta WHERE key = 'format'");
     if (format.step()) {
       if (column_text(format.get(), 0) != kFormat)
@@ -401,16 +432,19 @@ std::optional<std::string> ResultsDatabase::recorded(const std::string& part) co
   return found;
 }
 
+// The empty text, bound as NULL (a static, so that text_kept may point at it).
+const std::string kNoText;
+
 void ResultsDatabase::put(const PartRecord& r) {
   Statements& st = *statements_;
   st.begin.run();
   try {
     for (Statement* gone : {&st.gone_members, &st.gone_sets, &st.gone_contacts, &st.gone}) gone->text(1, r.part).run();
-    st.part.text(1, r.part)
-        .text(2, r.file)
-        .text(3, r.fingerprint)
-        .text(4, r.status)
-        .text(5, r.error)
+    st.part.text_kept(1, r.part)
+        .text_kept(2, r.file)
+        .text_kept(3, r.fingerprint)
+        .text_kept(4, r.status)
+        .text_kept(5, r.error)
         .integer(6, static_cast<long long>(r.vertices))
         .integer(7, static_cast<long long>(r.contacts.size()))
         .integer(8, static_cast<long long>(r.line_contacts))
@@ -419,38 +453,38 @@ void ResultsDatabase::put(const PartRecord& r) {
         .run();
     for (std::size_t i = 0; i < r.contacts.size(); ++i) {
       const ContactRecord& c = r.contacts[i];
-      st.contact.text(1, r.part)
+      st.contact.text_kept(1, r.part)
           .integer(2, static_cast<long long>(i))
-          .text(3, c.id)
-          .text(4, c.type)
-          .text_or_null(5, c.ax)
-          .text_or_null(6, c.ay)
-          .text_or_null(7, c.bx)
-          .text_or_null(8, c.by)
+          .text_kept(3, c.id)
+          .text_kept(4, c.type)
+          .text_kept_or_null(5, c.ax)
+          .text_kept_or_null(6, c.ay)
+          .text_kept_or_null(7, c.bx)
+          .text_kept_or_null(8, c.by)
           .run();
     }
     for (std::size_t k = 0; k < r.sets.size(); ++k) {
       const SetRecord& s = r.sets[k];
       Statement& set = st.set;
-      set.text(1, r.part)
+      set.text_kept(1, r.part)
           .integer(2, static_cast<long long>(k))
-          .text(3, s.role)
-          .text(4, s.members_text)
+          .text_kept(3, s.role)
+          .text_kept(4, s.members_text)
           .integer(5, static_cast<long long>(s.members.size()))
           .integer(6, s.controllable);
       if (s.stlc) set.integer(7, *s.stlc);
       set.integer(8, s.minimal_stlc)
           .real_or_null(9, s.friction_margin)
-          .text_or_null(10, s.friction_margin)
+          .text_kept_or_null(10, s.friction_margin)
           .real_or_null(11, s.cof_margin)
-          .text_or_null(12, s.cof_margin)
-          .text(13, s.certificate)
-          .text(14, s.certificate_sha256)
+          .text_kept_or_null(12, s.cof_margin)
+          .text_kept(13, s.certificate)
+          .text_kept(14, s.certificate_sha256)
           .integer(15, s.checker_exit)
-          .text_or_null(16, s.checker_exit == 0 ? std::string() : s.checker_message)
+          .text_kept_or_null(16, s.checker_exit == 0 ? kNoText : s.checker_message)
           .run();
       for (std::size_t i : s.members)
-        st.member.text(1, r.part).integer(2, static_cast<long long>(k)).integer(3, static_cast<long long>(i)).run();
+        st.member.text_kept(1, r.part).integer(2, static_cast<long long>(k)).integer(3, static_cast<long long>(i)).run();
     }
     st.commit.run();
   } catch (...) {
@@ -508,7 +542,7 @@ void ResultsDatabase::copy_from(const std::string& other) {
   exec(db_, path_, "DETACH DATABASE other");
 }
 
-void ResultsDatabase::create_keys() { exec(db_, path_, kKeys); }
+void ResultsDatabase::create_keys() { exec(db_, path_, keys_sql().c_str()); }
 
 std::size_t ResultsDatabase::parts() const {
   Statement s(db_, path_, "SELECT count(*) FROM parts");
