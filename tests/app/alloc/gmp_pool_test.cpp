@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <malloc.h>
 #include <random>
 #include <string>
 #include <thread>
@@ -169,4 +170,25 @@ BOOST_AUTO_TEST_CASE(BlocksMayBeFreedOnAnotherThread) {
   for (std::size_t t = 0; t < results.size(); ++t) threads.emplace_back([&, t] { results[t] = computation(7); });
   for (std::thread& t : threads) t.join();
   for (const std::string& r : results) BOOST_TEST(r == expected);
+}
+
+// A thread's lists go back to GMP's previous functions when it ends: 40 short-lived
+// threads each clearing 20,000 numbers of 4 limbs onto its lists leave malloc's bytes in
+// use (mallinfo2, all arenas) about where they were; kept, they would be 25 MB.
+BOOST_AUTO_TEST_CASE(AnEndingThreadReturnsItsListsToGmp) {
+  installed();
+  const std::size_t before = mallinfo2().uordblks;
+  for (int round = 0; round < 40; ++round) {
+    std::thread t([] {
+      std::vector<mpz_t> v(20000);
+      for (mpz_t& z : v) {
+        mpz_init_set_ui(z, 3);
+        mpz_mul_2exp(z, z, 200);  // 4 limbs: a block of 32 bytes, on a list
+      }
+      for (mpz_t& z : v) mpz_clear(z);
+    });
+    t.join();
+  }
+  const std::size_t after = mallinfo2().uordblks;
+  BOOST_TEST(after < before + 8'000'000u, "in use before " << before << ", after " << after);
 }

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <malloc.h>
 #include <list>
 #include <map>
 #include <memory>
@@ -87,4 +88,37 @@ BOOST_AUTO_TEST_CASE(FailuresStillFail) {
   BOOST_TEST(::operator new(near_max, std::nothrow) == nullptr);
   ::operator delete(nullptr);
   ::operator delete[](nullptr);
+}
+
+// A thread's lists go back to malloc when it ends: 40 short-lived threads, each leaving
+// 20,000 small blocks on its lists (about 2.5 MB a thread), leave malloc's bytes in use
+// (glibc's mallinfo2, all arenas) about where they were; kept, they would be 100 MB.
+BOOST_AUTO_TEST_CASE(AnEndingThreadReturnsItsListsToMalloc) {
+  const std::size_t before = mallinfo2().uordblks;
+  for (int round = 0; round < 40; ++round) {
+    std::thread t([] {
+      std::vector<std::unique_ptr<char[]>> v;
+      for (int i = 0; i < 20000; ++i) v.push_back(std::make_unique<char[]>(16 + i % 100));
+    });  // the blocks are freed on the thread, onto its lists
+    t.join();
+  }
+  const std::size_t after = mallinfo2().uordblks;
+  BOOST_TEST(after < before + 20'000'000u, "in use before " << before << ", after " << after);
+}
+
+// Blocks made on short-lived threads and freed on this one (as a certified region's
+// certifier threads hand over their results) do not pile up on this thread's lists:
+// each list keeps a bounded number, the rest go back to malloc. 40 rounds of 20,000
+// blocks of 64 bytes would keep 64 MB on one list; the bound keeps 2.6 MB.
+BOOST_AUTO_TEST_CASE(BlocksFreedOnAnotherThreadDoNotPileUp) {
+  const std::size_t before = mallinfo2().uordblks;
+  for (int round = 0; round < 40; ++round) {
+    std::vector<std::unique_ptr<char[]>> v;
+    std::thread t([&v] {
+      for (int i = 0; i < 20000; ++i) v.push_back(std::make_unique<char[]>(64));
+    });
+    t.join();
+  }  // freed here, on this thread
+  const std::size_t after = mallinfo2().uordblks;
+  BOOST_TEST(after < before + 16'000'000u, "in use before " << before << ", after " << after);
 }
