@@ -251,6 +251,16 @@ DrawingAssembly assemble_parts(const DrawingContents& contents, const AssemblyOp
   // Contact-layer segments and their labels.
   std::vector<bool> label_used(contents.labels.size(), false);
   const Rational chord2 = options.chord_tolerance * options.chord_tolerance;
+  // The text of the first unused label within the chord tolerance of the segment from a
+  // to b (a point when a == b), which it then names; `fallback` when none is.
+  auto take_label = [&](const Vec2& a, const Vec2& b, const std::string& fallback) {
+    for (std::size_t l = 0; l < contents.labels.size(); ++l)
+      if (!label_used[l] && squared_distance_to_segment(contents.labels[l].at, a, b) <= chord2) {
+        label_used[l] = true;
+        return contents.labels[l].text;
+      }
+    return fallback;
+  };
   std::vector<std::vector<PartContact>> designed(parts.size());
   std::vector<std::vector<Vec2>> hulls(parts.size());
   for (std::size_t k = 0; k < parts.size(); ++k)
@@ -267,14 +277,7 @@ DrawingAssembly assemble_parts(const DrawingContents& contents, const AssemblyOp
       out.problems.push_back({seg.source, "the contact segment lies on no hull edge of a part"});
       continue;
     }
-    std::string id = seg.default_id;
-    for (std::size_t l = 0; l < contents.labels.size(); ++l)
-      if (!label_used[l] && squared_distance_to_segment(contents.labels[l].at, seg.from, seg.to) <= chord2) {
-        id = contents.labels[l].text;
-        label_used[l] = true;
-        break;
-      }
-    designed[owner].push_back(PartContact{id, seg.from, seg.to, std::nullopt});
+    designed[owner].push_back(PartContact{take_label(seg.from, seg.to, seg.default_id), seg.from, seg.to, std::nullopt});
   }
   for (std::size_t k = 0; k < parts.size(); ++k) {
     if (designed[k].empty()) continue;
@@ -307,17 +310,9 @@ DrawingAssembly assemble_parts(const DrawingContents& contents, const AssemblyOp
                                                      : "the point contact lies on no part's outline"});
       continue;
     }
-    PartPointContact c{pc.default_id, pc.at, std::nullopt, std::nullopt};
+    PartPointContact c{take_label(pc.at, pc.edge_to ? *pc.edge_to : pc.at, pc.default_id), pc.at, std::nullopt,
+                       std::nullopt};
     if (pc.edge_to) c.edge = edge;
-    for (std::size_t l = 0; l < contents.labels.size(); ++l) {
-      const bool near = pc.edge_to ? squared_distance_to_segment(contents.labels[l].at, pc.at, *pc.edge_to) <= chord2
-                                   : squared_length(contents.labels[l].at - pc.at) <= chord2;
-      if (!label_used[l] && near) {
-        c.id = contents.labels[l].text;
-        label_used[l] = true;
-        break;
-      }
-    }
     if (!pc.edge_to)
       for (const DrawnContactSegment& n : contents.point_normals)
         if (n.from == pc.at && n.from != n.to) c.normal = n.to - n.from;

@@ -107,25 +107,17 @@ class Statement {
   ~Statement() { sqlite3_finalize(s_); }
   Statement(const Statement&) = delete;
   Statement& operator=(const Statement&) = delete;
-  Statement& text(int i, const std::string& v) {
-    sqlite3_bind_text(s_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+  /// How a text is bound: copied by SQLite, or kept, without the copy (for the rows of
+  /// put(), whose strings are the record's): a kept `v` must stay as it is until run()
+  /// (or finish()) has been called, which clears the binding.
+  enum class Text { kCopied, kKept };
+  Statement& text(int i, const std::string& v, Text how = Text::kCopied) {
+    sqlite3_bind_text(s_, i, v.data(), static_cast<int>(v.size()), how == Text::kKept ? SQLITE_STATIC : SQLITE_TRANSIENT);
     return *this;
   }
-  Statement& text_or_null(int i, const std::string& v) {
+  Statement& text_or_null(int i, const std::string& v, Text how = Text::kCopied) {
     if (v.empty()) sqlite3_bind_null(s_, i);
-    else text(i, v);
-    return *this;
-  }
-  /// As text, without SQLite's copy: `v` must stay as it is until run() (or finish())
-  /// has been called, which clears the binding. For the rows of put(), whose strings
-  /// are the record's.
-  Statement& text_kept(int i, const std::string& v) {
-    sqlite3_bind_text(s_, i, v.data(), static_cast<int>(v.size()), SQLITE_STATIC);
-    return *this;
-  }
-  Statement& text_kept_or_null(int i, const std::string& v) {
-    if (v.empty()) sqlite3_bind_null(s_, i);
-    else text_kept(i, v);
+    else text(i, v, how);
     return *this;
   }
   Statement& integer(int i, long long v) {
@@ -432,19 +424,20 @@ std::optional<std::string> ResultsDatabase::recorded(const std::string& part) co
   return found;
 }
 
-// The empty text, bound as NULL (a static, so that text_kept may point at it).
+// The empty text, bound as NULL (a static, so that a kept text may point at it).
 const std::string kNoText;
 
 void ResultsDatabase::put(const PartRecord& r) {
   Statements& st = *statements_;
+  constexpr Statement::Text kKept = Statement::Text::kKept;
   st.begin.run();
   try {
     for (Statement* gone : {&st.gone_members, &st.gone_sets, &st.gone_contacts, &st.gone}) gone->text(1, r.part).run();
-    st.part.text_kept(1, r.part)
-        .text_kept(2, r.file)
-        .text_kept(3, r.fingerprint)
-        .text_kept(4, r.status)
-        .text_kept(5, r.error)
+    st.part.text(1, r.part, kKept)
+        .text(2, r.file, kKept)
+        .text(3, r.fingerprint, kKept)
+        .text(4, r.status, kKept)
+        .text(5, r.error, kKept)
         .integer(6, static_cast<long long>(r.vertices))
         .integer(7, static_cast<long long>(r.contacts.size()))
         .integer(8, static_cast<long long>(r.line_contacts))
@@ -453,38 +446,38 @@ void ResultsDatabase::put(const PartRecord& r) {
         .run();
     for (std::size_t i = 0; i < r.contacts.size(); ++i) {
       const ContactRecord& c = r.contacts[i];
-      st.contact.text_kept(1, r.part)
+      st.contact.text(1, r.part, kKept)
           .integer(2, static_cast<long long>(i))
-          .text_kept(3, c.id)
-          .text_kept(4, c.type)
-          .text_kept_or_null(5, c.ax)
-          .text_kept_or_null(6, c.ay)
-          .text_kept_or_null(7, c.bx)
-          .text_kept_or_null(8, c.by)
+          .text(3, c.id, kKept)
+          .text(4, c.type, kKept)
+          .text_or_null(5, c.ax, kKept)
+          .text_or_null(6, c.ay, kKept)
+          .text_or_null(7, c.bx, kKept)
+          .text_or_null(8, c.by, kKept)
           .run();
     }
     for (std::size_t k = 0; k < r.sets.size(); ++k) {
       const SetRecord& s = r.sets[k];
       Statement& set = st.set;
-      set.text_kept(1, r.part)
+      set.text(1, r.part, kKept)
           .integer(2, static_cast<long long>(k))
-          .text_kept(3, s.role)
-          .text_kept(4, s.members_text)
+          .text(3, s.role, kKept)
+          .text(4, s.members_text, kKept)
           .integer(5, static_cast<long long>(s.members.size()))
           .integer(6, s.controllable);
       if (s.stlc) set.integer(7, *s.stlc);
       set.integer(8, s.minimal_stlc)
           .real_or_null(9, s.friction_margin)
-          .text_kept_or_null(10, s.friction_margin)
+          .text_or_null(10, s.friction_margin, kKept)
           .real_or_null(11, s.cof_margin)
-          .text_kept_or_null(12, s.cof_margin)
-          .text_kept(13, s.certificate)
-          .text_kept(14, s.certificate_sha256)
+          .text_or_null(12, s.cof_margin, kKept)
+          .text(13, s.certificate, kKept)
+          .text(14, s.certificate_sha256, kKept)
           .integer(15, s.checker_exit)
-          .text_kept_or_null(16, s.checker_exit == 0 ? kNoText : s.checker_message)
+          .text_or_null(16, s.checker_exit == 0 ? kNoText : s.checker_message, kKept)
           .run();
       for (std::size_t i : s.members)
-        st.member.text_kept(1, r.part).integer(2, static_cast<long long>(k)).integer(3, static_cast<long long>(i)).run();
+        st.member.text(1, r.part, kKept).integer(2, static_cast<long long>(k)).integer(3, static_cast<long long>(i)).run();
     }
     st.commit.run();
   } catch (...) {
