@@ -215,13 +215,13 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
   std::vector<std::size_t> lines;
   for (std::size_t i = 0; i < c.contacts.size(); ++i)
     if (c.contacts[i].type == ContactSpec::Type::kLine) lines.push_back(i);
-  std::optional<CertifiedDesign> design;
+  std::optional<CertifiedDesign> regioned;  // with `certified`: the certified regions and their margins
   std::vector<const CertifiedRegion*> regions;
   if (certified && !lines.empty()) {
-    design.emplace(c, EnlargeOptions{});
-    regions = design->nominal_regions();
+    regioned.emplace(c, EnlargeOptions{});
+    regions = regioned->nominal_regions();
   }
-  const std::vector<ContactStable> stable = design ? design->directions().nominal : analyze_stable(c);
+  const std::vector<ContactStable> stable = regioned ? regioned->directions().nominal : analyze_stable(c);
   IndexRow row;
   row.part = part;
   row.report_link = part + "/report.html";
@@ -246,7 +246,7 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
     const std::string name = set_label(c, set) + ".cert.json";
     const fs::path cert = dir / name;
     const std::string text =
-        (design ? format_json(certified_set_certificate(c, stable, verdicts.back(), regions))
+        (regioned ? format_json(certified_set_certificate(c, stable, verdicts.back(), regions))
                 : certificate_text(c, stable, verdicts.back())) +
         "\n";
     write_file_atomically(cert.string(), text);
@@ -305,7 +305,7 @@ IndexRow certify_part(const Case& c, const std::string& case_file, const std::st
     const std::vector<std::vector<std::size_t>> margined =
         rank ? minimal.stlc : std::vector<std::vector<std::size_t>>{minimal.stlc.front()};
     const std::vector<RankedSet> ranked =
-        design ? rank_sets(c, design->directions(), margined, DesignProperty::kStlc, 10)
+        regioned ? rank_sets(c, regioned->directions(), margined, DesignProperty::kStlc, 10)
                : rank_sets(c, stable, margined, DesignProperty::kStlc, 10);
     for (SetRecord& r : record->sets)
       for (const RankedSet& s : ranked)
